@@ -1,0 +1,61 @@
+//! `kick`: plan, simulate and export NAO kicks from the shell (JSON and CSV out).
+//!
+//! Every quantity is in SI units in the support-foot frame (origin on the ground below the support
+//! ankle, x forward, y left, z up); angles on the command line are in degrees.
+
+mod plan;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Kick Studio on the command line: design, balance and simulate kicks for the NAO.
+#[derive(Parser, Debug)]
+#[command(name = "kick", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Plan the kick-foot trajectory (paper Section 2): reference points, B-spline, reachability.
+    Plan(plan::PlanArgs),
+    /// Print the default planner parameters as JSON (a starting point for --params).
+    Defaults,
+}
+
+/// An error already reported to the user (message printed); only the exit code remains.
+#[derive(Debug)]
+pub struct Reported;
+
+impl std::fmt::Display for Reported {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("reported")
+    }
+}
+
+impl std::error::Error for Reported {}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Plan(args) => plan::run(&args),
+        Command::Defaults => {
+            let params = kick_core::PlannerParams::default();
+            println!("{}", serde_json::to_string_pretty(&params)?);
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.is::<Reported>() => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,279 @@
+//! `kick plan`: the kick-foot trajectory planner.
+
+use crate::Reported;
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use kick_core::trajectory::PointConstruction;
+use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
+use nalgebra::Vector2;
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Arguments of `kick plan`.
+#[derive(Args, Debug)]
+pub struct PlanArgs {
+    /// Ball position X,Y in the support-foot frame, m (e.g. 0.17,-0.05).
+    #[arg(long, value_parser = parse_pair, allow_hyphen_values = true)]
+    pub ball: [f64; 2],
+    /// Kick direction, degrees (0 = +x, positive towards +y).
+    #[arg(long, allow_negative_numbers = true)]
+    pub direction: f64,
+    /// Duration T of the kick-foot motion, s.
+    #[arg(long)]
+    pub duration: f64,
+    /// Kick-foot speed v at the ball, m/s.
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// The kicking foot.
+    #[arg(long, default_value = "right")]
+    pub foot: Foot,
+    /// Sample interval of the trajectory, s.
+    #[arg(long, default_value_t = 0.01)]
+    pub dt: f64,
+    /// Planner parameters as JSON (missing fields take defaults; see `kick defaults`).
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Write one JSON object to stdout instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses "X,Y" into two finite-or-not numbers (validation happens in the planner).
+pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, y] = parts.as_slice() else {
+        return Err(format!(
+            "expected X,Y (two numbers separated by a comma), got {s:?}"
+        ));
+    };
+    let num = |t: &str| {
+        t.parse::<f64>()
+            .map_err(|e| format!("{t:?} is not a number: {e}"))
+    };
+    Ok([num(x)?, num(y)?])
+}
+
+/// Loads planner parameters from a JSON file, defaults for missing fields.
+pub fn load_params(path: Option<&PathBuf>) -> Result<PlannerParams> {
+    let Some(path) = path else {
+        return Ok(PlannerParams::default());
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read parameters {}", path.display()))?;
+    let params: PlannerParams = serde_json::from_str(&text)
+        .with_context(|| format!("invalid parameters in {}", path.display()))?;
+    Ok(params)
+}
+
+/// One trajectory sample in the JSON output.
+#[derive(Serialize)]
+struct SampleOut {
+    t: f64,
+    p: [f64; 3],
+    v: [f64; 3],
+    a: [f64; 3],
+    reachable: bool,
+}
+
+/// The JSON document of `kick plan --json` (SI units, support-foot frame).
+#[derive(Serialize)]
+struct PlanOut {
+    kick_foot: Foot,
+    support_foot: Foot,
+    ball: [f64; 2],
+    direction: f64,
+    requested_speed: f64,
+    speed: f64,
+    speed_reduced: bool,
+    duration: f64,
+    reference_points: [[f64; 3]; 6],
+    durations: [f64; 5],
+    knots: [f64; 10],
+    de_boor_points: [[f64; 3]; 8],
+    contact_point: [f64; 2],
+    contact_parameter: f64,
+    ball_contact_origin: [f64; 3],
+    hip: [f64; 3],
+    reach_centre: [f64; 3],
+    reach_radius: f64,
+    max_distance: f64,
+    max_distance_time: f64,
+    contact_time: f64,
+    contact_speed: f64,
+    early_contact: bool,
+    min_height: f64,
+    strike_out: PointConstruction,
+    swing_out: PointConstruction,
+    circle_centre: [f64; 2],
+    circle_radius: f64,
+    unreachable_intervals: Vec<[f64; 2]>,
+    samples: Vec<SampleOut>,
+}
+
+fn v3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+fn plan_out(p: &KickPlan, dt: f64) -> PlanOut {
+    PlanOut {
+        kick_foot: p.request.kick_foot,
+        support_foot: p.request.kick_foot.other(),
+        ball: [p.request.ball.x, p.request.ball.y],
+        direction: p.request.direction,
+        requested_speed: p.requested_speed,
+        speed: p.speed,
+        speed_reduced: p.speed_reduced,
+        duration: p.duration(),
+        reference_points: p.reference_points.map(|r| v3(&r)),
+        durations: p.durations,
+        knots: p.spline.paper_knots(),
+        de_boor_points: p.spline.de_boor_points().map(|d| v3(&d)),
+        contact_point: [p.contact.point.x, p.contact.point.y],
+        contact_parameter: p.contact.parameter,
+        ball_contact_origin: v3(&p.ball_contact_origin),
+        hip: v3(&p.hip),
+        reach_centre: v3(&p.reach_centre),
+        reach_radius: p.reach_radius,
+        max_distance: p.max_distance,
+        max_distance_time: p.max_distance_time,
+        contact_time: p.contact_time,
+        contact_speed: p.contact_speed,
+        early_contact: p.early_contact,
+        min_height: p.min_height,
+        strike_out: p.strike_out,
+        swing_out: p.swing_out,
+        circle_centre: [p.circle_centre.x, p.circle_centre.y],
+        circle_radius: p.circle_radius,
+        unreachable_intervals: p
+            .unreachable_intervals()
+            .into_iter()
+            .map(|(a, b)| [a, b])
+            .collect(),
+        samples: p
+            .samples(dt)
+            .map(|s| SampleOut {
+                t: s.t,
+                p: v3(&s.point.position),
+                v: v3(&s.point.velocity),
+                a: v3(&s.point.acceleration),
+                reachable: s.reachable,
+            })
+            .collect(),
+    }
+}
+
+fn construction(c: PointConstruction) -> String {
+    let mut notes = Vec::new();
+    if c.line_missed_circle {
+        notes.push("line missed the circle");
+    }
+    if c.clamped {
+        notes.push("clamped to distance limits");
+    }
+    if c.pulled_back {
+        notes.push("pulled back from the support leg");
+    }
+    if c.within_margin {
+        notes.push("still within the support-leg margin");
+    }
+    if notes.is_empty() {
+        "on the strike-out circle".to_owned()
+    } else {
+        notes.join(", ")
+    }
+}
+
+fn summary(p: &KickPlan) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let r = &p.request;
+    let _ = writeln!(
+        s,
+        "{} kick, ball ({:.3}, {:.3}) m, direction {:.1}°, T = {:.3} s (support-foot frame of the {} foot)",
+        r.kick_foot,
+        r.ball.x,
+        r.ball.y,
+        r.direction.to_degrees(),
+        p.duration(),
+        r.kick_foot.other()
+    );
+    if p.speed_reduced {
+        let _ = writeln!(
+            s,
+            "speed: requested {:.3} m/s, REDUCED to {:.4} m/s to keep the foot within reach",
+            p.requested_speed, p.speed
+        );
+    } else {
+        let _ = writeln!(s, "speed: {:.3} m/s (as requested)", p.speed);
+    }
+    let _ = writeln!(
+        s,
+        "contact: t = {:.4} s, foot speed {:.3} m/s, contour point ({:.1}, {:.1}) mm{}",
+        p.contact_time,
+        p.contact_speed,
+        p.contact.point.x * 1e3,
+        p.contact.point.y * 1e3,
+        if p.early_contact {
+            " — WARNING: the foot meets the ball before the contact segment"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(
+        s,
+        "reach: max ankle–hip distance {:.4} m at t = {:.4} s (limit {:.4} m)",
+        p.max_distance, p.max_distance_time, p.reach_radius
+    );
+    let _ = writeln!(s, "strike-out s1: {}", construction(p.strike_out));
+    let _ = writeln!(s, "swing-out  s2: {}", construction(p.swing_out));
+    let _ = writeln!(s, "lowest sole height: {:.4} m", p.min_height);
+    let _ = writeln!(s, "reference points (m) and durations (s):");
+    for (i, r) in p.reference_points.iter().enumerate() {
+        let dur = p
+            .durations
+            .get(i)
+            .map_or(String::new(), |d| format!("   Δ{i} = {d:.4}"));
+        let _ = writeln!(s, "  r{i} = ({:8.4}, {:8.4}, {:8.4}){dur}", r.x, r.y, r.z);
+    }
+    let _ = writeln!(s, "de Boor points (m):");
+    for (i, d) in p.spline.de_boor_points().iter().enumerate() {
+        let _ = writeln!(s, "  d{i} = ({:8.4}, {:8.4}, {:8.4})", d.x, d.y, d.z);
+    }
+    s
+}
+
+/// Runs `kick plan`.
+///
+/// # Errors
+/// Invalid arguments or parameters, or a request the planner refuses (reported on stderr, and as
+/// `{"error": …}` on stdout with `--json`).
+pub fn run(args: &PlanArgs) -> Result<()> {
+    if !(args.dt.is_finite() && args.dt > 0.0) {
+        bail!("--dt must be a positive number of seconds, got {}", args.dt);
+    }
+    let params = load_params(args.params.as_ref())?;
+    let request = KickRequest {
+        ball: Vector2::new(args.ball[0], args.ball[1]),
+        direction: args.direction.to_radians(),
+        duration: args.duration,
+        speed: args.speed,
+        kick_foot: args.foot,
+    };
+    match plan(&request, &params) {
+        Ok(p) => {
+            if args.json {
+                println!("{}", serde_json::to_string(&plan_out(&p, args.dt))?);
+            } else {
+                print!("{}", summary(&p));
+            }
+            Ok(())
+        }
+        Err(e) => {
+            if args.json {
+                println!("{}", serde_json::json!({ "error": e.to_string() }));
+            }
+            eprintln!("error: {e}");
+            Err(Reported.into())
+        }
+    }
+}

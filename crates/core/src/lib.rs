@@ -1,0 +1,25 @@
+//! # kick-core
+//!
+//! The engine of Kick Studio: online generated, dynamically balanced kick motions for the NAO
+//! humanoid robot after F. Wenk and T. Röfer, "Online Generated Kick Motions for the NAO Balanced
+//! Using Inverse Dynamics", RoboCup 2013.
+//!
+//! Pure Rust on nalgebra, no I/O; builds for native targets and `wasm32-unknown-unknown`.
+//!
+//! Conventions: SI units throughout (m, s, rad, kg, N). The reference frame for planning and
+//! balance is the **support-foot frame**: origin on the ground below the support ankle, x forward,
+//! y left, z up. Variables name their frame where it matters (`support_from_hip`, `p_zmp_support`).
+//!
+//! Modules, in the order of the paper:
+//! - [`bezier`], [`contour`]: the foot-front contour and the ball contact point (Section 2, eqs. 1–3);
+//! - [`bspline`]: the clamped cubic B-spline (eqs. 4–6);
+//! - [`trajectory`]: the kick-foot trajectory planner with reachability and speed reduction (eq. 7).
+
+pub mod bezier;
+pub mod bspline;
+pub mod contour;
+pub mod foot;
+pub mod trajectory;
+
+pub use foot::Foot;
+pub use trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};
