@@ -3,6 +3,7 @@
 //! Every quantity is in SI units in the support-foot frame (origin on the ground below the support
 //! ankle, x forward, y left, z up); angles on the command line are in degrees.
 
+mod model;
 mod plan;
 
 use anyhow::Result;
@@ -21,6 +22,8 @@ struct Cli {
 enum Command {
     /// Plan the kick-foot trajectory (paper Section 2): reference points, B-spline, reachability.
     Plan(plan::PlanArgs),
+    /// Export the robot model as URDF or JSON.
+    Model(model::ModelArgs),
     /// Print the default planner parameters as JSON (a starting point for --params).
     Defaults,
 }
@@ -40,6 +43,7 @@ impl std::error::Error for Reported {}
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Plan(args) => plan::run(&args),
+        Command::Model(args) => model::run(&args),
         Command::Defaults => {
             let params = kick_core::PlannerParams::default();
             println!("{}", serde_json::to_string_pretty(&params)?);

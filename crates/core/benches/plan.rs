@@ -1,5 +1,5 @@
 //! Benchmarks of the kick-foot trajectory planner (paper Section 2).
-#![allow(missing_docs, clippy::unwrap_used)]
+#![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use kick_core::{KickRequest, PlannerParams, plan};

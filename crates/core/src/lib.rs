@@ -13,13 +13,20 @@
 //! Modules, in the order of the paper:
 //! - [`bezier`], [`contour`]: the foot-front contour and the ball contact point (Section 2, eqs. 1–3);
 //! - [`bspline`]: the clamped cubic B-spline (eqs. 4–6);
-//! - [`trajectory`]: the kick-foot trajectory planner with reachability and speed reduction (eq. 7).
+//! - [`trajectory`]: the kick-foot trajectory planner with reachability and speed reduction (eq. 7);
+//! - [`robot`]: the NAO V6/V5 model, forward and analytic inverse kinematics, stand postures, URDF;
+//! - [`geometry`]: convex hulls and support-polygon margins.
 
 pub mod bezier;
 pub mod bspline;
 pub mod contour;
 pub mod foot;
+pub mod geometry;
+pub mod robot;
 pub mod trajectory;
+
+#[cfg(test)]
+pub(crate) mod test_util;
 
 pub use foot::Foot;
 pub use trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};

@@ -29,6 +29,10 @@ use crate::bezier::CubicBezier;
 use crate::bspline::{CurvePoint, KickSpline, POINTS, PolySegment, SEGMENTS, SplineError};
 use crate::contour::{Contact, ContourError, FootContour};
 use crate::foot::Foot;
+use crate::robot::RobotModel;
+use crate::robot::posture::{
+    PostureError, Stance, StandParams, lean_posture, lean_target, stand_posture,
+};
 use nalgebra::{Unit, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -320,7 +324,8 @@ pub struct PlannerParams {
     /// r₅ = r₀ + end_raise·ẑ: the spline ends this high above the start; the engine lowers the
     /// foot the rest of the way. Default 12.5 mm (original).
     pub end_raise: f64,
-    /// Kick-leg hip joint during the kick, m. Default from the model's leaning stand posture.
+    /// Kick-leg hip joint during the kick, m. Default: the right hip when the default stand leans
+    /// its COM over the left foot ([`PlannerParams::from_model`]).
     pub hip: Vector3<f64>,
     /// Height of the ankle above the sole origin, m. Default 0.04519 (Aldebaran FootHeight).
     pub foot_height: f64,
@@ -332,9 +337,11 @@ pub struct PlannerParams {
     pub circle_radius: f64,
     /// Smallest strike-out distance ‖r₂ − s₁‖, m. Default 0.02.
     pub strike_out_min: f64,
-    /// Largest strike-out distance ‖r₂ − s₁‖, m. Default 0.085 (original).
+    /// Largest strike-out distance ‖r₂ − s₁‖, m. Default 0.10 (the original clipped at 0.085 for
+    /// its smaller ball).
     pub strike_out_max: f64,
-    /// Smallest follow-through ‖s₂ − r₃‖, m. Default 0.02 (original).
+    /// Smallest follow-through ‖s₂ − r₃‖, m. Default 0.01 (the contour already travels λ₂ + r_ball
+    /// past its first touch of the ball by r₃).
     pub follow_through_min: f64,
     /// Largest follow-through ‖s₂ − r₃‖, m. Default 0.085.
     pub follow_through_max: f64,
@@ -363,10 +370,50 @@ pub const NAO_FOOT_HEIGHT: f64 = 0.045_19;
 pub const NAO_BUMPER_HEIGHT: f64 = 0.0099;
 
 impl PlannerParams {
-    /// Defaults from the NAO dimensions in `nao-model.md` (feet 100 mm apart, leg 202.9 mm,
-    /// foot height 45.19 mm) and the original engine's tuning, for a 50 mm ball.
+    /// The defaults for the NAO V6 ([`PlannerParams::from_model`] with the default stand posture
+    /// and its lean over the left foot), computed once and cached.
     #[must_use]
     pub fn nao() -> Self {
+        static DEFAULTS: std::sync::OnceLock<PlannerParams> = std::sync::OnceLock::new();
+        *DEFAULTS.get_or_init(|| {
+            let model = RobotModel::nao_v6();
+            Self::for_model(&model).unwrap_or_else(|_| Self::from_constants())
+        })
+    }
+
+    /// Defaults for `model`: its default stand posture and the lean over the left foot
+    /// ([`crate::robot::posture::lean_target`]) give the kick-foot start (the right sole in the
+    /// stand) and the kick hip during the kick (the right hip joint in the lean).
+    ///
+    /// # Errors
+    /// A [`PostureError`] if the model cannot take the default postures.
+    pub fn for_model(model: &RobotModel) -> Result<Self, PostureError> {
+        let stand = stand_posture(model, &StandParams::default())?;
+        let lean = lean_posture(model, &stand, Foot::Left, &lean_target(Foot::Left))?;
+        Ok(Self::from_model(model, &stand, &lean))
+    }
+
+    /// Parameters from a robot model and two postures of a right-foot kick (support foot left):
+    /// r₀ is the right sole in `stand`, the kick hip the right hip joint in `lean`, the reach
+    /// d_max = 0.95·(thigh + tibia) (original engine), the foot height and front contour the
+    /// model's; the strike-out circle is centred below the kick hip.
+    #[must_use]
+    pub fn from_model(model: &RobotModel, stand: &Stance, lean: &Stance) -> Self {
+        let hip = lean.hip_in(model, Foot::Left, Foot::Right);
+        Self {
+            start: stand.sole_in(Foot::Left, Foot::Right),
+            hip,
+            foot_height: model.foot_height,
+            reach_radius: 0.95 * model.leg_length(),
+            circle_centre: hip.xy(),
+            contour: model.foot_contour,
+            ..Self::from_constants()
+        }
+    }
+
+    /// The parameters from constants only (NAO dimensions of `nao-model.md`, the hip estimated):
+    /// the fall-back of [`PlannerParams::nao`], which the tests show is never taken.
+    fn from_constants() -> Self {
         let hip = Vector3::new(0.02, -0.05, 0.19);
         Self {
             ball_radius: 0.05,
@@ -379,10 +426,10 @@ impl PlannerParams {
             foot_height: NAO_FOOT_HEIGHT,
             reach_radius: 0.95 * NAO_LEG_LENGTH,
             circle_centre: hip.xy(),
-            circle_radius: 0.10,
+            circle_radius: 0.11,
             strike_out_min: 0.02,
-            strike_out_max: 0.085,
-            follow_through_min: 0.02,
+            strike_out_max: 0.10,
+            follow_through_min: 0.01,
             follow_through_max: 0.085,
             support_leg_y: 0.0,
             support_leg_margin: 0.005,

@@ -1,6 +1,7 @@
 //! The kick spline against scipy's `make_interp_spline` (committed fixture, see
 //! `scripts/fixtures/bspline_scipy.py`).
 #![allow(
+    clippy::panic,
     missing_docs,
     clippy::unwrap_used,
     clippy::expect_used,

@@ -1,5 +1,5 @@
 //! Property tests: the planner never panics and gives finite output or an error, for any f64.
-#![allow(missing_docs, clippy::unwrap_used)]
+#![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
 use kick_core::{Foot, KickRequest, PlannerParams, plan};
 use nalgebra::Vector2;

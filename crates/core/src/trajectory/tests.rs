@@ -1,4 +1,5 @@
 use super::*;
+use crate::robot::RobotModel;
 
 fn request(x: f64, y: f64, deg: f64, duration: f64, speed: f64, foot: Foot) -> KickRequest {
     KickRequest {
@@ -390,4 +391,18 @@ fn default_plan_stays_above_ground() {
         .map(|k| p.evaluate(f64::from(k) * 1e-4).position.z)
         .fold(f64::INFINITY, f64::min);
     assert!((dense - p.min_height).abs() < 1e-9);
+}
+
+#[test]
+fn defaults_come_from_the_model() {
+    let model = RobotModel::nao_v6();
+    let from_model = PlannerParams::for_model(&model).unwrap();
+    assert_eq!(PlannerParams::default(), from_model);
+    assert!((from_model.reach_radius - 0.95 * (0.1 + 0.1029)).abs() < 1e-15);
+    assert!((from_model.start - Vector3::new(0.0, -0.1, 0.0)).norm() < 1e-12);
+    // the kick hip during the lean: about 0.2 m up, pulled towards the support foot
+    let hip = from_model.hip;
+    assert!(hip.z > 0.18 && hip.z < 0.22, "{hip}");
+    assert!(hip.y > -0.08 && hip.y < -0.03, "{hip}");
+    assert_ne!(from_model, PlannerParams::from_constants());
 }

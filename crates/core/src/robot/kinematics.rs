@@ -1,0 +1,190 @@
+//! Forward kinematics of every link and the whole-body centre of mass.
+//!
+//! For joint j with parent link p(j), origin oⱼ and unit axis aⱼ (both in the parent frame):
+//!
+//! ᵗR_{j+1} = ᵗR_{p(j)} · R(aⱼ, qⱼ),  ᵗp_{j+1} = ᵗp_{p(j)} + ᵗR_{p(j)} · oⱼ
+//!
+//! with R(a, θ) = I + sin θ [a]ₓ + (1 − cos θ) [a]ₓ² (Rodrigues). The whole-body COM is
+//! c = Σᵢ mᵢ (ᵗpᵢ + ᵗRᵢ cᵢ) / Σᵢ mᵢ. Everything is first computed in the torso frame (the tree's
+//! root) and re-rooted at a sole on request: support_from_link = (torso_from_sole)⁻¹ · torso_from_link.
+
+use super::joint::{JointId, Joints, LINK_COUNT};
+use super::model::RobotModel;
+use crate::Foot;
+use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
+
+/// A rigid transform with a rotation matrix (nalgebra's `IsometryMatrix3`).
+pub type Pose = IsometryMatrix3<f64>;
+
+/// Rotation by `angle` about the unit axis `a` (Rodrigues' formula).
+#[must_use]
+pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
+    let (s, c) = angle.sin_cos();
+    let k = 1.0 - c;
+    let (x, y, z) = (a.x, a.y, a.z);
+    Rotation3::from_matrix_unchecked(Matrix3::new(
+        c + k * x * x,
+        k * x * y - s * z,
+        k * x * z + s * y,
+        k * x * y + s * z,
+        c + k * y * y,
+        k * y * z - s * x,
+        k * x * z - s * y,
+        k * y * z + s * x,
+        c + k * z * z,
+    ))
+}
+
+/// Preallocated results of forward kinematics (the "data" of the model/data split).
+#[derive(Clone, Debug, PartialEq)]
+pub struct KinematicsData {
+    /// Pose of every link frame in the torso frame.
+    pub torso_from_link: [Pose; LINK_COUNT],
+    /// COM of every link in the torso frame, m.
+    pub link_com: [Vector3<f64>; LINK_COUNT],
+    /// Whole-body COM in the torso frame, m.
+    pub com: Vector3<f64>,
+}
+
+impl Default for KinematicsData {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl KinematicsData {
+    /// A workspace with identity poses.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            torso_from_link: [Pose::identity(); LINK_COUNT],
+            link_com: [Vector3::zeros(); LINK_COUNT],
+            com: Vector3::zeros(),
+        }
+    }
+
+    /// Pose of the sole frame of `foot` (`foot_height` below the ankle link) in the torso frame.
+    #[must_use]
+    pub fn torso_from_sole(&self, model: &RobotModel, foot: Foot) -> Pose {
+        self.torso_from_link[RobotModel::ankle_link(foot)]
+            * Translation3::new(0.0, 0.0, -model.foot_height)
+    }
+
+    /// Pose of the torso in the support-foot frame of `foot` (the sole frame).
+    #[must_use]
+    pub fn support_from_torso(&self, model: &RobotModel, foot: Foot) -> Pose {
+        self.torso_from_sole(model, foot).inverse()
+    }
+
+    /// Pose of link `link` in the sole frame of `foot`.
+    #[must_use]
+    pub fn support_from_link(&self, model: &RobotModel, foot: Foot, link: usize) -> Pose {
+        self.support_from_torso(model, foot) * self.torso_from_link[link]
+    }
+
+    /// Whole-body COM in the sole frame of `foot`, m.
+    #[must_use]
+    pub fn com_in_support(&self, model: &RobotModel, foot: Foot) -> Vector3<f64> {
+        (self.support_from_torso(model, foot) * nalgebra::Point3::from(self.com)).coords
+    }
+}
+
+/// Forward kinematics of all links and the whole-body COM (torso-rooted), into `data`.
+/// No allocation. `q` is used as given: keep RHipYawPitch equal to LHipYawPitch (see
+/// [`Joints::couple_hip_yaw_pitch`]) for physically consistent poses.
+pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsData) {
+    let torso = &model.links[0];
+    data.torso_from_link[0] = Pose::identity();
+    let mut weighted = torso.com * torso.mass;
+    data.link_com[0] = torso.com;
+    for joint in &model.joints {
+        let parent = data.torso_from_link[joint.parent];
+        let rotation = parent.rotation * axis_rotation(&joint.axis, q[joint.id]);
+        let translation = parent.translation.vector + parent.rotation * joint.origin;
+        let child = joint.id.child_link();
+        data.torso_from_link[child] = Pose::from_parts(Translation3::from(translation), rotation);
+        let link = &model.links[child];
+        let c = translation + rotation * link.com;
+        data.link_com[child] = c;
+        weighted += c * link.mass;
+    }
+    data.com = weighted / model.total_mass();
+}
+
+/// Convenience: the joint angles of `foot`'s leg as a 6-array (hip to ankle).
+#[must_use]
+pub fn leg_angles(q: &Joints, foot: Foot) -> [f64; 6] {
+    JointId::leg(foot).map(|j| q[j])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::model::NaoVersion;
+
+    #[test]
+    fn zero_pose_com_matches_the_facts() {
+        // nao-model.md §3: V6 (21.22, 0.18, −32.82) mm, V5 (21.18, 0.00, −35.55) mm, torso frame.
+        for (version, expected) in [
+            (NaoVersion::V6, Vector3::new(21.22, 0.18, -32.82)),
+            (NaoVersion::V5, Vector3::new(21.18, 0.00, -35.55)),
+        ] {
+            let model = RobotModel::nao(version);
+            let mut data = KinematicsData::new();
+            forward_kinematics(&model, &Joints::ZERO, &mut data);
+            let err = (data.com * 1e3 - expected).abs().max();
+            assert!(err < 0.1, "{version:?}: {} mm", data.com * 1e3);
+        }
+    }
+
+    #[test]
+    fn zero_pose_geometry() {
+        let model = RobotModel::nao_v6();
+        let mut data = KinematicsData::new();
+        forward_kinematics(&model, &Joints::ZERO, &mut data);
+        let sole = data.torso_from_sole(&model, Foot::Left);
+        // torso origin 85 + 100 + 102.9 + 45.19 = 333.09 mm above the sole
+        assert!((sole.translation.vector - Vector3::new(0.0, 0.05, -0.333_09)).norm() < 1e-12);
+        let support = data.support_from_torso(&model, Foot::Right);
+        assert!((support.translation.vector - Vector3::new(0.0, 0.05, 0.333_09)).norm() < 1e-12);
+        let com = data.com_in_support(&model, Foot::Left);
+        assert!((com.z - (0.333_09 + data.com.z)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fk_is_mirror_symmetric() {
+        let model = RobotModel::nao_v6();
+        let mut rng = crate::test_util::Rng::new(5);
+        let m = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
+        let (mut a, mut b) = (KinematicsData::new(), KinematicsData::new());
+        for _ in 0..100 {
+            let mut q = Joints::ZERO;
+            for j in &model.joints {
+                q[j.id] = rng.uniform(-1.0, 1.0);
+            }
+            q.couple_hip_yaw_pitch();
+            forward_kinematics(&model, &q, &mut a);
+            forward_kinematics(&model, &q.mirrored(), &mut b);
+            for id in JointId::ALL {
+                let (pa, pb) = (
+                    a.torso_from_link[id.child_link()],
+                    b.torso_from_link[id.mirrored().child_link()],
+                );
+                assert!((m * pa.translation.vector - pb.translation.vector).norm() < 1e-15);
+                let ra = m * pa.rotation.matrix() * m;
+                assert!((ra - pb.rotation.matrix()).norm() < 1e-14, "{id}");
+            }
+        }
+    }
+
+    #[test]
+    fn rodrigues_matches_nalgebra() {
+        let a = Vector3::new(0.0, 1.0, -1.0).normalize();
+        for k in -5..=5 {
+            let t = 0.37 * f64::from(k);
+            let r = axis_rotation(&a, t);
+            let n = Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(a), t);
+            assert!((r.matrix() - n.matrix()).abs().max() < 1e-15);
+        }
+    }
+}
