@@ -5,6 +5,7 @@
 
 mod model;
 mod plan;
+mod zmp;
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -24,6 +25,8 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Export the robot model as URDF or JSON.
     Model(model::ModelArgs),
+    /// Inverse-dynamics ZMP, ground wrench and ZMP derivatives of joint states (JSON in, JSON out).
+    Zmp(zmp::ZmpArgs),
     /// Print the default planner parameters as JSON (a starting point for --params).
     Defaults,
 }
@@ -44,6 +47,7 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Plan(args) => plan::run(&args),
         Command::Model(args) => model::run(&args),
+        Command::Zmp(args) => zmp::run(&args),
         Command::Defaults => {
             let params = kick_core::PlannerParams::default();
             println!("{}", serde_json::to_string_pretty(&params)?);

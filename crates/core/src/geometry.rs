@@ -90,6 +90,7 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

@@ -15,11 +15,13 @@
 //! - [`bspline`]: the clamped cubic B-spline (eqs. 4–6);
 //! - [`trajectory`]: the kick-foot trajectory planner with reachability and speed reduction (eq. 7);
 //! - [`robot`]: the NAO V6/V5 model, forward and analytic inverse kinematics, stand postures, URDF;
+//! - [`dynamics`]: the inverse-dynamics ZMP and its analytic derivatives (Section 3.1);
 //! - [`geometry`]: convex hulls and support-polygon margins.
 
 pub mod bezier;
 pub mod bspline;
 pub mod contour;
+pub mod dynamics;
 pub mod foot;
 pub mod geometry;
 pub mod robot;

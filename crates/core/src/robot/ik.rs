@@ -372,5 +372,5 @@ pub fn stance_ik(
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
 mod tests;

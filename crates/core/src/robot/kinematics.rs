@@ -9,7 +9,7 @@
 //! root) and re-rooted at a sole on request: support_from_link = (torso_from_sole)⁻¹ · torso_from_link.
 
 use super::joint::{JointId, Joints, LINK_COUNT};
-use super::model::RobotModel;
+use super::model::{AxisKind, RobotModel};
 use crate::Foot;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
 
@@ -33,6 +33,42 @@ pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
         k * y * z + s * x,
         c + k * z * z,
     ))
+}
+
+/// R·R(a, θ) for the joint's axis a, exploiting coordinate axes: for a = x the product keeps the
+/// first column and turns the other two, r₁′ = r₁ cos θ + r₂ sin θ, r₂′ = r₂ cos θ − r₁ sin θ
+/// (likewise for y and z).
+fn rotate_about(r: &Matrix3<f64>, joint: &super::model::Joint, angle: f64) -> Rotation3<f64> {
+    let turn = |sign: i8| {
+        let (s, c) = (angle * f64::from(sign)).sin_cos();
+        (s, c)
+    };
+    let mut out = *r;
+    let mut mix = |i: usize, j: usize, s: f64, c: f64| {
+        let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
+        out.set_column(i, &(ci * c + cj * s));
+        out.set_column(j, &(cj * c - ci * s));
+    };
+    match joint.axis_kind {
+        AxisKind::X(sign) => {
+            let (s, c) = turn(sign);
+            mix(1, 2, s, c);
+        }
+        AxisKind::Y(sign) => {
+            let (s, c) = turn(sign);
+            mix(2, 0, s, c);
+        }
+        AxisKind::Z(sign) => {
+            let (s, c) = turn(sign);
+            mix(0, 1, s, c);
+        }
+        AxisKind::General => {
+            return Rotation3::from_matrix_unchecked(
+                r * axis_rotation(&joint.axis, angle).matrix(),
+            );
+        }
+    }
+    Rotation3::from_matrix_unchecked(out)
 }
 
 /// Preallocated results of forward kinematics (the "data" of the model/data split).
@@ -99,7 +135,7 @@ pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsD
     data.link_com[0] = torso.com;
     for joint in &model.joints {
         let parent = data.torso_from_link[joint.parent];
-        let rotation = parent.rotation * axis_rotation(&joint.axis, q[joint.id]);
+        let rotation = rotate_about(parent.rotation.matrix(), joint, q[joint.id]);
         let translation = parent.translation.vector + parent.rotation * joint.origin;
         let child = joint.id.child_link();
         data.torso_from_link[child] = Pose::from_parts(Translation3::from(translation), rotation);
@@ -118,6 +154,7 @@ pub fn leg_angles(q: &Joints, foot: Foot) -> [f64; 6] {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::robot::model::NaoVersion;

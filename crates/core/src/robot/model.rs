@@ -38,6 +38,36 @@ impl std::str::FromStr for NaoVersion {
     }
 }
 
+/// The direction of a joint axis, for specialised rotation code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum AxisKind {
+    /// ±x.
+    X(i8),
+    /// ±y.
+    Y(i8),
+    /// ±z.
+    Z(i8),
+    /// Any other direction.
+    General,
+}
+
+impl AxisKind {
+    /// Classifies a unit axis.
+    #[must_use]
+    pub fn of(a: &Vector3<f64>) -> Self {
+        let sign = |v: f64| if v > 0.0 { 1 } else { -1 };
+        if a.y == 0.0 && a.z == 0.0 {
+            Self::X(sign(a.x))
+        } else if a.x == 0.0 && a.z == 0.0 {
+            Self::Y(sign(a.y))
+        } else if a.x == 0.0 && a.y == 0.0 {
+            Self::Z(sign(a.z))
+        } else {
+            Self::General
+        }
+    }
+}
+
 /// One revolute joint.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Joint {
@@ -57,6 +87,8 @@ pub struct Joint {
     pub velocity_limit: f64,
     /// Effort limit, N·m (URDF value).
     pub effort: f64,
+    /// Whether the axis is a coordinate axis (derived from `axis`).
+    pub axis_kind: AxisKind,
 }
 
 /// One rigid link.
@@ -97,6 +129,8 @@ pub struct RobotModel {
     pub support_polygon: Vec<Vector2<f64>>,
     /// The foot-front contour used by the kick planner.
     pub foot_contour: FootContour,
+    /// Σ link masses, cached at construction (the model is not modified afterwards).
+    mass: f64,
 }
 
 /// Builds a symmetric inertia tensor from (xx, yy, zz, xy, xz, yz).
@@ -245,6 +279,7 @@ impl RobotModel {
             parent,
             origin: mm(origin[0], origin[1], origin[2]),
             axis: Unit::new_normalize(Vector3::new(axis[0], axis[1], axis[2])),
+            axis_kind: AxisKind::of(&Vector3::new(axis[0], axis[1], axis[2])),
             lower: lo.to_radians(),
             upper: hi.to_radians(),
             velocity_limit: match version {
@@ -280,6 +315,7 @@ impl RobotModel {
             sole_outline,
             support_polygon,
             foot_contour: FootContour::nao(),
+            mass: links.iter().map(|l| l.mass).sum(),
         }
     }
 
@@ -297,8 +333,8 @@ impl RobotModel {
 
     /// Total mass, kg.
     #[must_use]
-    pub fn total_mass(&self) -> f64 {
-        self.links.iter().map(|l| l.mass).sum()
+    pub const fn total_mass(&self) -> f64 {
+        self.mass
     }
 
     /// Index of the ankle link (the foot) of `foot`.
@@ -344,7 +380,7 @@ impl RobotModel {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::geometry::polygon_area;

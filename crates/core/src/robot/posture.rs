@@ -354,6 +354,7 @@ pub fn lean_posture(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

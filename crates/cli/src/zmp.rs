@@ -1,0 +1,147 @@
+//! `kick zmp`: the inverse-dynamics ZMP and its derivatives for joint states given as JSON.
+
+use anyhow::{Context, Result, anyhow, bail};
+use clap::Args;
+use kick_core::Foot;
+use kick_core::dynamics::{
+    DOF_JOINTS, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, zmp_with_derivatives,
+};
+use kick_core::robot::{JointId, Joints, RobotModel};
+use serde_json::{Map, Value, json};
+use std::io::Read;
+use std::path::PathBuf;
+
+/// Arguments of `kick zmp`.
+#[derive(Args, Debug)]
+pub struct ZmpArgs {
+    /// JSON file with one state or a list of states (`-` or nothing: standard input). A state is
+    /// {"support": "left"|"right", "q": {joint: rad}, "qd": {joint: rad/s}, "qdd": {joint: rad/s²}};
+    /// missing joints are 0, RHipYawPitch (if given) must equal LHipYawPitch.
+    pub file: Option<PathBuf>,
+}
+
+/// Parses one joint map (`field` names it in messages).
+fn joints(value: Option<&Value>, field: &str) -> Result<Joints> {
+    let mut out = Joints::ZERO;
+    let Some(value) = value else {
+        return Ok(out);
+    };
+    let map = value
+        .as_object()
+        .ok_or_else(|| anyhow!("{field} must be an object {{joint name: number}}, got {value}"))?;
+    let mut has_right = None;
+    for (name, v) in map {
+        let joint = JointId::from_name(name).ok_or_else(|| {
+            let names: Vec<&str> = JointId::ALL.iter().map(|j| j.name()).collect();
+            anyhow!(
+                "{field}.{name}: unknown joint {name:?}; known joints: {}",
+                names.join(", ")
+            )
+        })?;
+        let x = v
+            .as_f64()
+            .ok_or_else(|| anyhow!("{field}.{name} must be a number, got {v}"))?;
+        if !x.is_finite() {
+            bail!("{field}.{name} = {x} must be finite");
+        }
+        out[joint] = x;
+        if joint == JointId::RHipYawPitch {
+            has_right = Some(x);
+        }
+    }
+    match has_right {
+        Some(r) if (r - out[JointId::LHipYawPitch]).abs() > 1e-9 => bail!(
+            "{field}.RHipYawPitch = {r} differs from {field}.LHipYawPitch = {}: the two joints share one motor (omit RHipYawPitch or give the same value)",
+            out[JointId::LHipYawPitch]
+        ),
+        _ => out.couple_hip_yaw_pitch(),
+    }
+    Ok(out)
+}
+
+/// Parses one state object (`at` locates it in messages).
+fn state(value: &Value, at: &str) -> Result<(Foot, JointState)> {
+    let obj = value
+        .as_object()
+        .ok_or_else(|| anyhow!("{at} must be an object with support, q, qd, qdd"))?;
+    for key in obj.keys() {
+        if !matches!(key.as_str(), "support" | "q" | "qd" | "qdd") {
+            bail!("{at}.{key}: unknown field (expected support, q, qd, qdd)");
+        }
+    }
+    let support = obj
+        .get("support")
+        .and_then(Value::as_str)
+        .ok_or_else(|| anyhow!("{at}.support must be \"left\" or \"right\""))?
+        .parse::<Foot>()
+        .map_err(|e| anyhow!("{at}.support: {e}"))?;
+    Ok((
+        support,
+        JointState {
+            q: joints(obj.get("q"), &format!("{at}.q"))?,
+            qd: joints(obj.get("qd"), &format!("{at}.qd"))?,
+            qdd: joints(obj.get("qdd"), &format!("{at}.qdd"))?,
+        },
+    ))
+}
+
+fn per_dof(d: &[nalgebra::Vector2<f64>]) -> Value {
+    let mut m = Map::new();
+    for (j, v) in DOF_JOINTS.iter().zip(d) {
+        m.insert(j.name().to_owned(), json!([v.x, v.y]));
+    }
+    Value::Object(m)
+}
+
+fn output(support: Foot, r: &ZmpResult, d: &ZmpDerivatives) -> Value {
+    json!({
+        "support": support,
+        "zmp": r.zmp.map(|p| [p.x, p.y]),
+        "force": [r.force.x, r.force.y, r.force.z],
+        "moment": [r.moment.x, r.moment.y, r.moment.z],
+        "com": [r.com.x, r.com.y, r.com.z],
+        "zmp_cart_table": [r.zmp_cart_table.x, r.zmp_cart_table.y],
+        "d_zmp_d_q": per_dof(&d.d_q),
+        "d_zmp_d_qd": per_dof(&d.d_qd),
+        "d_zmp_d_qdd": per_dof(&d.d_qdd),
+    })
+}
+
+/// Runs `kick zmp`.
+///
+/// # Errors
+/// Unreadable input, bad JSON, unknown joint names, non-finite values (each naming the field).
+pub fn run(args: &ZmpArgs) -> Result<()> {
+    let text = match &args.file {
+        Some(p) if p.as_os_str() != "-" => {
+            std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?
+        }
+        _ => {
+            let mut s = String::new();
+            std::io::stdin().read_to_string(&mut s)?;
+            s
+        }
+    };
+    let value: Value = serde_json::from_str(&text).context("input is not valid JSON")?;
+    let model = RobotModel::nao_v6();
+    let mut ws = ZmpWorkspace::new(&model);
+    let mut d = ZmpDerivatives::default();
+    let mut eval = |v: &Value, at: &str| -> Result<Value> {
+        let (support, s) = state(v, at)?;
+        let r = zmp_with_derivatives(&model, &mut ws, support, &s, &mut d)
+            .map_err(|e| anyhow!("{at}: {e}"))?;
+        Ok(output(support, &r, &d))
+    };
+    let result = match &value {
+        Value::Array(items) => {
+            let mut out = Vec::with_capacity(items.len());
+            for (i, v) in items.iter().enumerate() {
+                out.push(eval(v, &format!("[{i}]"))?);
+            }
+            Value::Array(out)
+        }
+        v => eval(v, "state")?,
+    };
+    println!("{result}");
+    Ok(())
+}

@@ -1,0 +1,10 @@
+//! Inverse dynamics of the NAO standing on one foot: ground wrench, ZMP and their derivatives
+//! (paper Section 3.1).
+
+pub mod spatial;
+pub mod zmp;
+
+pub use zmp::{
+    DOF_JOINTS, DynamicsError, GRAVITY, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace,
+    dof_index, zmp, zmp_with_derivatives,
+};

@@ -1,0 +1,280 @@
+//! Spatial vector algebra (Featherstone, *Rigid Body Dynamics Algorithms*, 2008, ch. 2), all
+//! quantities expressed in one fixed frame (here the support-foot frame) and taken about its origin.
+//!
+//! A motion vector v = (ω; v_O) holds the angular velocity and the linear velocity of the body
+//! point at the origin; a force vector f = (n; f) holds the moment about the origin and the force.
+//! Cross products: v × m = (ω × m_ω; ω × m_v + v_O × m_ω) and v ×* f = (ω × n + v_O × f; ω × f).
+//! A rigid-body inertia about the origin is (m, h = m·c, Ī_O) with Ī_O = I_c − m[c]ₓ², acting as
+//! I·v = (Ī_O ω + h × v_O; m v_O − h × ω).
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+/// Skew-symmetric cross-product matrix [a]ₓ with [a]ₓ b = a × b.
+#[must_use]
+pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// A spatial motion vector (angular; linear at the origin).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Motion {
+    /// Angular part ω, rad/s (or rad/s² for accelerations).
+    pub angular: Vector3<f64>,
+    /// Linear part v_O, m/s (or m/s²).
+    pub linear: Vector3<f64>,
+}
+
+/// A spatial force vector (moment about the origin; force).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Force {
+    /// Moment about the origin n, N·m.
+    pub moment: Vector3<f64>,
+    /// Force f, N.
+    pub force: Vector3<f64>,
+}
+
+impl Motion {
+    /// The zero motion.
+    pub const ZERO: Self = Self {
+        angular: Vector3::new(0.0, 0.0, 0.0),
+        linear: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// Motion cross product self × m.
+    #[must_use]
+    pub fn cross(&self, m: &Self) -> Self {
+        Self {
+            angular: self.angular.cross(&m.angular),
+            linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
+        }
+    }
+
+    /// Force cross product self ×* f.
+    #[must_use]
+    pub fn cross_force(&self, f: &Force) -> Force {
+        Force {
+            moment: self.angular.cross(&f.moment) + self.linear.cross(&f.force),
+            force: self.angular.cross(&f.force),
+        }
+    }
+
+    /// Scaled by `s`.
+    #[must_use]
+    pub fn scale(&self, s: f64) -> Self {
+        Self {
+            angular: self.angular * s,
+            linear: self.linear * s,
+        }
+    }
+
+    /// Sum.
+    #[must_use]
+    pub fn add(&self, m: &Self) -> Self {
+        Self {
+            angular: self.angular + m.angular,
+            linear: self.linear + m.linear,
+        }
+    }
+
+    /// As a 6-vector (angular first).
+    #[must_use]
+    pub fn to_vector(&self) -> Vector6<f64> {
+        Vector6::new(
+            self.angular.x,
+            self.angular.y,
+            self.angular.z,
+            self.linear.x,
+            self.linear.y,
+            self.linear.z,
+        )
+    }
+
+    /// The 6×6 matrix crm(v) with crm(v)·m = v × m.
+    #[must_use]
+    pub fn cross_matrix(&self) -> Matrix6<f64> {
+        let w = skew(&self.angular);
+        let v = skew(&self.linear);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&v);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&w);
+        m
+    }
+}
+
+impl Force {
+    /// The zero force.
+    pub const ZERO: Self = Self {
+        moment: Vector3::new(0.0, 0.0, 0.0),
+        force: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// Sum.
+    #[must_use]
+    pub fn add(&self, f: &Self) -> Self {
+        Self {
+            moment: self.moment + f.moment,
+            force: self.force + f.force,
+        }
+    }
+
+    /// Difference.
+    #[must_use]
+    pub fn sub(&self, f: &Self) -> Self {
+        Self {
+            moment: self.moment - f.moment,
+            force: self.force - f.force,
+        }
+    }
+
+    /// From a 6-vector (moment first).
+    #[must_use]
+    pub fn from_vector(v: &Vector6<f64>) -> Self {
+        Self {
+            moment: Vector3::new(v[0], v[1], v[2]),
+            force: Vector3::new(v[3], v[4], v[5]),
+        }
+    }
+}
+
+/// A rigid-body (or composite) spatial inertia about the origin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia {
+    /// Mass m, kg.
+    pub mass: f64,
+    /// First moment h = m·c, kg·m.
+    pub first_moment: Vector3<f64>,
+    /// Rotational inertia about the origin Ī_O = I_c − m[c]ₓ², kg·m².
+    pub rotational: Matrix3<f64>,
+}
+
+impl Inertia {
+    /// Zero inertia.
+    pub const ZERO: Self = Self {
+        mass: 0.0,
+        first_moment: Vector3::new(0.0, 0.0, 0.0),
+        rotational: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
+    /// A body of mass `m` with COM `c` and rotational inertia `i_c` about the COM (all in the
+    /// common frame).
+    #[must_use]
+    pub fn from_com(m: f64, c: &Vector3<f64>, i_c: &Matrix3<f64>) -> Self {
+        let cx = skew(c);
+        Self {
+            mass: m,
+            first_moment: c * m,
+            rotational: i_c - cx * cx * m,
+        }
+    }
+
+    /// I·v (momentum of the body moving with `v`).
+    #[must_use]
+    pub fn apply(&self, v: &Motion) -> Force {
+        Force {
+            moment: self.rotational * v.angular + self.first_moment.cross(&v.linear),
+            force: v.linear * self.mass - self.first_moment.cross(&v.angular),
+        }
+    }
+
+    /// Sum of two inertias (composite body).
+    #[must_use]
+    pub fn add(&self, o: &Self) -> Self {
+        Self {
+            mass: self.mass + o.mass,
+            first_moment: self.first_moment + o.first_moment,
+            rotational: self.rotational + o.rotational,
+        }
+    }
+
+    /// The 6×6 matrix I·crm(v), whose sums over a subtree give the velocity-product aggregates
+    /// of the ZMP derivatives: with H = [h]ₓ, W = [ω]ₓ, V = [v_O]ₓ,
+    /// I·crm(v) = [[Ī_O W + H V, H W], [−H W + m V, m W]].
+    #[must_use]
+    pub fn times_cross(&self, v: &Motion) -> Matrix6<f64> {
+        let h = skew(&self.first_moment);
+        let w = skew(&v.angular);
+        let vv = skew(&v.linear);
+        let hw = h * w;
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(self.rotational * w + h * vv));
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&hw);
+        out.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(vv * self.mass - hw));
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&(w * self.mass));
+        out
+    }
+
+    /// The 6×6 matrix form [[Ī_O, H], [−H, m·1]].
+    #[must_use]
+    pub fn to_matrix(&self) -> Matrix6<f64> {
+        let h = skew(&self.first_moment);
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.rotational);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&h);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-h));
+        out.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(Matrix3::identity() * self.mass));
+        out
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+mod tests {
+    use super::*;
+
+    fn m(a: [f64; 6]) -> Motion {
+        Motion {
+            angular: Vector3::new(a[0], a[1], a[2]),
+            linear: Vector3::new(a[3], a[4], a[5]),
+        }
+    }
+
+    #[test]
+    fn cross_products_match_their_matrices() {
+        let v = m([0.3, -1.2, 0.5, 2.0, 0.1, -0.7]);
+        let u = m([1.1, 0.4, -0.2, -0.5, 0.9, 0.3]);
+        let c = v.cross(&u).to_vector();
+        assert!((c - v.cross_matrix() * u.to_vector()).norm() < 1e-15);
+        // crf(v) = −crm(v)ᵀ
+        let f = Force::from_vector(&Vector6::new(0.2, -0.1, 0.4, 1.0, -2.0, 0.5));
+        let cf = v.cross_force(&f);
+        let expected = -v.cross_matrix().transpose() * Vector6::new(0.2, -0.1, 0.4, 1.0, -2.0, 0.5);
+        assert!(
+            (Vector6::new(
+                cf.moment.x,
+                cf.moment.y,
+                cf.moment.z,
+                cf.force.x,
+                cf.force.y,
+                cf.force.z
+            ) - expected)
+                .norm()
+                < 1e-15
+        );
+    }
+
+    #[test]
+    fn inertia_forms_agree() {
+        let i = Inertia::from_com(
+            0.4,
+            &Vector3::new(0.01, -0.02, -0.05),
+            &Matrix3::new(5e-4, 2e-6, 5e-5, 2e-6, 4.6e-4, -8e-6, 5e-5, -8e-6, 3e-4),
+        );
+        let v = m([0.3, -1.2, 0.5, 2.0, 0.1, -0.7]);
+        let f = i.apply(&v);
+        let mv = i.to_matrix() * v.to_vector();
+        assert!(
+            (Vector6::new(
+                f.moment.x, f.moment.y, f.moment.z, f.force.x, f.force.y, f.force.z
+            ) - mv)
+                .norm()
+                < 1e-15
+        );
+        assert!((i.to_matrix() - i.to_matrix().transpose()).norm() < 1e-18);
+        let tc = i.times_cross(&v);
+        assert!((tc - i.to_matrix() * v.cross_matrix()).norm() < 1e-15);
+    }
+}

@@ -1,0 +1,523 @@
+//! The ZMP by inverse dynamics and its analytic derivatives (paper Section 3.1, eqs. 8–10).
+//!
+//! **Problem.** The support foot stands still on the ground, so it is the root of the kinematic
+//! tree and its sole frame (origin on the ground below the ankle, x forward, y left, z up) is an
+//! inertial frame. For joint angles q, velocities q̇ and accelerations q̈ find the wrench (n, f) the
+//! ground exerts on the support foot, about the sole origin, and the ZMP
+//!
+//! p = (−n_y / f_z, n_x / f_z)                                                (eq. 8)
+//!
+//! (the paper writes it with the robot's torque τ = −n).
+//!
+//! **Method** (aggregated Newton–Euler, Fang & Pollard 2003). All spatial quantities are in one
+//! inertial frame and about its origin (see [`super::spatial`]); the code uses the frame that
+//! coincides with the torso at this instant and moves the results to the support frame. With the tree rooted at the support
+//! foot, link k reached through joint j with signed motion axis Sⱼ (the axis reverses on the
+//! support leg, whose joints are traversed from child to parent), velocities and accelerations run
+//! from the root outwards,
+//!
+//! v_k = v_λ + Sⱼ q̇ⱼ,   a_k = a_λ + Sⱼ q̈ⱼ + v_λ × Sⱼ q̇ⱼ,   a_root = (0; 0, 0, g)
+//!
+//! (gravity as a base acceleration −g), and since only the root wrench is needed no joint forces
+//! are propagated back: it is the sum of the body wrenches f_k = I_k a_k + v_k ×* I_k v_k.
+//!
+//! **Derivatives** (eq. 9), per joint j, with the subtree of j (the links beyond j from the root)
+//! aggregated from the leaves: composite inertia I^C, momentum h = Σ I_k v_k, wrench F = Σ f_k and
+//! B = Σ I_k crm(v_k) (6×6; only its symmetric part B + Bᵀ is needed and aggregated), and
+//! ψⱼ = v_λ × Sⱼ:
+//!
+//! ∂W/∂q̈ⱼ = I^C Sⱼ
+//! ∂W/∂q̇ⱼ = 2 I^C ψⱼ − B Sⱼ − Bᵀ Sⱼ + Sⱼ ×* h
+//! ∂W/∂qⱼ  = Sⱼ ×* F + I^C (a_λ × Sⱼ) − B ψⱼ − Bᵀ ψⱼ − I^C (ψⱼ × v_λ) + ψⱼ ×* h
+//!
+//! (derived by perturbing the subtree's motion: a change of qⱼ moves it rigidly about Sⱼ, except
+//! that its velocities also change by ψⱼ and its accelerations by a_λ × Sⱼ + ψⱼ × (v_k − v_λ)).
+//! The ZMP derivatives follow by the quotient rule (eq. 10). The two HipYawPitch joints are one
+//! degree of freedom: their columns are added.
+//!
+//! Cost: O(n) for the ZMP, O(n) 6×6 operations for all derivatives; no allocation.
+
+use super::spatial::{Force, Inertia, Motion};
+use crate::Foot;
+use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
+use crate::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
+use crate::robot::model::{AxisKind, RobotModel};
+use nalgebra::{Matrix6, Point3, Vector2, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity, m/s² (the value of the paper's sources and of Kajita et al. 2003).
+pub const GRAVITY: f64 = 9.81;
+
+/// The independent degrees of freedom: every joint except RHipYawPitch, which follows
+/// LHipYawPitch.
+pub const DOF_JOINTS: [JointId; DOF_COUNT] = {
+    let mut out = [JointId::HeadYaw; DOF_COUNT];
+    let mut i = 0;
+    let mut k = 0;
+    while i < JOINT_COUNT {
+        let j = JointId::ALL[i];
+        if !matches!(j, JointId::RHipYawPitch) {
+            out[k] = j;
+            k += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// Index of `joint`'s degree of freedom in [`DOF_JOINTS`] (RHipYawPitch shares LHipYawPitch's).
+#[must_use]
+pub const fn dof_index(joint: JointId) -> usize {
+    let i = joint.index();
+    let r = JointId::RHipYawPitch.index();
+    if i < r {
+        i
+    } else if i == r {
+        JointId::LHipYawPitch.index()
+    } else {
+        i - 1
+    }
+}
+
+/// Errors of the dynamics computations.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DynamicsError {
+    /// A joint value is NaN or infinite.
+    #[error("{quantity} of {joint} is {value}: joint states must be finite")]
+    NonFinite {
+        /// "angle", "velocity" or "acceleration".
+        quantity: &'static str,
+        /// The joint.
+        joint: JointId,
+        /// The value.
+        value: f64,
+    },
+    /// RHipYawPitch differs from LHipYawPitch (they are one motor).
+    #[error(
+        "{quantity} of RHipYawPitch ({right}) differs from LHipYawPitch ({left}): the two joints share one motor, give equal values"
+    )]
+    Decoupled {
+        /// "angle", "velocity" or "acceleration".
+        quantity: &'static str,
+        /// LHipYawPitch value.
+        left: f64,
+        /// RHipYawPitch value.
+        right: f64,
+    },
+}
+
+/// Joint angles, velocities and accelerations (rad, rad/s, rad/s²).
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct JointState {
+    /// Angles q.
+    pub q: Joints,
+    /// Velocities q̇.
+    pub qd: Joints,
+    /// Accelerations q̈.
+    pub qdd: Joints,
+}
+
+impl JointState {
+    /// A static state at angles `q`.
+    #[must_use]
+    pub fn at_rest(q: Joints) -> Self {
+        Self {
+            q,
+            qd: Joints::ZERO,
+            qdd: Joints::ZERO,
+        }
+    }
+
+    /// Checks finiteness and the HipYawPitch coupling (within 1e-9).
+    ///
+    /// # Errors
+    /// [`DynamicsError::NonFinite`] or [`DynamicsError::Decoupled`].
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        for (quantity, v) in [
+            ("angle", &self.q),
+            ("velocity", &self.qd),
+            ("acceleration", &self.qdd),
+        ] {
+            for (joint, value) in v.iter() {
+                if !value.is_finite() {
+                    return Err(DynamicsError::NonFinite {
+                        quantity,
+                        joint,
+                        value,
+                    });
+                }
+            }
+            let (left, right) = (v[JointId::LHipYawPitch], v[JointId::RHipYawPitch]);
+            if (left - right).abs() > 1e-9 {
+                return Err(DynamicsError::Decoupled {
+                    quantity,
+                    left,
+                    right,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The result of one inverse-dynamics evaluation (support-foot frame, SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ZmpResult {
+    /// Ground reaction force on the support foot f, N.
+    pub force: Vector3<f64>,
+    /// Ground reaction moment about the sole origin n, N·m.
+    pub moment: Vector3<f64>,
+    /// Whole-body COM, m.
+    pub com: Vector3<f64>,
+    /// Whole-body COM acceleration c̈ = f/m + g, m/s².
+    pub com_acceleration: Vector3<f64>,
+    /// ZMP (−n_y/f_z, n_x/f_z), m; `None` when f_z ≤ 0 (the foot would lift: no ZMP exists).
+    pub zmp: Option<Vector2<f64>>,
+    /// Cart-table ZMP c_xy − (c_z/g)·c̈_xy of the same state (eq. 17), m.
+    pub zmp_cart_table: Vector2<f64>,
+}
+
+/// Derivatives of the ZMP (eq. 10) and of the ground wrench (eq. 9) with respect to each
+/// degree of freedom's angle, velocity and acceleration, indexed like [`DOF_JOINTS`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZmpDerivatives {
+    /// ∂p/∂qⱼ, m/rad.
+    pub d_q: [Vector2<f64>; DOF_COUNT],
+    /// ∂p/∂q̇ⱼ, m·s/rad.
+    pub d_qd: [Vector2<f64>; DOF_COUNT],
+    /// ∂p/∂q̈ⱼ, m·s²/rad.
+    pub d_qdd: [Vector2<f64>; DOF_COUNT],
+    /// ∂(n, f)/∂qⱼ.
+    pub wrench_d_q: [Force; DOF_COUNT],
+    /// ∂(n, f)/∂q̇ⱼ.
+    pub wrench_d_qd: [Force; DOF_COUNT],
+    /// ∂(n, f)/∂q̈ⱼ.
+    pub wrench_d_qdd: [Force; DOF_COUNT],
+}
+
+impl Default for ZmpDerivatives {
+    fn default() -> Self {
+        Self {
+            d_q: [Vector2::zeros(); DOF_COUNT],
+            d_qd: [Vector2::zeros(); DOF_COUNT],
+            d_qdd: [Vector2::zeros(); DOF_COUNT],
+            wrench_d_q: [Force::ZERO; DOF_COUNT],
+            wrench_d_qd: [Force::ZERO; DOF_COUNT],
+            wrench_d_qdd: [Force::ZERO; DOF_COUNT],
+        }
+    }
+}
+
+impl ZmpDerivatives {
+    /// ∂p/∂q of `joint` (RHipYawPitch gives the shared degree of freedom's total).
+    #[must_use]
+    pub fn d_q_of(&self, joint: JointId) -> Vector2<f64> {
+        self.d_q[dof_index(joint)]
+    }
+
+    /// ∂p/∂q̇ of `joint`.
+    #[must_use]
+    pub fn d_qd_of(&self, joint: JointId) -> Vector2<f64> {
+        self.d_qd[dof_index(joint)]
+    }
+
+    /// ∂p/∂q̈ of `joint`.
+    #[must_use]
+    pub fn d_qdd_of(&self, joint: JointId) -> Vector2<f64> {
+        self.d_qdd[dof_index(joint)]
+    }
+}
+
+/// The kinematic tree re-rooted at one support foot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct RootedTree {
+    /// Links in root-to-leaf order (root first).
+    order: [usize; LINK_COUNT],
+    /// Rooted parent of each link (the root points to itself).
+    parent: [usize; LINK_COUNT],
+    /// Joint connecting each link to its rooted parent (unused for the root).
+    joint: [JointId; LINK_COUNT],
+    /// +1 where the joint is traversed parent → child as in the model, −1 where reversed.
+    sign: [f64; LINK_COUNT],
+}
+
+impl RootedTree {
+    fn new(model: &RobotModel, support: Foot) -> Self {
+        let root = RobotModel::ankle_link(support);
+        let mut tree = Self {
+            order: [root; LINK_COUNT],
+            parent: [root; LINK_COUNT],
+            joint: [JointId::HeadYaw; LINK_COUNT],
+            sign: [1.0; LINK_COUNT],
+        };
+        let mut visited = [false; LINK_COUNT];
+        visited[root] = true;
+        let (mut head, mut tail) = (0, 1);
+        while head < tail {
+            let link = tree.order[head];
+            head += 1;
+            for j in &model.joints {
+                let child = j.id.child_link();
+                let (next, sign) = if j.parent == link {
+                    (child, 1.0)
+                } else if child == link {
+                    (j.parent, -1.0)
+                } else {
+                    continue;
+                };
+                if !visited[next] {
+                    visited[next] = true;
+                    tree.order[tail] = next;
+                    tree.parent[next] = link;
+                    tree.joint[next] = j.id;
+                    tree.sign[next] = sign;
+                    tail += 1;
+                }
+            }
+        }
+        tree
+    }
+}
+
+/// Preallocated workspace of the ZMP computation for one model.
+#[derive(Clone, Debug)]
+pub struct ZmpWorkspace {
+    trees: [RootedTree; 2],
+    kinematics: KinematicsData,
+    support_from_torso: Pose,
+    axis: [Motion; LINK_COUNT],
+    velocity: [Motion; LINK_COUNT],
+    acceleration: [Motion; LINK_COUNT],
+    inertia: [Inertia; LINK_COUNT],
+    momentum: [Force; LINK_COUNT],
+    wrench: [Force; LINK_COUNT],
+    cross: [Matrix6<f64>; LINK_COUNT],
+}
+
+impl ZmpWorkspace {
+    /// A workspace for `model` (both support feet).
+    #[must_use]
+    pub fn new(model: &RobotModel) -> Self {
+        Self {
+            trees: [
+                RootedTree::new(model, Foot::Left),
+                RootedTree::new(model, Foot::Right),
+            ],
+            kinematics: KinematicsData::new(),
+            support_from_torso: Pose::identity(),
+            axis: [Motion::ZERO; LINK_COUNT],
+            velocity: [Motion::ZERO; LINK_COUNT],
+            acceleration: [Motion::ZERO; LINK_COUNT],
+            inertia: [Inertia::ZERO; LINK_COUNT],
+            momentum: [Force::ZERO; LINK_COUNT],
+            wrench: [Force::ZERO; LINK_COUNT],
+            cross: [Matrix6::zeros(); LINK_COUNT],
+        }
+    }
+
+    /// The forward kinematics of the last evaluation (torso-rooted).
+    #[must_use]
+    pub const fn kinematics(&self) -> &KinematicsData {
+        &self.kinematics
+    }
+
+    const fn tree(&self, support: Foot) -> &RootedTree {
+        match support {
+            Foot::Left => &self.trees[0],
+            Foot::Right => &self.trees[1],
+        }
+    }
+
+    /// Forward pass. All spatial quantities are expressed in the inertial frame that coincides
+    /// with the torso at this instant (so the forward kinematics is used as it is); only the
+    /// results are moved to the support frame. Gravity enters as the root acceleration
+    /// (0; ᵀR_S·(0, 0, g)).
+    fn forward(&mut self, model: &RobotModel, support: Foot, state: &JointState) {
+        forward_kinematics(model, &state.q, &mut self.kinematics);
+        self.support_from_torso = self.kinematics.support_from_torso(model, support);
+        let tree = *self.tree(support);
+        let root = tree.order[0];
+        let g_torso = self.support_from_torso.rotation.inverse() * Vector3::new(0.0, 0.0, GRAVITY);
+        self.velocity[root] = Motion::ZERO;
+        self.acceleration[root] = Motion {
+            angular: Vector3::zeros(),
+            linear: g_torso,
+        };
+        let kin = &self.kinematics;
+        for &k in &tree.order[1..] {
+            let joint = tree.joint[k];
+            let j = model.joint(joint);
+            let frame = &kin.torso_from_link[joint.child_link()];
+            // The joint axis passes through the origin of the model's child frame.
+            let r = frame.rotation.matrix();
+            let u = match j.axis_kind {
+                AxisKind::X(sign) => r.column(0) * (tree.sign[k] * f64::from(sign)),
+                AxisKind::Y(sign) => r.column(1) * (tree.sign[k] * f64::from(sign)),
+                AxisKind::Z(sign) => r.column(2) * (tree.sign[k] * f64::from(sign)),
+                AxisKind::General => r * j.axis.into_inner() * tree.sign[k],
+            };
+            let s = Motion {
+                angular: u,
+                linear: frame.translation.vector.cross(&u),
+            };
+            let p = tree.parent[k];
+            let (vp, ap) = (self.velocity[p], self.acceleration[p]);
+            let (qd, qdd) = (state.qd[joint], state.qdd[joint]);
+            self.axis[k] = s;
+            self.velocity[k] = vp.add(&s.scale(qd));
+            self.acceleration[k] = ap.add(&s.scale(qdd)).add(&vp.cross(&s).scale(qd));
+        }
+    }
+
+    /// A wrench about the torso origin in torso axes, moved to the support frame.
+    fn to_support(&self, w: &Force) -> Force {
+        let x = &self.support_from_torso;
+        let f = x.rotation * w.force;
+        Force {
+            force: f,
+            moment: x.rotation * w.moment + x.translation.vector.cross(&f),
+        }
+    }
+
+    fn result(&self, model: &RobotModel, total_torso: &Force) -> ZmpResult {
+        let total = self.to_support(total_torso);
+        let mass = model.total_mass();
+        let com = (self.support_from_torso * Point3::from(self.kinematics.com)).coords;
+        let com_acceleration = total.force / mass + Vector3::new(0.0, 0.0, -GRAVITY);
+        let (n, f) = (total.moment, total.force);
+        let zmp = (f.z > 0.0).then(|| Vector2::new(-n.y / f.z, n.x / f.z));
+        ZmpResult {
+            force: f,
+            moment: n,
+            com,
+            com_acceleration,
+            zmp,
+            zmp_cart_table: com.xy() - com_acceleration.xy() * (com.z / GRAVITY),
+        }
+    }
+}
+
+/// The ground wrench, ZMP and cart-table ZMP of `state` standing on `support` (module docs).
+///
+/// # Errors
+/// [`DynamicsError`] for non-finite or decoupled input.
+pub fn zmp(
+    model: &RobotModel,
+    ws: &mut ZmpWorkspace,
+    support: Foot,
+    state: &JointState,
+) -> Result<ZmpResult, DynamicsError> {
+    state.validate()?;
+    ws.forward(model, support, state);
+    // Body wrenches in the classical form: f = m a_c, n = c × m a_c + Ī ω̇ + ω × Ī ω with the
+    // COM acceleration a_c = a_O + ω̇ × c + ω × (v_O + ω × c) (spatial → classical).
+    let mut total = Force::ZERO;
+    let kin = &ws.kinematics;
+    for (i, link) in model.links.iter().enumerate() {
+        let (v, a, c, r) = (
+            &ws.velocity[i],
+            &ws.acceleration[i],
+            &kin.link_com[i],
+            kin.torso_from_link[i].rotation.matrix(),
+        );
+        let w = v.angular;
+        let vc = v.linear + w.cross(c);
+        let ac = a.linear + a.angular.cross(c) + w.cross(&vc);
+        let f = ac * link.mass;
+        // Rotational part in body axes: Rᵀω, Rᵀω̇.
+        let wb = r.transpose() * w;
+        let wdb = r.transpose() * a.angular;
+        let ib = &link.inertia;
+        let nb = ib * wdb + wb.cross(&(ib * wb));
+        total.force += f;
+        total.moment += c.cross(&f) + r * nb;
+    }
+    Ok(ws.result(model, &total))
+}
+
+/// Like [`zmp`], and also all partial derivatives (eqs. 9–10) into `out`. When f_z ≤ 0 the ZMP
+/// derivatives are set to zero (there is no ZMP); the wrench derivatives are still given.
+///
+/// # Errors
+/// [`DynamicsError`] for non-finite or decoupled input.
+pub fn zmp_with_derivatives(
+    model: &RobotModel,
+    ws: &mut ZmpWorkspace,
+    support: Foot,
+    state: &JointState,
+    out: &mut ZmpDerivatives,
+) -> Result<ZmpResult, DynamicsError> {
+    state.validate()?;
+    ws.forward(model, support, state);
+    let tree = *ws.tree(support);
+    // Per-link spatial inertia, momentum, wrench and I·crm(v), then aggregate leaves → root.
+    for (i, link) in model.links.iter().enumerate() {
+        let r = ws.kinematics.torso_from_link[i].rotation.matrix();
+        let i_c = r * link.inertia * r.transpose();
+        let inertia = Inertia::from_com(link.mass, &ws.kinematics.link_com[i], &i_c);
+        let v = ws.velocity[i];
+        let h = inertia.apply(&v);
+        ws.inertia[i] = inertia;
+        ws.momentum[i] = h;
+        ws.wrench[i] = inertia.apply(&ws.acceleration[i]).add(&v.cross_force(&h));
+        let tc = inertia.times_cross(&v);
+        ws.cross[i] = tc + tc.transpose();
+    }
+    for &k in tree.order[1..].iter().rev() {
+        let p = tree.parent[k];
+        ws.inertia[p] = ws.inertia[p].add(&ws.inertia[k]);
+        ws.momentum[p] = ws.momentum[p].add(&ws.momentum[k]);
+        ws.wrench[p] = ws.wrench[p].add(&ws.wrench[k]);
+        let child = ws.cross[k];
+        ws.cross[p] += child;
+    }
+    let result = ws.result(model, &ws.wrench[tree.order[0]]);
+
+    *out = ZmpDerivatives::default();
+    let as_force = |v: nalgebra::Vector6<f64>| Force::from_vector(&v);
+    for &k in &tree.order[1..] {
+        let joint = tree.joint[k];
+        let d = dof_index(joint);
+        let p = tree.parent[k];
+        let (s, vp, ap) = (ws.axis[k], ws.velocity[p], ws.acceleration[p]);
+        let (ic, h, f, b) = (&ws.inertia[k], &ws.momentum[k], &ws.wrench[k], &ws.cross[k]);
+        let psi = vp.cross(&s);
+        let (sv, psiv) = (s.to_vector(), psi.to_vector());
+        let d_qdd = ic.apply(&s);
+        let d_qd = ic
+            .apply(&psi.scale(2.0))
+            .sub(&as_force(b * sv))
+            .add(&s.cross_force(h));
+        let d_q = s
+            .cross_force(f)
+            .add(&ic.apply(&ap.cross(&s)))
+            .sub(&as_force(b * psiv))
+            .sub(&ic.apply(&psi.cross(&vp)))
+            .add(&psi.cross_force(h));
+        out.wrench_d_q[d] = out.wrench_d_q[d].add(&ws.to_support(&d_q));
+        out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&ws.to_support(&d_qd));
+        out.wrench_d_qdd[d] = out.wrench_d_qdd[d].add(&ws.to_support(&d_qdd));
+    }
+    // Quotient rule (eq. 10): p = (−n_y, n_x)/f_z.
+    let (n, fz) = (result.moment, result.force.z);
+    if fz > 0.0 {
+        let zmp_d = |dw: &Force| {
+            let (dn, dfz) = (dw.moment, dw.force.z);
+            Vector2::new(
+                (-dn.y * fz + n.y * dfz) / (fz * fz),
+                (dn.x * fz - n.x * dfz) / (fz * fz),
+            )
+        };
+        for d in 0..DOF_COUNT {
+            out.d_q[d] = zmp_d(&out.wrench_d_q[d]);
+            out.d_qd[d] = zmp_d(&out.wrench_d_qd[d]);
+            out.d_qdd[d] = zmp_d(&out.wrench_d_qdd[d]);
+        }
+    }
+    Ok(result)
+}
+
+#[cfg(test)]
+#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+mod tests;
