@@ -1,0 +1,857 @@
+//! The Kick Studio app: panels, the edit → re-plan → re-simulate loop, animation, persistence,
+//! import and export.
+
+use crate::design::{Design, PARAM_FIELDS, Unit};
+use crate::designer::{Designer, DesignerView};
+use crate::platform::{self, PendingOpen};
+use crate::plots::{PlotInput, PlotKind, plots_ui};
+use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, simulate};
+use crate::stats::FrameStats;
+use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
+use egui::{Color32, RichText};
+use kick_core::{Foot, KickPlan, PlanError, plan};
+use web_time::Instant;
+
+/// Storage key of the persisted state.
+pub const STORAGE_KEY: &str = "kick-studio";
+/// The line logged once the app is running (the browser test waits for it).
+pub const STARTED_MESSAGE: &str = "kick-studio: app started";
+
+/// UI settings that persist with the design.
+#[allow(clippy::struct_excessive_bools)] // independent toggles
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct UiSettings {
+    /// The plot shown.
+    pub plot: PlotKind,
+    /// The controller to simulate (when the simulation exists).
+    pub controller: Controller,
+    /// Overlay the other controller's run.
+    pub overlay: bool,
+    /// Show the frame-cost line.
+    pub show_stats: bool,
+    /// Designer view.
+    pub designer_view: DesignerView,
+    /// 3D camera.
+    pub camera: OrbitCamera,
+    /// 3D overlays.
+    pub overlays: Overlays,
+    /// Playback speed factor.
+    pub playback_speed: f64,
+    /// Loop the animation.
+    pub looping: bool,
+}
+
+impl Default for UiSettings {
+    fn default() -> Self {
+        Self {
+            plot: PlotKind::Zmp,
+            controller: Controller::Preview,
+            overlay: false,
+            show_stats: true,
+            designer_view: DesignerView::default(),
+            camera: OrbitCamera::default(),
+            overlays: Overlays::default(),
+            playback_speed: 1.0,
+            looping: true,
+        }
+    }
+}
+
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Persisted {
+    design: Design,
+    ui: UiSettings,
+}
+
+/// The plan and the series for one design.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// The design they were made for.
+    pub design: Design,
+    /// The controller request they were made for.
+    pub request: RunRequest,
+    /// The planner's result.
+    pub plan: Result<KickPlan, PlanError>,
+    /// The series (empty when the plan failed), or why they could not be made.
+    pub runs: Result<Vec<SimulatedKick>, String>,
+}
+
+impl Outcome {
+    /// The plan, if feasible.
+    #[must_use]
+    pub fn plan(&self) -> Option<&KickPlan> {
+        self.plan.as_ref().ok()
+    }
+
+    /// The series (empty if none).
+    #[must_use]
+    pub fn runs(&self) -> &[SimulatedKick] {
+        self.runs.as_deref().unwrap_or(&[])
+    }
+}
+
+/// Animation state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Animation {
+    /// Current time, s.
+    pub time: f64,
+    /// Playing.
+    pub playing: bool,
+}
+
+/// A message shown until dismissed or replaced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Notice {
+    /// Text.
+    pub text: String,
+    /// Whether it reports an error.
+    pub error: bool,
+}
+
+/// The application.
+pub struct KickStudio {
+    /// The design being edited.
+    pub design: Design,
+    /// Plan and series of [`KickStudio::design`].
+    pub outcome: Outcome,
+    /// Persisted UI settings.
+    pub ui: UiSettings,
+    /// Animation.
+    pub animation: Animation,
+    /// The designer.
+    pub designer: Designer,
+    /// The last import/export/edit message.
+    pub notice: Option<Notice>,
+    /// Frame costs.
+    pub stats: FrameStats,
+    setup: Result<RobotSetup, String>,
+    view3d: Option<View3d>,
+    pending_open: PendingOpen,
+    last_fragment: String,
+}
+
+/// Plans and simulates `design`; returns the outcome and the measured costs (ms).
+fn compute(
+    setup: &Result<RobotSetup, String>,
+    design: &Design,
+    request: RunRequest,
+) -> (Outcome, f64, f64) {
+    let t0 = Instant::now();
+    let plan = plan(&design.request, &design.params);
+    let plan_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let t1 = Instant::now();
+    let runs = match (&plan, setup) {
+        (Ok(p), Ok(s)) => simulate(s, p, &request).map_err(|e| e.to_string()),
+        (Err(_), _) => Ok(Vec::new()),
+        (_, Err(e)) => Err(e.clone()),
+    };
+    let simulate_ms = t1.elapsed().as_secs_f64() * 1e3;
+    let outcome = Outcome {
+        design: *design,
+        request,
+        plan,
+        runs,
+    };
+    (outcome, plan_ms, simulate_ms)
+}
+
+impl KickStudio {
+    /// Creates the app: the design from the URL fragment, else from storage, else the default.
+    #[must_use]
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let persisted: Option<Persisted> =
+            cc.storage.and_then(|s| eframe::get_value(s, STORAGE_KEY));
+        let (mut design, ui) = persisted.map_or_else(
+            || (Design::default(), UiSettings::default()),
+            |p| (p.design, p.ui),
+        );
+        if design.validate().is_err() {
+            design = Design::default();
+        }
+        let mut notice = None;
+        if let Some(fragment) = platform::initial_fragment() {
+            match Design::from_fragment(&fragment) {
+                Ok(d) => design = d,
+                Err(e) => {
+                    notice = Some(Notice {
+                        text: format!(
+                            "The link's design was refused ({e}); showing the saved design."
+                        ),
+                        error: true,
+                    });
+                }
+            }
+        }
+        let mut app = Self::with_design(design, ui);
+        app.notice = notice;
+        if let (Some(rs), Ok(setup)) = (cc.wgpu_render_state.as_ref(), app.setup.as_ref()) {
+            let mut view = View3d::new(rs, &setup.model);
+            view.camera = app.ui.camera;
+            view.overlays = app.ui.overlays;
+            app.view3d = Some(view);
+        }
+        log::info!("{STARTED_MESSAGE}");
+        app
+    }
+
+    /// The app without a window (no 3D view): for tools and tests.
+    #[must_use]
+    pub fn with_design(design: Design, ui: UiSettings) -> Self {
+        let setup = RobotSetup::nao_v6().map_err(|e| e.to_string());
+        let request = RunRequest {
+            controller: ui.controller,
+            overlay: ui.overlay,
+        };
+        let (outcome, plan_ms, simulate_ms) = compute(&setup, &design, request);
+        let mut stats = FrameStats::default();
+        stats.record_replan(plan_ms, simulate_ms);
+        let designer = Designer {
+            view: ui.designer_view,
+            ..Designer::default()
+        };
+        Self {
+            design,
+            outcome,
+            ui,
+            animation: Animation {
+                time: 0.0,
+                playing: true,
+            },
+            designer,
+            notice: None,
+            stats,
+            setup,
+            view3d: None,
+            pending_open: PendingOpen::default(),
+            last_fragment: String::new(),
+        }
+    }
+
+    /// Whether the 3D view has a renderer.
+    #[must_use]
+    pub fn has_3d(&self) -> bool {
+        self.view3d.is_some()
+    }
+
+    fn run_request(&self) -> RunRequest {
+        RunRequest {
+            controller: self.ui.controller,
+            overlay: self.ui.overlay,
+        }
+    }
+
+    /// Re-plans and re-simulates if the design or the controller request changed.
+    pub fn refresh(&mut self) {
+        let request = self.run_request();
+        if self.outcome.design == self.design && self.outcome.request == request {
+            return;
+        }
+        let (outcome, plan_ms, simulate_ms) = compute(&self.setup, &self.design, request);
+        self.stats.record_replan(plan_ms, simulate_ms);
+        self.outcome = outcome;
+        let duration = self.duration();
+        self.animation.time = self.animation.time.min(duration);
+    }
+
+    /// Duration of the primary series, s (0 without one).
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.outcome
+            .runs()
+            .first()
+            .map_or(0.0, SimulatedKick::duration)
+    }
+
+    /// Applies `candidate` if the engine accepts its values; otherwise keeps the design and says why.
+    pub fn propose(&mut self, candidate: Design, what: &str) {
+        if candidate == self.design {
+            return;
+        }
+        match candidate.validate() {
+            Ok(()) => {
+                self.design = candidate;
+                if self.notice.as_ref().is_some_and(|n| n.error) {
+                    self.notice = None;
+                }
+            }
+            Err(e) => {
+                self.notice = Some(Notice {
+                    text: format!("{what}: value refused — {e}"),
+                    error: true,
+                });
+            }
+        }
+    }
+
+    /// Imports a design from file text; a malformed file is refused and the design kept.
+    pub fn import(&mut self, name: &str, text: &str) {
+        match Design::from_json(text) {
+            Ok(d) => {
+                self.design = d;
+                self.notice = Some(Notice {
+                    text: format!("Imported the design from {name}."),
+                    error: false,
+                });
+            }
+            Err(e) => {
+                self.notice = Some(Notice {
+                    text: format!("{name} was refused, the current design is kept: {e}"),
+                    error: true,
+                });
+            }
+        }
+    }
+
+    fn export(&mut self, name: &str, mime: &str, text: &str) {
+        self.notice = match platform::save_text(name, mime, text) {
+            Ok(Some(path)) => Some(Notice {
+                text: format!("Saved {path}."),
+                error: false,
+            }),
+            Ok(None) => None,
+            Err(e) => Some(Notice {
+                text: format!("Export failed: {e}"),
+                error: true,
+            }),
+        };
+    }
+
+    fn menu(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Export design (JSON)…").clicked() {
+                    let text = self.design.to_json();
+                    self.export("kick-design.json", "application/json", &text);
+                    ui.close();
+                }
+                if ui.button("Import design (JSON)…").clicked() {
+                    platform::open_text(&self.pending_open);
+                    ui.close();
+                }
+                ui.separator();
+                let run = self.outcome.runs().first().cloned();
+                ui.add_enabled_ui(run.is_some(), |ui| {
+                    if let Some(run) = run {
+                        let suffix = if run.source.is_simulation() {
+                            "simulated"
+                        } else {
+                            "preview"
+                        };
+                        if ui
+                            .button(format!("Export joint trajectory (CSV, {suffix})…"))
+                            .clicked()
+                        {
+                            self.export(
+                                &format!("kick-joints-{suffix}.csv"),
+                                "text/csv",
+                                &run.to_csv(),
+                            );
+                            ui.close();
+                        }
+                        if ui
+                            .button(format!("Export joint trajectory (JSON, {suffix})…"))
+                            .clicked()
+                        {
+                            self.export(
+                                &format!("kick-joints-{suffix}.json"),
+                                "application/json",
+                                &run.to_json(),
+                            );
+                            ui.close();
+                        }
+                    } else {
+                        let _ = ui.button("Export joint trajectory (no plan)");
+                    }
+                });
+            });
+            ui.menu_button("View", |ui| {
+                ui.checkbox(&mut self.ui.show_stats, "Frame-cost line");
+                ui.separator();
+                if let Some(view) = &mut self.view3d {
+                    ui.checkbox(&mut view.overlays.trajectory, "3D: kick-foot trajectory");
+                    ui.checkbox(&mut view.overlays.zmp_com, "3D: ZMP and COM");
+                    ui.checkbox(&mut view.overlays.support_polygon, "3D: support polygon");
+                    ui.checkbox(&mut view.overlays.grid, "3D: ground grid");
+                    if ui.button("Reset 3D camera").clicked() {
+                        view.camera = OrbitCamera::default();
+                    }
+                }
+                if ui.button("Reset designer view").clicked() {
+                    self.designer.view = DesignerView::default();
+                }
+            });
+            if ui
+                .button("Reset design")
+                .on_hover_text("Back to the default kick and planner parameters")
+                .clicked()
+            {
+                self.design = Design::default();
+                self.notice = None;
+            }
+            ui.separator();
+            ui.label(RichText::new("Kick Studio").strong());
+            ui.label(RichText::new("NAO kick design after Wenk & Röfer, RoboCup 2013").weak());
+        });
+    }
+
+    fn request_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Kick request");
+        let mut d = self.design;
+        ui.horizontal(|ui| {
+            ui.label("kick foot");
+            ui.selectable_value(&mut d.request.kick_foot, Foot::Right, "right");
+            ui.selectable_value(&mut d.request.kick_foot, Foot::Left, "left");
+        });
+        if d.request.kick_foot != self.design.request.kick_foot {
+            // Keep the ball on the kick side: mirror it with the foot.
+            d.request.ball.y = -d.request.ball.y;
+            d.request.direction = -d.request.direction;
+        }
+        let grid = egui::Grid::new("request").num_columns(2).striped(true);
+        grid.show(ui, |ui| {
+            let mut x = d.request.ball.x * 1e3;
+            let mut y = d.request.ball.y * 1e3;
+            let help_x = "Ball centre, forward of the support ankle (support-foot frame).";
+            let help_y = "Ball centre, left of the support ankle (support-foot frame).";
+            if number_row(ui, "ball x", help_x, &mut x, " mm", 0.5) {
+                d.request.ball.x = x * 1e-3;
+            }
+            if number_row(ui, "ball y", help_y, &mut y, " mm", 0.5) {
+                d.request.ball.y = y * 1e-3;
+            }
+            let mut deg = d.request.direction.to_degrees();
+            let help = "Kick direction d, from forward towards left.";
+            if number_row(ui, "direction", help, &mut deg, "°", 0.5) {
+                d.request.direction = deg.to_radians();
+            }
+            let help = "Duration of the kick-foot motion (Section 2).";
+            number_row(ui, "duration T", help, &mut d.request.duration, " s", 0.01);
+            let help = "Kick-foot speed at the ball; lowered by the planner if the foot would leave its reach (eq. 7).";
+            number_row(ui, "speed v", help, &mut d.request.speed, " m/s", 0.01);
+        });
+        self.propose(d, "kick request");
+
+        ui.add_space(6.0);
+        ui.horizontal(|ui| {
+            ui.heading("Planner parameters");
+            if ui
+                .small_button("reset")
+                .on_hover_text("Reset the planner parameters to the model-derived defaults")
+                .clicked()
+            {
+                let mut d = self.design;
+                d.params = kick_core::PlannerParams::default();
+                self.propose(d, "reset");
+            }
+        });
+        ui.label(
+            RichText::new("for a right-foot kick; mirrored for the left")
+                .weak()
+                .small(),
+        );
+        let mut d = self.design;
+        let mut changed_label = "";
+        egui::Grid::new("params")
+            .num_columns(2)
+            .striped(true)
+            .show(ui, |ui| {
+                for field in PARAM_FIELDS {
+                    let mut v = field.unit.to_ui((field.get)(&d.params));
+                    let speed = if field.unit == Unit::Millimetre {
+                        0.5
+                    } else {
+                        0.01
+                    };
+                    if number_row(
+                        ui,
+                        field.label,
+                        field.help,
+                        &mut v,
+                        field.unit.suffix(),
+                        speed,
+                    ) {
+                        (field.set)(&mut d.params, field.unit.from_ui(v));
+                        changed_label = field.label;
+                    }
+                }
+            });
+        if !changed_label.is_empty() {
+            self.propose(d, changed_label);
+        }
+        ui.add_space(6.0);
+        self.plan_summary(ui);
+    }
+
+    fn plan_summary(&self, ui: &mut egui::Ui) {
+        ui.heading("Plan");
+        match &self.outcome.plan {
+            Ok(p) => {
+                egui::Grid::new("plan").num_columns(2).show(ui, |ui| {
+                    let row = |ui: &mut egui::Ui, k: &str, v: String| {
+                        ui.label(k);
+                        ui.label(v);
+                        ui.end_row();
+                    };
+                    row(
+                        ui,
+                        "speed used",
+                        format!("{:.3} m/s (requested {:.3})", p.speed, p.requested_speed),
+                    );
+                    row(
+                        ui,
+                        "speed at contact",
+                        format!("{:.3} m/s", p.contact_speed),
+                    );
+                    row(ui, "contact at", format!("{:.3} s", p.contact_time));
+                    row(
+                        ui,
+                        "max ankle–hip",
+                        format!(
+                            "{:.1} mm (d_max {:.1})",
+                            p.max_distance * 1e3,
+                            p.reach_radius * 1e3
+                        ),
+                    );
+                    row(ui, "lowest sole", format!("{:.1} mm", p.min_height * 1e3));
+                    let d = p.durations.map(|x| format!("{:.3}", x)).join(", ");
+                    row(ui, "Δ0 … Δ4", format!("{d} s"));
+                });
+            }
+            Err(e) => {
+                ui.colored_label(Color32::from_rgb(210, 50, 50), e.to_string());
+            }
+        }
+    }
+
+    fn notices(&mut self, ui: &mut egui::Ui) {
+        let red = Color32::from_rgb(210, 50, 50);
+        let orange = Color32::from_rgb(220, 130, 20);
+        match &self.outcome.plan {
+            Err(e) => {
+                ui.colored_label(red, format!("⚠ Infeasible request: {e}"));
+            }
+            Ok(p) => {
+                if p.speed_reduced {
+                    ui.colored_label(
+                        orange,
+                        format!(
+                            "⚠ Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
+                            p.requested_speed, p.speed
+                        ),
+                    );
+                }
+                if p.early_contact {
+                    ui.colored_label(
+                        orange,
+                        format!(
+                            "⚠ The foot touches the ball at t = {:.3} s, before the contact segment r2 → r3: the kick will not go where it was planned to.",
+                            p.contact_time
+                        ),
+                    );
+                }
+            }
+        }
+        if let Err(e) = &self.outcome.runs {
+            ui.colored_label(red, format!("⚠ No motion series: {e}"));
+        }
+        if let Some(run) = self.outcome.runs().first()
+            && let Some((first, last)) = run.clamped_span()
+        {
+            ui.colored_label(
+                orange,
+                format!(
+                    "⚠ Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s; there the kick foot is not flat on the planned trajectory.",
+                    run.clamped_samples()
+                ),
+            );
+        }
+        let mut dismiss = false;
+        if let Some(n) = &self.notice {
+            ui.horizontal(|ui| {
+                ui.colored_label(
+                    if n.error {
+                        red
+                    } else {
+                        Color32::from_rgb(40, 140, 80)
+                    },
+                    &n.text,
+                );
+                dismiss = ui.small_button("✖").on_hover_text("dismiss").clicked();
+            });
+        }
+        if dismiss {
+            self.notice = None;
+        }
+    }
+
+    fn timeline(&mut self, ui: &mut egui::Ui) {
+        let duration = self.duration();
+        ui.horizontal(|ui| {
+            let label = if self.animation.playing {
+                "⏸ Pause"
+            } else {
+                "▶ Play"
+            };
+            if ui.button(label).clicked() {
+                self.animation.playing = !self.animation.playing;
+                if self.animation.playing && self.animation.time >= duration {
+                    self.animation.time = 0.0;
+                }
+            }
+            let slider = egui::Slider::new(&mut self.animation.time, 0.0..=duration.max(1e-3))
+                .text("t")
+                .suffix(" s")
+                .fixed_decimals(2);
+            if ui.add(slider).dragged() {
+                self.animation.playing = false;
+            }
+            egui::ComboBox::from_id_salt("speed")
+                .selected_text(format!("{}×", self.ui.playback_speed))
+                .width(60.0)
+                .show_ui(ui, |ui| {
+                    for s in [0.1, 0.25, 0.5, 1.0, 2.0] {
+                        ui.selectable_value(&mut self.ui.playback_speed, s, format!("{s}×"));
+                    }
+                });
+            ui.checkbox(&mut self.ui.looping, "loop");
+            if let Some(run) = self.outcome.runs().first() {
+                let phase = run.phase_at(self.animation.time).map_or("–", |p| p.name);
+                ui.label(RichText::new(format!("phase: {phase}")).strong());
+            }
+        });
+    }
+
+    fn plot_panel(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.label("plot");
+            for kind in PlotKind::ALL {
+                ui.selectable_value(&mut self.ui.plot, kind, kind.label());
+            }
+            ui.separator();
+            let simulated = self
+                .outcome
+                .runs()
+                .first()
+                .is_some_and(|r| r.source.is_simulation());
+            ui.add_enabled_ui(simulated, |ui| {
+                ui.label("controller");
+                for c in Controller::ALL {
+                    ui.selectable_value(&mut self.ui.controller, c, c.label());
+                }
+                ui.checkbox(&mut self.ui.overlay, "overlay both");
+            })
+            .response
+            .on_disabled_hover_text(
+                "Needs the engine's balance simulation, which is not yet available.",
+            );
+            if let Some(run) = self.outcome.runs().first() {
+                ui.label(RichText::new(run.source.label()).italics().weak());
+            }
+        });
+        ui.label(RichText::new(self.ui.plot.heading()).strong());
+        let support = self.design.request.kick_foot.other();
+        let polygon = self
+            .setup
+            .as_ref()
+            .map(|s| s.model.support_polygon_of(support))
+            .unwrap_or_default();
+        let runs = self.outcome.runs();
+        let speeds = match (self.outcome.plan(), runs.first()) {
+            (Some(p), Some(r)) => Some((p.requested_speed, p.speed, r.kick_start + p.contact_time)),
+            _ => None,
+        };
+        let input = PlotInput {
+            runs,
+            support_polygon: &polygon,
+            speeds,
+        };
+        if let Some(t) = plots_ui(ui, self.ui.plot, &input, self.animation.time) {
+            self.animation.time = t;
+            self.animation.playing = false;
+        }
+    }
+
+    fn central(&mut self, ui: &mut egui::Ui) {
+        self.notices(ui);
+        let sample = self
+            .outcome
+            .runs()
+            .first()
+            .and_then(|r| r.sample_at(self.animation.time))
+            .copied();
+        let foot_now = sample.map(|s| s.kick_sole.xy());
+        let rect = ui.available_rect_before_wrap();
+        let gap = 6.0;
+        let half = (rect.width() - gap) / 2.0;
+        let left = egui::Rect::from_min_size(rect.min, egui::vec2(half, rect.height()));
+        let right = egui::Rect::from_min_size(
+            rect.min + egui::vec2(half + gap, 0.0),
+            egui::vec2(half, rect.height()),
+        );
+        let Ok(setup) = &self.setup else {
+            ui.colored_label(Color32::RED, "The robot model could not be set up.");
+            return;
+        };
+        let mut design = self.design;
+        ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
+            ui.label(RichText::new("Designer").strong());
+            self.designer
+                .ui(ui, &mut design, self.outcome.plan(), &setup.model, foot_now);
+        });
+        ui.scope_builder(egui::UiBuilder::new().max_rect(right), |ui| {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("3D").strong());
+                if let Some(run) = self.outcome.runs().first() {
+                    ui.label(RichText::new(run.source.label()).italics().weak());
+                }
+            });
+            match &mut self.view3d {
+                Some(view) => {
+                    let support = self.design.request.kick_foot.other();
+                    let polygon = setup.model.support_polygon_of(support);
+                    let input = SceneInput {
+                        model: &setup.model,
+                        plan: self.outcome.plan(),
+                        ball: (self.design.request.ball, self.design.params.ball_radius),
+                        run: self.outcome.runs().first(),
+                        sample: sample.as_ref(),
+                        support,
+                        support_polygon: &polygon,
+                    };
+                    view.ui(ui, &input);
+                }
+                None => {
+                    ui.label("3D view unavailable: no wgpu renderer.");
+                }
+            }
+        });
+        ui.allocate_rect(rect, egui::Sense::hover());
+        if design != self.design {
+            self.propose(design, "designer");
+        }
+    }
+
+    fn advance(&mut self, ctx: &egui::Context) {
+        let duration = self.duration();
+        if self.animation.playing && duration > 0.0 {
+            let dt = f64::from(ctx.input(|i| i.stable_dt).min(0.1));
+            self.animation.time += dt * self.ui.playback_speed;
+            if self.animation.time > duration {
+                if self.ui.looping {
+                    self.animation.time %= duration;
+                } else {
+                    self.animation.time = duration;
+                    self.animation.playing = false;
+                }
+            }
+            ctx.request_repaint();
+        }
+    }
+
+    fn poll_files(&mut self, ctx: &egui::Context) {
+        if let Some(result) = self.pending_open.take() {
+            match result {
+                Ok((name, text)) => self.import(&name, &text),
+                Err(e) => {
+                    self.notice = Some(Notice {
+                        text: format!("Import failed, the current design is kept: {e}"),
+                        error: true,
+                    });
+                }
+            }
+        }
+        let dropped = ctx.input(|i| i.raw.dropped_files.first().cloned());
+        if let Some(file) = dropped {
+            platform::read_dropped(file, &self.pending_open);
+        }
+    }
+
+    /// One frame of the whole UI (the body of [`eframe::App::ui`], usable from tests).
+    pub fn frame_ui(&mut self, ui: &mut egui::Ui) {
+        self.stats.begin_frame();
+        let ctx = ui.ctx().clone();
+        self.poll_files(&ctx);
+        self.refresh();
+        self.advance(&ctx);
+        egui::Panel::top("menu").show(ui, |ui| self.menu(ui));
+        if self.ui.show_stats {
+            egui::Panel::bottom("stats").show(ui, |ui| {
+                ui.label(RichText::new(self.stats.line()).monospace().small());
+            });
+        }
+        egui::Panel::bottom("timeline")
+            .resizable(true)
+            .default_size(270.0)
+            .show(ui, |ui| {
+                self.timeline(ui);
+                ui.separator();
+                self.plot_panel(ui);
+            });
+        egui::Panel::left("parameters")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.request_panel(ui));
+            });
+        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        // Edits of this frame are planned now, so the next frame draws them.
+        if self.outcome.design != self.design || self.outcome.request != self.run_request() {
+            self.refresh();
+            ctx.request_repaint();
+        }
+        let fragment = self.design.to_fragment();
+        if fragment != self.last_fragment {
+            platform::set_fragment(&fragment);
+            self.last_fragment = fragment;
+        }
+        if let Some(view) = &self.view3d {
+            self.ui.camera = view.camera;
+            self.ui.overlays = view.overlays;
+        }
+        self.ui.designer_view = self.designer.view;
+        self.stats.end_frame();
+        platform::publish_stats(&self.stats);
+    }
+}
+
+/// A label and a drag value in a grid row; returns whether the value was edited.
+fn number_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    help: &str,
+    value: &mut f64,
+    suffix: &str,
+    speed: f64,
+) -> bool {
+    ui.label(label).on_hover_text(help);
+    let decimals = if speed < 0.1 { 3 } else { 1 };
+    let changed = ui
+        .add(
+            egui::DragValue::new(value)
+                .speed(speed)
+                .suffix(suffix)
+                .max_decimals(decimals),
+        )
+        .on_hover_text(help)
+        .changed();
+    ui.end_row();
+    changed
+}
+
+impl eframe::App for KickStudio {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.frame_ui(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(
+            storage,
+            STORAGE_KEY,
+            &Persisted {
+                design: self.design,
+                ui: self.ui,
+            },
+        );
+    }
+}

@@ -1,0 +1,588 @@
+//! "A simulated kick": the time series that the 3D animation, the timeline and the plots consume.
+//!
+//! This module is the seam between the app and the balanced-kick simulation of the engine. Today
+//! the engine has the kick-foot planner and the kinematics but not yet the simulation (phases, ZMP
+//! reference, preview/LQR controllers), so [`simulate`] fills a [`SimulatedKick`] from a
+//! **kinematic preview** of the plan ([`kinematic_preview`]): the torso is moved by interpolation
+//! from the stand posture to the engine's lean posture over the support foot and held there, the
+//! kick foot follows the planned spline, the legs are solved by the engine's `stance_ik`, and the
+//! ZMP series are the static COM projection and the cart-table ZMP p = c − (c_z/g)·c̈ (paper
+//! eq. 17) of that COM, by finite differences. Nothing balances; the UI labels the series
+//! accordingly ([`RunSource::label`]).
+//!
+//! When the engine's simulation lands, [`simulate`] runs it for each requested [`Controller`] and
+//! returns one [`SimulatedKick`] per controller with [`RunSource::Simulation`]; the rest of the
+//! app does not change.
+//!
+//! Frames: everything is in the support-foot frame of the support foot (origin on the ground
+//! below the support ankle, x forward, y left, z up), SI units.
+
+use kick_core::robot::posture::lean_target;
+use kick_core::robot::{
+    IkMode, JointId, Joints, KinematicsData, Pose, PostureError, RobotModel, Stance, StandParams,
+    forward_kinematics, lean_posture, stance_ik, stand_posture,
+};
+use kick_core::{Foot, KickPlan};
+use nalgebra::{Translation3, Vector2, Vector3};
+use serde::Serialize;
+
+/// Gravity, m/s².
+pub const GRAVITY: f64 = 9.81;
+/// Sample period of the kinematic preview, s.
+pub const PREVIEW_DT: f64 = 0.01;
+/// Time the preview takes to shift the torso from the stand to the lean posture (and back), s.
+/// A choice of the preview, not of the engine.
+pub const PREVIEW_SHIFT: f64 = 0.8;
+/// Time the preview takes to lower the kick foot from r5 back to r0 after the spline, s.
+pub const PREVIEW_LOWER: f64 = 0.25;
+/// Rest before and after the motion, so that the plots show the steady states, s.
+pub const PREVIEW_REST: f64 = 0.2;
+
+/// The balance controller of a simulation (paper Sections 3.2 and 3.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, serde::Deserialize, Default)]
+pub enum Controller {
+    /// Cart-table preview controller (Section 3.3).
+    #[default]
+    Preview,
+    /// LQR on the coupled hip/ankle joint pairs (Section 3.2).
+    Lqr,
+}
+
+impl Controller {
+    /// Both controllers, in UI order.
+    pub const ALL: [Self; 2] = [Self::Preview, Self::Lqr];
+
+    /// Name for the UI.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Preview => "cart-table preview",
+            Self::Lqr => "LQR",
+        }
+    }
+}
+
+/// Where a [`SimulatedKick`] comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunSource {
+    /// Kinematic replay of the plan; no balance simulation.
+    KinematicPreview,
+    /// The engine's balanced-kick simulation with this controller.
+    Simulation(Controller),
+}
+
+impl RunSource {
+    /// The label the UI shows next to every view of the series.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::KinematicPreview => "kinematic preview (balance simulation not yet available)",
+            Self::Simulation(Controller::Preview) => "simulation: cart-table preview controller",
+            Self::Simulation(Controller::Lqr) => "simulation: LQR controller",
+        }
+    }
+
+    /// Whether the series come from a balance simulation.
+    #[must_use]
+    pub const fn is_simulation(self) -> bool {
+        matches!(self, Self::Simulation(_))
+    }
+}
+
+/// A named phase of the kick motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Phase {
+    /// Name for the UI.
+    pub name: &'static str,
+    /// Start time, s.
+    pub start: f64,
+    /// End time, s.
+    pub end: f64,
+}
+
+/// One instant of a simulated kick (support-foot frame, SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSample {
+    /// Time, s.
+    pub t: f64,
+    /// Joint angles of the robot (q_true in a simulation), rad.
+    pub q: Joints,
+    /// Whole-body COM, m.
+    pub com: Vector3<f64>,
+    /// The ZMP on the ground (zmp_true in a simulation; the static COM projection in the preview), m.
+    pub zmp: Vector2<f64>,
+    /// The ZMP of the cart-table model, c − (c_z/g)·c̈, m.
+    pub zmp_cart_table: Vector2<f64>,
+    /// The estimated ZMP (simulation only), m.
+    pub zmp_est: Option<Vector2<f64>>,
+    /// The ZMP reference (simulation only), m.
+    pub zmp_ref: Option<Vector2<f64>>,
+    /// Commanded kick-foot sole origin, m.
+    pub kick_sole: Vector3<f64>,
+    /// Commanded kick-foot speed, m/s.
+    pub foot_speed: f64,
+    /// The leg IK had to clamp a joint to its limit: the kick foot is not exactly at
+    /// `kick_sole` (or not flat).
+    pub ik_clamped: bool,
+}
+
+/// A simulated kick: everything the animation, timeline and plots show.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulatedKick {
+    /// Preview or simulation.
+    pub source: RunSource,
+    /// The support foot (the frame of every position).
+    pub support: Foot,
+    /// Samples at increasing times, the first at t = 0.
+    pub samples: Vec<RunSample>,
+    /// Phases, in order, covering [0, duration].
+    pub phases: Vec<Phase>,
+    /// When the kick-foot trajectory (plan time 0) starts, s.
+    pub kick_start: f64,
+}
+
+impl SimulatedKick {
+    /// Total duration, s.
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.samples.last().map_or(0.0, |s| s.t)
+    }
+
+    /// Number of samples where the leg IK had to clamp a joint.
+    #[must_use]
+    pub fn clamped_samples(&self) -> usize {
+        self.samples.iter().filter(|s| s.ik_clamped).count()
+    }
+
+    /// The first and last time at which the IK clamped, if it did.
+    #[must_use]
+    pub fn clamped_span(&self) -> Option<(f64, f64)> {
+        let mut clamped = self.samples.iter().filter(|s| s.ik_clamped);
+        let first = clamped.next()?.t;
+        Some((first, clamped.last().map_or(first, |s| s.t)))
+    }
+
+    /// The sample at or before `t` (clamped to the series).
+    #[must_use]
+    pub fn sample_at(&self, t: f64) -> Option<&RunSample> {
+        let i = self.samples.partition_point(|s| s.t <= t);
+        self.samples.get(i.saturating_sub(1))
+    }
+
+    /// The phase containing `t`.
+    #[must_use]
+    pub fn phase_at(&self, t: f64) -> Option<&Phase> {
+        self.phases
+            .iter()
+            .find(|p| t >= p.start && t < p.end)
+            .or_else(|| self.phases.last().filter(|p| t >= p.end))
+    }
+
+    /// The joint trajectory as CSV: `t` then every joint angle (rad), the COM and both ZMPs (m).
+    #[must_use]
+    pub fn to_csv(&self) -> String {
+        let mut out = format!(
+            "# {}\n# support foot: {}\nt",
+            self.source.label(),
+            self.support
+        );
+        for j in JointId::ALL {
+            out.push(',');
+            out.push_str(j.name());
+        }
+        out.push_str(",com_x,com_y,com_z,zmp_x,zmp_y,zmp_cart_table_x,zmp_cart_table_y\n");
+        for s in &self.samples {
+            out.push_str(&format!("{:.4}", s.t));
+            for v in s.q.0 {
+                out.push_str(&format!(",{v:.6}"));
+            }
+            for v in [
+                s.com.x,
+                s.com.y,
+                s.com.z,
+                s.zmp.x,
+                s.zmp.y,
+                s.zmp_cart_table.x,
+                s.zmp_cart_table.y,
+            ] {
+                out.push_str(&format!(",{v:.6}"));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The joint trajectory as JSON: source, support foot, joint names, and per sample `t`, `q`
+    /// (rad, joint order), `com`, `zmp`, `zmp_cart_table` (m).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        #[derive(Serialize)]
+        struct Row {
+            t: f64,
+            q: [f64; kick_core::robot::JOINT_COUNT],
+            com: [f64; 3],
+            zmp: [f64; 2],
+            zmp_cart_table: [f64; 2],
+        }
+        #[derive(Serialize)]
+        struct File<'a> {
+            source: &'a str,
+            support_foot: Foot,
+            joints: Vec<&'static str>,
+            samples: Vec<Row>,
+        }
+        let file = File {
+            source: self.source.label(),
+            support_foot: self.support,
+            joints: JointId::ALL.iter().map(|j| j.name()).collect(),
+            samples: self
+                .samples
+                .iter()
+                .map(|s| Row {
+                    t: s.t,
+                    q: s.q.0,
+                    com: [s.com.x, s.com.y, s.com.z],
+                    zmp: [s.zmp.x, s.zmp.y],
+                    zmp_cart_table: [s.zmp_cart_table.x, s.zmp_cart_table.y],
+                })
+                .collect(),
+        };
+        serde_json::to_string_pretty(&file).unwrap_or_else(|_| "{}".to_owned())
+    }
+}
+
+/// Errors of making the time series.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RunError {
+    /// The robot cannot take the stand or lean posture.
+    #[error("robot posture: {0}")]
+    Posture(#[from] PostureError),
+}
+
+/// The robot and the postures every run starts from, computed once.
+#[derive(Clone, Debug)]
+pub struct RobotSetup {
+    /// The robot model.
+    pub model: RobotModel,
+    /// The stand posture (default [`StandParams`]).
+    pub stand: Stance,
+    /// The lean over the left foot (index 0) and over the right foot (index 1).
+    pub lean: [Stance; 2],
+}
+
+impl RobotSetup {
+    /// The NAO V6 with the engine's default stand and leans.
+    ///
+    /// # Errors
+    /// [`RunError::Posture`] if a posture cannot be taken.
+    pub fn nao_v6() -> Result<Self, RunError> {
+        let model = RobotModel::nao_v6();
+        let stand = stand_posture(&model, &StandParams::default())?;
+        let lean = [
+            lean_posture(&model, &stand, Foot::Left, &lean_target(Foot::Left))?,
+            lean_posture(&model, &stand, Foot::Right, &lean_target(Foot::Right))?,
+        ];
+        Ok(Self { model, stand, lean })
+    }
+
+    /// The lean over `support`.
+    #[must_use]
+    pub fn lean_over(&self, support: Foot) -> &Stance {
+        match support {
+            Foot::Left => &self.lean[0],
+            Foot::Right => &self.lean[1],
+        }
+    }
+}
+
+/// What [`simulate`] should produce.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct RunRequest {
+    /// The controller to simulate.
+    pub controller: Controller,
+    /// Also simulate the other controller, for an overlay.
+    pub overlay: bool,
+}
+
+/// The series for a plan: the first entry is the one the animation shows, further entries are
+/// overlays. Today: the kinematic preview only (the request's controller is not used until the
+/// engine's simulation exists).
+///
+/// # Errors
+/// [`RunError`] if the robot cannot take the postures of the run.
+pub fn simulate(
+    setup: &RobotSetup,
+    plan: &KickPlan,
+    request: &RunRequest,
+) -> Result<Vec<SimulatedKick>, RunError> {
+    let _ = request;
+    Ok(vec![kinematic_preview(setup, plan)])
+}
+
+/// Quintic smoothstep 10s³ − 15s⁴ + 6s⁵ on [0, 1] (zero velocity and acceleration at both ends).
+fn smoothstep(s: f64) -> f64 {
+    let s = s.clamp(0.0, 1.0);
+    s * s * s * (10.0 + s * (-15.0 + 6.0 * s))
+}
+
+/// Derivative of [`smoothstep`] with respect to s.
+fn smoothstep_rate(s: f64) -> f64 {
+    if (0.0..=1.0).contains(&s) {
+        30.0 * s * s * (1.0 - s) * (1.0 - s)
+    } else {
+        0.0
+    }
+}
+
+/// The kinematic preview of `plan` (module documentation): rest, shift to the lean, the kick-foot
+/// spline, lowering r5 → r0, shift back, rest; every [`PREVIEW_DT`].
+#[must_use]
+pub fn kinematic_preview(setup: &RobotSetup, plan: &KickPlan) -> SimulatedKick {
+    let model = &setup.model;
+    let support = plan.request.kick_foot.other();
+    let stand_torso = setup.stand.support_from_torso(support);
+    let lean_torso = setup.lean_over(support).support_from_torso(support);
+    let r0 = plan.reference_points[0];
+    let r5 = plan.reference_points[5];
+    let kick_t = plan.duration();
+
+    let mut t0 = 0.0;
+    let mut phases = Vec::with_capacity(6);
+    for (name, length) in [
+        ("stand", PREVIEW_REST),
+        ("shift weight onto the support foot", PREVIEW_SHIFT),
+        ("kick-foot trajectory", kick_t),
+        ("lower the kick foot", PREVIEW_LOWER),
+        ("shift weight back", PREVIEW_SHIFT),
+        ("stand", PREVIEW_REST),
+    ] {
+        phases.push(Phase {
+            name,
+            start: t0,
+            end: t0 + length,
+        });
+        t0 += length;
+    }
+    let total = t0;
+    let kick_start = phases[2].start;
+
+    // Truncation intended: a small positive count.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let steps = (total / PREVIEW_DT).round().max(1.0) as usize;
+    let mut samples = Vec::with_capacity(steps + 1);
+    let mut data = KinematicsData::new();
+    for k in 0..=steps {
+        let t = (k as f64 * PREVIEW_DT).min(total);
+        // Torso shift fraction and kick-foot sole origin (+ speed) at t.
+        let (shift, kick_sole, foot_speed) = if t < phases[1].start {
+            (0.0, r0, 0.0)
+        } else if t < phases[2].start {
+            let s = (t - phases[1].start) / PREVIEW_SHIFT;
+            (smoothstep(s), r0, 0.0)
+        } else if t < phases[3].start {
+            let p = plan.evaluate(t - kick_start);
+            (1.0, p.position, p.velocity.norm())
+        } else if t < phases[4].start {
+            let s = (t - phases[3].start) / PREVIEW_LOWER;
+            let p = r5 + (r0 - r5) * smoothstep(s);
+            let v = (r0 - r5).norm() * smoothstep_rate(s) / PREVIEW_LOWER;
+            (1.0, p, v)
+        } else {
+            let s = (t - phases[4].start) / PREVIEW_SHIFT;
+            (1.0 - smoothstep(s), r0, 0.0)
+        };
+        let translation = stand_torso.translation.vector
+            + (lean_torso.translation.vector - stand_torso.translation.vector) * shift;
+        let support_from_torso =
+            Pose::from_parts(Translation3::from(translation), lean_torso.rotation);
+        let support_from_kick_sole = Pose::from_parts(
+            Translation3::from(kick_sole),
+            nalgebra::Rotation3::identity(),
+        );
+        let mut q = setup.stand.q;
+        let mut ik_clamped = false;
+        match stance_ik(
+            model,
+            support,
+            &support_from_torso,
+            &support_from_kick_sole,
+            IkMode::Clamp,
+        ) {
+            Ok(solution) => {
+                ik_clamped = solution.clamped();
+                solution.write(&mut q);
+            }
+            // Clamp mode fails only for non-finite targets, which a valid plan does not produce;
+            // keep the previous legs then.
+            Err(_) => {
+                ik_clamped = true;
+                if let Some(prev) = samples.last() {
+                    let prev: &RunSample = prev;
+                    q = prev.q;
+                }
+            }
+        }
+        forward_kinematics(model, &q, &mut data);
+        let com = data.com_in_support(model, support);
+        samples.push(RunSample {
+            t,
+            q,
+            com,
+            zmp: com.xy(),
+            zmp_cart_table: com.xy(),
+            zmp_est: None,
+            zmp_ref: None,
+            kick_sole,
+            foot_speed,
+            ik_clamped,
+        });
+    }
+    cart_table_zmp(&mut samples);
+    SimulatedKick {
+        source: RunSource::KinematicPreview,
+        support,
+        samples,
+        phases,
+        kick_start,
+    }
+}
+
+/// Fills `zmp_cart_table` = c_xy − (c_z/g)·c̈_xy with c̈ by central second differences of the COM
+/// (one-sided at the ends, where the preview is at rest).
+fn cart_table_zmp(samples: &mut [RunSample]) {
+    let n = samples.len();
+    if n < 3 {
+        return;
+    }
+    let coms: Vec<Vector3<f64>> = samples.iter().map(|s| s.com).collect();
+    for i in 0..n {
+        let j = i.clamp(1, n - 2);
+        let h0 = samples[j].t - samples[j - 1].t;
+        let h1 = samples[j + 1].t - samples[j].t;
+        if !(h0 > 0.0 && h1 > 0.0) {
+            continue;
+        }
+        // Non-uniform second difference (the last step may be shorter).
+        let acc = 2.0 * ((coms[j + 1] - coms[j]) / h1 - (coms[j] - coms[j - 1]) / h0) / (h0 + h1);
+        let c = coms[i];
+        samples[i].zmp_cart_table = c.xy() - acc.xy() * (c.z / GRAVITY);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kick_core::{KickRequest, PlannerParams, plan};
+
+    fn preview(request: &KickRequest) -> SimulatedKick {
+        let setup = RobotSetup::nao_v6().unwrap();
+        let plan = plan(request, &PlannerParams::default()).unwrap();
+        kinematic_preview(&setup, &plan)
+    }
+
+    #[test]
+    fn preview_follows_the_plan_and_leans_over_the_support_foot() {
+        let request = KickRequest::default();
+        let run = preview(&request);
+        let setup = RobotSetup::nao_v6().unwrap();
+        let plan = plan(&request, &PlannerParams::default()).unwrap();
+        assert_eq!(run.source, RunSource::KinematicPreview);
+        assert_eq!(run.support, Foot::Left);
+        // The default strike-out asks for more ankle pitch than the NAO has with a flat foot
+        // (about −83° against the −68° limit), so the IK clamps there and only there.
+        let (first, last) = run.clamped_span().unwrap();
+        let strike_out = plan.spline.breakpoints()[1] + run.kick_start;
+        assert!(first > run.kick_start && first < strike_out, "{first}");
+        assert!(
+            last < plan.spline.breakpoints()[2] + run.kick_start,
+            "{last}"
+        );
+        // At rest the static and the cart-table ZMP agree with the stand COM.
+        let first = &run.samples[0];
+        assert!((first.zmp - first.zmp_cart_table).norm() < 1e-9);
+        // During the kick the COM stays at the lean target over the support foot, and FK of the
+        // solved legs puts the kick sole on the spline.
+        let mut data = KinematicsData::new();
+        let target = lean_target(Foot::Left);
+        let kick = |s: &&RunSample| s.t > run.kick_start && s.t < run.kick_start + plan.duration();
+        assert!(
+            run.samples
+                .iter()
+                .filter(kick)
+                .filter(|s| !s.ik_clamped)
+                .count()
+                > 70
+        );
+        for s in run.samples.iter().filter(kick).filter(|s| !s.ik_clamped) {
+            forward_kinematics(&setup.model, &s.q, &mut data);
+            let sole = data.support_from_torso(&setup.model, Foot::Left)
+                * data.torso_from_sole(&setup.model, Foot::Right);
+            let expected = plan.evaluate(s.t - run.kick_start).position;
+            assert!(
+                (sole.translation.vector - expected).norm() < 1e-9,
+                "t = {}",
+                s.t
+            );
+            assert!((s.kick_sole - expected).norm() < 1e-12);
+            // The swinging leg moves the COM a little, the torso is held.
+            assert!((s.com.xy() - target).norm() < 0.03, "{}", s.com);
+        }
+        // The motion starts and ends in the stand: zero cart-table correction there.
+        let last = run.samples.last().unwrap();
+        assert!((last.zmp - last.zmp_cart_table).norm() < 1e-6);
+        assert!((run.duration() - run.phases.last().unwrap().end).abs() < 1e-9);
+    }
+
+    #[test]
+    fn cart_table_zmp_is_exact_for_a_parabola() {
+        // c_x(t) = t², c_z = 0.25 → c̈_x = 2, p_x = t² − 0.25·2/g.
+        let mut samples: Vec<RunSample> = (0..10)
+            .map(|k| {
+                let t = f64::from(k) * 0.01;
+                RunSample {
+                    t,
+                    q: Joints::ZERO,
+                    com: Vector3::new(t * t, 0.0, 0.25),
+                    zmp: Vector2::zeros(),
+                    zmp_cart_table: Vector2::zeros(),
+                    zmp_est: None,
+                    zmp_ref: None,
+                    kick_sole: Vector3::zeros(),
+                    foot_speed: 0.0,
+                    ik_clamped: false,
+                }
+            })
+            .collect();
+        cart_table_zmp(&mut samples);
+        for s in &samples {
+            let expected = s.t * s.t - 0.25 * 2.0 / GRAVITY;
+            assert!((s.zmp_cart_table.x - expected).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn left_kick_is_the_mirror_image() {
+        let right = preview(&KickRequest::default());
+        let left = preview(&KickRequest::default().mirrored());
+        assert_eq!(left.support, Foot::Right);
+        // The V6 head's COM is 1.46 mm off the mid-plane, so the robot is not exactly symmetric:
+        // the COMs agree to a fraction of a millimetre, the kick feet exactly.
+        assert_eq!(right.samples.len(), left.samples.len());
+        for (a, b) in right.samples.iter().zip(&left.samples) {
+            assert!((a.com.x - b.com.x).abs() < 5e-4 && (a.com.y + b.com.y).abs() < 5e-4);
+            assert!((a.kick_sole.x - b.kick_sole.x).abs() < 1e-12);
+            assert!((a.kick_sole.y + b.kick_sole.y).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn exports_have_a_row_per_sample() {
+        let run = preview(&KickRequest::default());
+        let csv = run.to_csv();
+        let rows = csv.lines().filter(|l| !l.starts_with('#')).count();
+        assert_eq!(rows, run.samples.len() + 1);
+        assert!(csv.contains("LHipYawPitch"));
+        let json: serde_json::Value = serde_json::from_str(&run.to_json()).unwrap();
+        assert_eq!(json["samples"].as_array().unwrap().len(), run.samples.len());
+    }
+}

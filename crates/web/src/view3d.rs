@@ -1,0 +1,429 @@
+//! The 3D view: the robot of the current animation sample, the ball, the planned kick-foot
+//! trajectory, the ZMP and COM ground tracks and the support polygon, on a ground grid; orbit
+//! (drag), pan (right/middle drag or shift-drag) and zoom (scroll). Drawn by [`crate::render3d`]
+//! through an `egui_wgpu` paint callback. The world frame is the support-foot frame.
+
+use crate::render3d::mesh::MeshData;
+use crate::render3d::{Instance, MeshId, Renderer, Scene};
+use crate::robot3d::{LinkKind, link_meshes, mat4, vec3};
+use crate::run::{RunSample, SimulatedKick};
+use eframe::egui_wgpu;
+use egui::{Color32, Rect, Sense, Vec2};
+use glam::{Mat4, Vec3};
+use kick_core::robot::{KinematicsData, RobotModel, forward_kinematics};
+use kick_core::{Foot, KickPlan};
+
+/// An orbiting camera around a target point.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct OrbitCamera {
+    /// Azimuth from +x towards +y, rad.
+    pub yaw: f32,
+    /// Elevation above the ground plane, rad.
+    pub pitch: f32,
+    /// Distance from the target, m.
+    pub distance: f32,
+    /// The point looked at (support-foot frame), m.
+    pub target: [f32; 3],
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        Self {
+            yaw: -0.75,
+            pitch: 0.42,
+            distance: 0.95,
+            target: [0.06, -0.03, 0.16],
+        }
+    }
+}
+
+impl OrbitCamera {
+    /// Vertical field of view, rad.
+    pub const FOV: f32 = 0.75;
+
+    /// Camera position.
+    #[must_use]
+    pub fn eye(&self) -> Vec3 {
+        let dir = Vec3::new(
+            self.pitch.cos() * self.yaw.cos(),
+            self.pitch.cos() * self.yaw.sin(),
+            self.pitch.sin(),
+        );
+        Vec3::from_array(self.target) + dir * self.distance
+    }
+
+    /// Clip from world for an `aspect` (width / height) viewport.
+    #[must_use]
+    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        let view = Mat4::look_at_rh(self.eye(), Vec3::from_array(self.target), Vec3::Z);
+        let proj = Mat4::perspective_rh(Self::FOV, aspect.max(1e-3), 0.01, 20.0);
+        proj * view
+    }
+
+    /// Applies orbit / pan / zoom from the pointer.
+    pub fn handle(&mut self, ui: &egui::Ui, response: &egui::Response) {
+        let delta = response.drag_delta();
+        let pan = response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+            || (response.dragged_by(egui::PointerButton::Primary)
+                && ui.input(|i| i.modifiers.shift));
+        if pan {
+            let right = Vec3::new(-self.yaw.sin(), self.yaw.cos(), 0.0);
+            let forward = Vec3::new(self.yaw.cos(), self.yaw.sin(), 0.0);
+            let up = Vec3::Z * self.pitch.cos() - forward * self.pitch.sin();
+            let scale = self.distance * 0.0025;
+            let target = Vec3::from_array(self.target) + (right * delta.x + up * delta.y) * scale;
+            self.target = target.to_array();
+        } else if response.dragged_by(egui::PointerButton::Primary) {
+            self.yaw -= delta.x * 0.01;
+            self.pitch = (self.pitch + delta.y * 0.01).clamp(-0.2, 1.5);
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                self.distance = (self.distance * (-scroll * 0.002).exp()).clamp(0.15, 5.0);
+            }
+        }
+    }
+}
+
+/// Which overlays the 3D view draws.
+#[allow(clippy::struct_excessive_bools)] // independent toggles
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Overlays {
+    /// The planned kick-foot trajectory and its reference points.
+    pub trajectory: bool,
+    /// ZMP and COM ground tracks and their current points.
+    pub zmp_com: bool,
+    /// The support polygon on the ground.
+    pub support_polygon: bool,
+    /// The ground grid.
+    pub grid: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Self {
+            trajectory: true,
+            zmp_com: true,
+            support_polygon: true,
+            grid: true,
+        }
+    }
+}
+
+/// What one frame of the 3D view shows.
+pub struct SceneInput<'a> {
+    /// The robot.
+    pub model: &'a RobotModel,
+    /// The plan, if the request is feasible.
+    pub plan: Option<&'a KickPlan>,
+    /// The ball centre on the ground and its radius, m (support-foot frame).
+    pub ball: (nalgebra::Vector2<f64>, f64),
+    /// The series being animated.
+    pub run: Option<&'a SimulatedKick>,
+    /// The sample shown.
+    pub sample: Option<&'a RunSample>,
+    /// The support foot.
+    pub support: Foot,
+    /// Support polygon of the support foot (its sole frame = world).
+    pub support_polygon: &'a [nalgebra::Vector2<f64>],
+}
+
+/// The 3D view's GPU handles and camera.
+pub struct View3d {
+    links: Vec<(usize, LinkKind, MeshId)>,
+    ball: MeshId,
+    marker: MeshId,
+    ground: MeshId,
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// Overlay toggles.
+    pub overlays: Overlays,
+    data: KinematicsData,
+}
+
+/// sRGB colour with alpha from a Color32.
+fn rgba(c: Color32) -> [f32; 4] {
+    let [r, g, b, a] = c.to_srgba_unmultiplied();
+    [r, g, b, a].map(|v| f32::from(v) / 255.0)
+}
+
+/// Colours shared with the designer.
+pub mod palette {
+    use egui::Color32;
+    /// The support foot.
+    pub const SUPPORT: Color32 = Color32::from_rgb(70, 160, 110);
+    /// The kick foot.
+    pub const KICK: Color32 = Color32::from_rgb(225, 130, 50);
+    /// The reachable trajectory.
+    pub const TRAJECTORY: Color32 = Color32::from_rgb(60, 120, 230);
+    /// Unreachable parts.
+    pub const UNREACHABLE: Color32 = Color32::from_rgb(220, 40, 40);
+    /// de Boor points and their polygon.
+    pub const DE_BOOR: Color32 = Color32::from_rgb(200, 60, 160);
+    /// The ball.
+    pub const BALL: Color32 = Color32::from_rgb(240, 240, 235);
+    /// The ZMP.
+    pub const ZMP: Color32 = Color32::from_rgb(230, 60, 60);
+    /// The cart-table ZMP.
+    pub const ZMP_CART_TABLE: Color32 = Color32::from_rgb(240, 170, 30);
+    /// The COM.
+    pub const COM: Color32 = Color32::from_rgb(40, 90, 220);
+}
+
+impl View3d {
+    /// Creates the renderer in `render_state`'s callback resources and uploads the robot meshes.
+    #[must_use]
+    pub fn new(render_state: &egui_wgpu::RenderState, model: &RobotModel) -> Self {
+        let device = &render_state.device;
+        let samples = Renderer::supported_samples(&render_state.adapter);
+        let mut renderer = Renderer::new(device, render_state.target_format, samples);
+        let links = link_meshes(model)
+            .into_iter()
+            .map(|l| (l.link, l.kind, renderer.add_mesh(device, &l.mesh)))
+            .collect();
+        let ball = renderer.add_mesh(device, &MeshData::sphere(Vec3::ZERO, 1.0, 24));
+        let marker = renderer.add_mesh(device, &MeshData::sphere(Vec3::ZERO, 1.0, 10));
+        let ground = renderer.add_mesh(
+            device,
+            &MeshData::cuboid(Vec3::new(0.0, 0.0, -0.003), Vec3::new(0.6, 0.6, 0.003)),
+        );
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(renderer);
+        Self {
+            links,
+            ball,
+            marker,
+            ground,
+            camera: OrbitCamera::default(),
+            overlays: Overlays::default(),
+            data: KinematicsData::new(),
+        }
+    }
+
+    /// Builds the scene for `input` at `aspect` (width / height).
+    #[must_use]
+    pub fn scene(&mut self, input: &SceneInput<'_>, aspect: f32, dark: bool) -> Scene {
+        let mut scene = Scene {
+            clip_from_world: self.camera.clip_from_world(aspect),
+            eye: self.camera.eye(),
+            light_dir: Vec3::new(0.4, 0.25, 0.9).normalize(),
+            clear: if dark {
+                [0.10, 0.11, 0.13, 1.0]
+            } else {
+                [0.80, 0.84, 0.88, 1.0]
+            },
+            ..Scene::default()
+        };
+        scene.instances.push(Instance {
+            mesh: self.ground,
+            world_from_mesh: Mat4::IDENTITY,
+            colour: if dark {
+                [0.22, 0.30, 0.22, 1.0]
+            } else {
+                [0.45, 0.62, 0.42, 1.0]
+            },
+        });
+        if self.overlays.grid {
+            let c = [1.0, 1.0, 1.0, 0.25];
+            for k in -12i16..=12 {
+                let v = f32::from(k) * 0.05;
+                scene.line(Vec3::new(v, -0.6, 0.0005), Vec3::new(v, 0.6, 0.0005), c);
+                scene.line(Vec3::new(-0.6, v, 0.0005), Vec3::new(0.6, v, 0.0005), c);
+            }
+            // Axes of the support-foot frame.
+            scene.line(Vec3::ZERO, Vec3::X * 0.1, [0.9, 0.2, 0.2, 1.0]);
+            scene.line(Vec3::ZERO, Vec3::Y * 0.1, [0.2, 0.8, 0.2, 1.0]);
+            scene.line(Vec3::ZERO, Vec3::Z * 0.1, [0.2, 0.3, 0.9, 1.0]);
+        }
+        if let Some(sample) = input.sample {
+            forward_kinematics(input.model, &sample.q, &mut self.data);
+            let support_from_torso = self.data.support_from_torso(input.model, input.support);
+            for (link, kind, mesh) in &self.links {
+                let pose = support_from_torso * self.data.torso_from_link[*link];
+                let kick_side = input.support.other();
+                let colour = match kind {
+                    LinkKind::Torso | LinkKind::Head => Color32::from_rgb(235, 235, 238),
+                    LinkKind::LeftFoot | LinkKind::RightFoot => {
+                        let foot = if *kind == LinkKind::LeftFoot {
+                            Foot::Left
+                        } else {
+                            Foot::Right
+                        };
+                        if foot == kick_side {
+                            palette::KICK
+                        } else {
+                            palette::SUPPORT
+                        }
+                    }
+                    LinkKind::LeftLeg | LinkKind::RightLeg => Color32::from_rgb(200, 203, 210),
+                    LinkKind::Other => Color32::from_rgb(150, 155, 165),
+                };
+                scene.instances.push(Instance {
+                    mesh: *mesh,
+                    world_from_mesh: mat4(&pose),
+                    colour: rgba(colour),
+                });
+            }
+        }
+        // The ball.
+        let (ball, radius) = input.ball;
+        #[allow(clippy::cast_possible_truncation)]
+        let r = radius as f32;
+        scene.instances.push(Instance {
+            mesh: self.ball,
+            world_from_mesh: Mat4::from_scale_rotation_translation(
+                Vec3::splat(r),
+                glam::Quat::IDENTITY,
+                vec3(&nalgebra::Vector3::new(ball.x, ball.y, radius)),
+            ),
+            colour: rgba(palette::BALL),
+        });
+        if self.overlays.support_polygon && input.support_polygon.len() >= 3 {
+            let p: Vec<Vec3> = input
+                .support_polygon
+                .iter()
+                .map(|v| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.001)))
+                .collect();
+            let fill = rgba(palette::SUPPORT.gamma_multiply(0.5));
+            for k in 1..p.len() - 1 {
+                scene.triangle(p[0], p[k], p[k + 1], fill);
+            }
+            let mut closed = p.clone();
+            closed.push(p[0]);
+            scene.polyline(&closed, rgba(palette::SUPPORT));
+        }
+        if self.overlays.trajectory
+            && let Some(plan) = input.plan
+        {
+            self.trajectory(&mut scene, plan);
+        }
+        if self.overlays.zmp_com
+            && let Some(run) = input.run
+        {
+            let at = |f: &dyn Fn(&RunSample) -> Vec3| run.samples.iter().map(f).collect::<Vec<_>>();
+            let lift = |v: nalgebra::Vector2<f64>| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.002));
+            scene.polyline(&at(&|s| lift(s.zmp)), rgba(palette::ZMP));
+            scene.polyline(
+                &at(&|s| lift(s.zmp_cart_table)),
+                rgba(palette::ZMP_CART_TABLE),
+            );
+            scene.polyline(
+                &at(&|s| vec3(&s.com)),
+                rgba(palette::COM.gamma_multiply(0.7)),
+            );
+            if let Some(s) = input.sample {
+                self.marker_at(&mut scene, lift(s.zmp), 0.007, palette::ZMP);
+                self.marker_at(
+                    &mut scene,
+                    lift(s.zmp_cart_table),
+                    0.006,
+                    palette::ZMP_CART_TABLE,
+                );
+                let com = vec3(&s.com);
+                self.marker_at(&mut scene, com, 0.009, palette::COM);
+                let foot_of_com = Vec3::new(com.x, com.y, 0.002);
+                scene.line(com, foot_of_com, rgba(palette::COM));
+                self.marker_at(&mut scene, foot_of_com, 0.005, palette::COM);
+            }
+        }
+        scene
+    }
+
+    fn marker_at(&self, scene: &mut Scene, at: Vec3, radius: f32, colour: Color32) {
+        scene.instances.push(Instance {
+            mesh: self.marker,
+            world_from_mesh: Mat4::from_scale_rotation_translation(
+                Vec3::splat(radius),
+                glam::Quat::IDENTITY,
+                at,
+            ),
+            colour: rgba(colour),
+        });
+    }
+
+    fn trajectory(&self, scene: &mut Scene, plan: &KickPlan) {
+        let unreachable = plan.unreachable_intervals();
+        let n = 200u16;
+        let total = plan.duration();
+        let mut prev: Option<Vec3> = None;
+        for k in 0..=n {
+            let t = total * f64::from(k) / f64::from(n);
+            let p = vec3(&plan.evaluate(t).position);
+            if let Some(q) = prev {
+                let bad = unreachable.iter().any(|(a, b)| t >= *a && t <= *b);
+                let colour = if bad {
+                    palette::UNREACHABLE
+                } else {
+                    palette::TRAJECTORY
+                };
+                scene.line(q, p, rgba(colour));
+                // Drop line to the ground every 10th sample, to read the height.
+                if k % 10 == 0 {
+                    scene.line(p, Vec3::new(p.x, p.y, 0.0), [0.3, 0.45, 0.9, 0.35]);
+                }
+            }
+            prev = Some(p);
+        }
+        for r in &plan.reference_points {
+            self.marker_at(scene, vec3(r), 0.004, palette::TRAJECTORY);
+        }
+    }
+
+    /// Shows the view in `ui`, filling the available space.
+    pub fn ui(&mut self, ui: &mut egui::Ui, input: &SceneInput<'_>) -> egui::Response {
+        let size = ui.available_size().max(Vec2::new(64.0, 64.0));
+        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        self.camera.handle(ui, &response);
+        let scene = self.scene(input, rect.width() / rect.height(), ui.visuals().dark_mode);
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            SceneCallback { scene, rect },
+        ));
+        response
+    }
+}
+
+/// The paint callback carrying one frame's scene to the renderer.
+struct SceneCallback {
+    scene: Scene,
+    rect: Rect,
+}
+
+impl egui_wgpu::CallbackTrait for SceneCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(renderer) = resources.get_mut::<Renderer>() {
+            let ppp = screen.pixels_per_point;
+            // Pixel sizes of an on-screen rectangle: small positive values.
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let size = [
+                (self.rect.width() * ppp).round().max(1.0) as u32,
+                (self.rect.height() * ppp).round().max(1.0) as u32,
+            ];
+            renderer.prepare(device, queue, encoder, &self.scene, size);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(renderer) = resources.get::<Renderer>() {
+            renderer.paint(render_pass);
+        }
+    }
+}
