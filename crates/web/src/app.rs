@@ -17,6 +17,9 @@ pub const STORAGE_KEY: &str = "kick-studio";
 /// The line logged once the app is running (the browser test waits for it).
 pub const STARTED_MESSAGE: &str = "kick-studio: app started";
 
+/// Height of the notice strip above the designer and the 3D view, points (three lines).
+const NOTICE_HEIGHT: f32 = 54.0;
+
 /// UI settings that persist with the design.
 #[allow(clippy::struct_excessive_bools)] // independent toggles
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -514,7 +517,7 @@ impl KickStudio {
                         ),
                     );
                     row(ui, "lowest sole", format!("{:.1} mm", p.min_height * 1e3));
-                    let d = p.durations.map(|x| format!("{:.3}", x)).join(", ");
+                    let d = p.durations.map(|x| format!("{x:.3}")).join(", ");
                     row(ui, "Δ0 … Δ4", format!("{d} s"));
                 });
             }
@@ -529,14 +532,14 @@ impl KickStudio {
         let orange = Color32::from_rgb(220, 130, 20);
         match &self.outcome.plan {
             Err(e) => {
-                ui.colored_label(red, format!("⚠ Infeasible request: {e}"));
+                ui.colored_label(red, format!("Infeasible request: {e}"));
             }
             Ok(p) => {
                 if p.speed_reduced {
                     ui.colored_label(
                         orange,
                         format!(
-                            "⚠ Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
+                            "Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
                             p.requested_speed, p.speed
                         ),
                     );
@@ -545,7 +548,7 @@ impl KickStudio {
                     ui.colored_label(
                         orange,
                         format!(
-                            "⚠ The foot touches the ball at t = {:.3} s, before the contact segment r2 → r3: the kick will not go where it was planned to.",
+                            "Early contact: the foot touches the ball at t = {:.3} s, before the contact segment r2 → r3: the kick will not go where it was planned to.",
                             p.contact_time
                         ),
                     );
@@ -553,7 +556,7 @@ impl KickStudio {
             }
         }
         if let Err(e) = &self.outcome.runs {
-            ui.colored_label(red, format!("⚠ No motion series: {e}"));
+            ui.colored_label(red, format!("No motion series: {e}"));
         }
         if let Some(run) = self.outcome.runs().first()
             && let Some((first, last)) = run.clamped_span()
@@ -561,7 +564,7 @@ impl KickStudio {
             ui.colored_label(
                 orange,
                 format!(
-                    "⚠ Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s; there the kick foot is not flat on the planned trajectory.",
+                    "Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s; there the kick foot is not flat on the planned trajectory.",
                     run.clamped_samples()
                 ),
             );
@@ -577,7 +580,7 @@ impl KickStudio {
                     },
                     &n.text,
                 );
-                dismiss = ui.small_button("✖").on_hover_text("dismiss").clicked();
+                dismiss = ui.small_button("dismiss").clicked();
             });
         }
         if dismiss {
@@ -589,9 +592,9 @@ impl KickStudio {
         let duration = self.duration();
         ui.horizontal(|ui| {
             let label = if self.animation.playing {
-                "⏸ Pause"
+                "Pause"
             } else {
-                "▶ Play"
+                "Play"
             };
             if ui.button(label).clicked() {
                 self.animation.playing = !self.animation.playing;
@@ -606,7 +609,7 @@ impl KickStudio {
             if ui.add(slider).dragged() {
                 self.animation.playing = false;
             }
-            egui::ComboBox::from_id_salt("speed")
+            egui::ComboBox::from_label("playback")
                 .selected_text(format!("{}×", self.ui.playback_speed))
                 .width(60.0)
                 .show_ui(ui, |ui| {
@@ -673,7 +676,17 @@ impl KickStudio {
     }
 
     fn central(&mut self, ui: &mut egui::Ui) {
-        self.notices(ui);
+        // Notices live in a strip of fixed height, so that the views below do not move when one
+        // appears or disappears (for instance in the middle of a drag).
+        let strip = egui::vec2(ui.available_width(), NOTICE_HEIGHT);
+        let (strip, _) = ui.allocate_exact_size(strip, egui::Sense::hover());
+        ui.scope_builder(egui::UiBuilder::new().max_rect(strip), |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("notices")
+                .max_height(NOTICE_HEIGHT)
+                .auto_shrink([false, false])
+                .show(ui, |ui| self.notices(ui));
+        });
         let sample = self
             .outcome
             .runs()
@@ -763,7 +776,7 @@ impl KickStudio {
         }
         let dropped = ctx.input(|i| i.raw.dropped_files.first().cloned());
         if let Some(file) = dropped {
-            platform::read_dropped(file, &self.pending_open);
+            platform::read_dropped(&file, &self.pending_open);
         }
     }
 
@@ -811,7 +824,20 @@ impl KickStudio {
         }
         self.ui.designer_view = self.designer.view;
         self.stats.end_frame();
-        platform::publish_stats(&self.stats);
+        let ball = self
+            .designer
+            .transform()
+            .to_screen(&self.design.request.ball);
+        let handle = self.designer.handle_position(&self.design);
+        let mut values = self.stats.fields().to_vec();
+        values.extend([
+            ("ballX", f64::from(ball.x)),
+            ("ballY", f64::from(ball.y)),
+            ("handleX", f64::from(handle.x)),
+            ("handleY", f64::from(handle.y)),
+            ("designerScale", f64::from(self.designer.view.scale)),
+        ]);
+        platform::publish(&values);
     }
 }
 

@@ -6,6 +6,7 @@
 use kick_core::{Foot, KickRequest, PlanError, PlannerParams};
 use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
 
 /// The `format` tag of an exported design file.
 pub const DESIGN_FORMAT: &str = "kick-studio-design";
@@ -13,7 +14,7 @@ pub const DESIGN_FORMAT: &str = "kick-studio-design";
 pub const DESIGN_VERSION: u32 = 1;
 
 /// A complete kick design: what is kicked and how the planner is tuned.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Design {
     /// The kick request (ball, direction, duration, speed, kick foot), support-foot frame.
@@ -21,15 +22,6 @@ pub struct Design {
     /// Planner parameters (given for a right-foot kick; mirrored by the planner for the left).
     #[serde(default)]
     pub params: PlannerParams,
-}
-
-impl Default for Design {
-    fn default() -> Self {
-        Self {
-            request: KickRequest::default(),
-            params: PlannerParams::default(),
-        }
-    }
 }
 
 /// Why a design file or URL fragment was refused.
@@ -140,12 +132,9 @@ impl Design {
         let defaults = PlannerParams::default();
         for field in PARAM_FIELDS {
             let value = (field.get)(&self.params);
-            if value != (field.get)(&defaults) {
-                out.push_str(&format!(
-                    "&p.{}={}",
-                    field.key,
-                    fmt_num(field.unit.to_ui(value))
-                ));
+            // Exactly the defaults are left out; any other value is written.
+            if value.to_bits() != (field.get)(&defaults).to_bits() {
+                let _ = write!(out, "&p.{}={}", field.key, fmt_num(field.unit.to_ui(value)));
             }
         }
         out
@@ -464,6 +453,7 @@ pub fn start_for(params: &PlannerParams, foot: Foot) -> Vector3<f64> {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // round trips must be exact
 mod tests {
     use super::*;
 

@@ -11,12 +11,14 @@
 use crate::design::{Design, start_for};
 use crate::view3d::palette;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+use kick_core::bspline::KickSpline;
 use kick_core::robot::RobotModel;
-use kick_core::{Foot, KickPlan};
+use kick_core::trajectory::{breakpoints, segment_durations};
+use kick_core::{Foot, KickPlan, PlannerParams};
 use nalgebra::Vector2;
 
 /// Distance of the direction handle from the ball centre, beyond the ball's radius, m.
-pub const HANDLE_DISTANCE: f64 = 0.06;
+pub const HANDLE_DISTANCE: f64 = 0.04;
 /// Pick radius of the ball and handle, screen points.
 const PICK_RADIUS: f32 = 12.0;
 
@@ -32,8 +34,8 @@ pub struct DesignerView {
 impl Default for DesignerView {
     fn default() -> Self {
         Self {
-            scale: 1800.0,
-            centre: [0.05, -0.03],
+            scale: 1200.0,
+            centre: [0.08, -0.04],
         }
     }
 }
@@ -150,6 +152,9 @@ impl Designer {
     ) -> egui::Response {
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        response.widget_info(|| {
+            egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer top view")
+        });
         self.rect = rect;
         self.handle_input(ui, &response, design);
         let t = self.transform();
@@ -181,7 +186,7 @@ impl Designer {
         painter.circle(
             ball,
             radius,
-            palette::BALL.gamma_multiply(if dark { 0.35 } else { 0.9 }),
+            palette::BALL.gamma_multiply(if dark { 0.18 } else { 0.5 }),
             Stroke::new(
                 if self.drag == DragTarget::Ball {
                     3.0
@@ -220,7 +225,7 @@ impl Designer {
             rect.left_bottom() + Vec2::new(6.0, -6.0),
             Align2::LEFT_BOTTOM,
             format!(
-                "top view, support-foot frame · ball ({:.1}, {:.1}) mm · direction {:.1}° · drag ball / yellow handle, drag to pan, scroll to zoom",
+                "support-foot frame · ball ({:.1}, {:.1}) mm · direction {:.1}° · drag the ball or the yellow handle; drag elsewhere to pan, scroll to zoom",
                 r.ball.x * 1e3,
                 r.ball.y * 1e3,
                 r.direction.to_degrees()
@@ -330,7 +335,7 @@ impl Designer {
                 s,
                 Stroke::new(1.0, if major { coarse } else { fine }),
             );
-            if major {
+            if major && s > rect.top() + 24.0 {
                 painter.text(
                     Pos2::new(rect.left() + 3.0, s - 1.0),
                     Align2::LEFT_BOTTOM,
@@ -350,7 +355,7 @@ impl Designer {
                 rect.y_range(),
                 Stroke::new(1.0, if major { coarse } else { fine }),
             );
-            if major {
+            if major && s > rect.left() + 60.0 {
                 painter.text(
                     Pos2::new(s + 2.0, rect.top() + 2.0),
                     Align2::LEFT_TOP,
@@ -360,6 +365,55 @@ impl Designer {
                 );
             }
         }
+    }
+}
+
+/// The curve the planner rejected when it lowered the speed (paper Fig. 2, left): the spline through
+/// the same reference points with the durations of the requested speed, or `None` if the speed was
+/// not reduced. Built from the engine's own construction steps (`segment_durations`,
+/// `breakpoints`, `KickSpline::interpolate`).
+#[must_use]
+pub fn requested_speed_curve(plan: &KickPlan, params: &PlannerParams) -> Option<KickSpline> {
+    if !plan.speed_reduced {
+        return None;
+    }
+    let durations = segment_durations(
+        &plan.reference_points,
+        plan.request.duration,
+        plan.requested_speed,
+        params,
+    )
+    .ok()?;
+    let u = breakpoints(&durations, plan.request.duration);
+    KickSpline::interpolate(&u, &plan.reference_points).ok()
+}
+
+/// Draws a spline's ground projection, red where the sole origin is out of the reach sphere.
+fn draw_reach_coloured(
+    painter: &egui::Painter,
+    t: &Transform,
+    spline: &KickSpline,
+    plan: &KickPlan,
+    width: f32,
+    fade: f32,
+) {
+    let n = 300u16;
+    let total = spline.end();
+    let mut prev: Option<Pos2> = None;
+    for k in 0..=n {
+        let time = total * f64::from(k) / f64::from(n);
+        let position = spline.evaluate_fast(time).position;
+        let p = t.to_screen(&position.xy());
+        let bad = (position - plan.reach_centre).norm() > plan.reach_radius + 1e-12;
+        if let Some(q) = prev {
+            let colour = if bad {
+                palette::UNREACHABLE
+            } else {
+                palette::TRAJECTORY
+            };
+            painter.line_segment([q, p], Stroke::new(width, colour.gamma_multiply(fade)));
+        }
+        prev = Some(p);
     }
 }
 
@@ -455,10 +509,16 @@ fn draw(
         circle_points(t, &plan.circle_centre, plan.circle_radius),
         Stroke::new(1.0, grey),
     );
-    let label_at = plan.circle_centre + Vector2::new(plan.circle_radius, 0.0);
+    // Label the circle on its outer side (away from the support foot).
+    let side = -kick.other().lateral_sign();
+    let label_at = plan.circle_centre + Vector2::new(-0.5, 0.866 * side) * plan.circle_radius;
     painter.text(
         t.to_screen(&label_at),
-        Align2::CENTER_BOTTOM,
+        if side > 0.0 {
+            Align2::RIGHT_CENTER
+        } else {
+            Align2::LEFT_CENTER
+        },
         "strike-out circle",
         font.clone(),
         grey,
@@ -552,25 +612,20 @@ fn draw(
         }
     }
 
-    // The spline, red where the ankle would be out of reach.
-    let unreachable = plan.unreachable_intervals();
-    let n = 300u16;
-    let total = plan.duration();
-    let mut prev: Option<(Pos2, bool)> = None;
-    for k in 0..=n {
-        let time = total * f64::from(k) / f64::from(n);
-        let p = t.to_screen(&plan.evaluate(time).position.xy());
-        let bad = unreachable.iter().any(|(a, b)| time >= *a && time <= *b);
-        if let Some((q, _)) = prev {
-            let colour = if bad {
-                palette::UNREACHABLE
-            } else {
-                palette::TRAJECTORY
-            };
-            painter.line_segment([q, p], Stroke::new(2.5, colour));
-        }
-        prev = Some((p, bad));
+    // At a reduced speed, the rejected curve of the requested speed, faint (Fig. 2, left).
+    if let Some(rejected) = requested_speed_curve(plan, &design.params) {
+        draw_reach_coloured(painter, t, &rejected, plan, 1.5, 0.45);
+        let end = rejected.evaluate_fast(rejected.end() * 0.3).position.xy();
+        painter.text(
+            t.to_screen(&end),
+            Align2::LEFT_BOTTOM,
+            format!(" at {:.2} m/s (rejected)", plan.requested_speed),
+            font.clone(),
+            palette::UNREACHABLE.gamma_multiply(0.8),
+        );
     }
+    // The spline, red where the ankle would be out of reach.
+    draw_reach_coloured(painter, t, &plan.spline, plan, 2.5, 1.0);
 
     // The six reference points.
     for (i, r) in plan.reference_points.iter().enumerate() {
@@ -588,5 +643,56 @@ fn draw(
             font.clone(),
             palette::TRAJECTORY,
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kick_core::{KickRequest, plan};
+
+    #[test]
+    fn the_rejected_curve_leaves_the_reach_and_the_plan_does_not() {
+        let request = KickRequest {
+            direction: 30f64.to_radians(),
+            duration: 1.2,
+            speed: 2.5,
+            ..KickRequest::default()
+        };
+        let params = PlannerParams::default();
+        let plan = plan(&request, &params).unwrap();
+        assert!(plan.speed_reduced);
+        let rejected = requested_speed_curve(&plan, &params).unwrap();
+        let outside = |s: &KickSpline| {
+            (0..=400).any(|k| {
+                let p = s.evaluate_fast(s.end() * f64::from(k) / 400.0).position;
+                (p - plan.reach_centre).norm() > plan.reach_radius + 1e-9
+            })
+        };
+        assert!(outside(&rejected));
+        assert!(!outside(&plan.spline));
+        for (a, b) in rejected.breakpoints().iter().zip(plan.spline.breakpoints()) {
+            assert!(a.is_finite() && b.is_finite());
+        }
+        assert!(
+            requested_speed_curve(
+                &kick_core::plan(&KickRequest::default(), &params).unwrap(),
+                &params
+            )
+            .is_none()
+        );
+    }
+
+    #[test]
+    fn transform_round_trips() {
+        let designer = Designer::default();
+        let t = designer.transform();
+        let p = Vector2::new(0.123, -0.045);
+        assert!((t.to_world(t.to_screen(&p)) - p).norm() < 1e-6);
+        // x forward is up, y left is left.
+        let up = t.to_screen(&Vector2::new(0.1, 0.0));
+        let origin = t.to_screen(&Vector2::zeros());
+        let left = t.to_screen(&Vector2::new(0.0, 0.1));
+        assert!(up.y < origin.y && left.x < origin.x);
     }
 }

@@ -82,16 +82,17 @@ fn utf8(name: &str, bytes: Result<Vec<u8>, String>) -> OpenedFile {
 
 /// Reads a dropped file; the result arrives in `pending`.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn read_dropped(file: Dropped, pending: &PendingOpen) {
-    let name = dropped_name(&file);
+pub fn read_dropped(file: &Dropped, pending: &PendingOpen) {
+    let name = dropped_name(file);
     pending.put(utf8(&name, file.bytes()));
 }
 
 /// Reads a dropped file; the result arrives in `pending`.
 #[cfg(target_arch = "wasm32")]
-pub fn read_dropped(file: Dropped, pending: &PendingOpen) {
-    let name = dropped_name(&file);
+pub fn read_dropped(file: &Dropped, pending: &PendingOpen) {
+    let name = dropped_name(file);
     let slot = pending.clone();
+    let file = file.clone();
     wasm_bindgen_futures::spawn_local(async move {
         let bytes = file.bytes_async().await;
         slot.put(utf8(&name, bytes));
@@ -109,9 +110,10 @@ pub fn initial_fragment() -> Option<String> {
 #[cfg(not(target_arch = "wasm32"))]
 pub fn set_fragment(_fragment: &str) {}
 
-/// Publishes per-frame statistics for the browser test (web only).
+/// Publishes named numbers (frame statistics, screen positions) as `window.__kickStudio` for the
+/// browser test (web only).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn publish_stats(_stats: &crate::stats::FrameStats) {}
+pub fn publish(_values: &[(&str, f64)]) {}
 
 #[cfg(target_arch = "wasm32")]
 mod web {
@@ -208,18 +210,18 @@ mod web {
     }
 
     /// See the native version.
-    pub fn publish_stats(stats: &crate::stats::FrameStats) {
+    pub fn publish(values: &[(&str, f64)]) {
         let Some(window) = web_sys::window() else {
             return;
         };
         let object = js_sys::Object::new();
-        for (key, value) in stats.fields() {
+        for (key, value) in values {
             let _ =
-                js_sys::Reflect::set(&object, &JsValue::from_str(key), &JsValue::from_f64(value));
+                js_sys::Reflect::set(&object, &JsValue::from_str(key), &JsValue::from_f64(*value));
         }
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__kickStudio"), &object);
     }
 }
 
 #[cfg(target_arch = "wasm32")]
-pub use web::{initial_fragment, open_text, publish_stats, save_text, set_fragment};
+pub use web::{initial_fragment, open_text, publish, save_text, set_fragment};

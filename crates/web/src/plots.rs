@@ -5,7 +5,7 @@
 use crate::run::{RunSample, SimulatedKick};
 use crate::view3d::palette;
 use egui::Color32;
-use egui_plot::{Axis, Legend, Line, LineStyle, Plot, PlotPoints, Span, VLine};
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Polygon, VLine};
 use kick_core::robot::JointId;
 use nalgebra::Vector2;
 
@@ -142,10 +142,13 @@ pub fn plots_ui(
                         })
                         .show(col, |p| {
                             if let Some((lo, hi)) = extent(input.support_polygon, axis) {
-                                p.span(
-                                    Span::new("support polygon", lo * 1e3..=hi * 1e3)
-                                        .axis(Axis::Y)
-                                        .fill(palette::SUPPORT.gamma_multiply(0.2)),
+                                let (lo, hi) = (lo * 1e3, hi * 1e3);
+                                let band =
+                                    vec![[0.0, lo], [duration, lo], [duration, hi], [0.0, hi]];
+                                p.polygon(
+                                    Polygon::new("support polygon", PlotPoints::new(band))
+                                        .fill_color(palette::SUPPORT.gamma_multiply(0.25))
+                                        .stroke(egui::Stroke::new(1.0, palette::SUPPORT)),
                                 );
                             }
                             for (k, run) in input.runs.iter().enumerate() {

@@ -25,6 +25,7 @@ use kick_core::robot::{
 use kick_core::{Foot, KickPlan};
 use nalgebra::{Translation3, Vector2, Vector3};
 use serde::Serialize;
+use std::fmt::Write as _;
 
 /// Gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -159,7 +160,7 @@ impl SimulatedKick {
     pub fn clamped_span(&self) -> Option<(f64, f64)> {
         let mut clamped = self.samples.iter().filter(|s| s.ik_clamped);
         let first = clamped.next()?.t;
-        Some((first, clamped.last().map_or(first, |s| s.t)))
+        Some((first, clamped.next_back().map_or(first, |s| s.t)))
     }
 
     /// The sample at or before `t` (clamped to the series).
@@ -192,9 +193,9 @@ impl SimulatedKick {
         }
         out.push_str(",com_x,com_y,com_z,zmp_x,zmp_y,zmp_cart_table_x,zmp_cart_table_y\n");
         for s in &self.samples {
-            out.push_str(&format!("{:.4}", s.t));
+            let _ = write!(out, "{:.4}", s.t);
             for v in s.q.0 {
-                out.push_str(&format!(",{v:.6}"));
+                let _ = write!(out, ",{v:.6}");
             }
             for v in [
                 s.com.x,
@@ -205,7 +206,7 @@ impl SimulatedKick {
                 s.zmp_cart_table.x,
                 s.zmp_cart_table.y,
             ] {
-                out.push_str(&format!(",{v:.6}"));
+                let _ = write!(out, ",{v:.6}");
             }
             out.push('\n');
         }
@@ -400,28 +401,25 @@ pub fn kinematic_preview(setup: &RobotSetup, plan: &KickPlan) -> SimulatedKick {
             nalgebra::Rotation3::identity(),
         );
         let mut q = setup.stand.q;
-        let mut ik_clamped = false;
-        match stance_ik(
+        let solution = stance_ik(
             model,
             support,
             &support_from_torso,
             &support_from_kick_sole,
             IkMode::Clamp,
-        ) {
-            Ok(solution) => {
-                ik_clamped = solution.clamped();
-                solution.write(&mut q);
+        );
+        // Clamp mode fails only for non-finite targets, which a valid plan does not produce;
+        // keep the previous legs then.
+        let ik_clamped = if let Ok(solution) = solution {
+            solution.write(&mut q);
+            solution.clamped()
+        } else {
+            if let Some(prev) = samples.last() {
+                let prev: &RunSample = prev;
+                q = prev.q;
             }
-            // Clamp mode fails only for non-finite targets, which a valid plan does not produce;
-            // keep the previous legs then.
-            Err(_) => {
-                ik_clamped = true;
-                if let Some(prev) = samples.last() {
-                    let prev: &RunSample = prev;
-                    q = prev.q;
-                }
-            }
-        }
+            true
+        };
         forward_kinematics(model, &q, &mut data);
         let com = data.com_in_support(model, support);
         samples.push(RunSample {

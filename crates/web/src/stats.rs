@@ -25,6 +25,9 @@ pub struct FrameStats {
     pub replans: u64,
     /// Interval between the starts of the last two frames, ms (includes GPU and idle time).
     pub interval_ms: f64,
+    /// The last frame that re-planned and re-simulated, ms (CPU, whole frame).
+    pub edit_frame_ms: f64,
+    replanned: bool,
     started: Option<Instant>,
     previous_start: Option<Instant>,
 }
@@ -52,6 +55,10 @@ impl FrameStats {
             };
             self.frame_max_ms = self.frame_max_ms.max(ms);
             self.frames += 1;
+            if self.replanned {
+                self.edit_frame_ms = ms;
+                self.replanned = false;
+            }
         }
     }
 
@@ -60,15 +67,17 @@ impl FrameStats {
         self.plan_ms = plan_ms;
         self.simulate_ms = simulate_ms;
         self.replans += 1;
+        self.replanned = true;
     }
 
     /// The one-line summary shown on screen.
     #[must_use]
     pub fn line(&self) -> String {
         format!(
-            "re-plan {:.3} ms · re-simulate {:.3} ms · frame (CPU) {:.2} ms (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
+            "re-plan {:.3} ms · re-simulate {:.3} ms · frame with re-plan {:.2} ms · frame (CPU) {:.2} ms (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
             self.plan_ms,
             self.simulate_ms,
+            self.edit_frame_ms,
             self.frame_ms,
             self.frame_avg_ms,
             self.frame_max_ms,
@@ -79,8 +88,10 @@ impl FrameStats {
 
     /// Named values, for the browser test.
     #[must_use]
-    pub fn fields(&self) -> [(&'static str, f64); 7] {
+    pub fn fields(&self) -> [(&'static str, f64); 9] {
         [
+            ("editFrameMs", self.edit_frame_ms),
+            ("intervalMs", self.interval_ms),
             ("planMs", self.plan_ms),
             ("simulateMs", self.simulate_ms),
             ("frameMs", self.frame_ms),

@@ -29,10 +29,10 @@ pub struct OrbitCamera {
 impl Default for OrbitCamera {
     fn default() -> Self {
         Self {
-            yaw: -0.75,
-            pitch: 0.42,
-            distance: 0.95,
-            target: [0.06, -0.03, 0.16],
+            yaw: -0.8,
+            pitch: 0.38,
+            distance: 1.05,
+            target: [0.05, -0.03, 0.16],
         }
     }
 }
@@ -378,6 +378,7 @@ impl View3d {
     pub fn ui(&mut self, ui: &mut egui::Ui, input: &SceneInput<'_>) -> egui::Response {
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D view"));
         self.camera.handle(ui, &response);
         let scene = self.scene(input, rect.width() / rect.height(), ui.visuals().dark_mode);
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(

@@ -1,0 +1,264 @@
+//! The app, headless on wgpu (egui_kittest): start-up, designer drags, plot selection, refused
+//! edits and imports, and snapshots of the main views (`UPDATE_SNAPSHOTS=1` rewrites them).
+#![allow(clippy::float_cmp)] // values passed through unchanged must compare exactly
+
+mod support;
+
+use egui_kittest::kittest::Queryable as _;
+use kick_core::Foot;
+use kick_studio::design::Design;
+use kick_studio::plots::PlotKind;
+use kick_studio::run::RunSource;
+use nalgebra::Vector2;
+
+#[test]
+fn starts_with_the_default_design_and_a_labelled_preview() {
+    let harness = support::app(0.0);
+    let app = harness.state();
+    assert_eq!(app.design, Design::default());
+    assert!(app.has_3d(), "the wgpu renderer was not set up");
+    let plan = app.outcome.plan().expect("the default kick is feasible");
+    assert!(!plan.speed_reduced);
+    let run = &app.outcome.runs()[0];
+    assert_eq!(run.source, RunSource::KinematicPreview);
+    assert!(run.duration() > plan.duration());
+    // The series are labelled as what they are, in the 3D header and next to the plots.
+    let label = RunSource::KinematicPreview.label();
+    assert_eq!(harness.query_all_by_label(label).count(), 2);
+    harness.get_by_label("Kick request");
+    harness.get_by_label("designer top view");
+    harness.get_by_label("3D view");
+}
+
+#[test]
+fn dragging_the_ball_moves_it_and_replans() {
+    let mut harness = support::app(0.0);
+    let before = harness.state().outcome.plan().copied().expect("feasible");
+    let (from, scale) = {
+        let app = harness.state();
+        let t = app.designer.transform();
+        (
+            t.to_screen(&app.design.request.ball),
+            app.designer.view.scale,
+        )
+    };
+    assert!(
+        harness.state().designer.rect.contains(from),
+        "the ball is off-screen"
+    );
+    // 20 points to the right on screen is 20/scale metres towards −y; 13 up is +x.
+    let to = from + egui::vec2(20.0, -13.0);
+    support::drag(&mut harness, from, to, 5);
+    let app = harness.state();
+    let ball = app.design.request.ball;
+    let expected = before.request.ball + Vector2::new(13.0, -20.0) / f64::from(scale);
+    assert!(
+        (ball - expected).norm() < 2e-4,
+        "ball {ball} expected {expected}"
+    );
+    // The plan followed the ball: new contact origin and reference points, same direction.
+    let after = app.outcome.plan().expect("still feasible");
+    assert_eq!(after.request.ball, ball);
+    let moved = after.ball_contact_origin - before.ball_contact_origin;
+    assert!((moved.xy() - (ball - before.request.ball)).norm() < 1e-9);
+    assert_ne!(after.reference_points[2], before.reference_points[2]);
+    assert_eq!(after.request.direction, before.request.direction);
+    // The URL fragment (web) encodes the new ball in mm.
+    let fragment = app.design.to_fragment();
+    let decoded = Design::from_fragment(&fragment).expect("the fragment reads back");
+    assert!((decoded.request.ball - ball).norm() < 1e-9, "{fragment}");
+}
+
+#[test]
+fn dragging_the_direction_handle_turns_the_kick() {
+    let mut harness = support::app(0.0);
+    let (from, ball) = {
+        let app = harness.state();
+        let t = app.designer.transform();
+        (
+            app.designer.handle_position(&app.design),
+            t.to_screen(&app.design.request.ball),
+        )
+    };
+    assert!(
+        harness.state().designer.rect.contains(from),
+        "the handle is off-screen"
+    );
+    // Move the handle to the upper left of the ball: 45° towards +y (left).
+    let r = from.distance(ball);
+    let to = ball + egui::vec2(-r, -r) / 2f32.sqrt();
+    support::drag(&mut harness, from, to, 6);
+    let app = harness.state();
+    let direction = app.design.request.direction.to_degrees();
+    assert!((direction - 45.0).abs() < 1.0, "{direction}");
+    let plan = app.outcome.plan().expect("a 45° kick is feasible");
+    assert!((plan.direction.y.atan2(plan.direction.x).to_degrees() - direction).abs() < 1e-9);
+}
+
+#[test]
+fn dragging_the_background_pans_the_designer_only() {
+    let mut harness = support::app(0.0);
+    let (design, centre) = (harness.state().design, harness.state().designer.view.centre);
+    let rect = harness.state().designer.rect;
+    let from = rect.left_bottom() + egui::vec2(40.0, -40.0);
+    support::drag(&mut harness, from, from + egui::vec2(30.0, 0.0), 3);
+    let app = harness.state();
+    assert_eq!(app.design, design);
+    assert!(
+        (app.designer.view.centre[1] - centre[1] - 30.0 / f64::from(app.designer.view.scale)).abs()
+            < 1e-6
+    );
+}
+
+#[test]
+fn plot_selection_switches_the_plots() {
+    let mut harness = support::app(1.5);
+    harness.get_by_label(PlotKind::Zmp.heading());
+    for kind in [
+        PlotKind::Com,
+        PlotKind::KickLegJoints,
+        PlotKind::FootSpeed,
+        PlotKind::Zmp,
+    ] {
+        harness.get_by_label(kind.label()).click();
+        harness.run();
+        assert_eq!(harness.state().ui.plot, kind);
+        harness.get_by_label(kind.heading());
+        for other in PlotKind::ALL.iter().filter(|k| **k != kind) {
+            assert!(
+                harness.query_by_label(other.heading()).is_none(),
+                "{other:?} still shown"
+            );
+        }
+    }
+}
+
+#[test]
+fn controller_switch_waits_for_the_simulation() {
+    // The preview has no controller: the switch is there but disabled, and says why.
+    let mut harness = support::app(0.0);
+    let before = harness.state().ui.controller;
+    harness.get_by_label("LQR").click();
+    harness.run();
+    assert_eq!(harness.state().ui.controller, before);
+    assert!(!harness.state().outcome.runs()[0].source.is_simulation());
+}
+
+#[test]
+fn the_kick_foot_switch_mirrors_the_design() {
+    let mut harness = support::app(0.0);
+    harness.get_by_label("left").click();
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.design.request.kick_foot, Foot::Left);
+    assert!(app.design.request.ball.y > 0.0);
+    assert_eq!(app.outcome.runs()[0].support, Foot::Right);
+}
+
+#[test]
+fn invalid_values_are_refused_with_the_reason() {
+    let mut harness = support::app(0.0);
+    let design = harness.state().design;
+    let mut bad = design;
+    bad.params.kick_height = -0.005;
+    harness.state_mut().propose(bad, "kick height");
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.design, design, "the invalid value was applied");
+    let notice = app.notice.as_ref().expect("a notice");
+    assert!(
+        notice.error && notice.text.contains("kick_height"),
+        "{}",
+        notice.text
+    );
+    harness.get_by_label_contains("value refused");
+}
+
+#[test]
+fn infeasible_requests_show_the_engine_error() {
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.duration = 0.3;
+    harness.state_mut().propose(d, "duration");
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.design.request.duration, 0.3);
+    let error = app
+        .outcome
+        .plan
+        .as_ref()
+        .expect_err("T = 0.3 s is too short")
+        .to_string();
+    assert!(error.contains("too short"), "{error}");
+    harness.get_by_label(&format!("Infeasible request: {error}"));
+}
+
+#[test]
+fn speed_reduction_is_reported() {
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.direction = 30f64.to_radians();
+    d.request.duration = 1.2;
+    d.request.speed = 2.5;
+    harness.state_mut().propose(d, "speed");
+    harness.run();
+    let plan = harness
+        .state()
+        .outcome
+        .plan()
+        .copied()
+        .expect("feasible at a lower speed");
+    assert!(plan.speed_reduced && plan.speed < 2.5);
+    harness.get_by_label_contains("Speed reduced from 2.500 to");
+}
+
+#[test]
+fn malformed_imports_are_refused_and_the_design_kept() {
+    let mut harness = support::app(0.0);
+    let design = harness.state().design;
+    harness.state_mut().import(
+        "broken.json",
+        "{\"format\": \"kick-studio-design\", \"version\": 1",
+    );
+    harness.run();
+    assert_eq!(harness.state().design, design);
+    harness.get_by_label_contains("broken.json was refused, the current design is kept");
+
+    let mut other = design;
+    other.request.ball = Vector2::new(0.18, -0.06);
+    harness.state_mut().import("good.json", &other.to_json());
+    harness.run();
+    assert_eq!(harness.state().design, other);
+}
+
+#[test]
+fn snapshot_default_design() {
+    let mut harness = support::app(1.45);
+    harness.snapshot_options("app_default", &support::snapshot_options());
+}
+
+#[test]
+fn snapshot_left_kick_com_plot() {
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.kick_foot = Foot::Left;
+    d.request.ball = Vector2::new(0.16, 0.06);
+    d.request.direction = (-20f64).to_radians();
+    harness.state_mut().propose(d, "test");
+    harness.state_mut().ui.plot = PlotKind::Com;
+    support::pause(&mut harness, 1.6);
+    harness.snapshot_options("app_left_kick_com", &support::snapshot_options());
+}
+
+#[test]
+fn snapshot_reduced_speed_foot_speed_plot() {
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.direction = 30f64.to_radians();
+    d.request.duration = 1.2;
+    d.request.speed = 2.5;
+    harness.state_mut().propose(d, "test");
+    harness.state_mut().ui.plot = PlotKind::FootSpeed;
+    support::pause(&mut harness, 1.3);
+    harness.snapshot_options("app_reduced_speed", &support::snapshot_options());
+}

@@ -1,0 +1,60 @@
+//! Helpers shared by the app tests: a headless wgpu harness around the real app, pointer drags,
+//! and the snapshot options.
+
+use egui::{Event, Modifiers, PointerButton, Pos2, Vec2};
+use egui_kittest::{Harness, SnapshotOptions};
+use kick_studio::KickStudio;
+
+/// The window size of the app tests, points.
+pub const SIZE: Vec2 = Vec2::new(1400.0, 900.0);
+
+/// The app as `KickStudio::new` builds it (wgpu renderer, no storage, no URL), paused at
+/// `time` with the frame-cost line hidden so that frames are deterministic.
+pub fn app(time: f64) -> Harness<'static, KickStudio> {
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .wgpu()
+        .build_eframe(|cc| KickStudio::new(cc));
+    pause(&mut harness, time);
+    harness
+}
+
+/// Stops the animation at `time` and hides the timing line, then lets the UI settle.
+pub fn pause(harness: &mut Harness<'_, KickStudio>, time: f64) {
+    let app = harness.state_mut();
+    app.animation.playing = false;
+    app.animation.time = time;
+    app.ui.show_stats = false;
+    harness.run();
+}
+
+/// Drags with the primary button from `from` to `to` in `steps` moves, one frame each.
+pub fn drag(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: u16) {
+    harness.event(Event::PointerMoved(from));
+    harness.step();
+    harness.event(Event::PointerButton {
+        pos: from,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    harness.step();
+    for k in 1..=steps {
+        let p = from + (to - from) * (f32::from(k) / f32::from(steps));
+        harness.event(Event::PointerMoved(p));
+        harness.step();
+    }
+    harness.event(Event::PointerButton {
+        pos: to,
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    harness.run();
+}
+
+/// Snapshot options for the app views: software rasterisers (lavapipe, llvmpipe) differ in
+/// anti-aliasing of the 3D view, so allow small per-pixel differences and a few hundred pixels.
+pub fn snapshot_options() -> SnapshotOptions {
+    SnapshotOptions::new().threshold(2.0).max_failed_pixels(400)
+}

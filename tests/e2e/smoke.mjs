@@ -1,0 +1,217 @@
+// Real-browser test of the Kick Studio web build: headless Chromium (system /usr/bin/chromium)
+// through playwright-core. Usage: node smoke.mjs http://127.0.0.1:8765/ [screenshot-dir]
+//
+// Checks: the page loads, the app logs that it started, no console errors, the canvas is not
+// blank, dragging the ball changes the design (seen in the URL fragment); prints the per-frame
+// costs measured while dragging. Exits non-zero on any failure.
+
+import { chromium } from "playwright-core";
+import { inflateSync } from "node:zlib";
+import { mkdirSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
+
+const url = process.argv[2] ?? "http://127.0.0.1:8765/";
+const outDir = process.argv[3] ?? new URL("./out/", import.meta.url).pathname;
+const STARTED = "kick-studio: app started";
+const WIDTH = 1400;
+const HEIGHT = 900;
+
+// Flags from reference/toolchain.md §3: WebGL2 on ANGLE/SwiftShader renders headless.
+const ARGS = [
+  "--no-sandbox",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--use-angle=swiftshader",
+  "--enable-unsafe-swiftshader",
+];
+
+const failures = [];
+let passed = 0;
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (ok) passed += 1;
+  else failures.push(what);
+}
+
+// The number of distinct colours of a PNG (8-bit RGB/RGBA, non-interlaced, as Chromium writes).
+function distinctColours(png) {
+  let offset = 8;
+  let width = 0, height = 0, colourType = 0;
+  const idat = [];
+  while (offset < png.length) {
+    const length = png.readUInt32BE(offset);
+    const type = png.toString("ascii", offset + 4, offset + 8);
+    const data = png.subarray(offset + 8, offset + 8 + length);
+    if (type === "IHDR") {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      if (data[8] !== 8 || data[12] !== 0) throw new Error("unsupported PNG");
+      colourType = data[9];
+    } else if (type === "IDAT") {
+      idat.push(data);
+    }
+    offset += 12 + length;
+  }
+  const channels = colourType === 6 ? 4 : colourType === 2 ? 3 : 0;
+  if (!channels) throw new Error(`unsupported PNG colour type ${colourType}`);
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const prev = Buffer.alloc(stride);
+  const line = Buffer.alloc(stride);
+  const colours = new Set();
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= channels ? line[i - channels] : 0;
+      const b = prev[i];
+      const c = i >= channels ? prev[i - channels] : 0;
+      let v = src[i];
+      if (filter === 1) v += a;
+      else if (filter === 2) v += b;
+      else if (filter === 3) v += (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      line[i] = v & 0xff;
+    }
+    for (let x = 0; x < width; x++) {
+      const i = x * channels;
+      colours.add((line[i] << 16) | (line[i + 1] << 8) | line[i + 2]);
+    }
+    line.copy(prev);
+  }
+  return colours.size;
+}
+
+function stats(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  const q = (f) => sorted[Math.min(sorted.length - 1, Math.floor(f * sorted.length))];
+  const mean = sorted.reduce((s, v) => s + v, 0) / Math.max(1, sorted.length);
+  return { n: sorted.length, median: q(0.5), p90: q(0.9), max: sorted[sorted.length - 1], mean };
+}
+
+const fmt = (s) =>
+  `n=${s.n} median=${s.median?.toFixed(2)} p90=${s.p90?.toFixed(2)} max=${s.max?.toFixed(2)} mean=${s.mean?.toFixed(2)} ms`;
+
+mkdirSync(outDir, { recursive: true });
+const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ARGS });
+try {
+  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  const consoleErrors = [];
+  let started = false;
+  page.on("console", (msg) => {
+    const text = msg.text();
+    if (text.includes(STARTED)) started = true;
+    if (msg.type() === "error") consoleErrors.push(text);
+  });
+  page.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
+
+  const t0 = Date.now();
+  const response = await page.goto(url, { waitUntil: "load" });
+  check(response !== null && response.ok(), `page loads (${response?.status()})`);
+  for (let i = 0; i < 600 && !started; i++) await page.waitForTimeout(100);
+  check(started, `the app logs "${STARTED}" (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+  // Let a few frames render.
+  await page.waitForFunction(() => (window.__kickStudio?.frames ?? 0) > 5, null, { timeout: 30000 }).catch(() => {});
+  await page.waitForTimeout(500);
+
+  const shot = await page.screenshot({ path: join(outDir, "loaded.png") });
+  const colours = distinctColours(shot);
+  check(colours > 300, `the canvas is not blank (${colours} distinct colours)`);
+  const loadingGone = await page.evaluate(() => document.getElementById("loading") === null);
+  check(loadingGone, "the loading message is gone");
+
+  const before = await page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
+  check(before.hash.includes("ball=170,-50"), `the URL fragment encodes the default design (${before.hash})`);
+  const { ballX, ballY } = before.probe;
+  check(Number.isFinite(ballX) && Number.isFinite(ballY), `the app publishes the ball's screen position (${ballX}, ${ballY})`);
+
+  // Drag the ball 40 px right and 25 px up in 40 moves, recording what the app measured each frame
+  // and the browser's frame intervals.
+  await page.evaluate(() => {
+    window.__intervals = [];
+    let last = performance.now();
+    const tick = (now) => {
+      window.__intervals.push(now - last);
+      last = now;
+      if (!window.__stopTicks) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const frameMs = [], planMs = [], simulateMs = [], editFrameMs = [], appIntervals = [];
+  await page.mouse.move(ballX, ballY);
+  await page.mouse.down();
+  const steps = 40;
+  for (let k = 1; k <= steps; k++) {
+    await page.mouse.move(ballX + (40 * k) / steps, ballY - (25 * k) / steps);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const s = await page.evaluate(() => ({ ...window.__kickStudio }));
+    frameMs.push(s.frameMs);
+    planMs.push(s.planMs);
+    simulateMs.push(s.simulateMs);
+    editFrameMs.push(s.editFrameMs);
+    appIntervals.push(s.intervalMs);
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+  const intervals = await page.evaluate(() => {
+    window.__stopTicks = true;
+    return window.__intervals.slice(1);
+  });
+  const after = await page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
+  await page.screenshot({ path: join(outDir, "dragged.png") });
+
+  check(after.hash !== before.hash, `dragging the ball changes the design: ${before.hash} -> ${after.hash}`);
+  const m = /ball=(-?[\d.]+),(-?[\d.]+)/.exec(after.hash);
+  const bx = m ? Number(m[1]) : NaN, by = m ? Number(m[2]) : NaN;
+  // 25 px up = +x, 40 px right = −y, at the designer's scale (mm per px = 1000 / scale).
+  const mmPerPx = 1000 / after.probe.designerScale;
+  check(
+    Math.abs(bx - (170 + 25 * mmPerPx)) < 1.0 && Math.abs(by - (-50 - 40 * mmPerPx)) < 1.0,
+    `the ball moved with the pointer: (${bx}, ${by}) mm, expected (${(170 + 25 * mmPerPx).toFixed(1)}, ${(-50 - 40 * mmPerPx).toFixed(1)})`,
+  );
+  check(after.probe.replans > before.probe.replans, `the app re-planned while dragging (${after.probe.replans - before.probe.replans} re-plans)`);
+
+  const unexpected = consoleErrors.filter((e) => !e.includes("favicon"));
+  check(unexpected.length === 0, `no console errors${unexpected.length ? ": " + unexpected.join(" | ") : ""}`);
+
+  // For comparison: the frame interval with the animation playing and no input from the test.
+  const idle = await page.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const out = [];
+        let last = performance.now();
+        const tick = (now) => {
+          out.push(now - last);
+          last = now;
+          if (out.length < 40) requestAnimationFrame(tick);
+          else resolve(out.slice(1));
+        };
+        requestAnimationFrame(tick);
+      }),
+  );
+
+  console.log("\nper-frame cost while dragging the ball (performance.now(), 0.1 ms resolution):");
+  console.log(`  re-plan                         ${fmt(stats(planMs))}`);
+  console.log(`  re-simulate (kinematic preview) ${fmt(stats(simulateMs))}`);
+  console.log(`  whole frame with re-plan (CPU)  ${fmt(stats(editFrameMs))}`);
+  console.log(`  last frame (CPU)                ${fmt(stats(frameMs))}`);
+  console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
+  console.log(`  rAF interval during the drag    ${fmt(stats(intervals))}`);
+  console.log(`  rAF interval, playing, no input ${fmt(stats(idle))}`);
+  writeFileSync(
+    join(outDir, "drag-costs.json"),
+    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, appIntervals, intervals, idle }, null, 1),
+  );
+} finally {
+  await browser.close();
+}
+
+console.log(`\n${passed} passed, ${failures.length} failed`);
+if (failures.length) process.exit(1);
