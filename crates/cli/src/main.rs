@@ -4,7 +4,10 @@
 //! ankle, x forward, y left, z up); angles on the command line are in degrees.
 
 mod model;
+mod output;
 mod plan;
+mod plot;
+mod simulate;
 mod zmp;
 
 use anyhow::Result;
@@ -23,11 +26,13 @@ struct Cli {
 enum Command {
     /// Plan the kick-foot trajectory (paper Section 2): reference points, B-spline, reachability.
     Plan(plan::PlanArgs),
+    /// Simulate the whole balanced kick (paper Section 3) against the simulated robot.
+    Simulate(simulate::SimulateArgs),
     /// Export the robot model as URDF or JSON.
     Model(model::ModelArgs),
     /// Inverse-dynamics ZMP, ground wrench and ZMP derivatives of joint states (JSON in, JSON out).
     Zmp(zmp::ZmpArgs),
-    /// Print the default planner parameters as JSON (a starting point for --params).
+    /// Print the default kick parameters as JSON (a starting point for --params).
     Defaults,
 }
 
@@ -47,10 +52,11 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Plan(args) => plan::run(&args),
         Command::Model(args) => model::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
         Command::Zmp(args) => zmp::run(&args),
         Command::Defaults => {
-            let params = kick_core::PlannerParams::default();
-            println!("{}", serde_json::to_string_pretty(&params)?);
+            let params = kick_core::engine::KickParams::default();
+            output::line(&serde_json::to_string_pretty(&params)?)?;
             Ok(())
         }
     }

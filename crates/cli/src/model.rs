@@ -4,7 +4,6 @@ use anyhow::{Context, Result};
 use clap::Args;
 use kick_core::robot::urdf::{describe, to_urdf};
 use kick_core::robot::{NaoVersion, RobotModel};
-use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `kick model`.
@@ -42,7 +41,7 @@ pub fn run(args: &ModelArgs) -> Result<()> {
     match &args.output {
         Some(path) => std::fs::write(path, text)
             .with_context(|| format!("cannot write {}", path.display()))?,
-        None => std::io::stdout().lock().write_all(text.as_bytes())?,
+        None => crate::output::stdout(&text)?,
     }
     Ok(())
 }

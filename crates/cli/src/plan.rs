@@ -1,7 +1,7 @@
 //! `kick plan`: the kick-foot trajectory planner.
 
 use crate::Reported;
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::Args;
 use kick_core::trajectory::PointConstruction;
 use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
@@ -30,7 +30,8 @@ pub struct PlanArgs {
     /// Sample interval of the trajectory, s.
     #[arg(long, default_value_t = 0.01)]
     pub dt: f64,
-    /// Planner parameters as JSON (missing fields take defaults; see `kick defaults`).
+    /// Kick parameters as JSON (missing fields take defaults; see `kick defaults`); the planner
+    /// uses its `planner` part.
     #[arg(long)]
     pub params: Option<PathBuf>,
     /// Write one JSON object to stdout instead of the summary.
@@ -53,16 +54,12 @@ pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
     Ok([num(x)?, num(y)?])
 }
 
-/// Loads planner parameters from a JSON file, defaults for missing fields.
+/// The planner parameters for a kick-parameter file (defaults for missing fields), with the
+/// planner geometry derived from the stand posture exactly as the engine does.
 pub fn load_params(path: Option<&PathBuf>) -> Result<PlannerParams> {
-    let Some(path) = path else {
-        return Ok(PlannerParams::default());
-    };
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read parameters {}", path.display()))?;
-    let params: PlannerParams = serde_json::from_str(&text)
-        .with_context(|| format!("invalid parameters in {}", path.display()))?;
-    Ok(params)
+    let params = crate::simulate::load_params(path)?;
+    let model = kick_core::robot::RobotModel::nao_v6();
+    kick_core::engine::planner_params(&model, &params).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
 /// One trajectory sample in the JSON output.
@@ -262,15 +259,15 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     match plan(&request, &params) {
         Ok(p) => {
             if args.json {
-                println!("{}", serde_json::to_string(&plan_out(&p, args.dt))?);
+                crate::output::line(&serde_json::to_string(&plan_out(&p, args.dt))?)?;
             } else {
-                print!("{}", summary(&p));
+                crate::output::stdout(&summary(&p))?;
             }
             Ok(())
         }
         Err(e) => {
             if args.json {
-                println!("{}", serde_json::json!({ "error": e.to_string() }));
+                crate::output::line(&serde_json::json!({ "error": e.to_string() }).to_string())?;
             }
             eprintln!("error: {e}");
             Err(Reported.into())

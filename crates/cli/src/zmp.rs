@@ -142,6 +142,6 @@ pub fn run(args: &ZmpArgs) -> Result<()> {
         }
         v => eval(v, "state")?,
     };
-    println!("{result}");
+    crate::output::line(&result.to_string())?;
     Ok(())
 }

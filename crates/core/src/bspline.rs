@@ -522,7 +522,12 @@ fn basis_functions(knots: &[f64; KNOTS], t: f64) -> [f64; CONTROL_POINTS] {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
 

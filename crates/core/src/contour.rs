@@ -277,7 +277,12 @@ fn contact_on(curve: &CubicBezier<2>, d: &Unit<Vector2<f64>>) -> Option<Contact>
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
 

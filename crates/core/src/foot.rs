@@ -69,7 +69,12 @@ impl FromStr for Foot {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
 

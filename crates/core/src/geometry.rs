@@ -90,7 +90,12 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
 

@@ -16,15 +16,23 @@
 //! - [`trajectory`]: the kick-foot trajectory planner with reachability and speed reduction (eq. 7);
 //! - [`robot`]: the NAO V6/V5 model, forward and analytic inverse kinematics, stand postures, URDF;
 //! - [`dynamics`]: the inverse-dynamics ZMP and its analytic derivatives (Section 3.1);
+//! - [`control`]: Riccati solvers, the cart-table preview controller (§3.3), the LQR balancer (§3.2);
+//! - [`estimation`]: Kalman filters of the joint motion (§3.1);
+//! - [`engine`]: the kick engine — phases, demanded ZMP, one motion cycle at a time (§3);
+//! - [`sim`]: the simulated plant (servos, sensors) and whole-kick simulation;
 //! - [`geometry`]: convex hulls and support-polygon margins.
 
 pub mod bezier;
 pub mod bspline;
 pub mod contour;
+pub mod control;
 pub mod dynamics;
+pub mod engine;
+pub mod estimation;
 pub mod foot;
 pub mod geometry;
 pub mod robot;
+pub mod sim;
 pub mod trajectory;
 
 #[cfg(test)]

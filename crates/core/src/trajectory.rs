@@ -190,13 +190,15 @@ pub struct KickRequest {
 }
 
 impl Default for KickRequest {
-    /// A straight right-foot kick of the paper's Section 4 (T = 0.9 s, v = 1 m/s) at a ball in
-    /// front of the gap between the feet, slightly towards the kick foot.
+    /// A straight right-foot kick at v = 1 m/s (as in the paper's Section 4) at a ball in front of
+    /// the gap between the feet. T = 1.2 s rather than the paper's 0.9 s: with today's 50 mm ball
+    /// the contact (Δ₂) and return (Δ₄ = 4‖r₅ − r₄‖/v) segments take most of 0.9 s and leave about
+    /// 0.1 s for the strike-out, whose accelerations then unbalance the robot.
     fn default() -> Self {
         Self {
             ball: Vector2::new(0.17, -0.05),
             direction: 0.0,
-            duration: 0.9,
+            duration: 1.2,
             speed: 1.0,
             kick_foot: Foot::Right,
         }
@@ -337,8 +339,9 @@ pub struct PlannerParams {
     pub circle_radius: f64,
     /// Smallest strike-out distance ‖r₂ − s₁‖, m. Default 0.02.
     pub strike_out_min: f64,
-    /// Largest strike-out distance ‖r₂ − s₁‖, m. Default 0.10 (the original clipped at 0.085 for
-    /// its smaller ball).
+    /// Largest strike-out distance ‖r₂ − s₁‖, m. Default 0.07 (the original clipped at 0.085): a
+    /// longer swing-back needs large accelerations in the short strike-out the paper's timing
+    /// leaves, which disturb the balance and fold the kick leg against its AnklePitch limit.
     pub strike_out_max: f64,
     /// Smallest follow-through ‖s₂ − r₃‖, m. Default 0.01 (the contour already travels λ₂ + r_ball
     /// past its first touch of the ball by r₃).
@@ -428,7 +431,7 @@ impl PlannerParams {
             circle_centre: hip.xy(),
             circle_radius: 0.11,
             strike_out_min: 0.02,
-            strike_out_max: 0.10,
+            strike_out_max: 0.07,
             follow_through_min: 0.01,
             follow_through_max: 0.085,
             support_leg_y: 0.0,
@@ -1493,5 +1496,10 @@ fn mirror_plan(plan: &KickPlan, request: &KickRequest) -> KickPlan {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests;

@@ -259,13 +259,45 @@ pub fn leg_ik_with_hip_yaw_pitch(
     hyp: f64,
     mode: IkMode,
 ) -> Result<LegSolution, IkError> {
+    let (mut angles, mut clamped, yaw_error) =
+        solve_with_hip_yaw_pitch(model, foot, torso_from_ankle, hyp, mode)?;
+    clamped |= limit(model, foot, &mut angles, mode)?;
+    Ok(LegSolution {
+        angles,
+        clamped,
+        yaw_error,
+    })
+}
+
+/// The angles of [`leg_ik_with_hip_yaw_pitch`] without applying the joint limits (reach is still
+/// clamped); for reporting how far a target lies beyond the limits. Non-finite or unreachable
+/// targets give the clamped-reach solution's angles.
+#[must_use]
+pub fn leg_ik_with_hip_yaw_pitch_unlimited(
+    model: &RobotModel,
+    foot: Foot,
+    torso_from_ankle: &Pose,
+    hyp: f64,
+) -> [f64; 6] {
+    solve_with_hip_yaw_pitch(model, foot, torso_from_ankle, hyp, IkMode::Clamp)
+        .map_or([f64::NAN; 6], |(a, _, _)| a)
+}
+
+/// The geometric solution with HipYawPitch imposed: (angles, reach clamped, yaw error).
+fn solve_with_hip_yaw_pitch(
+    model: &RobotModel,
+    foot: Foot,
+    torso_from_ankle: &Pose,
+    hyp: f64,
+    mode: IkMode,
+) -> Result<([f64; 6], bool, f64), IkError> {
     check_finite(foot, torso_from_ankle)?;
     let (l1, l2) = (model.thigh_length, model.tibia_length);
     let axis = model.joint(JointId::leg(foot)[0]).axis;
     let r_hyp_t = axis_rotation(&axis, hyp).inverse();
     let p = r_hyp_t * (torso_from_ankle.translation.vector - hip(model, foot));
     let r = r_hyp_t * torso_from_ankle.rotation;
-    let (t3, mut clamped) = knee(model, foot, p.norm(), mode)?;
+    let (t3, clamped) = knee(model, foot, p.norm(), mode)?;
     // p = Rₓ(θ₁) R_y(θ₂) k, k = (−l₂ sin θ₃, 0, −l₁ − l₂ cos θ₃); the branch with cos θ₁ > 0
     // (HipRoll is within ±46°), so m_z = Rₓ(−θ₁)p · ẑ has the sign of p_z.
     let sz = if p.z < 0.0 { -1.0 } else { 1.0 };
@@ -278,13 +310,7 @@ pub fn leg_ik_with_hip_yaw_pitch(
     let t4 = q[(0, 2)].atan2(q[(2, 2)]);
     let t5 = (-q[(1, 2)]).clamp(-1.0, 1.0).asin();
     let yaw_error = q[(1, 0)].atan2(q[(1, 1)]);
-    let mut angles = [hyp, t1, t2, t3, t4, t5];
-    clamped |= limit(model, foot, &mut angles, mode)?;
-    Ok(LegSolution {
-        angles,
-        clamped,
-        yaw_error,
-    })
+    Ok(([hyp, t1, t2, t3, t4, t5], clamped, yaw_error))
 }
 
 /// Both legs for the ankle poses `torso_from_left_ankle` and `torso_from_right_ankle`.
@@ -372,5 +398,10 @@ pub fn stance_ik(
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests;

@@ -147,6 +147,55 @@ pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsD
     data.com = weighted / model.total_mass();
 }
 
+/// Σ mᵢ ᵗcᵢ (kg·m, torso frame) of the links moved by `chain`, a serial chain of joints whose
+/// first joint hangs from the torso and each next one from the previous one's link (a leg, an arm,
+/// the head). With the torso's own m·c and the other chains this gives the whole-body COM without
+/// a full forward-kinematics pass.
+#[must_use]
+pub fn chain_mass_moment(model: &RobotModel, q: &Joints, chain: &[JointId]) -> Vector3<f64> {
+    let mut rotation = Matrix3::identity();
+    let mut position = Vector3::zeros();
+    let mut moment = Vector3::zeros();
+    for id in chain {
+        let joint = model.joint(*id);
+        position += rotation * joint.origin;
+        rotation = *rotate_about(&rotation, joint, q[*id]).matrix();
+        let link = &model.links[id.child_link()];
+        moment += (position + rotation * link.com) * link.mass;
+    }
+    moment
+}
+
+/// The head and arm chains (everything but the legs), in tree order.
+pub const UPPER_CHAINS: [&[JointId]; 3] = [
+    &[JointId::HeadYaw, JointId::HeadPitch],
+    &[
+        JointId::LShoulderPitch,
+        JointId::LShoulderRoll,
+        JointId::LElbowYaw,
+        JointId::LElbowRoll,
+        JointId::LWristYaw,
+    ],
+    &[
+        JointId::RShoulderPitch,
+        JointId::RShoulderRoll,
+        JointId::RElbowYaw,
+        JointId::RElbowRoll,
+        JointId::RWristYaw,
+    ],
+];
+
+/// Σ mᵢ ᵗcᵢ of the torso, head and arms (torso frame), kg·m.
+#[must_use]
+pub fn upper_body_mass_moment(model: &RobotModel, q: &Joints) -> Vector3<f64> {
+    let torso = &model.links[0];
+    let mut m = torso.com * torso.mass;
+    for chain in UPPER_CHAINS {
+        m += chain_mass_moment(model, q, chain);
+    }
+    m
+}
+
 /// Convenience: the joint angles of `foot`'s leg as a 6-array (hip to ankle).
 #[must_use]
 pub fn leg_angles(q: &Joints, foot: Foot) -> [f64; 6] {
@@ -154,7 +203,12 @@ pub fn leg_angles(q: &Joints, foot: Foot) -> [f64; 6] {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
     use crate::robot::model::NaoVersion;
@@ -211,6 +265,25 @@ mod tests {
                 let ra = m * pa.rotation.matrix() * m;
                 assert!((ra - pb.rotation.matrix()).norm() < 1e-14, "{id}");
             }
+        }
+    }
+
+    #[test]
+    fn chain_mass_moments_add_up_to_the_com() {
+        let model = RobotModel::nao_v6();
+        let mut rng = crate::test_util::Rng::new(8);
+        let mut data = KinematicsData::new();
+        for _ in 0..20 {
+            let mut q = Joints::ZERO;
+            for j in &model.joints {
+                q[j.id] = rng.uniform(j.lower, j.upper);
+            }
+            q.couple_hip_yaw_pitch();
+            forward_kinematics(&model, &q, &mut data);
+            let total = upper_body_mass_moment(&model, &q)
+                + chain_mass_moment(&model, &q, &JointId::LEFT_LEG)
+                + chain_mass_moment(&model, &q, &JointId::RIGHT_LEG);
+            assert!((total / model.total_mass() - data.com).norm() < 1e-15);
         }
     }
 

@@ -380,7 +380,12 @@ impl RobotModel {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
     use crate::geometry::polygon_area;

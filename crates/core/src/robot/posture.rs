@@ -54,8 +54,9 @@ pub enum PostureError {
 /// Default COM target of the lean over the support foot, in the support sole frame, m: 25 mm in
 /// front of the ankle (the middle of the sole's x range, −50.7 … 99.4 mm) and 8 mm towards the
 /// other foot. The original engine aimed 3 mm *outwards*; with a translated upright torso and both
-/// soles down, the NAO's HipRoll limit (−21.74°) stops the lean at about 3 mm inwards for the
-/// default COM height, so the target sits 5 mm inside that bound (and 31 mm from the inner sole edge).
+/// soles down, the NAO's HipRoll limit (−21.74°) stops the lean at about 3 mm inwards for a COM
+/// height of 0.245 m (3 mm outwards at 0.26 m), so the target keeps a margin to that bound (and is
+/// 31 mm from the inner sole edge).
 #[must_use]
 pub fn lean_target(support: Foot) -> Vector2<f64> {
     Vector2::new(0.025, -0.008 * support.lateral_sign())
@@ -65,8 +66,9 @@ pub fn lean_target(support: Foot) -> Vector2<f64> {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StandParams {
-    /// Height of the whole-body COM above the ground, m. Default 0.245 (the original engine's
-    /// 200 mm above the ankle, i.e. 245 mm above the sole).
+    /// Height of the whole-body COM above the ground, m. Default 0.26: knees bent about 57° (the
+    /// original engine's 245 mm bends them 78°, which folds the swinging leg against its ankle
+    /// limit during the strike-out and leaves less room to lean over the support foot).
     pub com_height: f64,
     /// Torso pitch, rad (positive leans forward). Default 0.
     pub torso_pitch: f64,
@@ -78,7 +80,7 @@ pub struct StandParams {
 impl Default for StandParams {
     fn default() -> Self {
         Self {
-            com_height: 0.245,
+            com_height: 0.26,
             torso_pitch: 0.0,
             upper_body: default_upper_body(),
         }
@@ -354,7 +356,12 @@ pub fn lean_posture(
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, clippy::needless_range_loop)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
 mod tests {
     use super::*;
 

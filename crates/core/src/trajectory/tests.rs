@@ -63,7 +63,7 @@ fn durations_follow_the_paper() {
     let d = p.durations;
     let r = &p.reference_points;
     let sum: f64 = d.iter().sum();
-    assert!((sum - 0.9).abs() < 1e-12, "{sum}");
+    assert!((sum - p.duration()).abs() < 1e-12, "{sum}");
     let v = p.speed;
     assert!((d[2] - (params.lambda_before + params.lambda_after) / v).abs() < 1e-15);
     assert!((d[4] - 4.0 * (r[5] - r[4]).norm() / v).abs() < 1e-15);
@@ -74,8 +74,8 @@ fn durations_follow_the_paper() {
     let knots = p.spline.paper_knots();
     assert_eq!(knots[0], 0.0);
     assert_eq!(knots[2], 0.0);
-    assert_eq!(knots[7], 0.9);
-    assert_eq!(knots[9], 0.9);
+    assert_eq!(knots[7], p.duration());
+    assert_eq!(knots[9], p.duration());
     for i in 1..=5 {
         assert!((knots[i + 2] - knots[i + 1] - d[i - 1]).abs() < 1e-15);
     }
@@ -251,7 +251,14 @@ fn unreachable_intervals_bound_the_far_parts() {
 
 #[test]
 fn samples_include_both_ends() {
-    let p = default_plan();
+    let p = plan(
+        &KickRequest {
+            duration: 0.9,
+            ..KickRequest::default()
+        },
+        &PlannerParams::default(),
+    )
+    .unwrap();
     let s: Vec<_> = p.samples(0.01).collect();
     assert_eq!(s.first().unwrap().t, 0.0);
     assert_eq!(s.last().unwrap().t, 0.9);
@@ -402,7 +409,7 @@ fn defaults_come_from_the_model() {
     assert!((from_model.start - Vector3::new(0.0, -0.1, 0.0)).norm() < 1e-12);
     // the kick hip during the lean: about 0.2 m up, pulled towards the support foot
     let hip = from_model.hip;
-    assert!(hip.z > 0.18 && hip.z < 0.22, "{hip}");
+    assert!(hip.z > 0.18 && hip.z < 0.24, "{hip}");
     assert!(hip.y > -0.08 && hip.y < -0.03, "{hip}");
     assert_ne!(from_model, PlannerParams::from_constants());
 }

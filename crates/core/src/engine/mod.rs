@@ -1,0 +1,1058 @@
+//! The kick engine: one motion cycle at a time from a kick request to joint commands for all
+//! joints, balanced by either of the paper's controllers (Section 3).
+//!
+//! Each cycle ([`KickEngine::step`]) takes a sensor reading and
+//! 1. estimates the joint motion ([`crate::estimation`]) and from it the ZMP by inverse dynamics
+//!    ([`crate::dynamics`]);
+//! 2. advances the phase when the current one has ended ([`phase`]);
+//! 3. evaluates the kick-foot pose for the next cycle (the spline, the lowering, or the ground);
+//! 4. runs the balancer:
+//!    - **preview** (Section 3.3): the measured ZMP error enters the integral of the cart-table
+//!      preview controller, whose COM plan for the next cycle is turned into a torso position by
+//!      Newton's method on the whole-body COM, both legs following from inverse kinematics with the
+//!      kick-foot pose;
+//!    - **LQR** (Section 3.2): the linear model of the ZMP error in the support leg's hip/ankle
+//!      pitch and roll pairs is rebuilt from the ZMP derivatives, its finite-horizon Riccati gain
+//!      sets the pair jerks, and the kick leg follows from forward kinematics of the support leg
+//!      and inverse kinematics of the kick foot;
+//! 5. moves the arms (hold, or counter-rotate against the vertical moment);
+//! 6. returns the joint command.
+//!
+//! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
+
+pub mod params;
+pub mod phase;
+
+pub use params::{ArmMode, ArmParams, ControllerKind, InvalidParameter, KickParams, PlantParams};
+pub use phase::{Phase, PhaseEnd, PhasePlan, smoothstep};
+
+use crate::Foot;
+use crate::control::lqr::LqrBalancer;
+use crate::control::preview::{PreviewAxis, PreviewError, PreviewGains};
+use crate::control::riccati::RiccatiError;
+use crate::dynamics::{
+    DynamicsError, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, dof_index, zmp,
+    zmp_with_derivatives,
+};
+use crate::estimation::{JointEstimator, SensorReading};
+use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
+use crate::robot::joint::{JointId, Joints};
+use crate::robot::kinematics::{
+    KinematicsData, Pose, chain_mass_moment, forward_kinematics, upper_body_mass_moment,
+};
+use crate::robot::model::RobotModel;
+use crate::robot::posture::{PostureError, Stance, lean_posture, stand_posture};
+use crate::trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};
+use nalgebra::{Matrix3, Rotation3, Translation3, Vector2, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Errors of the kick engine.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum EngineError {
+    /// A parameter is out of range.
+    #[error(transparent)]
+    Parameter(#[from] InvalidParameter),
+    /// The kick-foot trajectory cannot be planned.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The stand posture cannot be taken.
+    #[error(transparent)]
+    Posture(#[from] PostureError),
+    /// The preview controller cannot be designed.
+    #[error(transparent)]
+    Preview(#[from] PreviewError),
+    /// The LQR cannot be computed.
+    #[error("LQR balancer: {0}")]
+    Riccati(#[from] RiccatiError),
+    /// A sensor reading or estimate is not usable.
+    #[error("sensor reading: {0}")]
+    Dynamics(#[from] DynamicsError),
+    /// The legs cannot reach (only at construction; during the kick IK clamps and counts).
+    #[error(transparent)]
+    Ik(#[from] IkError),
+    /// The kick leg cannot follow the planned foot path within its joint limits.
+    #[error(
+        "the kick leg cannot follow the planned foot path: at t = {time:.3} s ({phase}) {joint} would \
+         need {angle_deg:.1}° but its limits are {lower_deg:.1}° … {upper_deg:.1}°; move the ball, \
+         change the kick direction, or shorten the strike-out/follow-through"
+    )]
+    KickLegLimit {
+        /// Time since the kick foot started moving, s.
+        time: f64,
+        /// Phase name.
+        phase: &'static str,
+        /// The joint.
+        joint: JointId,
+        /// Angle it would need, degrees.
+        angle_deg: f64,
+        /// Lower limit, degrees.
+        lower_deg: f64,
+        /// Upper limit, degrees.
+        upper_deg: f64,
+    },
+    /// The kick foot path is out of the leg's reach from the leaning torso.
+    #[error(
+        "the kick leg cannot reach the planned foot position at t = {time:.3} s ({phase}): {reason}"
+    )]
+    KickLegReach {
+        /// Time since the kick foot started moving, s.
+        time: f64,
+        /// Phase name.
+        phase: &'static str,
+        /// The inverse-kinematics error.
+        reason: IkError,
+    },
+}
+
+/// One finished phase.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PhaseRecord {
+    /// The phase.
+    pub phase: Phase,
+    /// When it began, s.
+    pub start: f64,
+    /// How long it lasted, s.
+    pub duration: f64,
+    /// Why it ended.
+    pub end: PhaseEnd,
+}
+
+/// What one cycle produced.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CycleOutput {
+    /// Time of this cycle since the start, s.
+    pub time: f64,
+    /// Phase during this cycle.
+    pub phase: Phase,
+    /// Time since the phase began, s.
+    pub phase_time: f64,
+    /// The joint command for the next cycle.
+    pub q_cmd: Joints,
+    /// The estimated joint motion.
+    pub estimate: JointState,
+    /// ZMP of the estimated motion (support frame), m; `None` if the foot would lift.
+    pub zmp_estimated: Option<Vector2<f64>>,
+    /// Cart-table ZMP of the estimated motion, m.
+    pub zmp_cart_table_estimated: Vector2<f64>,
+    /// Demanded ZMP, m.
+    pub zmp_reference: Vector2<f64>,
+    /// The preview controller's COM plan (position), m.
+    pub com_plan: Option<Vector2<f64>>,
+    /// Kick-sole position commanded for the next cycle, m.
+    pub kick_foot_target: Vector3<f64>,
+    /// Estimated vertical moment on the support foot, N·m.
+    pub vertical_moment: f64,
+    /// Inverse kinematics had to clamp this cycle.
+    pub ik_clamped: bool,
+    /// The kick is over (the phase is `Done`).
+    pub finished: bool,
+}
+
+/// Kajita's multibody correction Δ(s) = p_ID − p_cart-table of the rehearsed kick, sampled every
+/// cycle of the kick clock s (time since the kick foot started moving), zero outside.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MultibodyCorrection {
+    /// Sample spacing, s.
+    pub dt: f64,
+    /// Δ at s = i·dt, m.
+    pub delta: Vec<Vector2<f64>>,
+}
+
+impl MultibodyCorrection {
+    /// Δ at kick clock `s` (linear interpolation; zero before the kick, after it, or for `None`).
+    #[must_use]
+    pub fn at(&self, s: Option<f64>) -> Vector2<f64> {
+        let Some(s) = s else {
+            return Vector2::zeros();
+        };
+        if self.delta.is_empty() || !(s >= 0.0) {
+            return Vector2::zeros();
+        }
+        let x = s / self.dt;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let i = x.floor() as usize;
+        if i + 1 >= self.delta.len() {
+            return if i + 1 == self.delta.len() {
+                self.delta[i]
+            } else {
+                Vector2::zeros()
+            };
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let w = x - i as f64;
+        self.delta[i] * (1.0 - w) + self.delta[i + 1] * w
+    }
+}
+
+/// The preview controller's state: gains, per-axis COM plan, torso placement solver.
+#[derive(Clone, Debug)]
+struct PreviewState {
+    gains: PreviewGains,
+    axes: [PreviewAxis; 2],
+    correction: MultibodyCorrection,
+    schedule: Vec<(Phase, f64)>,
+    window: Vec<Vector2<f64>>,
+    window_x: Vec<f64>,
+    window_y: Vec<f64>,
+    /// Torso position in the support frame of the last solution, m.
+    torso: Vector3<f64>,
+    /// Inverse of ∂COM/∂torso at the stand posture.
+    jacobian_inv: Matrix3<f64>,
+}
+
+/// The balancer in use.
+#[derive(Clone, Debug)]
+enum Balancer {
+    Preview(Box<PreviewState>),
+    Lqr(LqrBalancer),
+}
+
+/// Arm swing state (LShoulderPitch +a, RShoulderPitch −a).
+#[derive(Clone, Copy, Debug, Default)]
+struct ArmState {
+    angle: f64,
+    rate: f64,
+    acceleration: f64,
+}
+
+/// The kick engine (module documentation).
+#[derive(Clone, Debug)]
+pub struct KickEngine {
+    model: RobotModel,
+    params: KickParams,
+    support: Foot,
+    plan: KickPlan,
+    phases: PhasePlan,
+    stand: Stance,
+    support_from_torso_stand: Pose,
+    phase: Phase,
+    phase_time: f64,
+    time: f64,
+    /// Time since the kick foot started moving (spline + lowering clock), once it has.
+    kick_clock: Option<f64>,
+    log: Vec<PhaseRecord>,
+    estimator: JointEstimator,
+    zmp_ws: ZmpWorkspace,
+    derivatives: ZmpDerivatives,
+    kin: KinematicsData,
+    balancer: Balancer,
+    q_cmd: Joints,
+    last_zmp: Option<Vector2<f64>>,
+    /// Low-pass filtered estimated ZMP for the balance condition.
+    smoothed_zmp: Option<Vector2<f64>>,
+    arms: ArmState,
+    ik_clamped_cycles: usize,
+}
+
+/// The phase in which the kick clock `s` lies, for messages.
+fn phase_at(plan: &KickPlan, s: f64) -> Phase {
+    let u = plan.spline.breakpoints();
+    match u.iter().skip(1).position(|b| s < *b) {
+        Some(i) => Phase::ALL[1 + i],
+        None => Phase::LowerFoot,
+    }
+}
+
+/// Checks that the kick leg can follow the whole foot path (spline and lowering, sampled every
+/// cycle) within its joint limits, with the torso where the lean over the support foot puts it and
+/// the support leg's HipYawPitch angle.
+fn check_kick_leg(
+    model: &RobotModel,
+    lean: &Stance,
+    support: Foot,
+    plan: &KickPlan,
+    params: &KickParams,
+) -> Result<(), EngineError> {
+    let (lower_duration, dt) = (params.lower_duration, params.cycle_time);
+    let kick = support.other();
+    let torso_from_support = lean.support_from_torso(support).inverse();
+    let hyp = lean.q[JointId::leg(support)[0]];
+    let (start, end) = (plan.reference_points[0], plan.reference_points[5]);
+    let total = plan.duration() + lower_duration;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (total / dt).ceil() as usize;
+    for k in 0..=n {
+        #[allow(clippy::cast_precision_loss)]
+        let s = (k as f64 * dt).min(total);
+        let p = if s <= plan.duration() {
+            plan.evaluate(s).position
+        } else {
+            end + (start - end) * smoothstep((s - plan.duration()) / lower_duration)
+        };
+        let sole = Pose::from_parts(Translation3::from(p), Rotation3::identity());
+        let target = ankle_from_sole(model, &(torso_from_support * sole));
+        let phase = phase_at(plan, s).name();
+        let airborne = p.z > 0.01;
+        let tolerance_of = |joint: JointId| {
+            let ankle = matches!(
+                joint,
+                JointId::LAnklePitch
+                    | JointId::LAnkleRoll
+                    | JointId::RAnklePitch
+                    | JointId::RAnkleRoll
+            );
+            if airborne && ankle {
+                params.airborne_sole_tilt
+            } else {
+                params.joint_limit_tolerance
+            }
+        };
+        match leg_ik_with_hip_yaw_pitch(model, kick, &target, hyp, IkMode::Strict) {
+            Ok(_) => {}
+            Err(IkError::JointLimit {
+                joint,
+                value,
+                lower,
+                upper,
+            }) if value < lower - tolerance_of(joint) || value > upper + tolerance_of(joint) => {
+                return Err(EngineError::KickLegLimit {
+                    time: s,
+                    phase,
+                    joint,
+                    angle_deg: value.to_degrees(),
+                    lower_deg: lower.to_degrees(),
+                    upper_deg: upper.to_degrees(),
+                });
+            }
+            Err(IkError::JointLimit { .. }) => {
+                // The first violation is within its tolerance: check every joint of the clamped
+                // solution against its own tolerance.
+                let clamped_free = crate::robot::ik::leg_ik_with_hip_yaw_pitch_unlimited(
+                    model, kick, &target, hyp,
+                );
+                for (k, id) in JointId::leg(kick).iter().enumerate() {
+                    let j = model.joint(*id);
+                    let v = clamped_free[k];
+                    let tol = tolerance_of(*id);
+                    if v < j.lower - tol || v > j.upper + tol {
+                        return Err(EngineError::KickLegLimit {
+                            time: s,
+                            phase,
+                            joint: *id,
+                            angle_deg: v.to_degrees(),
+                            lower_deg: j.lower.to_degrees(),
+                            upper_deg: j.upper.to_degrees(),
+                        });
+                    }
+                }
+            }
+            Err(reason) => {
+                return Err(EngineError::KickLegReach {
+                    time: s,
+                    phase,
+                    reason,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The plan and postures of a kick, before any cycle runs.
+fn prepare(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<(Stance, KickPlan, PlannerParams), EngineError> {
+    let (stand, planner) = stand_and_planner(model, params)?;
+    let kick_plan = plan(request, &planner)?;
+    let support = request.kick_foot.other();
+    let side = support.lateral_sign();
+    let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
+    let lean = lean_posture(model, &stand, support, &target)?;
+    check_kick_leg(model, &lean, support, &kick_plan, params)?;
+    Ok((stand, kick_plan, planner))
+}
+
+/// The planner parameters the engine plans with for `params`: `params.planner`, with its start
+/// pose, kick hip and strike-out circle centre derived from the stand posture (and its lean over
+/// the support foot) when `derive_planner_geometry` is set.
+///
+/// # Errors
+/// Invalid parameters or an unreachable stand posture.
+pub fn planner_params(
+    model: &RobotModel,
+    params: &KickParams,
+) -> Result<PlannerParams, EngineError> {
+    Ok(stand_and_planner(model, params)?.1)
+}
+
+fn stand_and_planner(
+    model: &RobotModel,
+    params: &KickParams,
+) -> Result<(Stance, PlannerParams), EngineError> {
+    params.validate()?;
+    let stand = stand_posture(model, &params.stand)?;
+    let mut planner = params.planner;
+    if params.derive_planner_geometry {
+        // The planner works for a right kick over the left foot; the plan is mirrored for left kicks.
+        let target = Vector2::new(params.zmp_target_forward, -params.zmp_target_inward);
+        let lean = lean_posture(model, &stand, Foot::Left, &target)?;
+        let derived = PlannerParams::from_model(model, &stand, &lean);
+        planner.start = derived.start;
+        planner.hip = derived.hip;
+        planner.circle_centre = derived.circle_centre;
+        planner.foot_height = derived.foot_height;
+    }
+    Ok((stand, planner))
+}
+
+impl KickEngine {
+    /// A kick of `request` with `params` on `model`, starting in the stand posture.
+    ///
+    /// # Errors
+    /// Any [`EngineError`]: invalid parameters, an infeasible request, an unreachable stand posture
+    /// or a controller that cannot be designed.
+    pub fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+    ) -> Result<Self, EngineError> {
+        let (stand, kick_plan, _) = prepare(model, params, request)?;
+        let support = request.kick_foot.other();
+        let dt = params.cycle_time;
+        let side = support.lateral_sign();
+        let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
+        let mut durations = [0.0; 9];
+        durations[Phase::ShiftToSupport.index()] = params.shift_duration;
+        durations[1..6].copy_from_slice(&kick_plan.durations);
+        durations[Phase::LowerFoot.index()] = params.lower_duration;
+        durations[Phase::ShiftBack.index()] = params.shift_duration;
+        let phases = PhasePlan {
+            durations,
+            stand_zmp: stand.com_in(support).xy(),
+            target_zmp: target,
+        };
+        let support_from_torso_stand = stand.support_from_torso(support);
+        let balancer = match params.controller {
+            ControllerKind::Preview => {
+                let gains = PreviewGains::design(dt, params.stand.com_height, &params.preview)?;
+                let n = gains.horizon();
+                let c = stand.com_in(support);
+                let mut state = PreviewState {
+                    gains,
+                    axes: [PreviewAxis::at_rest(c.x), PreviewAxis::at_rest(c.y)],
+                    correction: MultibodyCorrection::default(),
+                    schedule: vec![(Phase::ShiftToSupport, 0.0); n],
+                    window: vec![Vector2::zeros(); n],
+                    window_x: vec![0.0; n],
+                    window_y: vec![0.0; n],
+                    torso: support_from_torso_stand.translation.vector,
+                    jacobian_inv: Matrix3::identity(),
+                };
+                state.jacobian_inv = com_jacobian_inverse(
+                    model,
+                    &stand,
+                    support,
+                    &support_from_torso_stand,
+                    &kick_plan.reference_points[0],
+                )?;
+                for _ in 0..params.multibody_passes {
+                    state.correction =
+                        rehearse(model, params, &kick_plan, &phases, support, &stand, &state);
+                }
+                Balancer::Preview(Box::new(state))
+            }
+            ControllerKind::Lqr => {
+                params
+                    .lqr
+                    .validate()
+                    .map_err(|(name, value, expected)| InvalidParameter {
+                        name,
+                        value,
+                        expected,
+                    })?;
+                Balancer::Lqr(LqrBalancer::default())
+            }
+        };
+        Ok(Self {
+            model: model.clone(),
+            params: *params,
+            support,
+            plan: kick_plan,
+            phases,
+            stand,
+            support_from_torso_stand,
+            phase: Phase::ShiftToSupport,
+            phase_time: 0.0,
+            time: 0.0,
+            kick_clock: None,
+            log: Vec::with_capacity(Phase::ALL.len()),
+            estimator: JointEstimator::new(&params.estimator, support, dt, &stand.q),
+            zmp_ws: ZmpWorkspace::new(model),
+            derivatives: ZmpDerivatives::default(),
+            kin: KinematicsData::new(),
+            balancer,
+            q_cmd: stand.q,
+            last_zmp: None,
+            smoothed_zmp: None,
+            arms: ArmState::default(),
+            ik_clamped_cycles: 0,
+        })
+    }
+
+    /// The kick-foot plan the engine executes.
+    #[must_use]
+    pub const fn plan(&self) -> &KickPlan {
+        &self.plan
+    }
+
+    /// The phase plan (nominal durations, stand and target ZMP).
+    #[must_use]
+    pub const fn phase_plan(&self) -> &PhasePlan {
+        &self.phases
+    }
+
+    /// The stand posture the kick starts (and ends) in.
+    #[must_use]
+    pub const fn stand(&self) -> &Stance {
+        &self.stand
+    }
+
+    /// The support foot.
+    #[must_use]
+    pub const fn support(&self) -> Foot {
+        self.support
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub const fn params(&self) -> &KickParams {
+        &self.params
+    }
+
+    /// The phases finished so far.
+    #[must_use]
+    pub fn phase_log(&self) -> &[PhaseRecord] {
+        &self.log
+    }
+
+    /// The current phase.
+    #[must_use]
+    pub const fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// Whether the kick is over.
+    #[must_use]
+    pub fn finished(&self) -> bool {
+        self.phase == Phase::Done
+    }
+
+    /// Cycles in which inverse kinematics had to clamp.
+    #[must_use]
+    pub const fn ik_clamped_cycles(&self) -> usize {
+        self.ik_clamped_cycles
+    }
+
+    fn end_phase(&mut self, end: PhaseEnd, carry: f64) {
+        self.log.push(PhaseRecord {
+            phase: self.phase,
+            start: self.time - self.phase_time,
+            duration: self.phase_time - carry,
+            end,
+        });
+        self.phase = self.phase.next();
+        self.phase_time = carry;
+    }
+
+    /// Ends the current phase if its end condition holds (module [`phase`] documentation); `zmp` is
+    /// the filtered estimate of this cycle, `self.last_zmp` that of the previous one.
+    fn advance_phase(&mut self, zmp: Option<Vector2<f64>>) {
+        let dt = self.params.cycle_time;
+        loop {
+            let before = self.phase;
+            match self.phase {
+                Phase::ShiftToSupport | Phase::ShiftBack => {
+                    let ramp = self.phases.durations[self.phase.index()];
+                    if self.phase_time + 1e-9 < ramp {
+                        break;
+                    }
+                    let goal = self.phases.reference(self.phase, ramp);
+                    let settled = match (zmp, self.last_zmp) {
+                        (Some(p), Some(q)) => {
+                            (p - goal).norm() < self.params.settle_tolerance
+                                && (p - q).norm() / dt < self.params.settle_speed
+                        }
+                        _ => false,
+                    };
+                    if settled {
+                        self.end_phase(PhaseEnd::Balanced, 0.0);
+                    } else if self.phase_time + 1e-9 >= ramp + self.params.settle_timeout {
+                        self.end_phase(PhaseEnd::Timeout, 0.0);
+                    } else {
+                        break;
+                    }
+                    if self.phase == Phase::StrikeOut {
+                        self.kick_clock = Some(0.0);
+                    }
+                }
+                Phase::Done => break,
+                phase => {
+                    let duration = self.phases.durations[phase.index()];
+                    if self.phase_time + 1e-12 >= duration {
+                        let carry = self.phase_time - duration;
+                        self.end_phase(PhaseEnd::Duration, carry);
+                    } else {
+                        break;
+                    }
+                }
+            }
+            if self.phase == before {
+                break;
+            }
+        }
+    }
+
+    /// The kick-sole position at kick clock `s` (time since the foot started moving), support frame.
+    fn kick_foot_at(&self, s: Option<f64>) -> Vector3<f64> {
+        let r = &self.plan.reference_points;
+        let (start, end) = (r[0], r[5]);
+        let Some(s) = s else {
+            return start;
+        };
+        let t = self.plan.duration();
+        if s <= t {
+            self.plan.evaluate(s).position
+        } else if s <= t + self.params.lower_duration {
+            end + (start - end) * smoothstep((s - t) / self.params.lower_duration)
+        } else {
+            start
+        }
+    }
+
+    /// One motion cycle (module documentation).
+    ///
+    /// # Errors
+    /// [`EngineError::Dynamics`] for a non-finite sensor reading, [`EngineError::Riccati`] if the
+    /// LQR's R + BᵀPB is singular.
+    pub fn step(&mut self, reading: &SensorReading) -> Result<CycleOutput, EngineError> {
+        let dt = self.params.cycle_time;
+        // 1. Estimation and the estimated ZMP. The gyro Jacobian is taken at the posture of the
+        //    previous estimate (its forward kinematics is still in the ZMP workspace; the legs move
+        //    little in one cycle), or at the first cycle at the commanded posture.
+        if self.time == 0.0 {
+            forward_kinematics(&self.model, &self.estimator.commanded_now(), &mut self.kin);
+        } else {
+            self.kin.clone_from(self.zmp_ws.kinematics());
+        }
+        let estimate = *self.estimator.update(reading, Some(&self.kin), &self.model);
+        let need_derivatives = matches!(self.balancer, Balancer::Lqr(_))
+            || self.params.arms.mode == ArmMode::CounterRotate;
+        let zmp_est: ZmpResult = if need_derivatives {
+            zmp_with_derivatives(
+                &self.model,
+                &mut self.zmp_ws,
+                self.support,
+                &estimate,
+                &mut self.derivatives,
+            )?
+        } else {
+            zmp(&self.model, &mut self.zmp_ws, self.support, &estimate)?
+        };
+        let p_est = zmp_est.zmp;
+        // 2. Phase, judged on the estimated ZMP low-pass filtered with time constant
+        //    `settle_filter` (the raw estimate carries the encoder noise twice differentiated).
+        let alpha = 1.0 - (-dt / self.params.settle_filter).exp();
+        let smoothed = match (self.smoothed_zmp, p_est) {
+            (Some(s), Some(p)) => Some(s + (p - s) * alpha),
+            (None, p) => p,
+            (s, None) => s,
+        };
+        self.advance_phase(smoothed);
+        self.last_zmp = self.smoothed_zmp;
+        self.smoothed_zmp = smoothed;
+        let phase = self.phase;
+        let p_ref = self.phases.reference(phase, self.phase_time);
+        // 3. The kick foot for the next cycle.
+        let next_clock = self.kick_clock.map(|s| s + dt);
+        let foot = self.kick_foot_at(next_clock);
+        let support_from_kick_sole =
+            Pose::from_parts(Translation3::from(foot), Rotation3::identity());
+        // 4. Balancer.
+        let mut q = self.q_cmd;
+        let mut com_plan = None;
+        let mut clamped = match &mut self.balancer {
+            Balancer::Preview(state) => {
+                self.phases
+                    .schedule(phase, self.phase_time, dt, &mut state.schedule);
+                for (i, (ph, local)) in state.schedule.iter().enumerate() {
+                    let w = self.phases.reference(*ph, *local)
+                        - state.correction.at(self.phases.kick_clock(*ph, *local));
+                    state.window[i] = w;
+                    state.window_x[i] = w.x;
+                    state.window_y[i] = w.y;
+                }
+                let measured = p_est.unwrap_or_else(|| {
+                    Vector2::new(
+                        state.axes[0].zmp(&state.gains),
+                        state.axes[1].zmp(&state.gains),
+                    )
+                });
+                state.axes[0].step(&state.gains, measured.x, p_ref.x, &state.window_x);
+                state.axes[1].step(&state.gains, measured.y, p_ref.y, &state.window_y);
+                let c = Vector3::new(
+                    state.axes[0].x[0],
+                    state.axes[1].x[0],
+                    self.params.stand.com_height,
+                );
+                com_plan = Some(c.xy());
+                let rotation = self.support_from_torso_stand.rotation;
+                place_torso(
+                    &self.model,
+                    self.support,
+                    &rotation,
+                    &support_from_kick_sole,
+                    &c,
+                    &mut state.torso,
+                    &state.jacobian_inv,
+                    &mut q,
+                )
+            }
+            Balancer::Lqr(lqr) => {
+                let error = p_est.map_or(Vector2::zeros(), |p| p - p_ref);
+                lqr.step(
+                    &error,
+                    &self.derivatives,
+                    self.support,
+                    &self.params.lqr,
+                    dt,
+                )?;
+                let mut base = self.stand.q;
+                // keep the current arms, the legs come from the pairs and IK
+                for j in JointId::ALL {
+                    if !JointId::LEFT_LEG.contains(&j) && !JointId::RIGHT_LEG.contains(&j) {
+                        base[j] = q[j];
+                    }
+                }
+                q = lqr.apply(&base, self.support, &self.params.lqr);
+                forward_kinematics(&self.model, &q, &mut self.kin);
+                let support_from_torso = self.kin.support_from_torso(&self.model, self.support);
+                let kick = self.support.other();
+                let target = ankle_from_sole(
+                    &self.model,
+                    &(support_from_torso.inverse() * support_from_kick_sole),
+                );
+                let hyp = q[JointId::leg(self.support)[0]];
+                let sol =
+                    leg_ik_with_hip_yaw_pitch(&self.model, kick, &target, hyp, IkMode::Clamp)?;
+                for (j, a) in JointId::leg(kick).iter().zip(sol.angles) {
+                    q[*j] = a;
+                }
+                sol.clamped
+            }
+        };
+        // 5. Arms.
+        let vertical_moment = zmp_est.moment.z;
+        move_arms(
+            &mut self.arms,
+            &self.params.arms,
+            dt,
+            &self.stand.q,
+            &self.derivatives,
+            &mut q,
+            phase,
+            vertical_moment,
+        );
+        // 6. Limits, coupling, bookkeeping.
+        q.couple_hip_yaw_pitch();
+        for j in &self.model.joints {
+            let v = q[j.id];
+            q[j.id] = v.clamp(j.lower, j.upper);
+            clamped |= (q[j.id] - v).abs() > 1e-12;
+        }
+        if clamped {
+            self.ik_clamped_cycles += 1;
+        }
+        self.estimator.push_command(&q);
+        self.q_cmd = q;
+        let out = CycleOutput {
+            time: self.time,
+            phase,
+            phase_time: self.phase_time,
+            q_cmd: q,
+            estimate,
+            zmp_estimated: p_est,
+            zmp_cart_table_estimated: zmp_est.zmp_cart_table,
+            zmp_reference: p_ref,
+            com_plan,
+            kick_foot_target: foot,
+            vertical_moment,
+            ik_clamped: clamped,
+            finished: phase == Phase::Done,
+        };
+        self.time += dt;
+        self.phase_time += dt;
+        self.kick_clock = next_clock;
+        Ok(out)
+    }
+}
+
+/// The arm swing (hold, or counter-rotation against the vertical moment during the kick):
+/// ä* = −gain·n_z/(∂n_z/∂ä) during the spline phases, a critically damped return to the stand
+/// posture otherwise; ä follows ä* by exponential smoothing and is integrated twice.
+#[allow(clippy::too_many_arguments)]
+fn move_arms(
+    a: &mut ArmState,
+    p: &ArmParams,
+    dt: f64,
+    stand: &Joints,
+    derivatives: &ZmpDerivatives,
+    q: &mut Joints,
+    phase: Phase,
+    vertical_moment: f64,
+) {
+    if p.mode == ArmMode::Hold {
+        for j in [JointId::LShoulderPitch, JointId::RShoulderPitch] {
+            q[j] = stand[j];
+        }
+        return;
+    }
+    let target = if phase.spline_segment().is_some() {
+        // ∂n_z/∂ä: LShoulderPitch +1, RShoulderPitch −1.
+        let d = &derivatives.wrench_d_qdd;
+        let dn = d[dof_index(JointId::LShoulderPitch)].moment.z
+            - d[dof_index(JointId::RShoulderPitch)].moment.z;
+        if dn.abs() > 1e-6 {
+            -p.gain * vertical_moment / dn
+        } else {
+            0.0
+        }
+    } else {
+        // Return to the stand posture, critically damped (ω = 8 rad/s).
+        -64.0 * a.angle - 16.0 * a.rate
+    };
+    a.acceleration += p.smoothing * (target - a.acceleration);
+    a.rate += a.acceleration * dt;
+    a.angle += a.rate * dt;
+    if a.angle.abs() > p.max_angle {
+        a.angle = a.angle.clamp(-p.max_angle, p.max_angle);
+        a.rate = 0.0;
+    }
+    q[JointId::LShoulderPitch] = stand[JointId::LShoulderPitch] + a.angle;
+    q[JointId::RShoulderPitch] = stand[JointId::RShoulderPitch] - a.angle;
+}
+
+/// One pass of Kajita's multibody correction: the kick from N cycles before the strike-out to
+/// the end of the lowering, rehearsed kinematically with the preview controller tracking the
+/// reference corrected by the current `state.correction` (the controller's own model ZMP as the
+/// measurement), its COM plan placed by the torso solver; then Δ = p_ID − p_cart-table of the
+/// rehearsed commanded motion (velocities and accelerations by central differences).
+fn rehearse(
+    model: &RobotModel,
+    params: &KickParams,
+    plan: &KickPlan,
+    phases: &PhasePlan,
+    support: Foot,
+    stand: &Stance,
+    state: &PreviewState,
+) -> MultibodyCorrection {
+    let dt = params.cycle_time;
+    let gains = &state.gains;
+    let n = gains.horizon();
+    let target = phases.target_zmp;
+    let kick_end = plan.duration() + params.lower_duration;
+    // The reference at kick clock s, corrected.
+    let reference = |s: f64| {
+        if s > kick_end {
+            phases.reference(Phase::ShiftBack, s - kick_end)
+        } else {
+            target - state.correction.at(Some(s))
+        }
+    };
+    let foot_at = |s: f64| {
+        let r = &plan.reference_points;
+        let p = if s <= 0.0 {
+            r[0]
+        } else if s <= plan.duration() {
+            plan.evaluate(s).position
+        } else if s <= kick_end {
+            r[5] + (r[0] - r[5]) * smoothstep((s - plan.duration()) / params.lower_duration)
+        } else {
+            r[0]
+        };
+        Pose::from_parts(Translation3::from(p), Rotation3::identity())
+    };
+    let mut axes = [
+        PreviewAxis::at_rest(target.x),
+        PreviewAxis::at_rest(target.y),
+    ];
+    let rotation = stand.support_from_torso(support).rotation;
+    let mut torso = state.torso;
+    let mut q = stand.q;
+    let mut window_x = vec![0.0; n];
+    let mut window_y = vec![0.0; n];
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let cycles = n + (kick_end / dt).ceil() as usize + 2;
+    let mut postures = Vec::with_capacity(cycles);
+    #[allow(clippy::cast_precision_loss)]
+    let s0 = -(n as f64) * dt;
+    for k in 0..cycles {
+        #[allow(clippy::cast_precision_loss)]
+        let s = s0 + k as f64 * dt;
+        for j in 0..n {
+            #[allow(clippy::cast_precision_loss)]
+            let w = reference(s + (j as f64 + 1.0) * dt);
+            window_x[j] = w.x;
+            window_y[j] = w.y;
+        }
+        let now = reference(s);
+        let measured = Vector2::new(axes[0].zmp(gains), axes[1].zmp(gains));
+        axes[0].step(gains, measured.x, now.x, &window_x);
+        axes[1].step(gains, measured.y, now.y, &window_y);
+        let c = Vector3::new(axes[0].x[0], axes[1].x[0], params.stand.com_height);
+        place_torso(
+            model,
+            support,
+            &rotation,
+            &foot_at(s + dt),
+            &c,
+            &mut torso,
+            &state.jacobian_inv,
+            &mut q,
+        );
+        postures.push(q);
+    }
+    // Posture k is commanded for kick clock s0 + (k + 1)·dt.
+    let mut ws = ZmpWorkspace::new(model);
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let samples = (kick_end / dt).ceil() as usize + 1;
+    let mut delta = vec![Vector2::zeros(); samples];
+    for (i, d) in delta.iter_mut().enumerate() {
+        let k = i + n - 1; // s0 + (k + 1) dt = i·dt
+        if k == 0 || k + 1 >= postures.len() {
+            continue;
+        }
+        let mut s = JointState::at_rest(postures[k]);
+        for j in JointId::ALL {
+            let (a, b, c) = (postures[k - 1][j], postures[k][j], postures[k + 1][j]);
+            s.qd[j] = (c - a) / (2.0 * dt);
+            s.qdd[j] = (c - 2.0 * b + a) / (dt * dt);
+        }
+        if let Ok(r) = zmp(model, &mut ws, support, &s)
+            && let Some(p) = r.zmp
+        {
+            *d = p - r.zmp_cart_table;
+        }
+    }
+    MultibodyCorrection { dt, delta }
+}
+
+/// Torso pose in the support frame for position `torso` and orientation `rotation`.
+fn torso_pose(torso: &Vector3<f64>, rotation: &Rotation3<f64>) -> Pose {
+    Pose::from_parts(Translation3::from(*torso), *rotation)
+}
+
+/// The whole-body COM (support frame) with the torso at `torso`, both legs from IK; writes the leg
+/// angles into `q`. `upper` is Σ m c of the torso, head and arms in the torso frame
+/// ([`crate::robot::kinematics::upper_body_mass_moment`]), which the legs do not change. Returns
+/// whether IK clamped.
+#[allow(clippy::too_many_arguments)]
+fn com_with_torso(
+    model: &RobotModel,
+    support: Foot,
+    rotation: &Rotation3<f64>,
+    kick_sole: &Pose,
+    torso: &Vector3<f64>,
+    upper: &Vector3<f64>,
+    q: &mut Joints,
+) -> (Vector3<f64>, bool) {
+    let pose = torso_pose(torso, rotation);
+    let clamped = match stance_ik(model, support, &pose, kick_sole, IkMode::Clamp) {
+        Ok(sol) => {
+            sol.write(q);
+            sol.clamped()
+        }
+        Err(_) => true,
+    };
+    let moment = upper
+        + chain_mass_moment(model, q, &JointId::LEFT_LEG)
+        + chain_mass_moment(model, q, &JointId::RIGHT_LEG);
+    let com = moment / model.total_mass();
+    ((pose * nalgebra::Point3::from(com)).coords, clamped)
+}
+
+/// Newton's method (chord variant with a fixed Jacobian) on the torso position so that the
+/// whole-body COM reaches `com` (support frame) within 1 µm; warm-started at and writing back
+/// `torso`, the legs of the final torso position in `q`. Returns whether IK had to clamp.
+#[allow(clippy::too_many_arguments)]
+fn place_torso(
+    model: &RobotModel,
+    support: Foot,
+    rotation: &Rotation3<f64>,
+    kick_sole: &Pose,
+    com: &Vector3<f64>,
+    torso: &mut Vector3<f64>,
+    jacobian_inv: &Matrix3<f64>,
+    q: &mut Joints,
+) -> bool {
+    let upper = upper_body_mass_moment(model, q);
+    let mut clamped = false;
+    for _ in 0..10 {
+        let (c, cl) = com_with_torso(model, support, rotation, kick_sole, torso, &upper, q);
+        clamped = cl;
+        let residual = com - c;
+        if residual.norm() < 1e-6 {
+            break;
+        }
+        *torso += jacobian_inv * residual;
+    }
+    clamped
+}
+
+/// (∂COM/∂torso)⁻¹ at the stand posture, by central differences (h = 1 mm).
+fn com_jacobian_inverse(
+    model: &RobotModel,
+    stand: &Stance,
+    support: Foot,
+    support_from_torso: &Pose,
+    kick_sole: &Vector3<f64>,
+) -> Result<Matrix3<f64>, EngineError> {
+    let mut q = stand.q;
+    let upper = upper_body_mass_moment(model, &q);
+    let kick = Pose::from_parts(Translation3::from(*kick_sole), Rotation3::identity());
+    let rotation = support_from_torso.rotation;
+    let base = support_from_torso.translation.vector;
+    let h = 1e-3;
+    let mut j = Matrix3::zeros();
+    for k in 0..3 {
+        let mut e = Vector3::zeros();
+        e[k] = h;
+        let (plus, _) = com_with_torso(
+            model,
+            support,
+            &rotation,
+            &kick,
+            &(base + e),
+            &upper,
+            &mut q,
+        );
+        let (minus, _) = com_with_torso(
+            model,
+            support,
+            &rotation,
+            &kick,
+            &(base - e),
+            &upper,
+            &mut q,
+        );
+        j.set_column(k, &((plus - minus) / (2.0 * h)));
+    }
+    j.try_inverse()
+        .ok_or(EngineError::Posture(PostureError::LeanFailed {
+            x: base.x,
+            y: base.y,
+            support,
+            error: f64::INFINITY,
+        }))
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
+mod tests;

@@ -1,0 +1,426 @@
+//! All parameters of a balanced kick, engine and simulated plant, in one serialisable struct.
+
+use crate::control::lqr::LqrParams;
+use crate::control::preview::PreviewParams;
+use crate::estimation::EstimatorParams;
+use crate::robot::posture::StandParams;
+use crate::trajectory::PlannerParams;
+use serde::{Deserialize, Serialize};
+
+/// Which balancer runs the kick.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ControllerKind {
+    /// The cart-table preview controller (paper Section 3.3).
+    #[default]
+    Preview,
+    /// The LQR balancer on coupled joint pairs (Section 3.2).
+    Lqr,
+}
+
+impl ControllerKind {
+    /// Lower-case name.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Preview => "preview",
+            Self::Lqr => "lqr",
+        }
+    }
+}
+
+impl std::str::FromStr for ControllerKind {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "preview" | "cart-table" | "carttable" => Ok(Self::Preview),
+            "lqr" => Ok(Self::Lqr),
+            _ => Err(format!("unknown controller {s:?}: expected preview or lqr")),
+        }
+    }
+}
+
+/// What the arms do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ArmMode {
+    /// Hold the stand posture.
+    #[default]
+    Hold,
+    /// Swing the arms in opposition (LShoulderPitch +a, RShoulderPitch −a) during the kick so that
+    /// the vertical moment on the support foot is cancelled (the original engine's idea).
+    CounterRotate,
+}
+
+/// Arm behaviour.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ArmParams {
+    /// Hold or counter-rotate. Default hold.
+    pub mode: ArmMode,
+    /// Fraction of the estimated vertical moment the arm acceleration demand cancels. Default 1.
+    /// (The original engine used 0.25 with smoothing 0.1, which behind the servo delay and lag
+    /// reduces the vertical moment by only a few per cent here; 1 and 0.5 reduce its RMS by
+    /// 15–25 %.)
+    pub gain: f64,
+    /// Exponential smoothing factor of the arm acceleration demand (0 … 1]. Default 0.5.
+    pub smoothing: f64,
+    /// Largest arm swing |a|, rad. Default 0.6.
+    pub max_angle: f64,
+}
+
+impl Default for ArmParams {
+    fn default() -> Self {
+        Self {
+            mode: ArmMode::Hold,
+            gain: 1.0,
+            smoothing: 0.5,
+            max_angle: 0.6,
+        }
+    }
+}
+
+/// The simulated robot: joint servos and sensors.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlantParams {
+    /// Cycles between sending a command and the joint starting to follow it. Default 2 (24 ms at
+    /// 12 ms; the original engine modelled 40 ms at 10 ms including the sensor path).
+    pub delay_cycles: usize,
+    /// Time constant of each joint's first-order lag behind its (linearly interpolated) command,
+    /// s. Default 0.015.
+    pub time_constant: f64,
+    /// Joint speeds are limited to this fraction of the model's velocity limits. Default 1.
+    pub velocity_scale: f64,
+    /// Encoder noise σ, rad. Default 5e-4.
+    pub encoder_noise: f64,
+    /// Encoder quantum, rad. Default 2π/4096.
+    pub encoder_resolution: f64,
+    /// Gyroscope noise σ per axis, rad/s. Default 0.01.
+    pub gyro_noise: f64,
+    /// Integration substeps per cycle. The lag is integrated exactly for the interpolated command;
+    /// substeps only resolve when the velocity limit starts and stops holding. Default 4.
+    pub substeps: usize,
+}
+
+impl Default for PlantParams {
+    fn default() -> Self {
+        Self {
+            delay_cycles: 2,
+            time_constant: 0.015,
+            velocity_scale: 1.0,
+            encoder_noise: 5e-4,
+            encoder_resolution: std::f64::consts::TAU / 4096.0,
+            gyro_noise: 0.01,
+            substeps: 4,
+        }
+    }
+}
+
+/// Every parameter of a kick: timing, planner, stand posture, ZMP reference, both balancers,
+/// estimator, arms and the simulated plant. Missing fields take their defaults when deserialised.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct KickParams {
+    /// Motion cycle, s. Default 0.012 (NAO V6, 83.3 Hz); 0.010 for older NAOs.
+    pub cycle_time: f64,
+    /// The balancer. Default preview.
+    pub controller: ControllerKind,
+    /// Kick-foot trajectory planner.
+    pub planner: PlannerParams,
+    /// Recompute the planner's start pose, kick hip and strike-out circle centre from the stand
+    /// posture below (and its lean over the support foot), so the plan matches the executed kick.
+    /// Default true.
+    pub derive_planner_geometry: bool,
+    /// Stand posture at the start and end; its COM height is the cart-table c_z.
+    pub stand: StandParams,
+    /// Target ZMP on the support sole: forward of the ankle, m. Default 0.025.
+    pub zmp_target_forward: f64,
+    /// Target ZMP on the support sole: towards the other foot, m. Default 0.008 (see
+    /// [`crate::robot::posture::lean_target`]).
+    pub zmp_target_inward: f64,
+    /// Duration of each ZMP shift ramp, s. Default 1.0 (original: 1001 ms).
+    pub shift_duration: f64,
+    /// Balance condition: ZMP within this distance of the ramp's end value, m. Default 0.003.
+    pub settle_tolerance: f64,
+    /// Balance condition: ZMP slower than this, m/s. Default 0.1 (1.2 mm per 12 ms cycle).
+    pub settle_speed: f64,
+    /// A shift phase ends at the latest this long after its ramp, s. Default 1.0.
+    pub settle_timeout: f64,
+    /// Time constant of the low-pass filter on the estimated ZMP used for the balance condition,
+    /// s. Default 0.05.
+    pub settle_filter: f64,
+    /// Duration of lowering the kick foot from r₅ to the ground, s. Default 0.25.
+    pub lower_duration: f64,
+    /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused,
+    /// rad. Within it the joint is held at its limit: at an ankle joint the sole tilts by at most
+    /// this much, at a hip joint the foot misses its path by a few millimetres. Default 0.05 (about
+    /// 3°); the planner's flat-foot spline asks the NAO's ankles and hips for up to about 1.5° more
+    /// than they have in many angled kicks.
+    pub joint_limit_tolerance: f64,
+    /// While the kick foot is more than 10 mm above the ground its ankle joints may stay at their
+    /// limits and let the sole tilt by up to this much instead of refusing the kick, rad. The
+    /// ankles only orient the foot, so the foot's path is unaffected; leaning over the support foot
+    /// already tilts the kick leg outwards by about 20°, which puts the NAO's AnkleRoll
+    /// (−44° … 22.8°) near its limit before the foot moves. Default 0.35 (20°).
+    pub airborne_sole_tilt: f64,
+    /// Preview controller.
+    pub preview: PreviewParams,
+    /// Passes of Kajita's multibody correction of the preview reference (Kajita et al. 2003, the
+    /// second stage of their preview control): the planned kick is rehearsed kinematically, the
+    /// difference Δ between the inverse-dynamics ZMP and the cart-table ZMP of that motion is
+    /// computed, and the preview controller is given p_ref − Δ, so that the multibody ZMP rather
+    /// than the cart-table ZMP follows the reference. 0 is the paper's plain cart-table
+    /// controller. Default 1 (more passes overshoot: the correction of the corrected motion
+    /// includes the torso motion it caused, and the iteration does not converge monotonically).
+    pub multibody_passes: usize,
+    /// LQR balancer.
+    pub lqr: LqrParams,
+    /// Joint-motion estimation.
+    pub estimator: EstimatorParams,
+    /// Arms.
+    pub arms: ArmParams,
+    /// The simulated robot.
+    pub plant: PlantParams,
+}
+
+impl Default for KickParams {
+    fn default() -> Self {
+        Self {
+            cycle_time: 0.012,
+            controller: ControllerKind::Preview,
+            planner: PlannerParams::default(),
+            derive_planner_geometry: true,
+            stand: StandParams::default(),
+            zmp_target_forward: 0.025,
+            zmp_target_inward: 0.008,
+            shift_duration: 1.0,
+            settle_tolerance: 0.003,
+            settle_speed: 0.1,
+            settle_timeout: 1.0,
+            settle_filter: 0.05,
+            lower_duration: 0.25,
+            joint_limit_tolerance: 0.05,
+            airborne_sole_tilt: 0.35,
+            preview: PreviewParams::default(),
+            multibody_passes: 1,
+            lqr: LqrParams::default(),
+            estimator: EstimatorParams::default(),
+            arms: ArmParams::default(),
+            plant: PlantParams::default(),
+        }
+    }
+}
+
+/// A parameter that is out of range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("invalid kick parameter {name} = {value}: {expected}")]
+pub struct InvalidParameter {
+    /// Parameter path, e.g. `"plant.time_constant"`.
+    pub name: &'static str,
+    /// Its value.
+    pub value: f64,
+    /// What would be valid.
+    pub expected: &'static str,
+}
+
+impl KickParams {
+    /// Checks every engine and plant parameter (the planner, stand and preview parameters are
+    /// checked where they are used).
+    ///
+    /// # Errors
+    /// [`InvalidParameter`] naming the first bad parameter.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        #[allow(clippy::cast_precision_loss)]
+        let checks: [(&'static str, f64, bool, &'static str); 24] = [
+            (
+                "cycle_time",
+                self.cycle_time,
+                (0.001..=0.05).contains(&self.cycle_time),
+                "1 ms ≤ dt ≤ 50 ms",
+            ),
+            (
+                "zmp_target_forward",
+                self.zmp_target_forward,
+                self.zmp_target_forward.abs() <= 0.1,
+                "|x| ≤ 0.1 m (on the sole)",
+            ),
+            (
+                "zmp_target_inward",
+                self.zmp_target_inward,
+                self.zmp_target_inward.abs() <= 0.05,
+                "|y| ≤ 0.05 m (on the sole)",
+            ),
+            (
+                "shift_duration",
+                self.shift_duration,
+                (0.05..=10.0).contains(&self.shift_duration),
+                "0.05 s ≤ T ≤ 10 s",
+            ),
+            (
+                "settle_tolerance",
+                self.settle_tolerance,
+                self.settle_tolerance > 0.0 && self.settle_tolerance <= 0.05,
+                "0 < tol ≤ 0.05 m",
+            ),
+            (
+                "settle_speed",
+                self.settle_speed,
+                self.settle_speed > 0.0 && self.settle_speed <= 10.0,
+                "0 < v ≤ 10 m/s",
+            ),
+            (
+                "settle_timeout",
+                self.settle_timeout,
+                (0.0..=10.0).contains(&self.settle_timeout),
+                "0 ≤ T ≤ 10 s",
+            ),
+            (
+                "settle_filter",
+                self.settle_filter,
+                self.settle_filter > 0.0 && self.settle_filter <= 1.0,
+                "0 < τ ≤ 1 s",
+            ),
+            (
+                "lower_duration",
+                self.lower_duration,
+                (0.01..=5.0).contains(&self.lower_duration),
+                "0.01 s ≤ T ≤ 5 s",
+            ),
+            (
+                "joint_limit_tolerance",
+                self.joint_limit_tolerance,
+                (0.0..=0.5).contains(&self.joint_limit_tolerance),
+                "0 ≤ tol ≤ 0.5 rad",
+            ),
+            (
+                "airborne_sole_tilt",
+                self.airborne_sole_tilt,
+                (0.0..=0.8).contains(&self.airborne_sole_tilt),
+                "0 ≤ tilt ≤ 0.8 rad",
+            ),
+            (
+                "multibody_passes",
+                self.multibody_passes as f64,
+                self.multibody_passes <= 10,
+                "0 … 10",
+            ),
+            (
+                "arms.gain",
+                self.arms.gain,
+                (0.0..=1.0).contains(&self.arms.gain),
+                "0 ≤ gain ≤ 1",
+            ),
+            (
+                "arms.smoothing",
+                self.arms.smoothing,
+                self.arms.smoothing > 0.0 && self.arms.smoothing <= 1.0,
+                "0 < α ≤ 1",
+            ),
+            (
+                "arms.max_angle",
+                self.arms.max_angle,
+                (0.0..=1.5).contains(&self.arms.max_angle),
+                "0 ≤ a ≤ 1.5 rad",
+            ),
+            (
+                "plant.delay_cycles",
+                self.plant.delay_cycles as f64,
+                self.plant.delay_cycles <= 20,
+                "0 … 20 cycles",
+            ),
+            (
+                "plant.time_constant",
+                self.plant.time_constant,
+                self.plant.time_constant > 0.0 && self.plant.time_constant <= 1.0,
+                "0 < τ ≤ 1 s",
+            ),
+            (
+                "plant.velocity_scale",
+                self.plant.velocity_scale,
+                self.plant.velocity_scale > 0.0 && self.plant.velocity_scale <= 10.0,
+                "0 < scale ≤ 10",
+            ),
+            (
+                "plant.encoder_noise",
+                self.plant.encoder_noise,
+                (0.0..=0.1).contains(&self.plant.encoder_noise),
+                "0 ≤ σ ≤ 0.1 rad",
+            ),
+            (
+                "plant.encoder_resolution",
+                self.plant.encoder_resolution,
+                (0.0..=0.1).contains(&self.plant.encoder_resolution),
+                "0 ≤ Δ ≤ 0.1 rad",
+            ),
+            (
+                "plant.gyro_noise",
+                self.plant.gyro_noise,
+                (0.0..=1.0).contains(&self.plant.gyro_noise),
+                "0 ≤ σ ≤ 1 rad/s",
+            ),
+            (
+                "plant.substeps",
+                self.plant.substeps as f64,
+                (1..=1000).contains(&self.plant.substeps),
+                "1 … 1000",
+            ),
+            (
+                "estimator.process_jerk",
+                self.estimator.process_jerk,
+                self.estimator.process_jerk > 0.0 && self.estimator.process_jerk <= 1e9,
+                "0 < q ≤ 1e9",
+            ),
+            (
+                "estimator.delay_cycles",
+                self.estimator.delay_cycles as f64,
+                self.estimator.delay_cycles <= 20,
+                "0 … 20 cycles",
+            ),
+        ];
+        for (name, value, ok, expected) in checks {
+            if !(value.is_finite() && ok) {
+                return Err(InvalidParameter {
+                    name,
+                    value,
+                    expected,
+                });
+            }
+        }
+        for (name, value) in [
+            (
+                "estimator.encoder_variance",
+                self.estimator.encoder_variance,
+            ),
+            ("estimator.gyro_variance", self.estimator.gyro_variance),
+            (
+                "estimator.encoder_resolution",
+                self.estimator.encoder_resolution,
+            ),
+        ] {
+            if !(value.is_finite() && (0.0..=1.0).contains(&value)) {
+                return Err(InvalidParameter {
+                    name,
+                    value,
+                    expected: "0 ≤ value ≤ 1",
+                });
+            }
+        }
+        if !(self.estimator.encoder_variance + self.estimator.encoder_resolution.powi(2) > 0.0) {
+            return Err(InvalidParameter {
+                name: "estimator.encoder_variance",
+                value: self.estimator.encoder_variance,
+                expected: "> 0 (or a positive encoder resolution)",
+            });
+        }
+        if let Err((name, value, expected)) = self.lqr.validate() {
+            return Err(InvalidParameter {
+                name,
+                value,
+                expected,
+            });
+        }
+        Ok(())
+    }
+}

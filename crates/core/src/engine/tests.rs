@@ -1,0 +1,106 @@
+use super::*;
+use crate::estimation::SensorReading;
+
+#[test]
+fn engine_starts_in_the_stand_posture() {
+    let model = RobotModel::nao_v6();
+    let e = KickEngine::new(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    assert_eq!(e.phase(), Phase::ShiftToSupport);
+    assert_eq!(e.support(), Foot::Left);
+    assert!((e.stand().com.z - 0.26).abs() < 1e-9);
+    // the planner geometry follows the stand posture
+    assert!((e.plan().reference_points[0] - Vector3::new(0.0, -0.1, 0.0)).norm() < 1e-9);
+}
+
+#[test]
+fn infeasible_kicks_and_parameters_are_refused_with_reasons() {
+    let model = RobotModel::nao_v6();
+    // a side kick far out on the kick side needs the ankle beyond its limit
+    let r = KickRequest {
+        ball: Vector2::new(0.17, -0.02),
+        direction: (-60f64).to_radians(),
+        ..KickRequest::default()
+    };
+    let e = KickEngine::new(&model, &KickParams::default(), &r).unwrap_err();
+    assert!(matches!(e, EngineError::KickLegLimit { .. }), "{e}");
+    assert!(e.to_string().contains("would need"), "{e}");
+    let p = KickParams {
+        cycle_time: f64::NAN,
+        ..KickParams::default()
+    };
+    let e = KickEngine::new(&model, &p, &KickRequest::default()).unwrap_err();
+    assert!(e.to_string().contains("cycle_time"), "{e}");
+    let mut p = KickParams::default();
+    p.lqr.horizon = 0;
+    p.controller = ControllerKind::Lqr;
+    let e = KickEngine::new(&model, &p, &KickRequest::default()).unwrap_err();
+    assert!(e.to_string().contains("lqr.horizon"), "{e}");
+    let mut p = KickParams::default();
+    p.preview.r_jerk = -1.0;
+    let e = KickEngine::new(&model, &p, &KickRequest::default()).unwrap_err();
+    assert!(e.to_string().contains("r_jerk"), "{e}");
+}
+
+#[test]
+fn non_finite_sensor_readings_are_errors() {
+    let model = RobotModel::nao_v6();
+    let mut e = KickEngine::new(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    let mut reading = SensorReading {
+        q: e.stand().q,
+        gyro: Vector3::zeros(),
+    };
+    assert!(e.step(&reading).is_ok());
+    reading.q[JointId::LKneePitch] = f64::NAN;
+    assert!(matches!(e.step(&reading), Err(EngineError::Dynamics(_))));
+}
+
+#[test]
+fn phase_ending_early_keeps_the_preview_in_step() {
+    // Feed perfect readings of the commanded posture: the shift phase ends on balance soon after
+    // its ramp, and from then on the kick foot follows the spline on the kick clock.
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let mut e = KickEngine::new(&model, &params, &KickRequest::default()).unwrap();
+    let mut q = e.stand().q;
+    let mut first_kick_cycle = None;
+    for k in 0..400 {
+        let out = e
+            .step(&SensorReading {
+                q,
+                gyro: Vector3::zeros(),
+            })
+            .unwrap();
+        q = out.q_cmd;
+        if out.phase == Phase::StrikeOut && first_kick_cycle.is_none() {
+            first_kick_cycle = Some(k);
+            // the foot target of the first kick cycle is the spline one cycle in
+            let expected = e.plan().evaluate(params.cycle_time).position;
+            assert!((out.kick_foot_target - expected).norm() < 1e-12);
+        }
+        if out.finished {
+            break;
+        }
+    }
+    assert!(e.finished());
+    let log = e.phase_log();
+    assert_eq!(log[0].phase, Phase::ShiftToSupport);
+    assert!(log[0].duration < params.shift_duration + params.settle_timeout);
+    assert!(first_kick_cycle.is_some());
+}
+
+#[test]
+fn multibody_correction_is_zero_outside_the_kick() {
+    let c = MultibodyCorrection {
+        dt: 0.01,
+        delta: vec![
+            Vector2::new(0.0, 0.0),
+            Vector2::new(0.01, -0.02),
+            Vector2::new(0.03, 0.0),
+        ],
+    };
+    assert_eq!(c.at(None), Vector2::zeros());
+    assert_eq!(c.at(Some(-0.01)), Vector2::zeros());
+    assert!((c.at(Some(0.015)) - Vector2::new(0.02, -0.01)).norm() < 1e-15);
+    assert_eq!(c.at(Some(0.02)), Vector2::new(0.03, 0.0));
+    assert_eq!(c.at(Some(0.5)), Vector2::zeros());
+}

@@ -1,0 +1,300 @@
+//! Simulation of a whole balanced kick: the engine against a simulated plant, cycle by cycle.
+//!
+//! Each cycle at t_k: the plant is sensed, the engine computes its command, the true ZMP of the
+//! plant's true motion (q, q̇, q̈ at t_k) is computed by inverse dynamics and checked against the
+//! support polygon (the convex hull of both soles while both feet are down, the support sole
+//! otherwise), the command is sent and the plant advances to t_{k+1}. The run ends when the engine
+//! reaches [`Phase::Done`] (or after `max_time`).
+
+pub mod noise;
+pub mod plant;
+
+use crate::Foot;
+use crate::dynamics::{JointState, ZmpWorkspace, zmp};
+use crate::engine::{
+    ControllerKind, EngineError, KickEngine, KickParams, Phase, PhaseEnd, PhaseRecord,
+};
+use crate::geometry::{convex_hull, convex_margin};
+use crate::robot::joint::Joints;
+use crate::robot::model::RobotModel;
+use crate::trajectory::{KickPlan, KickRequest};
+use nalgebra::{Vector2, Vector3};
+use plant::{Plant, ServoPlant};
+use serde::{Deserialize, Serialize};
+
+/// One recorded cycle (support-foot frame, SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimSample {
+    /// Time, s.
+    pub t: f64,
+    /// Phase.
+    pub phase: Phase,
+    /// Command sent this cycle.
+    pub q_cmd: Joints,
+    /// True joint angles.
+    pub q_true: Joints,
+    /// True joint velocities.
+    pub qd_true: Joints,
+    /// True joint accelerations.
+    pub qdd_true: Joints,
+    /// Estimated joint angles.
+    pub q_est: Joints,
+    /// True ZMP (inverse dynamics of the true motion); `None` if the foot would lift.
+    pub zmp_true: Option<Vector2<f64>>,
+    /// ZMP of the estimated motion.
+    pub zmp_est: Option<Vector2<f64>>,
+    /// Demanded ZMP.
+    pub zmp_ref: Vector2<f64>,
+    /// Cart-table ZMP of the true motion (c − c_z/g·c̈).
+    pub zmp_cart_table: Vector2<f64>,
+    /// True whole-body COM.
+    pub com: Vector3<f64>,
+    /// True kick-sole position.
+    pub kick_foot_position: Vector3<f64>,
+    /// True kick-sole orientation (roll, pitch, yaw), rad.
+    pub kick_foot_rotation: Vector3<f64>,
+    /// Signed distance of the true ZMP to the edge of the support polygon (negative: outside), m.
+    pub support_margin: f64,
+    /// True vertical moment on the support foot, N·m.
+    pub vertical_moment: f64,
+    /// Whether both feet are down.
+    pub double_support: bool,
+}
+
+/// The outcome of a simulated kick.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimSummary {
+    /// The balancer.
+    pub controller: ControllerKind,
+    /// The kicking foot.
+    pub kick_foot: Foot,
+    /// The true ZMP stayed inside the support polygon in every cycle.
+    pub balanced: bool,
+    /// Smallest signed distance of the true ZMP to the support-polygon edge, m.
+    pub min_margin: f64,
+    /// When it occurred, s.
+    pub min_margin_time: f64,
+    /// RMS of |ZMP_true − ZMP_ref|, m.
+    pub rms_tracking_error: f64,
+    /// Largest |ZMP_true − ZMP_ref|, m.
+    pub max_tracking_error: f64,
+    /// Total time from the stand to the end, s.
+    pub total_time: f64,
+    /// Phases with durations and how each ended.
+    pub phases: Vec<PhaseRecord>,
+    /// Requested kick-foot speed, m/s.
+    pub requested_speed: f64,
+    /// Speed the planner used, m/s.
+    pub speed: f64,
+    /// Whether the planner reduced the speed.
+    pub speed_reduced: bool,
+    /// Planned foot speed at ball contact, m/s.
+    pub planned_contact_speed: f64,
+    /// When the true foot contour first touched the ball, s (`None`: it never did).
+    pub contact_time: Option<f64>,
+    /// True foot speed then, m/s (0 without contact).
+    pub contact_speed: f64,
+    /// Largest |vertical moment| on the support foot, N·m.
+    pub max_vertical_moment: f64,
+    /// Cycles in which inverse kinematics or joint limits clamped the command.
+    pub clamped_cycles: usize,
+    /// Cycles simulated.
+    pub cycles: usize,
+}
+
+/// A simulated kick.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Simulation {
+    /// The kick-foot plan.
+    pub plan: KickPlan,
+    /// The summary.
+    pub summary: SimSummary,
+    /// Every cycle.
+    pub samples: Vec<SimSample>,
+    /// The parameters used.
+    pub params: KickParams,
+    /// Support polygon while both feet are down (support frame, counter-clockwise).
+    pub double_support_polygon: Vec<Vector2<f64>>,
+    /// Support polygon of the support sole.
+    pub single_support_polygon: Vec<Vector2<f64>>,
+}
+
+/// Roll, pitch, yaw (z-y-x Euler angles) of a rotation.
+fn rpy(r: &nalgebra::Rotation3<f64>) -> Vector3<f64> {
+    let (roll, pitch, yaw) = r.euler_angles();
+    Vector3::new(roll, pitch, yaw)
+}
+
+/// Simulates `request` with `params` on `model` against the servo plant, noise seeded by `seed`.
+///
+/// # Errors
+/// [`EngineError`] if the kick cannot be planned or the controller designed.
+pub fn simulate(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+    seed: u64,
+) -> Result<Simulation, EngineError> {
+    let mut plant = ServoPlant::new(model, &params.plant, params.cycle_time, seed);
+    simulate_with(model, params, request, &mut plant)
+}
+
+/// Like [`simulate`] with any [`Plant`].
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_with(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+    plant: &mut dyn Plant,
+) -> Result<Simulation, EngineError> {
+    let mut engine = KickEngine::new(model, params, request)?;
+    let support = engine.support();
+    let kick = support.other();
+    plant.reset(&engine.stand().q, support);
+    let single = model.support_polygon_of(support);
+    let start = engine.plan().reference_points[0].xy();
+    let mut both: Vec<Vector2<f64>> = single.clone();
+    both.extend(model.support_polygon_of(kick).iter().map(|p| p + start));
+    let double = convex_hull(&both);
+
+    let dt = params.cycle_time;
+    let nominal: f64 = engine.phase_plan().durations.iter().sum();
+    let max_time = nominal + 2.0 * params.settle_timeout + 1.0;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let max_cycles = (max_time / dt).ceil() as usize + 1;
+    let mut samples = Vec::with_capacity(max_cycles.min(100_000));
+    let mut ws = ZmpWorkspace::new(model);
+    for _ in 0..max_cycles {
+        let reading = plant.sense();
+        let truth: JointState = *plant.state();
+        let out = engine.step(&reading)?;
+        let r = zmp(model, &mut ws, support, &truth)?;
+        // The inverse dynamics just ran the forward kinematics of the true posture.
+        let kin = ws.kinematics();
+        let support_from_torso = kin.support_from_torso(model, support);
+        let kick_sole = support_from_torso * kin.torso_from_sole(model, kick);
+        let double_support = out.phase.double_support();
+        let polygon = if double_support { &double } else { &single };
+        let support_margin = r
+            .zmp
+            .map_or(f64::NEG_INFINITY, |p| convex_margin(polygon, &p));
+        samples.push(SimSample {
+            t: out.time,
+            phase: out.phase,
+            q_cmd: out.q_cmd,
+            q_true: truth.q,
+            qd_true: truth.qd,
+            qdd_true: truth.qdd,
+            q_est: out.estimate.q,
+            zmp_true: r.zmp,
+            zmp_est: out.zmp_estimated,
+            zmp_ref: out.zmp_reference,
+            zmp_cart_table: r.zmp_cart_table,
+            com: r.com,
+            kick_foot_position: kick_sole.translation.vector,
+            kick_foot_rotation: rpy(&kick_sole.rotation),
+            support_margin,
+            vertical_moment: r.moment.z,
+            double_support,
+        });
+        if out.finished {
+            break;
+        }
+        plant.command(&out.q_cmd);
+        plant.advance();
+    }
+    let summary = summarise(&engine, &samples);
+    Ok(Simulation {
+        plan: *engine.plan(),
+        summary,
+        samples,
+        params: *params,
+        double_support_polygon: double,
+        single_support_polygon: single,
+    })
+}
+
+fn summarise(engine: &KickEngine, samples: &[SimSample]) -> SimSummary {
+    let plan = engine.plan();
+    let mut min_margin = (f64::INFINITY, 0.0);
+    let (mut sum2, mut max_err, mut max_nz) = (0.0, 0.0f64, 0.0f64);
+    for s in samples {
+        if s.support_margin < min_margin.0 {
+            min_margin = (s.support_margin, s.t);
+        }
+        let err = s.zmp_true.map_or(f64::INFINITY, |p| (p - s.zmp_ref).norm());
+        sum2 += err * err;
+        max_err = max_err.max(err);
+        max_nz = max_nz.max(s.vertical_moment.abs());
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let n = samples.len().max(1) as f64;
+    // The first touch of the true kick-foot contour with the ball (top view, as in the planner),
+    // and the true foot speed there (central difference).
+    let kick = plan.request.kick_foot;
+    let contour = engine.params().planner.contour.for_foot(kick);
+    let outward = match kick {
+        Foot::Right => 1.0,
+        Foot::Left => -1.0,
+    };
+    let radius = engine.params().planner.ball_radius;
+    let touch = samples.windows(3).find(|w| {
+        let clearance = crate::trajectory::contour_clearance(
+            &contour,
+            outward,
+            &w[1].kick_foot_position.xy(),
+            &plan.request.ball,
+            radius,
+        );
+        !w[1].double_support && clearance <= 0.0
+    });
+    let contact_time = touch.map(|w| w[1].t);
+    let contact_speed = touch.map_or(0.0, |w| {
+        ((w[2].kick_foot_position - w[0].kick_foot_position) / (w[2].t - w[0].t)).norm()
+    });
+    let mut phases = engine.phase_log().to_vec();
+    if let Some(last) = samples.last()
+        && phases.last().is_none_or(|p| p.phase != Phase::Done)
+        && engine.phase() != Phase::Done
+    {
+        // The run hit the time limit inside a phase.
+        phases.push(PhaseRecord {
+            phase: engine.phase(),
+            start: last.t,
+            duration: 0.0,
+            end: PhaseEnd::Timeout,
+        });
+    }
+    let balanced = min_margin.0 >= 0.0 && engine.finished();
+    SimSummary {
+        controller: engine.params().controller,
+        kick_foot: plan.request.kick_foot,
+        balanced,
+        min_margin: min_margin.0,
+        min_margin_time: min_margin.1,
+        rms_tracking_error: (sum2 / n).sqrt(),
+        max_tracking_error: max_err,
+        total_time: samples.last().map_or(0.0, |s| s.t),
+        phases,
+        requested_speed: plan.requested_speed,
+        speed: plan.speed,
+        speed_reduced: plan.speed_reduced,
+        planned_contact_speed: plan.contact_speed,
+        contact_time,
+        contact_speed,
+        max_vertical_moment: max_nz,
+        clamped_cycles: engine.ik_clamped_cycles(),
+        cycles: samples.len(),
+    }
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
+mod tests;

@@ -1,0 +1,250 @@
+//! The simulated robot behind a trait, so a physics-engine plant can replace it.
+//!
+//! [`ServoPlant`]: the support foot stays on the ground; each joint follows its command through a
+//! servo model — the command takes effect `delay_cycles` after it was sent and is interpolated
+//! linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T, and the joint lags behind
+//! it as τ θ̇ = u − θ, integrated exactly per substep (θ(h) = u(h) − bτ + (θ₀ − u₀ + bτ)e^(−h/τ)
+//! for u = u₀ + b t), with |θ̇| limited to the joint's velocity limit. The true acceleration is
+//! θ̈ = (b − θ̇)/τ (zero while the velocity limit holds). RHipYawPitch follows LHipYawPitch (one
+//! motor). Sensors: encoders with Gaussian noise, quantised; the torso gyroscope ω = J(θ) θ̇_leg of
+//! the support leg, with Gaussian noise. All noise is seeded and deterministic.
+
+use super::noise::Noise;
+use crate::Foot;
+use crate::dynamics::JointState;
+use crate::engine::PlantParams;
+use crate::estimation::{SensorReading, gyro_jacobian};
+use crate::robot::joint::{JointId, Joints};
+use crate::robot::kinematics::{KinematicsData, forward_kinematics};
+use crate::robot::model::RobotModel;
+use nalgebra::{Vector3, Vector6};
+
+/// A simulated robot: takes joint commands, advances in cycles, reports its true state and
+/// noisy sensor readings.
+pub trait Plant {
+    /// Places the robot at rest in `q0` with `support` on the ground.
+    fn reset(&mut self, q0: &Joints, support: Foot);
+    /// The true joint state now.
+    fn state(&self) -> &JointState;
+    /// A sensor reading now.
+    fn sense(&mut self) -> SensorReading;
+    /// Sends the joint command of this cycle.
+    fn command(&mut self, q_cmd: &Joints);
+    /// Advances by one cycle.
+    fn advance(&mut self);
+}
+
+/// The servo-model plant (module documentation).
+#[derive(Clone, Debug)]
+pub struct ServoPlant {
+    model: RobotModel,
+    params: PlantParams,
+    dt: f64,
+    noise: Noise,
+    /// Commands of the last `delay + 2` cycles, newest last.
+    queue: Vec<Joints>,
+    state: JointState,
+    support: Foot,
+    kin: KinematicsData,
+}
+
+impl ServoPlant {
+    /// A plant for `model` with cycle `dt` and noise seed `seed`.
+    #[must_use]
+    pub fn new(model: &RobotModel, params: &PlantParams, dt: f64, seed: u64) -> Self {
+        Self {
+            model: model.clone(),
+            params: *params,
+            dt,
+            noise: Noise::new(seed),
+            queue: vec![Joints::ZERO; params.delay_cycles + 2],
+            state: JointState::default(),
+            support: Foot::Left,
+            kin: KinematicsData::new(),
+        }
+    }
+}
+
+impl Plant for ServoPlant {
+    fn reset(&mut self, q0: &Joints, support: Foot) {
+        let mut q = *q0;
+        q.couple_hip_yaw_pitch();
+        for c in &mut self.queue {
+            *c = q;
+        }
+        self.state = JointState::at_rest(q);
+        self.support = support;
+    }
+
+    fn state(&self) -> &JointState {
+        &self.state
+    }
+
+    fn sense(&mut self) -> SensorReading {
+        let p = &self.params;
+        let mut q = Joints::ZERO;
+        for j in JointId::ALL {
+            let mut v = self.state.q[j] + p.encoder_noise * self.noise.normal();
+            if p.encoder_resolution > 0.0 {
+                v = (v / p.encoder_resolution).round() * p.encoder_resolution;
+            }
+            q[j] = v;
+        }
+        q[JointId::RHipYawPitch] = q[JointId::LHipYawPitch];
+        forward_kinematics(&self.model, &self.state.q, &mut self.kin);
+        let jac = gyro_jacobian(&self.model, &self.kin, self.support);
+        let mut rates = Vector6::zeros();
+        for (k, j) in JointId::leg(self.support).iter().enumerate() {
+            rates[k] = self.state.qd[*j];
+        }
+        let noise = Vector3::new(
+            self.noise.normal(),
+            self.noise.normal(),
+            self.noise.normal(),
+        );
+        SensorReading {
+            q,
+            gyro: jac * rates + noise * p.gyro_noise,
+        }
+    }
+
+    fn command(&mut self, q_cmd: &Joints) {
+        self.queue.rotate_left(1);
+        if let Some(last) = self.queue.last_mut() {
+            *last = *q_cmd;
+            last.couple_hip_yaw_pitch();
+        }
+    }
+
+    fn advance(&mut self) {
+        let p = &self.params;
+        // The ramp of this cycle: from the command of d + 1 cycles ago to that of d cycles ago.
+        let n = self.queue.len();
+        let (u0, u1) = (
+            self.queue[n - 2 - p.delay_cycles],
+            self.queue[n - 1 - p.delay_cycles],
+        );
+        #[allow(clippy::cast_precision_loss)]
+        let h = self.dt / p.substeps as f64;
+        let tau = p.time_constant;
+        let decay = (-h / tau).exp();
+        for joint in &self.model.joints {
+            let j = joint.id;
+            if j == JointId::RHipYawPitch {
+                continue;
+            }
+            let vmax = joint.velocity_limit * p.velocity_scale;
+            let b = (u1[j] - u0[j]) / self.dt;
+            let (mut q, mut qd, mut qdd) = (self.state.q[j], self.state.qd[j], self.state.qdd[j]);
+            for k in 0..p.substeps {
+                #[allow(clippy::cast_precision_loss)]
+                let t0 = h * k as f64;
+                let ua = u0[j] + b * t0;
+                let q_next = ua + b * h - b * tau + (q - ua + b * tau) * decay;
+                let avg = (q_next - q) / h;
+                if avg.abs() > vmax {
+                    q += vmax.copysign(avg) * h;
+                    qd = vmax.copysign(avg);
+                    qdd = 0.0;
+                } else {
+                    q = q_next;
+                    qd = (ua + b * h - q) / tau;
+                    qdd = (b - qd) / tau;
+                }
+            }
+            self.state.q[j] = q;
+            self.state.qd[j] = qd;
+            self.state.qdd[j] = qdd;
+        }
+        self.state.q.couple_hip_yaw_pitch();
+        self.state.qd.couple_hip_yaw_pitch();
+        self.state.qdd.couple_hip_yaw_pitch();
+    }
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::float_cmp,
+    clippy::needless_range_loop,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss
+)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn servo_follows_a_step_with_delay_and_lag() {
+        let model = RobotModel::nao_v6();
+        let params = PlantParams {
+            encoder_noise: 0.0,
+            ..PlantParams::default()
+        };
+        let dt = 0.012;
+        let mut plant = ServoPlant::new(&model, &params, dt, 1);
+        plant.reset(&Joints::ZERO, Foot::Left);
+        let mut cmd = Joints::ZERO;
+        cmd[JointId::HeadYaw] = 0.1;
+        let mut history = Vec::new();
+        for _ in 0..30 {
+            plant.command(&cmd);
+            plant.advance();
+            history.push(plant.state().q[JointId::HeadYaw]);
+        }
+        // nothing happens during the delay, then an approach to 0.1 without overshoot
+        assert!(
+            history[0].abs() < 1e-15 && history[1].abs() < 1e-15,
+            "{history:?}"
+        );
+        assert!(history[2] > 0.0);
+        assert!(history.windows(2).all(|w| w[1] >= w[0] - 1e-15));
+        assert!((history[29] - 0.1).abs() < 1e-6, "{}", history[29]);
+        assert!(history.iter().all(|v| *v <= 0.1 + 1e-12));
+    }
+
+    #[test]
+    fn velocity_limit_holds_and_derivatives_are_consistent() {
+        let model = RobotModel::nao_v6();
+        let params = PlantParams {
+            delay_cycles: 0,
+            ..PlantParams::default()
+        };
+        let dt = 0.012;
+        let mut plant = ServoPlant::new(&model, &params, dt, 2);
+        plant.reset(&Joints::ZERO, Foot::Left);
+        let limit = model.joint(JointId::LKneePitch).velocity_limit;
+        let mut prev = *plant.state();
+        let mut cmd = Joints::ZERO;
+        for k in 0..40 {
+            cmd[JointId::LKneePitch] = if k < 20 { 2.0 } else { 0.5 };
+            plant.command(&cmd);
+            plant.advance();
+            let s = *plant.state();
+            assert!(s.qd[JointId::LKneePitch].abs() <= limit + 1e-12);
+            let avg = (s.q[JointId::LKneePitch] - prev.q[JointId::LKneePitch]) / dt;
+            assert!(avg.abs() <= limit + 1e-9);
+            prev = s;
+        }
+    }
+
+    #[test]
+    fn sensors_are_noisy_quantised_and_deterministic() {
+        let model = RobotModel::nao_v6();
+        let params = PlantParams::default();
+        let mut a = ServoPlant::new(&model, &params, 0.012, 42);
+        let mut b = ServoPlant::new(&model, &params, 0.012, 42);
+        a.reset(&Joints::ZERO, Foot::Right);
+        b.reset(&Joints::ZERO, Foot::Right);
+        let (ra, rb) = (a.sense(), b.sense());
+        assert_eq!(ra, rb);
+        let quantum = params.encoder_resolution;
+        for (_, v) in ra.q.iter() {
+            let k = v / quantum;
+            assert!((k - k.round()).abs() < 1e-9);
+            assert!(v.abs() < 5.0 * params.encoder_noise + quantum);
+        }
+        assert!(ra.gyro.norm() < 0.1);
+        let mut c = ServoPlant::new(&model, &params, 0.012, 43);
+        c.reset(&Joints::ZERO, Foot::Right);
+        assert_ne!(c.sense(), ra);
+    }
+}

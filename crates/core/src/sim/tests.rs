@@ -1,0 +1,276 @@
+use super::*;
+use crate::engine::ArmMode;
+
+fn model() -> RobotModel {
+    RobotModel::nao_v6()
+}
+
+/// The true ZMP recomputed from the recorded true joint motion equals the recorded one.
+fn assert_self_consistent(model: &RobotModel, sim: &Simulation) {
+    let mut ws = ZmpWorkspace::new(model);
+    let support = sim.plan.request.kick_foot.other();
+    for s in &sim.samples {
+        let state = JointState {
+            q: s.q_true,
+            qd: s.qd_true,
+            qdd: s.qdd_true,
+        };
+        let r = zmp(model, &mut ws, support, &state).unwrap();
+        assert_eq!(r.zmp, s.zmp_true, "t = {}", s.t);
+        assert_eq!(r.zmp_cart_table, s.zmp_cart_table);
+        assert_eq!(r.com, s.com);
+    }
+}
+
+/// The request at `lateral` m from the support foot towards the kick side, `deg` degrees
+/// inwards (towards the support side; negative: outwards).
+fn request(foot: Foot, x: f64, lateral: f64, deg: f64, duration: f64) -> KickRequest {
+    let side = foot.lateral_sign();
+    KickRequest {
+        ball: Vector2::new(x, lateral * side),
+        direction: (-deg * side).to_radians(),
+        duration,
+        kick_foot: foot,
+        ..KickRequest::default()
+    }
+}
+
+#[test]
+fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
+    let model = model();
+    let mut totals = Vec::new();
+    for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
+        let params = KickParams {
+            controller,
+            ..KickParams::default()
+        };
+        let sim = simulate(&model, &params, &KickRequest::default(), 1).unwrap();
+        let s = &sim.summary;
+        assert!(s.balanced, "{controller:?}: margin {}", s.min_margin);
+        assert!(
+            s.min_margin > 0.015,
+            "{controller:?}: margin {}",
+            s.min_margin
+        );
+        // every phase in order, the shift phases ending on their balance condition
+        let names: Vec<Phase> = s.phases.iter().map(|p| p.phase).collect();
+        assert_eq!(names, Phase::ALL[..8].to_vec());
+        assert_eq!(s.phases[0].end, PhaseEnd::Balanced);
+        assert_eq!(s.phases[7].end, PhaseEnd::Balanced);
+        for (p, d) in s.phases[1..6].iter().zip(sim.plan.durations) {
+            assert!((p.duration - d).abs() < params.cycle_time, "{:?}", p.phase);
+        }
+        assert!(s.contact_speed > 0.3, "{}", s.contact_speed);
+        assert_self_consistent(&model, &sim);
+        totals.push((s.total_time, s.phases[0].duration, s.rms_tracking_error));
+    }
+    // Fig. 4: the preview controller responds sooner, so the whole kick is shorter, and tracks
+    // the reference more closely.
+    assert!(totals[0].1 < totals[1].1, "{totals:?}");
+    assert!(totals[0].0 < totals[1].0, "{totals:?}");
+    assert!(totals[0].2 < totals[1].2, "{totals:?}");
+}
+
+#[test]
+fn grid_of_kicks_stays_balanced() {
+    // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
+    // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
+    let model = model();
+    let mut cases = Vec::new();
+    for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
+        for foot in [Foot::Right, Foot::Left] {
+            for deg in [-90.0, -60.0, -30.0, 0.0, 30.0, 60.0, 90.0] {
+                let mut points: Vec<(f64, f64)> = Vec::new();
+                for x in [0.16, 0.18, 0.20] {
+                    for lateral in [0.0, 0.03, 0.06, 0.09, 0.12] {
+                        points.push((x, lateral));
+                    }
+                }
+                // where the side kicks are feasible
+                points.extend([
+                    (0.16, 0.13),
+                    (0.17, 0.12),
+                    (0.20, 0.02),
+                    (0.21, 0.04),
+                    (0.16, 0.04),
+                ]);
+                for (x, lateral) in points {
+                    cases.push((controller, foot, x, lateral, deg));
+                }
+            }
+        }
+    }
+    let results: Vec<_> = std::thread::scope(|scope| {
+        let chunks: Vec<_> = cases.chunks(cases.len().div_ceil(2)).collect();
+        let handles: Vec<_> = chunks
+            .into_iter()
+            .map(|chunk| {
+                let model = &model;
+                scope.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&(controller, foot, x, lateral, deg)| {
+                            let params = KickParams {
+                                controller,
+                                ..KickParams::default()
+                            };
+                            let r = request(foot, x, lateral, deg, 1.8);
+                            (
+                                (controller, foot, x, lateral, deg),
+                                simulate(model, &params, &r, 7),
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    let mut feasible_per_direction = std::collections::BTreeMap::new();
+    let mut worst = (f64::INFINITY, None);
+    for (case, result) in &results {
+        let Ok(sim) = result else { continue };
+        *feasible_per_direction.entry(case.4 as i32).or_insert(0) += 1;
+        assert!(
+            sim.summary.balanced,
+            "{case:?}: margin {} m",
+            sim.summary.min_margin
+        );
+        assert_self_consistent(&model, sim);
+        if sim.summary.min_margin < worst.0 {
+            worst = (sim.summary.min_margin, Some(*case));
+        }
+    }
+    // every direction is represented by feasible kicks, for every controller and foot
+    for deg in [-90, -60, -30, 0, 30, 60, 90] {
+        assert!(
+            feasible_per_direction.get(&deg).copied().unwrap_or(0) >= 4,
+            "{feasible_per_direction:?}"
+        );
+    }
+    eprintln!(
+        "grid: {} feasible kicks, all balanced; minimum margin {:.1} mm at {:?}",
+        feasible_per_direction.values().sum::<i32>(),
+        worst.0 * 1e3,
+        worst.1
+    );
+}
+
+#[test]
+fn grid_at_the_default_duration_with_the_preview_controller() {
+    let model = model();
+    let params = KickParams::default();
+    let mut feasible = 0;
+    for deg in [-30.0, 0.0, 30.0, 60.0, 90.0] {
+        for (x, lateral) in [
+            (0.16, 0.03),
+            (0.18, 0.06),
+            (0.20, 0.09),
+            (0.17, 0.0),
+            (0.19, 0.12),
+        ] {
+            let r = request(Foot::Right, x, lateral, deg, 1.2);
+            if let Ok(sim) = simulate(&model, &params, &r, 3) {
+                feasible += 1;
+                assert!(
+                    sim.summary.balanced,
+                    "({x}, {lateral}) {deg}°: {}",
+                    sim.summary.min_margin
+                );
+            }
+        }
+    }
+    assert!(feasible >= 10, "{feasible}");
+}
+
+#[test]
+fn simulation_is_deterministic_per_seed() {
+    let model = model();
+    let params = KickParams::default();
+    let r = KickRequest::default();
+    let a = simulate(&model, &params, &r, 11).unwrap();
+    let b = simulate(&model, &params, &r, 11).unwrap();
+    let c = simulate(&model, &params, &r, 12).unwrap();
+    assert_eq!(a.samples, b.samples);
+    assert_ne!(a.samples, c.samples);
+    assert!(c.summary.balanced);
+}
+
+#[test]
+fn counter_rotating_arms_reduce_the_vertical_moment() {
+    let model = model();
+    let r = KickRequest {
+        direction: 45f64.to_radians(),
+        ..KickRequest::default()
+    };
+    let rms = |mode| {
+        let mut params = KickParams {
+            controller: ControllerKind::Lqr,
+            ..KickParams::default()
+        };
+        params.arms.mode = mode;
+        let sim = simulate(&model, &params, &r, 1).unwrap();
+        assert!(sim.summary.balanced);
+        #[allow(clippy::cast_precision_loss)]
+        let n = sim.samples.len() as f64;
+        (sim.samples
+            .iter()
+            .map(|s| s.vertical_moment.powi(2))
+            .sum::<f64>()
+            / n)
+            .sqrt()
+    };
+    let (hold, counter) = (rms(ArmMode::Hold), rms(ArmMode::CounterRotate));
+    assert!(counter < 0.85 * hold, "{counter} vs {hold}");
+}
+
+#[test]
+fn an_ideal_plant_through_the_trait() {
+    /// A plant that executes every command exactly and at once, with perfect sensors.
+    struct Ideal {
+        state: JointState,
+        next: Joints,
+        dt: f64,
+    }
+    impl Plant for Ideal {
+        fn reset(&mut self, q0: &Joints, _support: Foot) {
+            self.state = JointState::at_rest(*q0);
+            self.next = *q0;
+        }
+        fn state(&self) -> &JointState {
+            &self.state
+        }
+        fn sense(&mut self) -> crate::estimation::SensorReading {
+            crate::estimation::SensorReading {
+                q: self.state.q,
+                gyro: Vector3::zeros(),
+            }
+        }
+        fn command(&mut self, q_cmd: &Joints) {
+            self.next = *q_cmd;
+        }
+        fn advance(&mut self) {
+            let mut s = JointState::at_rest(self.next);
+            for j in crate::robot::JointId::ALL {
+                s.qd[j] = (self.next[j] - self.state.q[j]) / self.dt;
+                s.qdd[j] = (s.qd[j] - self.state.qd[j]) / self.dt;
+            }
+            self.state = s;
+        }
+    }
+    let model = model();
+    let mut params = KickParams::default();
+    params.estimator.use_gyro = false;
+    params.estimator.delay_cycles = 0;
+    let mut plant = Ideal {
+        state: JointState::default(),
+        next: Joints::ZERO,
+        dt: params.cycle_time,
+    };
+    let sim = simulate_with(&model, &params, &KickRequest::default(), &mut plant).unwrap();
+    assert!(sim.summary.balanced, "{}", sim.summary.min_margin);
+    assert_self_consistent(&model, &sim);
+}
