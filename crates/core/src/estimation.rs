@@ -24,7 +24,7 @@ use crate::dynamics::JointState;
 use crate::robot::joint::{JOINT_COUNT, JointId, Joints};
 use crate::robot::kinematics::KinematicsData;
 use crate::robot::model::RobotModel;
-use nalgebra::{Cholesky, Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Tuning of the joint-motion estimation.
@@ -126,6 +126,7 @@ impl OffsetFilter {
 }
 
 const LEG_STATES: usize = 18;
+/// Six encoders and three gyro axes.
 const LEG_MEAS: usize = 9;
 
 /// The 18-state filter of the six support-leg offsets with the gyroscope.
@@ -194,76 +195,69 @@ impl LegFilter {
     /// Update with six encoder offsets (variance `r_enc`) and, if `gyro` is given, the gyro
     /// residual with its 3×6 Jacobian J (ω = J δ̇) and variance `r_gyro`.
     ///
-    /// Returns false (and leaves the state unchanged) if the innovation covariance is not
-    /// positive definite, which only happens for non-finite input.
+    /// Returns false if an innovation variance is not positive, which only happens for
+    /// non-finite input (the caller then resets the filter).
     pub fn update(
         &mut self,
         encoders: &[f64; 6],
         r_enc: f64,
         gyro: Option<(&Vector3<f64>, &SMatrix<f64, 3, 6>, f64)>,
     ) -> bool {
-        // H is sparse: rows 0–5 pick δ_k (state 3k), rows 6–8 are Σ_k J_{r,k} δ̇_k (state 3k + 1).
-        // P Hᵀ and H P Hᵀ are formed from the columns of P directly.
-        let rows = if gyro.is_some() { LEG_MEAS } else { 6 };
-        let mut ph = SMatrix::<f64, LEG_STATES, LEG_MEAS>::zeros();
-        for k in 0..6 {
-            ph.set_column(k, &self.p.column(3 * k));
+        // The measurement noise is uncorrelated (R diagonal), so the batch update equals nine
+        // scalar updates in sequence, each with a sparse H row: an encoder picks δ_k, a gyro axis
+        // sums J_{r,k} δ̇_k.
+        enum Row {
+            Encoder(usize),
+            Gyro([f64; 6]),
         }
-        let mut innovation = SVector::<f64, LEG_MEAS>::zeros();
-        for k in 0..6 {
-            innovation[k] = encoders[k] - self.x[3 * k];
+        let mut rows: [(Row, f64, f64); LEG_MEAS] =
+            std::array::from_fn(|_| (Row::Encoder(0), 0.0, 0.0));
+        let mut count = 0;
+        for (k, z) in encoders.iter().enumerate() {
+            rows[count] = (Row::Encoder(k), *z, r_enc);
+            count += 1;
         }
-        let mut s = SMatrix::<f64, LEG_MEAS, LEG_MEAS>::identity();
         if let Some((w, j, r_gyro)) = gyro {
             for axis in 0..3 {
-                let mut col = SVector::<f64, LEG_STATES>::zeros();
-                let mut predicted = 0.0;
-                for k in 0..6 {
-                    col += self.p.column(3 * k + 1) * j[(axis, k)];
-                    predicted += j[(axis, k)] * self.x[3 * k + 1];
-                }
-                ph.set_column(6 + axis, &col);
-                innovation[6 + axis] = w[axis] - predicted;
+                rows[count] = (
+                    Row::Gyro(std::array::from_fn(|k| j[(axis, k)])),
+                    w[axis],
+                    r_gyro,
+                );
+                count += 1;
             }
-            // S = H (P Hᵀ) + R
-            for c in 0..LEG_MEAS {
-                for k in 0..6 {
-                    s[(k, c)] = ph[(3 * k, c)];
+        }
+        for (row, z, r) in &rows[..count] {
+            // P hᵀ, h x and h P hᵀ of this row.
+            let (ph, hx, hph) = match row {
+                Row::Encoder(k) => {
+                    let ph: SVector<f64, LEG_STATES> = self.p.column(3 * k).into_owned();
+                    (ph, self.x[3 * k], ph[3 * k])
                 }
-                for axis in 0..3 {
-                    let mut v = 0.0;
-                    for k in 0..6 {
-                        v += j[(axis, k)] * ph[(3 * k + 1, c)];
+                Row::Gyro(h) => {
+                    let mut ph = SVector::<f64, LEG_STATES>::zeros();
+                    let mut hx = 0.0;
+                    for (k, hk) in h.iter().enumerate() {
+                        ph += self.p.column(3 * k + 1) * *hk;
+                        hx += hk * self.x[3 * k + 1];
                     }
-                    s[(6 + axis, c)] = v;
+                    let hph = h
+                        .iter()
+                        .enumerate()
+                        .map(|(k, hk)| hk * ph[3 * k + 1])
+                        .sum::<f64>();
+                    (ph, hx, hph)
                 }
+            };
+            let s = hph + r;
+            if !(s > 0.0 && s.is_finite()) {
+                return false;
             }
-            for axis in 0..3 {
-                s[(6 + axis, 6 + axis)] += r_gyro;
-            }
-        } else {
-            for c in 0..6 {
-                for k in 0..6 {
-                    s[(k, c)] = ph[(3 * k, c)];
-                }
-            }
+            let gain = ph / s;
+            self.x.axpy(z - hx, &gain, 1.0);
+            // P ← P − K (P hᵀ)ᵀ in place (rank-one update).
+            self.p.ger(-1.0, &gain, &ph, 1.0);
         }
-        for k in 0..6 {
-            s[(k, k)] += r_enc;
-        }
-        let s = (s + s.transpose()) * 0.5;
-        let Some(chol) = Cholesky::new(s) else {
-            return false;
-        };
-        let mut gain = chol.solve(&ph.transpose()).transpose(); // P Hᵀ S⁻¹
-        if rows == 6 {
-            // Without the gyro the last three (identity) rows carry no information.
-            gain.fixed_columns_mut::<3>(6).fill(0.0);
-            innovation.fixed_rows_mut::<3>(6).fill(0.0);
-        }
-        self.x += gain * innovation;
-        // P ← P − K (P Hᵀ)ᵀ (the unused gyro columns of K are zero), then symmetrised.
-        self.p -= gain * ph.transpose();
         self.p = (self.p + self.p.transpose()) * 0.5;
         true
     }
@@ -507,6 +501,51 @@ mod tests {
         leg.predict(&f, &q);
         assert!((leg.x - x).norm() < 1e-14);
         assert!((leg.p - p).norm() < 1e-13);
+    }
+
+    #[test]
+    fn sequential_update_equals_the_batch_update() {
+        let mut rng = Rng::new(21);
+        let mut leg = LegFilter::new(Vector3::new(1e-4, 1e-2, 1.0));
+        for i in 0..18 {
+            leg.x[i] = rng.uniform(-0.1, 0.1);
+            for j in 0..=i {
+                let v = rng.uniform(-1e-3, 1e-3) + if i == j { 1e-2 } else { 0.0 };
+                leg.p[(i, j)] = v;
+                leg.p[(j, i)] = v;
+            }
+        }
+        let jac = SMatrix::<f64, 3, 6>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let enc: [f64; 6] = std::array::from_fn(|_| rng.uniform(-0.01, 0.01));
+        let w = Vector3::new(0.1, -0.2, 0.05);
+        let (r_enc, r_gyro) = (2.5e-7, 1e-4);
+        // dense batch update
+        let mut h = SMatrix::<f64, 9, 18>::zeros();
+        let mut z = SVector::<f64, 9>::zeros();
+        let mut r = SMatrix::<f64, 9, 9>::zeros();
+        for k in 0..6 {
+            h[(k, 3 * k)] = 1.0;
+            z[k] = enc[k];
+            r[(k, k)] = r_enc;
+            for a in 0..3 {
+                h[(6 + a, 3 * k + 1)] = jac[(a, k)];
+            }
+        }
+        for a in 0..3 {
+            z[6 + a] = w[a];
+            r[(6 + a, 6 + a)] = r_gyro;
+        }
+        let s = h * leg.p * h.transpose() + r;
+        let k = leg.p * h.transpose() * s.try_inverse().unwrap();
+        let x = leg.x + k * (z - h * leg.x);
+        let p = leg.p - k * h * leg.p;
+        assert!(leg.update(&enc, r_enc, Some((&w, &jac, r_gyro))));
+        assert!(
+            (leg.x - x).norm() < 1e-12 * x.norm().max(1.0),
+            "{}",
+            (leg.x - x).norm()
+        );
+        assert!((leg.p - p).norm() < 1e-12, "{}", (leg.p - p).norm());
     }
 
     #[test]

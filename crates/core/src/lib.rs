@@ -20,7 +20,7 @@
 //! - [`estimation`]: Kalman filters of the joint motion (§3.1);
 //! - [`engine`]: the kick engine — phases, demanded ZMP, one motion cycle at a time (§3);
 //! - [`sim`]: the simulated plant (servos, sensors) and whole-kick simulation;
-//! - [`geometry`]: convex hulls and support-polygon margins.
+//! - [`geometry`]: convex hulls and support-polygon margins; [`math`]: a fast `sin_cos`.
 
 pub mod bezier;
 pub mod bspline;
@@ -31,6 +31,7 @@ pub mod engine;
 pub mod estimation;
 pub mod foot;
 pub mod geometry;
+pub mod math;
 pub mod robot;
 pub mod sim;
 pub mod trajectory;

@@ -5,6 +5,6 @@ pub mod spatial;
 pub mod zmp;
 
 pub use zmp::{
-    DOF_JOINTS, DynamicsError, GRAVITY, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace,
-    dof_index, zmp, zmp_with_derivatives,
+    DOF_JOINTS, DofMask, DynamicsError, GRAVITY, JointState, ZmpDerivatives, ZmpResult,
+    ZmpWorkspace, dof_index, zmp, zmp_with_derivatives, zmp_with_derivatives_of,
 };

@@ -436,6 +436,27 @@ pub fn zmp(
     Ok(ws.result(model, &total))
 }
 
+/// A set of degrees of freedom (bit i = `DOF_JOINTS[i]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct DofMask(pub u32);
+
+impl DofMask {
+    /// Every degree of freedom.
+    pub const ALL: Self = Self((1 << DOF_COUNT) - 1);
+
+    /// The degrees of freedom of `joints`.
+    #[must_use]
+    pub fn of(joints: &[JointId]) -> Self {
+        Self(joints.iter().fold(0, |m, j| m | 1 << dof_index(*j)))
+    }
+
+    /// Whether DOF `i` is in the set.
+    #[must_use]
+    pub const fn contains(self, i: usize) -> bool {
+        self.0 & (1 << i) != 0
+    }
+}
+
 /// Like [`zmp`], and also all partial derivatives (eqs. 9–10) into `out`. When f_z ≤ 0 the ZMP
 /// derivatives are set to zero (there is no ZMP); the wrench derivatives are still given.
 ///
@@ -446,6 +467,22 @@ pub fn zmp_with_derivatives(
     ws: &mut ZmpWorkspace,
     support: Foot,
     state: &JointState,
+    out: &mut ZmpDerivatives,
+) -> Result<ZmpResult, DynamicsError> {
+    zmp_with_derivatives_of(model, ws, support, state, DofMask::ALL, out)
+}
+
+/// Like [`zmp_with_derivatives`] for the degrees of freedom in `dofs` only (the others are left
+/// zero), for callers that need a few columns, e.g. the LQR's joint pairs.
+///
+/// # Errors
+/// [`DynamicsError`] for non-finite or decoupled input.
+pub fn zmp_with_derivatives_of(
+    model: &RobotModel,
+    ws: &mut ZmpWorkspace,
+    support: Foot,
+    state: &JointState,
+    dofs: DofMask,
     out: &mut ZmpDerivatives,
 ) -> Result<ZmpResult, DynamicsError> {
     state.validate()?;
@@ -479,6 +516,9 @@ pub fn zmp_with_derivatives(
     for &k in &tree.order[1..] {
         let joint = tree.joint[k];
         let d = dof_index(joint);
+        if !dofs.contains(d) {
+            continue;
+        }
         let p = tree.parent[k];
         let (s, vp, ap) = (ws.axis[k], ws.velocity[p], ws.acceleration[p]);
         let (ic, h, f, b) = (&ws.inertia[k], &ws.momentum[k], &ws.wrench[k], &ws.cross[k]);
@@ -509,7 +549,7 @@ pub fn zmp_with_derivatives(
                 (dn.x * fz - n.x * dfz) / (fz * fz),
             )
         };
-        for d in 0..DOF_COUNT {
+        for d in (0..DOF_COUNT).filter(|d| dofs.contains(*d)) {
             out.d_q[d] = zmp_d(&out.wrench_d_q[d]);
             out.d_qd[d] = zmp_d(&out.wrench_d_qd[d]);
             out.d_qdd[d] = zmp_d(&out.wrench_d_qdd[d]);

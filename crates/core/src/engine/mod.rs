@@ -31,8 +31,8 @@ use crate::control::lqr::LqrBalancer;
 use crate::control::preview::{PreviewAxis, PreviewError, PreviewGains};
 use crate::control::riccati::RiccatiError;
 use crate::dynamics::{
-    DynamicsError, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, dof_index, zmp,
-    zmp_with_derivatives,
+    DofMask, DynamicsError, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, dof_index, zmp,
+    zmp_with_derivatives_of,
 };
 use crate::estimation::{JointEstimator, SensorReading};
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
@@ -638,14 +638,23 @@ impl KickEngine {
             self.kin.clone_from(self.zmp_ws.kinematics());
         }
         let estimate = *self.estimator.update(reading, Some(&self.kin), &self.model);
-        let need_derivatives = matches!(self.balancer, Balancer::Lqr(_))
-            || self.params.arms.mode == ArmMode::CounterRotate;
-        let zmp_est: ZmpResult = if need_derivatives {
-            zmp_with_derivatives(
+        // Only the derivatives the balancer and the arms use: the LQR's hip/ankle pairs of the
+        // support leg, the arms' shoulder pitches.
+        let leg = JointId::leg(self.support);
+        let mut dofs = DofMask(0);
+        if matches!(self.balancer, Balancer::Lqr(_)) {
+            dofs.0 |= DofMask::of(&[leg[1], leg[2], leg[4], leg[5]]).0;
+        }
+        if self.params.arms.mode == ArmMode::CounterRotate {
+            dofs.0 |= DofMask::of(&[JointId::LShoulderPitch, JointId::RShoulderPitch]).0;
+        }
+        let zmp_est: ZmpResult = if dofs.0 != 0 {
+            zmp_with_derivatives_of(
                 &self.model,
                 &mut self.zmp_ws,
                 self.support,
                 &estimate,
+                dofs,
                 &mut self.derivatives,
             )?
         } else {
@@ -974,7 +983,8 @@ fn com_with_torso(
 }
 
 /// Newton's method (chord variant with a fixed Jacobian) on the torso position so that the
-/// whole-body COM reaches `com` (support frame) within 1 µm; warm-started at and writing back
+/// whole-body COM reaches `com` (support frame) within 10 µm (far below the ZMP errors that
+/// matter); warm-started at and writing back
 /// `torso`, the legs of the final torso position in `q`. Returns whether IK had to clamp.
 #[allow(clippy::too_many_arguments)]
 fn place_torso(
@@ -993,7 +1003,7 @@ fn place_torso(
         let (c, cl) = com_with_torso(model, support, rotation, kick_sole, torso, &upper, q);
         clamped = cl;
         let residual = com - c;
-        if residual.norm() < 1e-6 {
+        if residual.norm() < 1e-5 {
             break;
         }
         *torso += jacobian_inv * residual;

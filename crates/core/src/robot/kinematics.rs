@@ -19,7 +19,7 @@ pub type Pose = IsometryMatrix3<f64>;
 /// Rotation by `angle` about the unit axis `a` (Rodrigues' formula).
 #[must_use]
 pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = crate::math::sin_cos(angle);
     let k = 1.0 - c;
     let (x, y, z) = (a.x, a.y, a.z);
     Rotation3::from_matrix_unchecked(Matrix3::new(
@@ -39,36 +39,24 @@ pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
 /// first column and turns the other two, r₁′ = r₁ cos θ + r₂ sin θ, r₂′ = r₂ cos θ − r₁ sin θ
 /// (likewise for y and z).
 fn rotate_about(r: &Matrix3<f64>, joint: &super::model::Joint, angle: f64) -> Rotation3<f64> {
-    let turn = |sign: i8| {
-        let (s, c) = (angle * f64::from(sign)).sin_cos();
-        (s, c)
+    // Columns (i, j) turn: cᵢ′ = cᵢ cos θ + cⱼ sin θ, cⱼ′ = cⱼ cos θ − cᵢ sin θ.
+    let turn = |i: usize, j: usize, sign: i8| {
+        let (s, c) = crate::math::sin_cos(angle * f64::from(sign));
+        let mut out = *r;
+        for row in 0..3 {
+            let (a, b) = (r[(row, i)], r[(row, j)]);
+            out[(row, i)] = a * c + b * s;
+            out[(row, j)] = b * c - a * s;
+        }
+        out
     };
-    let mut out = *r;
-    let mut mix = |i: usize, j: usize, s: f64, c: f64| {
-        let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
-        out.set_column(i, &(ci * c + cj * s));
-        out.set_column(j, &(cj * c - ci * s));
+    let m = match joint.axis_kind {
+        AxisKind::X(sign) => turn(1, 2, sign),
+        AxisKind::Y(sign) => turn(2, 0, sign),
+        AxisKind::Z(sign) => turn(0, 1, sign),
+        AxisKind::General => r * axis_rotation(&joint.axis, angle).matrix(),
     };
-    match joint.axis_kind {
-        AxisKind::X(sign) => {
-            let (s, c) = turn(sign);
-            mix(1, 2, s, c);
-        }
-        AxisKind::Y(sign) => {
-            let (s, c) = turn(sign);
-            mix(2, 0, s, c);
-        }
-        AxisKind::Z(sign) => {
-            let (s, c) = turn(sign);
-            mix(0, 1, s, c);
-        }
-        AxisKind::General => {
-            return Rotation3::from_matrix_unchecked(
-                r * axis_rotation(&joint.axis, angle).matrix(),
-            );
-        }
-    }
-    Rotation3::from_matrix_unchecked(out)
+    Rotation3::from_matrix_unchecked(m)
 }
 
 /// Preallocated results of forward kinematics (the "data" of the model/data split).

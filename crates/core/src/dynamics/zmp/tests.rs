@@ -266,3 +266,28 @@ fn dof_indices() {
         assert_ne!(*j, JointId::RHipYawPitch);
     }
 }
+
+#[test]
+fn masked_derivatives_equal_the_full_ones() {
+    let model = RobotModel::nao_v6();
+    let mut ws = ZmpWorkspace::new(&model);
+    let mut rng = Rng::new(31);
+    let s = random_state(&mut rng, &model, 2.0);
+    let (mut all, mut some) = (ZmpDerivatives::default(), ZmpDerivatives::default());
+    zmp_with_derivatives(&model, &mut ws, Foot::Left, &s, &mut all).unwrap();
+    let mask = DofMask::of(&[
+        JointId::LHipRoll,
+        JointId::LAnklePitch,
+        JointId::RHipYawPitch,
+    ]);
+    zmp_with_derivatives_of(&model, &mut ws, Foot::Left, &s, mask, &mut some).unwrap();
+    for d in 0..DOF_COUNT {
+        if mask.contains(d) {
+            assert_eq!(all.d_q[d], some.d_q[d]);
+            assert_eq!(all.d_qdd[d], some.d_qdd[d]);
+        } else {
+            assert_eq!(some.d_q[d], Vector2::zeros());
+        }
+    }
+    assert!(mask.contains(dof_index(JointId::LHipYawPitch)));
+}
