@@ -67,9 +67,11 @@ proptest! {
         a in any_f64(), b in any_f64(), c in any_f64(), d in any_f64(), e in any_f64(),
         f in any_f64(), g in any_f64(), horizon in 0usize..300, delay in 0usize..30,
     ) {
-        let mut params = KickParams::default();
-        params.shift_duration = a.abs() * 2.0;
-        params.settle_tolerance = b;
+        let mut params = KickParams {
+            shift_duration: a.abs() * 2.0,
+            settle_tolerance: b,
+            ..KickParams::default()
+        };
         params.plant.time_constant = c;
         params.preview.r_jerk = d.abs() * 1e-6;
         params.preview.horizon = horizon;
