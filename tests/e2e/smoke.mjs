@@ -104,10 +104,12 @@ const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", arg
 try {
   const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
   const consoleErrors = [];
+  const dragLogs = [];
   let started = false;
   page.on("console", (msg) => {
     const text = msg.text();
     if (text.includes(STARTED)) started = true;
+    if (text.includes("kick-studio: drag of")) dragLogs.push(text);
     if (msg.type() === "error") consoleErrors.push(text);
   });
   page.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
@@ -205,6 +207,7 @@ try {
   console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
   console.log(`  rAF interval during the drag    ${fmt(stats(intervals))}`);
   console.log(`  rAF interval, playing, no input ${fmt(stats(idle))}`);
+  for (const line of dragLogs) console.log(`  app log: ${line}`);
   writeFileSync(
     join(outDir, "drag-costs.json"),
     JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, appIntervals, intervals, idle }, null, 1),

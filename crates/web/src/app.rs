@@ -5,7 +5,7 @@ use crate::design::{Design, PARAM_FIELDS, Unit};
 use crate::designer::{Designer, DesignerView};
 use crate::platform::{self, PendingOpen};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
-use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, simulate};
+use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, simulate, stand_sample};
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
 use egui::{Color32, RichText};
@@ -132,6 +132,8 @@ pub struct KickStudio {
     view3d: Option<View3d>,
     pending_open: PendingOpen,
     last_fragment: String,
+    /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
+    drag_costs: Vec<[f64; 3]>,
 }
 
 /// Plans and simulates `design`; returns the outcome and the measured costs (ms).
@@ -145,7 +147,7 @@ fn compute(
     let plan_ms = t0.elapsed().as_secs_f64() * 1e3;
     let t1 = Instant::now();
     let runs = match (&plan, setup) {
-        (Ok(p), Ok(s)) => simulate(s, p, &request).map_err(|e| e.to_string()),
+        (Ok(p), Ok(s)) => simulate(s, design, p, &request).map_err(|e| e.to_string()),
         (Err(_), _) => Ok(Vec::new()),
         (_, Err(e)) => Err(e.clone()),
     };
@@ -228,6 +230,7 @@ impl KickStudio {
             view3d: None,
             pending_open: PendingOpen::default(),
             last_fragment: String::new(),
+            drag_costs: Vec::new(),
         }
     }
 
@@ -687,13 +690,20 @@ impl KickStudio {
                 .auto_shrink([false, false])
                 .show(ui, |ui| self.notices(ui));
         });
+        let support = self.design.request.kick_foot.other();
         let sample = self
             .outcome
             .runs()
             .first()
             .and_then(|r| r.sample_at(self.animation.time))
-            .copied();
-        let foot_now = sample.map(|s| s.kick_sole.xy());
+            .copied()
+            .or_else(|| self.setup.as_ref().ok().map(|s| stand_sample(s, support)));
+        let foot_now = self
+            .outcome
+            .runs()
+            .first()
+            .and_then(|r| r.sample_at(self.animation.time))
+            .map(|s| s.kick_sole.xy());
         let rect = ui.available_rect_before_wrap();
         let gap = 6.0;
         let half = (rect.width() - gap) / 2.0;
@@ -824,6 +834,7 @@ impl KickStudio {
         }
         self.ui.designer_view = self.designer.view;
         self.stats.end_frame();
+        self.log_drag_costs();
         let ball = self
             .designer
             .transform()
@@ -838,6 +849,39 @@ impl KickStudio {
             ("designerScale", f64::from(self.designer.view.scale)),
         ]);
         platform::publish(&values);
+    }
+}
+
+impl KickStudio {
+    /// Collects the costs of the frames of a designer drag that re-planned and logs a summary
+    /// when the drag ends.
+    fn log_drag_costs(&mut self) {
+        let dragging = self.designer.drag != crate::designer::DragTarget::None;
+        if dragging {
+            if self.stats.last_frame_replanned {
+                self.drag_costs.push([
+                    self.stats.plan_ms,
+                    self.stats.simulate_ms,
+                    self.stats.edit_frame_ms,
+                ]);
+            }
+        } else if !self.drag_costs.is_empty() {
+            let summary = |k: usize| {
+                let mut v: Vec<f64> = self.drag_costs.iter().map(|c| c[k]).collect();
+                v.sort_by(f64::total_cmp);
+                let median = v[v.len() / 2];
+                let max = v[v.len() - 1];
+                format!("median {median:.3} ms, max {max:.3} ms")
+            };
+            log::info!(
+                "kick-studio: drag of {} re-planned frames: re-plan {}; re-simulate {}; whole frame {}",
+                self.drag_costs.len(),
+                summary(0),
+                summary(1),
+                summary(2)
+            );
+            self.drag_costs.clear();
+        }
     }
 }
 

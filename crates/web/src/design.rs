@@ -475,10 +475,10 @@ mod tests {
         assert!(e.to_string().contains("other"), "{e}");
         let mut d = Design::default();
         d.request.duration = -1.0;
-        let text = Design::default()
-            .to_json()
-            .replace("\"duration\": 0.9", "\"duration\": -1.0");
-        let e = Design::from_json(&text).unwrap_err();
+        let mut value: serde_json::Value =
+            serde_json::from_str(&Design::default().to_json()).unwrap();
+        value["design"]["request"]["duration"] = serde_json::json!(-1.0);
+        let e = Design::from_json(&value.to_string()).unwrap_err();
         assert!(e.to_string().contains("duration"), "{e}");
         assert!(d.validate().is_err());
     }

@@ -615,11 +615,24 @@ fn draw(
     // At a reduced speed, the rejected curve of the requested speed, faint (Fig. 2, left).
     if let Some(rejected) = requested_speed_curve(plan, &design.params) {
         draw_reach_coloured(painter, t, &rejected, plan, 1.5, 0.45);
-        let end = rejected.evaluate_fast(rejected.end() * 0.3).position.xy();
+        // Label it where it is farthest out of reach.
+        let (far, _) = (0..=200u16)
+            .map(|k| {
+                let p = rejected
+                    .evaluate_fast(rejected.end() * f64::from(k) / 200.0)
+                    .position;
+                (p, (p - plan.reach_centre).norm())
+            })
+            .fold((plan.reach_centre, 0.0), |best, x| {
+                if x.1 > best.1 { x } else { best }
+            });
         painter.text(
-            t.to_screen(&end),
-            Align2::LEFT_BOTTOM,
-            format!(" at {:.2} m/s (rejected)", plan.requested_speed),
+            t.to_screen(&far.xy()),
+            Align2::LEFT_TOP,
+            format!(
+                " rejected: {:.2} m/s leaves the reach",
+                plan.requested_speed
+            ),
             font.clone(),
             palette::UNREACHABLE.gamma_multiply(0.8),
         );

@@ -80,6 +80,8 @@ pub fn plots_ui(
 ) -> Option<f64> {
     let Some(primary) = input.runs.first() else {
         ui.label("no series: the kick request is infeasible");
+        // Keep the panel's size, so that the views above do not move.
+        ui.allocate_space(ui.available_size());
         return None;
     };
     let duration = primary.duration();

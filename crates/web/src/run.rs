@@ -271,6 +271,24 @@ pub struct RobotSetup {
     pub lean: [Stance; 2],
 }
 
+/// The stand posture as a sample in the sole frame of `support` (shown when there is no plan).
+#[must_use]
+pub fn stand_sample(setup: &RobotSetup, support: Foot) -> RunSample {
+    let com = setup.stand.com_in(support);
+    RunSample {
+        t: 0.0,
+        q: setup.stand.q,
+        com,
+        zmp: com.xy(),
+        zmp_cart_table: com.xy(),
+        zmp_est: None,
+        zmp_ref: None,
+        kick_sole: setup.stand.sole_in(support, support.other()),
+        foot_speed: 0.0,
+        ik_clamped: false,
+    }
+}
+
 impl RobotSetup {
     /// The NAO V6 with the engine's default stand and leans.
     ///
@@ -305,18 +323,23 @@ pub struct RunRequest {
     pub overlay: bool,
 }
 
-/// The series for a plan: the first entry is the one the animation shows, further entries are
-/// overlays. Today: the kinematic preview only (the request's controller is not used until the
-/// engine's simulation exists).
+/// The series for `design` (planned as `plan`): the first entry is the one the animation shows,
+/// further entries are overlays (dashed in the plots).
+///
+/// **The seam.** Today this returns the kinematic preview only; `request` (controller, overlay) is
+/// not used until the engine's balance simulation exists. Then: simulate `design.request` with
+/// `design.params` and `request.controller` (and the other controller if `request.overlay`), and
+/// convert each result to a [`SimulatedKick`] with [`RunSource::Simulation`].
 ///
 /// # Errors
 /// [`RunError`] if the robot cannot take the postures of the run.
 pub fn simulate(
     setup: &RobotSetup,
+    design: &crate::design::Design,
     plan: &KickPlan,
     request: &RunRequest,
 ) -> Result<Vec<SimulatedKick>, RunError> {
-    let _ = request;
+    let _ = (design, request);
     Ok(vec![kinematic_preview(setup, plan)])
 }
 

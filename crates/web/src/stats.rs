@@ -27,6 +27,8 @@ pub struct FrameStats {
     pub interval_ms: f64,
     /// The last frame that re-planned and re-simulated, ms (CPU, whole frame).
     pub edit_frame_ms: f64,
+    /// Whether the last ended frame re-planned.
+    pub last_frame_replanned: bool,
     replanned: bool,
     started: Option<Instant>,
     previous_start: Option<Instant>,
@@ -55,6 +57,7 @@ impl FrameStats {
             };
             self.frame_max_ms = self.frame_max_ms.max(ms);
             self.frames += 1;
+            self.last_frame_replanned = self.replanned;
             if self.replanned {
                 self.edit_frame_ms = ms;
                 self.replanned = false;
