@@ -572,6 +572,16 @@ impl KickStudio {
                 ),
             );
         }
+        if let Some(run) = self.outcome.runs().first()
+            && let Some(note) = &run.note
+        {
+            let colour = if run.source.is_simulation() {
+                ui.visuals().text_color()
+            } else {
+                orange
+            };
+            ui.colored_label(colour, note);
+        }
         let mut dismiss = false;
         if let Some(n) = &self.notice {
             ui.horizontal(|ui| {
@@ -656,22 +666,12 @@ impl KickStudio {
             }
         });
         ui.label(RichText::new(self.ui.plot.heading()).strong());
-        let support = self.design.request.kick_foot.other();
-        let polygon = self
-            .setup
-            .as_ref()
-            .map(|s| s.model.support_polygon_of(support))
-            .unwrap_or_default();
         let runs = self.outcome.runs();
         let speeds = match (self.outcome.plan(), runs.first()) {
             (Some(p), Some(r)) => Some((p.requested_speed, p.speed, r.kick_start + p.contact_time)),
             _ => None,
         };
-        let input = PlotInput {
-            runs,
-            support_polygon: &polygon,
-            speeds,
-        };
+        let input = PlotInput { runs, speeds };
         if let Some(t) = plots_ui(ui, self.ui.plot, &input, self.animation.time) {
             self.animation.time = t;
             self.animation.playing = false;

@@ -50,18 +50,58 @@ impl PlotKind {
     }
 }
 
+/// An optional ZMP series: legend name, accessor, colour, line width.
+type OptionalSeries = (
+    &'static str,
+    fn(&RunSample) -> Option<Vector2<f64>>,
+    Color32,
+    f32,
+);
+
 /// What the plots need besides the series.
 pub struct PlotInput<'a> {
     /// The series; the first is primary, others are overlays (dashed).
     pub runs: &'a [SimulatedKick],
-    /// Support polygon of the support foot (support-foot frame).
-    pub support_polygon: &'a [Vector2<f64>],
     /// Requested and planned foot speed, m/s, and the contact instant (run time), s.
     pub speeds: Option<(f64, f64, f64)>,
 }
 
 fn series(run: &SimulatedKick, f: impl Fn(&RunSample) -> f64) -> PlotPoints<'static> {
     run.samples.iter().map(|s| [s.t, f(s)]).collect()
+}
+
+/// The pieces of a series between non-finite values (gaps, e.g. where the ZMP does not exist).
+fn pieces(run: &SimulatedKick, f: impl Fn(&RunSample) -> f64) -> Vec<PlotPoints<'static>> {
+    let mut out = Vec::new();
+    let mut current: Vec<[f64; 2]> = Vec::new();
+    for s in &run.samples {
+        let v = f(s);
+        if v.is_finite() {
+            current.push([s.t, v]);
+        } else if !current.is_empty() {
+            out.push(PlotPoints::new(std::mem::take(&mut current)));
+        }
+    }
+    if !current.is_empty() {
+        out.push(PlotPoints::new(current));
+    }
+    out
+}
+
+/// Maximal time intervals of constant single/double support: (start, end, double).
+fn support_intervals(run: &SimulatedKick) -> Vec<(f64, f64, bool)> {
+    let mut out: Vec<(f64, f64, bool)> = Vec::new();
+    for s in &run.samples {
+        match out.last_mut() {
+            Some(last) if last.2 == s.double_support => last.1 = s.t,
+            Some(last) => {
+                last.1 = s.t;
+                out.push((s.t, s.t, s.double_support));
+            }
+            None => out.push((s.t, s.t, s.double_support)),
+        }
+    }
+    out
 }
 
 fn extent(polygon: &[Vector2<f64>], axis: usize) -> Option<(f64, f64)> {
@@ -143,22 +183,48 @@ pub fn plots_ui(
                             "ZMP y (mm)"
                         })
                         .show(col, |p| {
-                            if let Some((lo, hi)) = extent(input.support_polygon, axis) {
-                                let (lo, hi) = (lo * 1e3, hi * 1e3);
-                                let band =
-                                    vec![[0.0, lo], [duration, lo], [duration, hi], [0.0, hi]];
-                                p.polygon(
-                                    Polygon::new("support polygon", PlotPoints::new(band))
-                                        .fill_color(palette::SUPPORT.gamma_multiply(0.25))
-                                        .stroke(egui::Stroke::new(1.0, palette::SUPPORT)),
-                                );
+                            // The support polygon's extent along the axis, per interval of
+                            // single or double support.
+                            for (t0, t1, double) in support_intervals(primary) {
+                                let polygon = if double {
+                                    &primary.double_support_polygon
+                                } else {
+                                    &primary.single_support_polygon
+                                };
+                                if let Some((lo, hi)) = extent(polygon, axis) {
+                                    let (lo, hi) = (lo * 1e3, hi * 1e3);
+                                    let band = vec![[t0, lo], [t1, lo], [t1, hi], [t0, hi]];
+                                    p.polygon(
+                                        Polygon::new("support polygon", PlotPoints::new(band))
+                                            .fill_color(palette::SUPPORT.gamma_multiply(0.25))
+                                            .stroke(egui::Stroke::new(1.0, palette::SUPPORT)),
+                                    );
+                                }
                             }
                             for (k, run) in input.runs.iter().enumerate() {
-                                p.line(
-                                    Line::new(name(k, "ZMP"), series(run, |s| s.zmp[axis] * 1e3))
-                                        .color(palette::ZMP)
-                                        .style(style(k)),
-                                );
+                                // Drawn bottom to top: the noisy estimate, the reference, the
+                                // cart-table ZMP, the true ZMP.
+                                let optional: [OptionalSeries; 2] = [
+                                    (
+                                        "ZMP estimate",
+                                        |s| s.zmp_est,
+                                        Color32::from_rgb(150, 80, 200).gamma_multiply(0.6),
+                                        1.0,
+                                    ),
+                                    ("ZMP reference", |s| s.zmp_ref, Color32::from_gray(170), 1.5),
+                                ];
+                                for (label, get, colour, width) in optional {
+                                    for piece in
+                                        pieces(run, |s| get(s).map_or(f64::NAN, |z| z[axis] * 1e3))
+                                    {
+                                        p.line(
+                                            Line::new(name(k, label), piece)
+                                                .color(colour)
+                                                .width(width)
+                                                .style(style(k)),
+                                        );
+                                    }
+                                }
                                 p.line(
                                     Line::new(
                                         name(k, "cart-table ZMP"),
@@ -167,28 +233,17 @@ pub fn plots_ui(
                                     .color(palette::ZMP_CART_TABLE)
                                     .style(style(k)),
                                 );
-                                if run.samples.iter().any(|s| s.zmp_ref.is_some()) {
+                                let zmp_name = if run.source.is_simulation() {
+                                    "ZMP (inverse dynamics)"
+                                } else {
+                                    "ZMP (static: COM projection)"
+                                };
+                                for piece in pieces(run, |s| s.zmp[axis] * 1e3) {
                                     p.line(
-                                        Line::new(
-                                            name(k, "ZMP reference"),
-                                            series(run, |s| {
-                                                s.zmp_ref.map_or(f64::NAN, |z| z[axis] * 1e3)
-                                            }),
-                                        )
-                                        .color(Color32::from_gray(110))
-                                        .style(style(k)),
-                                    );
-                                }
-                                if run.samples.iter().any(|s| s.zmp_est.is_some()) {
-                                    p.line(
-                                        Line::new(
-                                            name(k, "ZMP estimate"),
-                                            series(run, |s| {
-                                                s.zmp_est.map_or(f64::NAN, |z| z[axis] * 1e3)
-                                            }),
-                                        )
-                                        .color(Color32::from_rgb(150, 80, 200))
-                                        .style(style(k)),
+                                        Line::new(name(k, zmp_name), piece)
+                                            .color(palette::ZMP)
+                                            .width(2.0)
+                                            .style(style(k)),
                                     );
                                 }
                             }

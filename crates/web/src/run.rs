@@ -1,27 +1,24 @@
 //! "A simulated kick": the time series that the 3D animation, the timeline and the plots consume.
 //!
-//! This module is the seam between the app and the balanced-kick simulation of the engine. Today
-//! the engine has the kick-foot planner and the kinematics but not yet the simulation (phases, ZMP
-//! reference, preview/LQR controllers), so [`simulate`] fills a [`SimulatedKick`] from a
-//! **kinematic preview** of the plan ([`kinematic_preview`]): the torso is moved by interpolation
-//! from the stand posture to the engine's lean posture over the support foot and held there, the
-//! kick foot follows the planned spline, the legs are solved by the engine's `stance_ik`, and the
-//! ZMP series are the static COM projection and the cart-table ZMP p = c − (c_z/g)·c̈ (paper
-//! eq. 17) of that COM, by finite differences. Nothing balances; the UI labels the series
-//! accordingly ([`RunSource::label`]).
-//!
-//! When the engine's simulation lands, [`simulate`] runs it for each requested [`Controller`] and
-//! returns one [`SimulatedKick`] per controller with [`RunSource::Simulation`]; the rest of the
-//! app does not change.
+//! This module is the seam between the app and the engine's balanced-kick simulation.
+//! [`simulate`] runs `kick_core::sim::simulate` for the chosen [`Controller`] (and the other one
+//! for an overlay) and converts each result to a [`SimulatedKick`] ([`from_simulation`]). If the
+//! engine refuses a kick, the series fall back to a **kinematic preview** of the plan
+//! ([`kinematic_preview`]), labelled as such: the torso moved by interpolation from the stand
+//! posture to the engine's lean posture and held there, the kick foot on the planned spline, the
+//! legs from `stance_ik`, and as ZMPs the static COM projection and the cart-table ZMP
+//! p = c − (c_z/g)·c̈ (paper eq. 17) by finite differences. Nothing balances in the preview.
 //!
 //! Frames: everything is in the support-foot frame of the support foot (origin on the ground
 //! below the support ankle, x forward, y left, z up), SI units.
 
+use kick_core::engine::{ControllerKind, KickParams, Phase as EnginePhase};
 use kick_core::robot::posture::lean_target;
 use kick_core::robot::{
     IkMode, JointId, Joints, KinematicsData, Pose, PostureError, RobotModel, Stance, StandParams,
     forward_kinematics, lean_posture, stance_ik, stand_posture,
 };
+use kick_core::sim::Simulation;
 use kick_core::{Foot, KickPlan};
 use nalgebra::{Translation3, Vector2, Vector3};
 use serde::Serialize;
@@ -125,6 +122,9 @@ pub struct RunSample {
     /// The leg IK had to clamp a joint to its limit: the kick foot is not exactly at
     /// `kick_sole` (or not flat).
     pub ik_clamped: bool,
+    /// Both feet are on the ground (the support polygon is then
+    /// [`SimulatedKick::double_support_polygon`]).
+    pub double_support: bool,
 }
 
 /// A simulated kick: everything the animation, timeline and plots show.
@@ -132,6 +132,9 @@ pub struct RunSample {
 pub struct SimulatedKick {
     /// Preview or simulation.
     pub source: RunSource,
+    /// A one-line summary (simulation: balanced, margins, tracking) or why the simulation was
+    /// not available.
+    pub note: Option<String>,
     /// The support foot (the frame of every position).
     pub support: Foot,
     /// Samples at increasing times, the first at t = 0.
@@ -140,6 +143,10 @@ pub struct SimulatedKick {
     pub phases: Vec<Phase>,
     /// When the kick-foot trajectory (plan time 0) starts, s.
     pub kick_start: f64,
+    /// The support polygon of the support foot alone (support-foot frame).
+    pub single_support_polygon: Vec<Vector2<f64>>,
+    /// The support polygon while both feet are down: the convex hull of both soles.
+    pub double_support_polygon: Vec<Vector2<f64>>,
 }
 
 impl SimulatedKick {
@@ -286,6 +293,7 @@ pub fn stand_sample(setup: &RobotSetup, support: Foot) -> RunSample {
         kick_sole: setup.stand.sole_in(support, support.other()),
         foot_speed: 0.0,
         ik_clamped: false,
+        double_support: true,
     }
 }
 
@@ -323,24 +331,129 @@ pub struct RunRequest {
     pub overlay: bool,
 }
 
+/// The seed of the simulated sensor noise: fixed, so that a design always gives the same run.
+pub const NOISE_SEED: u64 = 1;
+
 /// The series for `design` (planned as `plan`): the first entry is the one the animation shows,
-/// further entries are overlays (dashed in the plots).
-///
-/// **The seam.** Today this returns the kinematic preview only; `request` (controller, overlay) is
-/// not used until the engine's balance simulation exists. Then: simulate `design.request` with
-/// `design.params` and `request.controller` (and the other controller if `request.overlay`), and
-/// convert each result to a [`SimulatedKick`] with [`RunSource::Simulation`].
+/// further entries are overlays (dashed in the plots). The engine's simulation with
+/// `request.controller` (and the other controller if `request.overlay`); the kinematic preview,
+/// with a note saying why, if the engine refuses the kick.
 ///
 /// # Errors
-/// [`RunError`] if the robot cannot take the postures of the run.
+/// [`RunError`] if the robot cannot take the postures of the preview.
 pub fn simulate(
     setup: &RobotSetup,
     design: &crate::design::Design,
     plan: &KickPlan,
     request: &RunRequest,
 ) -> Result<Vec<SimulatedKick>, RunError> {
-    let _ = (design, request);
-    Ok(vec![kinematic_preview(setup, plan)])
+    let mut controllers = vec![request.controller];
+    if request.overlay {
+        controllers.extend(Controller::ALL.iter().filter(|c| **c != request.controller));
+    }
+    let mut runs = Vec::with_capacity(controllers.len());
+    for controller in controllers {
+        let params = KickParams {
+            controller: match controller {
+                Controller::Preview => ControllerKind::Preview,
+                Controller::Lqr => ControllerKind::Lqr,
+            },
+            planner: design.params,
+            // The user's planner geometry as edited (its defaults already come from the stand).
+            derive_planner_geometry: false,
+            ..KickParams::default()
+        };
+        match kick_core::sim::simulate(&setup.model, &params, &design.request, NOISE_SEED) {
+            Ok(sim) => runs.push(from_simulation(&sim, controller)),
+            Err(e) if runs.is_empty() => {
+                let mut preview = kinematic_preview(setup, plan);
+                preview.note = Some(format!(
+                    "the balance simulation ({}) refused this kick: {e}",
+                    controller.label()
+                ));
+                return Ok(vec![preview]);
+            }
+            // An overlay that fails is left out; the primary run is shown.
+            Err(_) => {}
+        }
+    }
+    Ok(runs)
+}
+
+/// Converts the engine's simulation to the app's series: the true joint angles, COM and ZMP
+/// (inverse dynamics; NaN where the support foot would lift), the estimated and reference ZMP,
+/// the cart-table ZMP, the true kick-sole position (its speed by central differences) and the
+/// phases.
+#[must_use]
+pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKick {
+    let nan = Vector2::new(f64::NAN, f64::NAN);
+    let mut samples: Vec<RunSample> = sim
+        .samples
+        .iter()
+        .map(|s| RunSample {
+            t: s.t,
+            q: s.q_true,
+            com: s.com,
+            zmp: s.zmp_true.unwrap_or(nan),
+            zmp_cart_table: s.zmp_cart_table,
+            zmp_est: s.zmp_est,
+            zmp_ref: Some(s.zmp_ref),
+            kick_sole: s.kick_foot_position,
+            foot_speed: 0.0,
+            ik_clamped: false,
+            double_support: s.double_support,
+        })
+        .collect();
+    let n = samples.len();
+    for i in 0..n {
+        let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+        let dt = samples[b].t - samples[a].t;
+        if dt > 0.0 {
+            samples[i].foot_speed = (samples[b].kick_sole - samples[a].kick_sole).norm() / dt;
+        }
+    }
+    let phases: Vec<Phase> = sim
+        .summary
+        .phases
+        .iter()
+        .map(|p| Phase {
+            name: p.phase.name(),
+            start: p.start,
+            end: p.start + p.duration,
+        })
+        .collect();
+    let kick_start = sim
+        .summary
+        .phases
+        .iter()
+        .find(|p| p.phase == EnginePhase::StrikeOut)
+        .map_or(0.0, |p| p.start);
+    let s = &sim.summary;
+    let note = format!(
+        "{}: {} (smallest ZMP margin {:.1} mm at {:.2} s), ZMP tracking RMS {:.1} mm / max {:.1} mm, {} of {} cycles clamped",
+        controller.label(),
+        if s.balanced {
+            "balanced"
+        } else {
+            "NOT balanced: the ZMP left the support polygon"
+        },
+        s.min_margin * 1e3,
+        s.min_margin_time,
+        s.rms_tracking_error * 1e3,
+        s.max_tracking_error * 1e3,
+        s.clamped_cycles,
+        s.cycles
+    );
+    SimulatedKick {
+        source: RunSource::Simulation(controller),
+        note: Some(note),
+        support: s.kick_foot.other(),
+        samples,
+        phases,
+        kick_start,
+        single_support_polygon: sim.single_support_polygon.clone(),
+        double_support_polygon: sim.double_support_polygon.clone(),
+    }
 }
 
 /// Quintic smoothstep 10s³ − 15s⁴ + 6s⁵ on [0, 1] (zero velocity and acceleration at both ends).
@@ -456,15 +569,27 @@ pub fn kinematic_preview(setup: &RobotSetup, plan: &KickPlan) -> SimulatedKick {
             kick_sole,
             foot_speed,
             ik_clamped,
+            double_support: t < phases[2].start || t >= phases[4].start,
         });
     }
     cart_table_zmp(&mut samples);
+    let single = model.support_polygon_of(support);
+    let mut both = single.clone();
+    both.extend(
+        model
+            .support_polygon_of(support.other())
+            .iter()
+            .map(|p| p + r0.xy()),
+    );
     SimulatedKick {
         source: RunSource::KinematicPreview,
+        note: None,
         support,
         samples,
         phases,
         kick_start,
+        single_support_polygon: single,
+        double_support_polygon: kick_core::geometry::convex_hull(&both),
     }
 }
 
@@ -571,6 +696,7 @@ mod tests {
                     kick_sole: Vector3::zeros(),
                     foot_speed: 0.0,
                     ik_clamped: false,
+                    double_support: true,
                 }
             })
             .collect();

@@ -317,7 +317,9 @@ impl View3d {
                 rgba(palette::COM.gamma_multiply(0.7)),
             );
             if let Some(s) = input.sample {
-                self.marker_at(&mut scene, lift(s.zmp), 0.007, palette::ZMP);
+                if s.zmp.iter().all(|v| v.is_finite()) {
+                    self.marker_at(&mut scene, lift(s.zmp), 0.007, palette::ZMP);
+                }
                 self.marker_at(
                     &mut scene,
                     lift(s.zmp_cart_table),

@@ -8,23 +8,28 @@ use egui_kittest::kittest::Queryable as _;
 use kick_core::Foot;
 use kick_studio::design::Design;
 use kick_studio::plots::PlotKind;
-use kick_studio::run::RunSource;
+use kick_studio::run::{Controller, RunSource};
 use nalgebra::Vector2;
 
 #[test]
-fn starts_with_the_default_design_and_a_labelled_preview() {
+fn starts_with_the_default_design_and_its_simulation() {
     let harness = support::app(0.0);
     let app = harness.state();
     assert_eq!(app.design, Design::default());
     assert!(app.has_3d(), "the wgpu renderer was not set up");
     let plan = app.outcome.plan().expect("the default kick is feasible");
     assert!(!plan.speed_reduced);
-    let run = &app.outcome.runs()[0];
-    assert_eq!(run.source, RunSource::KinematicPreview);
+    let runs = app.outcome.runs();
+    assert_eq!(runs.len(), 1);
+    let run = &runs[0];
+    assert_eq!(run.source, RunSource::Simulation(Controller::Preview));
     assert!(run.duration() > plan.duration());
+    assert!(run.phases.len() >= 8, "{:?}", run.phases);
+    assert!(run.samples.iter().all(|s| s.zmp_ref.is_some()));
     // The series are labelled as what they are, in the 3D header and next to the plots.
-    let label = RunSource::KinematicPreview.label();
+    let label = run.source.label();
     assert_eq!(harness.query_all_by_label(label).count(), 2);
+    harness.get_by_label_contains("cart-table preview: balanced");
     harness.get_by_label("Kick request");
     harness.get_by_label("designer top view");
     harness.get_by_label("3D view");
@@ -134,14 +139,40 @@ fn plot_selection_switches_the_plots() {
 }
 
 #[test]
-fn controller_switch_waits_for_the_simulation() {
-    // The preview has no controller: the switch is there but disabled, and says why.
+fn the_controller_switch_re_simulates_and_overlays() {
     let mut harness = support::app(0.0);
-    let before = harness.state().ui.controller;
+    let preview = harness.state().outcome.runs()[0].clone();
     harness.get_by_label("LQR").click();
     harness.run();
-    assert_eq!(harness.state().ui.controller, before);
-    assert!(!harness.state().outcome.runs()[0].source.is_simulation());
+    let app = harness.state();
+    assert_eq!(app.ui.controller, Controller::Lqr);
+    let runs = app.outcome.runs();
+    assert_eq!(runs.len(), 1);
+    assert_eq!(runs[0].source, RunSource::Simulation(Controller::Lqr));
+    assert_ne!(runs[0].samples, preview.samples);
+    let label = RunSource::Simulation(Controller::Lqr).label();
+    assert_eq!(harness.query_all_by_label(label).count(), 2);
+
+    harness.get_by_label("overlay both").click();
+    harness.run();
+    let runs = harness.state().outcome.runs();
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[0].source, RunSource::Simulation(Controller::Lqr));
+    assert_eq!(runs[1].source, RunSource::Simulation(Controller::Preview));
+    assert_eq!(
+        runs[1].samples, preview.samples,
+        "the simulation is deterministic"
+    );
+}
+
+#[test]
+fn the_kinematic_preview_stands_in_when_the_engine_refuses() {
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let design = Design::default();
+    let plan = kick_core::plan(&design.request, &design.params).unwrap();
+    let run = kick_studio::run::kinematic_preview(&setup, &plan);
+    assert_eq!(run.source, RunSource::KinematicPreview);
+    assert!(run.source.label().contains("kinematic preview"));
 }
 
 #[test]

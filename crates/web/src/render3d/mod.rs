@@ -77,10 +77,12 @@ impl Scene {
         });
     }
 
-    /// Appends a polyline.
+    /// Appends a polyline; segments with a non-finite end are left out (gaps in the data).
     pub fn polyline(&mut self, points: &[Vec3], colour: [f32; 4]) {
         for w in points.windows(2) {
-            self.line(w[0], w[1], colour);
+            if w[0].is_finite() && w[1].is_finite() {
+                self.line(w[0], w[1], colour);
+            }
         }
     }
 
