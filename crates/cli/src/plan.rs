@@ -9,9 +9,9 @@ use nalgebra::Vector2;
 use serde::Serialize;
 use std::path::PathBuf;
 
-/// Arguments of `kick plan`.
+/// The kick request on the command line (shared by `kick plan` and `kick simulate`).
 #[derive(Args, Debug)]
-pub struct PlanArgs {
+pub struct RequestArgs {
     /// Ball position X,Y in the support-foot frame, m (e.g. 0.17,-0.05).
     #[arg(long, value_parser = parse_pair, allow_hyphen_values = true)]
     pub ball: [f64; 2],
@@ -27,6 +27,28 @@ pub struct PlanArgs {
     /// The kicking foot.
     #[arg(long, default_value = "right")]
     pub foot: Foot,
+}
+
+impl RequestArgs {
+    /// The request in SI units (the direction converted from degrees).
+    #[must_use]
+    pub fn request(&self) -> KickRequest {
+        KickRequest {
+            ball: Vector2::new(self.ball[0], self.ball[1]),
+            direction: self.direction.to_radians(),
+            duration: self.duration,
+            speed: self.speed,
+            kick_foot: self.foot,
+        }
+    }
+}
+
+/// Arguments of `kick plan`.
+#[derive(Args, Debug)]
+pub struct PlanArgs {
+    /// The kick request.
+    #[command(flatten)]
+    pub request: RequestArgs,
     /// Sample interval of the trajectory, s.
     #[arg(long, default_value_t = 0.01)]
     pub dt: f64,
@@ -249,13 +271,7 @@ pub fn run(args: &PlanArgs) -> Result<()> {
         bail!("--dt must be a positive number of seconds, got {}", args.dt);
     }
     let params = load_params(args.params.as_ref())?;
-    let request = KickRequest {
-        ball: Vector2::new(args.ball[0], args.ball[1]),
-        direction: args.direction.to_radians(),
-        duration: args.duration,
-        speed: args.speed,
-        kick_foot: args.foot,
-    };
+    let request = args.request.request();
     match plan(&request, &params) {
         Ok(p) => {
             if args.json {

@@ -4,10 +4,10 @@ use crate::Reported;
 use crate::plot;
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use kick_core::KickRequest;
 use kick_core::engine::{ControllerKind, KickParams, PhaseRecord};
 use kick_core::robot::{JointId, Joints, RobotModel};
 use kick_core::sim::{SimSample, SimSummary, Simulation, simulate};
-use kick_core::{Foot, KickRequest};
 use nalgebra::Vector2;
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
@@ -16,21 +16,9 @@ use std::path::PathBuf;
 /// Arguments of `kick simulate`.
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// Ball position X,Y in the support-foot frame, m.
-    #[arg(long, value_parser = crate::plan::parse_pair, allow_hyphen_values = true)]
-    pub ball: [f64; 2],
-    /// Kick direction, degrees (0 = +x, positive towards +y).
-    #[arg(long, allow_negative_numbers = true)]
-    pub direction: f64,
-    /// Duration T of the kick-foot motion, s.
-    #[arg(long)]
-    pub duration: f64,
-    /// Kick-foot speed v at the ball, m/s.
-    #[arg(long, allow_negative_numbers = true)]
-    pub speed: f64,
-    /// The kicking foot.
-    #[arg(long, default_value = "right")]
-    pub foot: Foot,
+    /// The kick request.
+    #[command(flatten)]
+    pub request: crate::plan::RequestArgs,
     /// The balancer: preview (cart-table preview control) or lqr.
     #[arg(long, default_value = "preview")]
     pub controller: ControllerKind,
@@ -273,13 +261,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
         Err(e) => return Err(e),
     };
-    let request = KickRequest {
-        ball: Vector2::new(args.ball[0], args.ball[1]),
-        direction: args.direction.to_radians(),
-        duration: args.duration,
-        speed: args.speed,
-        kick_foot: args.foot,
-    };
+    let request = args.request.request();
     let model = RobotModel::nao_v6();
     if args.json {
         return match simulate(&model, &params, &request, args.seed) {

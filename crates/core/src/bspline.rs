@@ -380,15 +380,28 @@ impl KickSpline {
         for (j, dj) in d.iter_mut().enumerate() {
             *dj = self.de_boor[j + span - DEGREE];
         }
-        for r in 1..=DEGREE {
-            for j in (r..=DEGREE).rev() {
-                let left = self.knots[j + span - DEGREE];
+        self.de_boor_triangle(t, span, DEGREE, &mut d)
+    }
+
+    /// The triangle of de Boor's algorithm for a spline of `degree` whose local control points are
+    /// `d[0..=degree]`, on the knots shifted so that `span` indexes them as for degree 3:
+    /// dⱼ ← (1 − α) dⱼ₋₁ + α dⱼ, α = (t − t_{j+span−p}) / (t_{j+1+span−r} − t_{j+span−p}).
+    fn de_boor_triangle(
+        &self,
+        t: f64,
+        span: usize,
+        degree: usize,
+        d: &mut [Vector3<f64>; DEGREE + 1],
+    ) -> Vector3<f64> {
+        for r in 1..=degree {
+            for j in (r..=degree).rev() {
+                let left = self.knots[j + span - degree];
                 let right = self.knots[j + 1 + span - r];
                 let alpha = (t - left) / (right - left);
                 d[j] = d[j - 1] * (1.0 - alpha) + d[j] * alpha;
             }
         }
-        d[DEGREE]
+        d[degree]
     }
 
     /// The `order`-th derivative (1…3) in knot span `span`: de Boor's algorithm on the derivative
@@ -420,15 +433,7 @@ impl KickSpline {
         // de Boor on the reduced-degree spline with control points q[order..=3].
         let mut d = [Vector3::zeros(); DEGREE + 1];
         d[..=degree].copy_from_slice(&q[order..=DEGREE]);
-        for r in 1..=degree {
-            for j in (r..=degree).rev() {
-                let left = self.knots[j + span - degree];
-                let right = self.knots[j + 1 + span - r];
-                let alpha = (t - left) / (right - left);
-                d[j] = d[j - 1] * (1.0 - alpha) + d[j] * alpha;
-            }
-        }
-        d[degree]
+        self.de_boor_triangle(t, span, degree, &mut d)
     }
 
     /// The spline as five cubic Bézier segments (for drawing): on [a, b] with h = b − a,

@@ -813,45 +813,46 @@ pub fn strike_and_swing_points(
         (tau0, tau0, true)
     };
     let y_limit = params.support_leg_y - params.support_leg_margin;
-
-    // Strike-out: τ₁ ∈ [−λ₁ − max, −λ₁ − min].
-    let lo1 = -l1 - params.strike_out_max;
-    let hi1 = -l1 - params.strike_out_min;
-    let mut c1 = PointConstruction {
-        line_missed_circle: missed,
-        ..PointConstruction::default()
+    let construct = |tau: f64, lo: f64, hi: f64, towards_contact: f64| {
+        // Rule 2: the distance limits.
+        let mut c = PointConstruction {
+            line_missed_circle: missed,
+            ..PointConstruction::default()
+        };
+        let mut tau = tau;
+        if tau < lo || tau > hi {
+            tau = tau.clamp(lo, hi);
+            c.clamped = true;
+        }
+        // Rule 3: moving τ towards the contact segment (sign `towards_contact`) lowers y when
+        // d.y·towards_contact < 0; pull back until y = y_limit, but keep the minimum distance.
+        let near = if towards_contact > 0.0 { hi } else { lo };
+        if b.y + tau * d.y > y_limit && d.y * towards_contact < 0.0 {
+            let bound = (y_limit - b.y) / d.y;
+            tau = if towards_contact > 0.0 {
+                tau.max(bound).min(near)
+            } else {
+                tau.min(bound).max(near)
+            };
+            c.pulled_back = true;
+            c.within_margin = b.y + tau * d.y > y_limit + 1e-12;
+        }
+        (tau, c)
     };
-    let mut tau1 = tau_minus;
-    if tau1 < lo1 || tau1 > hi1 {
-        tau1 = tau1.clamp(lo1, hi1);
-        c1.clamped = true;
-    }
-    // Moving backwards along −d raises y when d.y < 0.
-    if b.y + tau1 * d.y > y_limit && d.y < 0.0 {
-        let tau_bound = (y_limit - b.y) / d.y; // y(τ) = y_limit
-        tau1 = tau1.max(tau_bound).min(hi1);
-        c1.pulled_back = true;
-        c1.within_margin = b.y + tau1 * d.y > y_limit + 1e-12;
-    }
-
-    // Swing-out: τ₂ ∈ [λ₂ + min, λ₂ + max].
-    let lo2 = l2 + params.follow_through_min;
-    let hi2 = l2 + params.follow_through_max;
-    let mut c2 = PointConstruction {
-        line_missed_circle: missed,
-        ..PointConstruction::default()
-    };
-    let mut tau2 = tau_plus;
-    if tau2 < lo2 || tau2 > hi2 {
-        tau2 = tau2.clamp(lo2, hi2);
-        c2.clamped = true;
-    }
-    if b.y + tau2 * d.y > y_limit && d.y > 0.0 {
-        let tau_bound = (y_limit - b.y) / d.y;
-        tau2 = tau2.min(tau_bound).max(lo2);
-        c2.pulled_back = true;
-        c2.within_margin = b.y + tau2 * d.y > y_limit + 1e-12;
-    }
+    // Strike-out: τ₁ ∈ [−λ₁ − max, −λ₁ − min], nearer the segment is larger τ.
+    let (tau1, c1) = construct(
+        tau_minus,
+        -l1 - params.strike_out_max,
+        -l1 - params.strike_out_min,
+        1.0,
+    );
+    // Swing-out: τ₂ ∈ [λ₂ + min, λ₂ + max], nearer the segment is smaller τ.
+    let (tau2, c2) = construct(
+        tau_plus,
+        l2 + params.follow_through_min,
+        l2 + params.follow_through_max,
+        -1.0,
+    );
     (b + d.into_inner() * tau1, c1, b + d.into_inner() * tau2, c2)
 }
 

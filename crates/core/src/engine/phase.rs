@@ -161,24 +161,31 @@ impl PhasePlan {
         }
     }
 
-    /// Fills `out` with the (phase, time in phase) at `t + dt·(i + 1)` for i = 0 … len − 1, where
-    /// the current `phase` began `t` ago: future phases are assumed to take their nominal
-    /// durations, the current one to end at its nominal end (a shift phase past its ramp: now).
-    pub fn schedule(&self, phase: Phase, t: f64, dt: f64, out: &mut [(Phase, f64)]) {
+    /// The (phase, time in phase) at `t + dt·(i + 1)` for i = 0, 1, …, where the current `phase`
+    /// began `t` ago: future phases are assumed to take their nominal durations, the current one to
+    /// end at its nominal end (a shift phase past its ramp: now).
+    fn walk(&self, phase: Phase, t: f64, dt: f64) -> impl Iterator<Item = (Phase, f64)> + '_ {
         let mut ph = phase;
-        // Time at which the current phase is assumed to end, relative to now.
+        // When the current phase is assumed to end, relative to now, and its local time now.
         let mut end = (self.durations[ph.index()] - t).max(0.0);
-        let mut local_offset = t; // local time of `ph` at "now"
-        for (i, slot) in out.iter_mut().enumerate() {
-            #[allow(clippy::cast_precision_loss)]
-            let tau = dt * (i as f64 + 1.0);
+        let mut local_offset = t;
+        (1u32..).map(move |i| {
+            let tau = dt * f64::from(i);
             while tau > end && ph != Phase::Done {
                 let start = end;
                 ph = ph.next();
                 end = start + self.durations[ph.index()];
                 local_offset = -start;
             }
-            *slot = (ph, local_offset + tau);
+            (ph, local_offset + tau)
+        })
+    }
+
+    /// Fills `out` with the (phase, time in phase) at `t + dt·(i + 1)` for i = 0 … len − 1 (see
+    /// the module documentation for how the future phases are timed).
+    pub fn schedule(&self, phase: Phase, t: f64, dt: f64, out: &mut [(Phase, f64)]) {
+        for (slot, step) in out.iter_mut().zip(self.walk(phase, t, dt)) {
+            *slot = step;
         }
     }
 
@@ -200,19 +207,8 @@ impl PhasePlan {
 
     /// Fills `out` with the demanded ZMP at `t + dt·(i + 1)` (see [`PhasePlan::schedule`]).
     pub fn preview(&self, phase: Phase, t: f64, dt: f64, out: &mut [Vector2<f64>]) {
-        let mut ph = phase;
-        let mut end = (self.durations[ph.index()] - t).max(0.0);
-        let mut local_offset = t;
-        for (i, slot) in out.iter_mut().enumerate() {
-            #[allow(clippy::cast_precision_loss)]
-            let tau = dt * (i as f64 + 1.0);
-            while tau > end && ph != Phase::Done {
-                let start = end;
-                ph = ph.next();
-                end = start + self.durations[ph.index()];
-                local_offset = -start;
-            }
-            *slot = self.reference(ph, local_offset + tau);
+        for (slot, (ph, local)) in out.iter_mut().zip(self.walk(phase, t, dt)) {
+            *slot = self.reference(ph, local);
         }
     }
 }
