@@ -1,0 +1,252 @@
+//! The `kick` binary as a user runs it: outputs, exit codes and error messages.
+#![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn kick(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn kick_stdin(args: &[&str], input: &str) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+const REQUEST: [&str; 8] = [
+    "--ball",
+    "0.17,-0.05",
+    "--direction",
+    "0",
+    "--duration",
+    "1.2",
+    "--speed",
+    "1",
+];
+
+#[test]
+fn plan_json_has_the_documented_fields() {
+    let mut args = vec!["plan"];
+    args.extend(REQUEST);
+    args.push("--json");
+    let out = kick(&args);
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for field in [
+        "kick_foot",
+        "requested_speed",
+        "speed",
+        "speed_reduced",
+        "duration",
+        "reference_points",
+        "durations",
+        "knots",
+        "de_boor_points",
+        "contact_point",
+        "hip",
+        "reach_radius",
+        "max_distance",
+        "contact_speed",
+        "samples",
+    ] {
+        assert!(v.get(field).is_some(), "missing {field}");
+    }
+    assert_eq!(v["reference_points"].as_array().unwrap().len(), 6);
+    assert_eq!(v["durations"].as_array().unwrap().len(), 5);
+    assert_eq!(v["knots"].as_array().unwrap().len(), 10);
+    assert_eq!(v["de_boor_points"].as_array().unwrap().len(), 8);
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!(samples.first().unwrap()["t"], 0.0);
+    assert_eq!(samples.last().unwrap()["t"], 1.2);
+    assert_eq!(samples.len(), 121);
+    for key in ["t", "p", "v", "a", "reachable"] {
+        assert!(samples[10].get(key).is_some());
+    }
+}
+
+#[test]
+fn invalid_requests_fail_with_a_reason() {
+    let out = kick(&[
+        "plan",
+        "--ball",
+        "0.5,0",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+        "--json",
+    ]);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("outside the reachable region"), "{stderr}");
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["error"].as_str().unwrap().contains("reach"));
+    let out = kick(&[
+        "plan",
+        "--ball",
+        "0.17",
+        "--direction",
+        "0",
+        "--duration",
+        "1",
+        "--speed",
+        "1",
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr).unwrap().contains("X,Y"));
+    let out = kick(&[
+        "simulate",
+        "--ball",
+        "0.17,-0.02",
+        "--direction",
+        "-60",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("would need")
+    );
+}
+
+#[test]
+fn simulate_outputs_summary_json_csv_and_comparison() {
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    let out = kick(&args);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("balanced: yes") && text.contains("phases:"),
+        "{text}"
+    );
+
+    let mut json = args.clone();
+    json.extend(["--json", "--controller", "lqr"]);
+    let v: Value = serde_json::from_slice(&kick(&json).stdout).unwrap();
+    assert_eq!(v["summary"]["controller"], "lqr");
+    assert_eq!(v["summary"]["balanced"], true);
+    assert!(v["parameters"]["cycle_time"].as_f64().unwrap() > 0.0);
+    let series = v["series"].as_array().unwrap();
+    for key in [
+        "t",
+        "phase",
+        "q_cmd",
+        "q_true",
+        "qd_true",
+        "qdd_true",
+        "q_est",
+        "zmp_true",
+        "zmp_est",
+        "zmp_ref",
+        "zmp_cart_table",
+        "com",
+        "kick_foot",
+    ] {
+        assert!(series[0].get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(series[0]["q_cmd"].as_object().unwrap().len(), 24);
+    assert!(series[0]["kick_foot"]["position"].is_array());
+
+    let mut csv = args.clone();
+    csv.push("--csv");
+    let out = String::from_utf8(kick(&csv).stdout).unwrap();
+    let header = out.lines().next().unwrap();
+    assert!(header.starts_with("t,phase,zmp_true_x"));
+    assert!(header.contains("q_true.LKneePitch"));
+    assert!(out.lines().count() > 200);
+
+    let mut compare = args.clone();
+    compare.push("--compare");
+    let out = String::from_utf8(kick(&compare).stdout).unwrap();
+    assert!(out.lines().next().unwrap().contains("controller: preview"));
+    assert!(out.lines().next().unwrap().contains("controller: lqr"));
+}
+
+#[test]
+fn simulate_writes_the_fig4_plot() {
+    let dir = std::env::temp_dir().join(format!("kick-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("fig4.svg");
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    let p = path.to_str().unwrap().to_owned();
+    args.extend(["--compare", "--plot", &p]);
+    assert!(kick(&args).status.success());
+    let svg = std::fs::read_to_string(&path).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("LQR") && svg.contains("preview"));
+    assert!(svg.matches("<path").count() >= 8);
+}
+
+#[test]
+fn model_and_zmp_commands() {
+    let urdf = String::from_utf8(kick(&["model", "--urdf"]).stdout).unwrap();
+    assert!(urdf.contains("<mimic joint=\"LHipYawPitch\""));
+    let v: Value =
+        serde_json::from_slice(&kick(&["model", "--json", "--robot", "v5"]).stdout).unwrap();
+    assert_eq!(v["version"], "V5");
+    assert_eq!(v["joints"].as_array().unwrap().len(), 24);
+
+    let out = kick_stdin(
+        &["zmp"],
+        r#"[{"support": "left"}, {"support": "right", "qdd": {"LHipPitch": 2}}]"#,
+    );
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 2);
+    assert_eq!(v[0]["d_zmp_d_q"].as_object().unwrap().len(), 23);
+    let out = kick_stdin(&["zmp"], r#"{"support": "left", "q": {"Knee": 1}}"#);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("state.q.Knee")
+    );
+}
+
+#[test]
+fn defaults_round_trip_through_params() {
+    let out = kick(&["defaults"]);
+    let dir = std::env::temp_dir().join(format!("kick-cli-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("params.json");
+    std::fs::write(&path, &out.stdout).unwrap();
+    let mut args = vec!["plan"];
+    args.extend(REQUEST);
+    let p = path.to_str().unwrap().to_owned();
+    args.extend(["--params", &p]);
+    assert!(kick(&args).status.success());
+    std::fs::write(&path, r#"{"cycle_time": -1}"#).unwrap();
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    args.extend(["--params", &p]);
+    let out = kick(&args);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("cycle_time")
+    );
+}
