@@ -201,7 +201,7 @@ try {
 
   console.log("\nper-frame cost while dragging the ball (performance.now(), 0.1 ms resolution):");
   console.log(`  re-plan                         ${fmt(stats(planMs))}`);
-  console.log(`  re-simulate (kinematic preview) ${fmt(stats(simulateMs))}`);
+  console.log(`  re-simulate (engine simulation) ${fmt(stats(simulateMs))}`);
   console.log(`  whole frame with re-plan (CPU)  ${fmt(stats(editFrameMs))}`);
   console.log(`  last frame (CPU)                ${fmt(stats(frameMs))}`);
   console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
