@@ -61,6 +61,9 @@ pub struct Designer {
     pub drag: DragTarget,
     /// The screen rectangle of the last frame (for tests and the e2e driver).
     pub rect: Rect,
+    /// Ball centre minus the ground point under the pointer when the ball was grabbed, m: the
+    /// ball keeps this offset to the pointer instead of jumping under it.
+    pub grab_offset: Vector2<f64>,
 }
 
 impl Default for Designer {
@@ -69,6 +72,7 @@ impl Default for Designer {
             view: DesignerView::default(),
             drag: DragTarget::None,
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
+            grab_offset: Vector2::zeros(),
         }
     }
 }
@@ -248,6 +252,7 @@ impl Designer {
             self.drag = if start.distance(self.handle_position(design)) <= PICK_RADIUS {
                 DragTarget::Direction
             } else if start.distance(ball) <= radius {
+                self.grab_offset = design.request.ball - t.to_world(start);
                 DragTarget::Ball
             } else {
                 DragTarget::None
@@ -258,7 +263,7 @@ impl Designer {
         {
             match self.drag {
                 DragTarget::Ball => {
-                    let p = t.to_world(pos);
+                    let p = t.to_world(pos) + self.grab_offset;
                     // Round to 0.1 mm: the grid of the numbers shown.
                     design.request.ball = p.map(|v| (v * 1e4).round() / 1e4);
                 }

@@ -75,6 +75,28 @@ fn dragging_the_ball_moves_it_and_replans() {
 }
 
 #[test]
+fn a_ball_grabbed_off_centre_keeps_its_offset() {
+    let mut harness = support::app(0.0);
+    let (centre, ball, scale) = {
+        let app = harness.state();
+        let t = app.designer.transform();
+        (
+            t.to_screen(&app.design.request.ball),
+            app.design.request.ball,
+            app.designer.view.scale,
+        )
+    };
+    let from = centre + egui::vec2(15.0, 10.0);
+    support::drag(&mut harness, from, from + egui::vec2(0.0, -24.0), 4);
+    let moved = harness.state().design.request.ball - ball;
+    let expected = Vector2::new(24.0, 0.0) / f64::from(scale);
+    assert!(
+        (moved - expected).norm() < 2e-4,
+        "moved {moved}, expected {expected}"
+    );
+}
+
+#[test]
 fn dragging_the_direction_handle_turns_the_kick() {
     let mut harness = support::app(0.0);
     let (from, ball) = {
