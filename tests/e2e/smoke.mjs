@@ -2,12 +2,13 @@
 // through playwright-core. Usage: node smoke.mjs http://127.0.0.1:8765/ [screenshot-dir]
 //
 // Checks: the page loads, the app logs that it started, no console errors, the canvas is not
-// blank, dragging the ball changes the design (seen in the URL fragment); prints the per-frame
-// costs measured while dragging. Exits non-zero on any failure.
+// blank, dragging the ball changes the design (seen in the URL fragment), File > Export design
+// downloads it as JSON, a malformed file is refused on import and a valid one applied; prints the
+// per-frame costs measured while dragging. Exits non-zero on any failure.
 
 import { chromium } from "playwright-core";
 import { inflateSync } from "node:zlib";
-import { mkdirSync, writeFileSync } from "node:fs";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 
 const url = process.argv[2] ?? "http://127.0.0.1:8765/";
@@ -179,6 +180,57 @@ try {
     `the ball moved with the pointer: (${bx}, ${by}) mm, expected (${(170 + 25 * mmPerPx).toFixed(1)}, ${(-50 - 40 * mmPerPx).toFixed(1)})`,
   );
   check(after.probe.replans > before.probe.replans, `the app re-planned while dragging (${after.probe.replans - before.probe.replans} re-plans)`);
+
+  // File menu (egui draws it at the top left): export the design as JSON (a download), then
+  // import a malformed file (refused, design kept) and a valid one (applied).
+  // Software rendering is slow: wait for the app to draw `n` more frames after an input.
+  async function nextFrames(n) {
+    const start = await page.evaluate(() => window.__kickStudio.frames);
+    await page.waitForFunction((f) => window.__kickStudio.frames >= f, start + n, { timeout: 30000 });
+  }
+  async function openFileMenuItem(y) {
+    await page.mouse.click(19, 12);
+    await nextFrames(2);
+    await page.mouse.click(80, y);
+    await nextFrames(2);
+  }
+  const exported = await (async () => {
+    const download = page.waitForEvent("download", { timeout: 30000 });
+    await openFileMenuItem(40); // "Export design (JSON)…"
+    const d = await download;
+    return { name: d.suggestedFilename(), text: readFileSync(await d.path(), "utf8") };
+  })().catch((e) => ({ name: "", text: "", error: String(e) }));
+  let design = null;
+  try {
+    design = JSON.parse(exported.text);
+  } catch (e) {
+    design = null;
+  }
+  check(
+    exported.name === "kick-design.json" && design?.format === "kick-studio-design",
+    `File > Export design downloads ${exported.name || "nothing"} (${exported.error ?? design?.format})`,
+  );
+  const exportedBall = design?.design?.request?.ball;
+  check(
+    Array.isArray(exportedBall) && Math.abs(exportedBall[0] * 1000 - bx) < 0.05 && Math.abs(exportedBall[1] * 1000 - by) < 0.05,
+    `the exported design has the dragged ball (${exportedBall})`,
+  );
+  async function importFile(name, text) {
+    const chooser = page.waitForEvent("filechooser", { timeout: 30000 });
+    await openFileMenuItem(62); // "Import design (JSON)…"
+    await (await chooser).setFiles({ name, mimeType: "application/json", buffer: Buffer.from(text) });
+    await nextFrames(3);
+    return page.evaluate(() => location.hash);
+  }
+  const beforeImport = await page.evaluate(() => location.hash);
+  const afterBad = await importFile("broken.json", '{"format": "kick-studio-design", "version": 1, "design": {"request": ').catch((e) => `error: ${e}`);
+  check(afterBad === beforeImport, `a malformed design file is refused and the design kept (${afterBad})`);
+  if (design) {
+    design.design.request.ball = [0.175, -0.045];
+    const afterGood = await importFile("good.json", JSON.stringify(design)).catch((e) => `error: ${e}`);
+    check(afterGood.includes("ball=175,-45"), `a valid design file is imported (${afterGood})`);
+  }
+  await page.screenshot({ path: join(outDir, "imported.png") });
 
   const unexpected = consoleErrors.filter((e) => !e.includes("favicon"));
   check(unexpected.length === 0, `no console errors${unexpected.length ? ": " + unexpected.join(" | ") : ""}`);
