@@ -486,10 +486,16 @@ pub fn segment_bezier(seg: &PolySegment) -> CubicBezier<3> {
     }
 }
 
-/// The three non-zero cubic basis values N_{k−3}, N_{k−2}, N_{k−1} at the interior knot tₖ.
+/// The three non-zero cubic basis values at a simple interior knot tₖ, in closed form (from the
+/// recursion eq. 5: N_{k−1}¹(tₖ) = 1, then one step per degree):
+/// N_{k−3}(tₖ) = (t_{k+1} − tₖ)² / ((t_{k+1} − t_{k−2})(t_{k+1} − t_{k−1})),
+/// N_{k−1}(tₖ) = (tₖ − t_{k−1})² / ((t_{k+2} − t_{k−1})(t_{k+1} − t_{k−1})),
+/// N_{k−2}(tₖ) = 1 − N_{k−3}(tₖ) − N_{k−1}(tₖ).
 fn basis_at_knot(knots: &[f64; KNOTS], k: usize) -> [f64; 3] {
-    let all = basis_functions(knots, knots[k]);
-    [all[k - 3], all[k - 2], all[k - 1]]
+    let t = knots;
+    let a = (t[k + 1] - t[k]).powi(2) / ((t[k + 1] - t[k - 2]) * (t[k + 1] - t[k - 1]));
+    let c = (t[k] - t[k - 1]).powi(2) / ((t[k + 2] - t[k - 1]) * (t[k + 1] - t[k - 1]));
+    [a, 1.0 - a - c, c]
 }
 
 /// Cox–de Boor recursion (eq. 5) for all cubic basis functions over the 12-knot vector.
@@ -547,6 +553,19 @@ mod tests {
             Vector3::new(0.0, -0.1, 0.0125),
         ];
         KickSpline::interpolate(&u, &r).unwrap()
+    }
+
+    #[test]
+    fn closed_form_knot_basis_equals_the_recursion() {
+        let s = sample_spline();
+        let knots = s.knots();
+        for k in 4..=7 {
+            let all = basis_functions(knots, knots[k]);
+            let closed = basis_at_knot(knots, k);
+            for (i, v) in closed.iter().enumerate() {
+                assert!((v - all[k - 3 + i]).abs() < 1e-15, "k {k} i {i}");
+            }
+        }
     }
 
     #[test]

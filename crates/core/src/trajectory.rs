@@ -949,7 +949,7 @@ pub fn breakpoints(durations: &[f64; SEGMENTS], duration: f64) -> [f64; POINTS] 
 ///
 /// Per segment: if all four Bézier control points lie within the best distance so far, the
 /// segment cannot exceed it (‖x − c‖ is convex, so its maximum over the convex hull is at a
-/// vertex) and is skipped. Otherwise g(t) = ‖B(t) − c‖² is sampled at 17 points and every local
+/// vertex) and is skipped. Otherwise g(t) = ‖B(t) − c‖² is sampled at 9 points and every local
 /// maximum bracketed by a sign change of g′(t)/2 = (B − c)·Ḃ is refined by safeguarded Newton
 /// iteration to 1e-13 s.
 #[must_use]
@@ -976,7 +976,7 @@ pub fn max_reach_distance(spline: &KickSpline, centre: &Vector3<f64>) -> (f64, f
 
 /// The largest squared distance of one segment from `centre` (see [`max_reach_distance`]).
 fn segment_max_distance(seg: &PolySegment, centre: &Vector3<f64>) -> (f64, f64) {
-    const N: u32 = 16;
+    const N: u32 = 8;
     let g = |t: f64| (seg.position(t) - centre).norm_squared();
     let dg = |t: f64| (seg.position(t) - centre).dot(&seg.velocity(t));
     let h = seg.duration() / f64::from(N);

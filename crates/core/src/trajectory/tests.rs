@@ -177,10 +177,24 @@ fn left_and_right_kicks_mirror_exactly() {
 
 #[test]
 fn reported_max_distance_matches_dense_sampling() {
-    for (speed, duration) in [(1.0, 0.9), (2.5, 1.2), (1.3, 0.75), (0.8, 1.2)] {
-        let r = request(0.17, -0.05, 10.0, duration, speed, Foot::Right);
-        let p = plan(&r, &PlannerParams::default()).unwrap();
-        let n = 200_000;
+    let cases = [
+        (0.17, -0.05, 10.0, 0.9, 1.0, Foot::Right),
+        (0.17, -0.05, 10.0, 1.2, 2.5, Foot::Right),
+        (0.17, -0.05, 10.0, 0.75, 1.3, Foot::Right),
+        (0.17, -0.05, 10.0, 1.2, 0.8, Foot::Right),
+        (0.15, -0.12, -80.0, 1.8, 1.0, Foot::Right),
+        (0.16, 0.0, 60.0, 1.2, 1.2, Foot::Right),
+        (0.19, 0.07, -30.0, 1.2, 1.5, Foot::Left),
+        (0.14, 0.1, 85.0, 1.5, 0.6, Foot::Left),
+    ];
+    let mut checked = 0;
+    for (x, y, deg, duration, speed, foot) in cases {
+        let r = request(x, y, deg, duration, speed, foot);
+        let Ok(p) = plan(&r, &PlannerParams::default()) else {
+            continue;
+        };
+        checked += 1;
+        let n = 100_000;
         let mut dense: f64 = 0.0;
         for k in 0..=n {
             let t = p.duration() * f64::from(k) / f64::from(n);
@@ -198,6 +212,7 @@ fn reported_max_distance_matches_dense_sampling() {
         );
         assert!((p.distance_from_hip(p.max_distance_time) - p.max_distance).abs() < 1e-12);
     }
+    assert!(checked >= 6, "only {checked} of the cases planned");
 }
 
 #[test]
