@@ -492,6 +492,12 @@ impl KickEngine {
         })
     }
 
+    /// The robot model the engine was built for.
+    #[must_use]
+    pub const fn model(&self) -> &RobotModel {
+        &self.model
+    }
+
     /// The kick-foot plan the engine executes.
     #[must_use]
     pub const fn plan(&self) -> &KickPlan {

@@ -135,8 +135,7 @@ pub fn simulate(
     request: &KickRequest,
     seed: u64,
 ) -> Result<Simulation, EngineError> {
-    let mut plant = ServoPlant::new(model, &params.plant, params.cycle_time, seed);
-    simulate_with(model, params, request, &mut plant)
+    Simulator::new(model, params, request, seed)?.run_to_end()
 }
 
 /// Like [`simulate`] with any [`Plant`].
@@ -149,38 +148,122 @@ pub fn simulate_with(
     request: &KickRequest,
     plant: &mut dyn Plant,
 ) -> Result<Simulation, EngineError> {
-    let mut engine = KickEngine::new(model, params, request)?;
-    let support = engine.support();
-    let kick = support.other();
-    plant.reset(&engine.stand().q, support);
-    let single = model.support_polygon_of(support);
-    let start = engine.plan().reference_points[0].xy();
-    let mut both: Vec<Vector2<f64>> = single.clone();
-    both.extend(model.support_polygon_of(kick).iter().map(|p| p + start));
-    let double = convex_hull(&both);
+    Simulator::with_plant(model, params, request, plant)?.run_to_end()
+}
 
-    let dt = params.cycle_time;
-    let nominal: f64 = engine.phase_plan().durations.iter().sum();
-    let max_time = nominal + 2.0 * params.settle_timeout + 1.0;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let max_cycles = (max_time / dt).ceil() as usize + 1;
-    let mut samples = Vec::with_capacity(max_cycles.min(100_000));
-    let mut ws = ZmpWorkspace::new(model);
-    for _ in 0..max_cycles {
-        let reading = plant.sense();
-        let truth: JointState = *plant.state();
-        let out = engine.step(&reading)?;
-        let r = zmp(model, &mut ws, support, &truth)?;
+/// A simulation that can be advanced a few cycles at a time, so that an interactive caller (the
+/// app, at 60 frames per second) can spread one kick over several frames and show it growing.
+/// Running it to the end gives exactly what [`simulate`] gives: the same cycles in the same order.
+///
+/// The sample buffer is reserved for the longest possible run up front; [`Simulator::step`]
+/// does not allocate.
+pub struct Simulator<P: Plant> {
+    engine: KickEngine,
+    plant: P,
+    ws: ZmpWorkspace,
+    samples: Vec<SimSample>,
+    double: Vec<Vector2<f64>>,
+    single: Vec<Vector2<f64>>,
+    max_cycles: usize,
+    finished: bool,
+}
+
+impl Simulator<ServoPlant> {
+    /// A simulation of `request` with `params` on `model` against the servo plant, noise seeded
+    /// by `seed`; no cycle has run yet.
+    ///
+    /// # Errors
+    /// [`EngineError`] if the kick cannot be planned or the controller designed.
+    pub fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+        seed: u64,
+    ) -> Result<Self, EngineError> {
+        let plant = ServoPlant::new(model, &params.plant, params.cycle_time, seed);
+        Self::with_plant(model, params, request, plant)
+    }
+}
+
+impl<P: Plant> Simulator<P> {
+    /// Like [`Simulator::new`] with any [`Plant`] (reset to the engine's stand posture here).
+    ///
+    /// # Errors
+    /// As [`Simulator::new`].
+    pub fn with_plant(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+        mut plant: P,
+    ) -> Result<Self, EngineError> {
+        let engine = KickEngine::new(model, params, request)?;
+        let support = engine.support();
+        let kick = support.other();
+        plant.reset(&engine.stand().q, support);
+        let single = model.support_polygon_of(support);
+        let start = engine.plan().reference_points[0].xy();
+        let mut both: Vec<Vector2<f64>> = single.clone();
+        both.extend(model.support_polygon_of(kick).iter().map(|p| p + start));
+        let double = convex_hull(&both);
+
+        // The run ends at Done, or after twice the settle timeout beyond the nominal phases.
+        let dt = params.cycle_time;
+        let nominal: f64 = engine.phase_plan().durations.iter().sum();
+        let max_time = nominal + 2.0 * params.settle_timeout + 1.0;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let max_cycles = ((max_time / dt).ceil() as usize + 1).min(100_000);
+        Ok(Self {
+            engine,
+            plant,
+            ws: ZmpWorkspace::new(model),
+            samples: Vec::with_capacity(max_cycles),
+            double,
+            single,
+            max_cycles,
+            finished: false,
+        })
+    }
+
+    /// Runs up to `cycles` more cycles; returns whether the simulation has ended.
+    ///
+    /// # Errors
+    /// [`EngineError`] from the engine or the inverse dynamics of a cycle (the simulation then
+    /// counts as ended).
+    pub fn step(&mut self, cycles: usize) -> Result<bool, EngineError> {
+        for _ in 0..cycles {
+            if self.finished {
+                break;
+            }
+            if let Err(e) = self.cycle() {
+                self.finished = true;
+                return Err(e);
+            }
+        }
+        Ok(self.finished)
+    }
+
+    /// One cycle: sense, command, true ZMP, record, advance the plant.
+    fn cycle(&mut self) -> Result<(), EngineError> {
+        let support = self.engine.support();
+        let reading = self.plant.sense();
+        let truth: JointState = *self.plant.state();
+        let out = self.engine.step(&reading)?;
+        let model_ref = self.engine.model();
+        let r = zmp(model_ref, &mut self.ws, support, &truth)?;
         // The inverse dynamics just ran the forward kinematics of the true posture.
-        let kin = ws.kinematics();
-        let support_from_torso = kin.support_from_torso(model, support);
-        let kick_sole = support_from_torso * kin.torso_from_sole(model, kick);
+        let kin = self.ws.kinematics();
+        let support_from_torso = kin.support_from_torso(model_ref, support);
+        let kick_sole = support_from_torso * kin.torso_from_sole(model_ref, support.other());
         let double_support = out.phase.double_support();
-        let polygon = if double_support { &double } else { &single };
+        let polygon = if double_support {
+            &self.double
+        } else {
+            &self.single
+        };
         let support_margin = r
             .zmp
             .map_or(f64::NEG_INFINITY, |p| convex_margin(polygon, &p));
-        samples.push(SimSample {
+        self.samples.push(SimSample {
             t: out.time,
             phase: out.phase,
             q_cmd: out.q_cmd,
@@ -199,21 +282,73 @@ pub fn simulate_with(
             vertical_moment: r.moment.z,
             double_support,
         });
-        if out.finished {
-            break;
+        if out.finished || self.samples.len() >= self.max_cycles {
+            self.finished = true;
+        } else {
+            self.plant.command(&out.q_cmd);
+            self.plant.advance();
         }
-        plant.command(&out.q_cmd);
-        plant.advance();
+        Ok(())
     }
-    let summary = summarise(&engine, &samples);
-    Ok(Simulation {
-        plan: *engine.plan(),
-        summary,
-        samples,
-        params: *params,
-        double_support_polygon: double,
-        single_support_polygon: single,
-    })
+
+    /// Whether the simulation has ended (the engine finished, the cycle limit was reached, or a
+    /// cycle failed).
+    #[must_use]
+    pub const fn is_finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The cycles recorded so far.
+    #[must_use]
+    pub fn samples(&self) -> &[SimSample] {
+        &self.samples
+    }
+
+    /// The engine (plan, phase plan, parameters, current phase).
+    #[must_use]
+    pub const fn engine(&self) -> &KickEngine {
+        &self.engine
+    }
+
+    /// An estimate of the fraction simulated so far: the simulated time over the nominal phase
+    /// durations (the settle phases may take longer), at most 0.99 until the run ends, then 1.
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        if self.finished {
+            return 1.0;
+        }
+        let nominal: f64 = self.engine.phase_plan().durations.iter().sum();
+        let t = self.samples.last().map_or(0.0, |s| s.t);
+        if nominal > 0.0 {
+            (t / nominal).clamp(0.0, 0.99)
+        } else {
+            0.0
+        }
+    }
+
+    /// Runs the remaining cycles and returns the whole simulation.
+    ///
+    /// # Errors
+    /// As [`Simulator::step`].
+    pub fn run_to_end(mut self) -> Result<Simulation, EngineError> {
+        while !self.step(usize::MAX)? {}
+        Ok(self.into_simulation())
+    }
+
+    /// The simulation as far as it has run (a partial one if it has not ended: its summary then
+    /// covers the recorded cycles only and `balanced` is false).
+    #[must_use]
+    pub fn into_simulation(self) -> Simulation {
+        let summary = summarise(&self.engine, &self.samples);
+        Simulation {
+            plan: *self.engine.plan(),
+            summary,
+            samples: self.samples,
+            params: *self.engine.params(),
+            double_support_polygon: self.double,
+            single_support_polygon: self.single,
+        }
+    }
 }
 
 fn summarise(engine: &KickEngine, samples: &[SimSample]) -> SimSummary {

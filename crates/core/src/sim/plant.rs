@@ -34,6 +34,25 @@ pub trait Plant {
     fn advance(&mut self);
 }
 
+/// A borrowed plant is a plant (so [`super::simulate_with`] can drive a `&mut dyn Plant`).
+impl<P: Plant + ?Sized> Plant for &mut P {
+    fn reset(&mut self, q0: &Joints, support: Foot) {
+        (**self).reset(q0, support);
+    }
+    fn state(&self) -> &JointState {
+        (**self).state()
+    }
+    fn sense(&mut self) -> SensorReading {
+        (**self).sense()
+    }
+    fn command(&mut self, q_cmd: &Joints) {
+        (**self).command(q_cmd);
+    }
+    fn advance(&mut self) {
+        (**self).advance();
+    }
+}
+
 /// The servo-model plant (module documentation).
 #[derive(Clone, Debug)]
 pub struct ServoPlant {

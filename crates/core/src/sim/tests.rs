@@ -274,3 +274,49 @@ fn an_ideal_plant_through_the_trait() {
     assert!(sim.summary.balanced, "{}", sim.summary.min_margin);
     assert_self_consistent(&model, &sim);
 }
+
+#[test]
+fn stepping_in_chunks_gives_the_whole_simulation() {
+    let model = model();
+    for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
+        let params = KickParams {
+            controller,
+            ..KickParams::default()
+        };
+        let r = KickRequest::default();
+        let whole = simulate(&model, &params, &r, 5).unwrap();
+        let mut sim = Simulator::new(&model, &params, &r, 5).unwrap();
+        assert_eq!(sim.progress(), 0.0);
+        let mut last_progress = 0.0;
+        let mut chunks = 0;
+        // Uneven chunks, as an app with a per-frame time budget would run them.
+        while !sim.step(7 + chunks % 13).unwrap() {
+            chunks += 1;
+            assert!(sim.progress() >= last_progress && sim.progress() < 1.0);
+            last_progress = sim.progress();
+            assert!(!sim.is_finished());
+        }
+        assert!(chunks > 10, "{chunks}");
+        assert_eq!(sim.progress(), 1.0);
+        // Stepping an ended simulation does nothing.
+        let n = sim.samples().len();
+        assert!(sim.step(10).unwrap());
+        assert_eq!(sim.samples().len(), n);
+        let stepped = sim.into_simulation();
+        assert_eq!(stepped.samples, whole.samples);
+        assert_eq!(stepped.summary, whole.summary);
+    }
+}
+
+#[test]
+fn a_partial_simulation_is_not_balanced_yet() {
+    let model = model();
+    let params = KickParams::default();
+    let mut sim = Simulator::new(&model, &params, &KickRequest::default(), 5).unwrap();
+    sim.step(100).unwrap();
+    assert_eq!(sim.samples().len(), 100);
+    let partial = sim.into_simulation();
+    assert!(!partial.summary.balanced);
+    assert_eq!(partial.summary.cycles, 100);
+    assert!(partial.summary.min_margin > 0.0);
+}
