@@ -88,6 +88,7 @@ fn sample_json(s: &SimSample) -> Value {
         "support_margin": s.support_margin,
         "vertical_moment": s.vertical_moment,
         "double_support": s.double_support,
+        "ik_clamped": s.ik_clamped,
     })
 }
 
@@ -115,6 +116,8 @@ fn csv(sim: &Simulation) -> String {
         "kick_foot_yaw".to_owned(),
         "support_margin".to_owned(),
         "vertical_moment".to_owned(),
+        "double_support".to_owned(),
+        "ik_clamped".to_owned(),
     ];
     for prefix in ["q_cmd", "q_true", "qd_true", "qdd_true", "q_est"] {
         for j in JointId::ALL {
@@ -146,6 +149,8 @@ fn csv(sim: &Simulation) -> String {
             format!("{}", s.kick_foot_rotation.z),
             format!("{}", s.support_margin),
             format!("{}", s.vertical_moment),
+            u8::from(s.double_support).to_string(),
+            u8::from(s.ik_clamped).to_string(),
         ];
         for q in [&s.q_cmd, &s.q_true, &s.qd_true, &s.qdd_true, &s.q_est] {
             for (_, v) in q.iter() {

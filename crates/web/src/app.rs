@@ -5,17 +5,21 @@ use crate::design::{Design, PARAM_FIELDS, Unit};
 use crate::designer::{Designer, DesignerView};
 use crate::platform::{self, PendingOpen};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
-use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, simulate, stand_sample};
+use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, SimulationJob, stand_sample};
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
 use egui::{Color32, RichText};
 use kick_core::{Foot, KickPlan, PlanError, plan};
-use web_time::Instant;
+use web_time::{Duration, Instant};
 
 /// Storage key of the persisted state.
 pub const STORAGE_KEY: &str = "kick-studio";
 /// The line logged once the app is running (the browser test waits for it).
 pub const STARTED_MESSAGE: &str = "kick-studio: app started";
+
+/// The time the engine's simulation may take per frame, so that dragging stays at 60 frames per
+/// second: a whole kick (about 370 cycles per controller) then spreads over a few frames.
+pub const SIMULATION_BUDGET: Duration = Duration::from_millis(8);
 
 /// Height of the notice strip above the designer and the 3D view, points (three lines).
 const NOTICE_HEIGHT: f32 = 54.0;
@@ -67,17 +71,20 @@ struct Persisted {
     ui: UiSettings,
 }
 
-/// The plan and the series for one design.
+/// The plan of the current design and the latest finished series.
 #[derive(Clone, Debug)]
 pub struct Outcome {
-    /// The design they were made for.
+    /// The design the plan was made for (the current one after [`KickStudio::refresh`]).
     pub design: Design,
-    /// The controller request they were made for.
+    /// The controller request of the current design.
     pub request: RunRequest,
     /// The planner's result.
     pub plan: Result<KickPlan, PlanError>,
-    /// The series (empty when the plan failed), or why they could not be made.
+    /// The series (empty when the plan failed), or why they could not be made. While a new
+    /// simulation runs these are the previous design's (see [`Outcome::runs_for`]).
     pub runs: Result<Vec<SimulatedKick>, String>,
+    /// The design and request [`Outcome::runs`] were simulated for (`None`: nothing yet).
+    pub runs_for: Option<(Design, RunRequest)>,
 }
 
 impl Outcome {
@@ -87,11 +94,32 @@ impl Outcome {
         self.plan.as_ref().ok()
     }
 
-    /// The series (empty if none).
+    /// The series (empty if none). While the current design is being simulated, the previous
+    /// design's series, unless the support foot changed (then none: they would be mirrored).
     #[must_use]
     pub fn runs(&self) -> &[SimulatedKick] {
-        self.runs.as_deref().unwrap_or(&[])
+        match self.runs_for {
+            Some((d, _)) if d.request.kick_foot == self.design.request.kick_foot => {
+                self.runs.as_deref().unwrap_or(&[])
+            }
+            _ => &[],
+        }
     }
+
+    /// Whether [`Outcome::runs`] belong to an earlier design or request (a simulation of the
+    /// current one is in progress).
+    #[must_use]
+    pub fn runs_are_stale(&self) -> bool {
+        self.runs_for != Some((self.design, self.request))
+    }
+}
+
+/// A simulation in progress and the design it is for.
+struct Job {
+    design: Design,
+    request: RunRequest,
+    work: SimulationJob,
+    frames: u32,
 }
 
 /// Animation state.
@@ -134,31 +162,11 @@ pub struct KickStudio {
     last_fragment: String,
     /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
     drag_costs: Vec<[f64; 3]>,
-}
-
-/// Plans and simulates `design`; returns the outcome and the measured costs (ms).
-fn compute(
-    setup: &Result<RobotSetup, String>,
-    design: &Design,
-    request: RunRequest,
-) -> (Outcome, f64, f64) {
-    let t0 = Instant::now();
-    let plan = plan(&design.request, &design.params);
-    let plan_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let t1 = Instant::now();
-    let runs = match (&plan, setup) {
-        (Ok(p), Ok(s)) => simulate(s, design, p, &request).map_err(|e| e.to_string()),
-        (Err(_), _) => Ok(Vec::new()),
-        (_, Err(e)) => Err(e.clone()),
-    };
-    let simulate_ms = t1.elapsed().as_secs_f64() * 1e3;
-    let outcome = Outcome {
-        design: *design,
-        request,
-        plan,
-        runs,
-    };
-    (outcome, plan_ms, simulate_ms)
+    /// The simulation in progress.
+    job: Option<Job>,
+    /// The engine time per frame ([`SIMULATION_BUDGET`]); `None` simulates each design to the
+    /// end in the frame that changed it (tests).
+    pub simulation_budget: Option<Duration>,
 }
 
 impl KickStudio {
@@ -188,6 +196,7 @@ impl KickStudio {
                 }
             }
         }
+        install_fonts(&cc.egui_ctx);
         let mut app = Self::with_design(design, ui);
         app.notice = notice;
         if let (Some(rs), Ok(setup)) = (cc.wgpu_render_state.as_ref(), app.setup.as_ref()) {
@@ -208,14 +217,18 @@ impl KickStudio {
             controller: ui.controller,
             overlay: ui.overlay,
         };
-        let (outcome, plan_ms, simulate_ms) = compute(&setup, &design, request);
-        let mut stats = FrameStats::default();
-        stats.record_replan(plan_ms, simulate_ms);
         let designer = Designer {
             view: ui.designer_view,
             ..Designer::default()
         };
-        Self {
+        let outcome = Outcome {
+            design,
+            request,
+            plan: plan(&design.request, &design.params),
+            runs: Ok(Vec::new()),
+            runs_for: None,
+        };
+        let mut app = Self {
             design,
             outcome,
             ui,
@@ -225,13 +238,20 @@ impl KickStudio {
             },
             designer,
             notice: None,
-            stats,
+            stats: FrameStats::default(),
             setup,
             view3d: None,
             pending_open: PendingOpen::default(),
             last_fragment: String::new(),
             drag_costs: Vec::new(),
-        }
+            job: None,
+            simulation_budget: None,
+        };
+        // The first design is simulated to the end, so that the first frame shows it.
+        app.replan();
+        app.run_simulation();
+        app.simulation_budget = Some(SIMULATION_BUDGET);
+        app
     }
 
     /// Whether the 3D view has a renderer.
@@ -247,17 +267,79 @@ impl KickStudio {
         }
     }
 
-    /// Re-plans and re-simulates if the design or the controller request changed.
+    /// Re-plans if the design or the controller request changed, and advances the simulation of
+    /// the current design within [`KickStudio::simulation_budget`].
     pub fn refresh(&mut self) {
         let request = self.run_request();
-        if self.outcome.design == self.design && self.outcome.request == request {
-            return;
+        if self.outcome.design != self.design || self.outcome.request != request {
+            self.replan();
         }
-        let (outcome, plan_ms, simulate_ms) = compute(&self.setup, &self.design, request);
-        self.stats.record_replan(plan_ms, simulate_ms);
-        self.outcome = outcome;
+        self.run_simulation();
+    }
+
+    /// Plans the current design at once (microseconds); its simulation starts when no other is
+    /// running. An infeasible plan (or no robot) ends any simulation in progress: there is
+    /// nothing to simulate.
+    fn replan(&mut self) {
+        let request = self.run_request();
+        let t0 = Instant::now();
+        let plan = plan(&self.design.request, &self.design.params);
+        self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
+        let feasible = plan.is_ok();
+        self.outcome.design = self.design;
+        self.outcome.request = request;
+        self.outcome.plan = plan;
+        if !feasible || self.setup.is_err() {
+            self.job = None;
+            self.outcome.runs = match &self.setup {
+                Ok(_) => Ok(Vec::new()),
+                Err(e) => Err(e.clone()),
+            };
+            self.outcome.runs_for = Some((self.design, request));
+            let duration = self.duration();
+            self.animation.time = self.animation.time.min(duration);
+        }
+    }
+
+    /// Starts the simulation of the current design if it has none and none is running, and
+    /// advances the running one within the budget. A finished simulation replaces the runs;
+    /// the one of the newest design starts next (so that while dragging, the runs follow the
+    /// pointer a few frames behind).
+    fn run_simulation(&mut self) {
+        let Ok(setup) = &self.setup else {
+            return;
+        };
+        if self.job.is_none()
+            && self.outcome.runs_are_stale()
+            && let Ok(plan) = &self.outcome.plan
+        {
+            self.job = Some(Job {
+                design: self.outcome.design,
+                request: self.outcome.request,
+                work: SimulationJob::new(setup, &self.outcome.design, plan, &self.outcome.request),
+                frames: 0,
+            });
+        }
+        let Some(job) = &mut self.job else {
+            return;
+        };
+        job.frames += 1;
+        let Some(runs) = job.work.advance(setup, self.simulation_budget) else {
+            return;
+        };
+        self.stats
+            .record_simulation(job.work.spent_ms(), job.frames, job.work.cycles());
+        self.outcome.runs = runs.map_err(|e| e.to_string());
+        self.outcome.runs_for = Some((job.design, job.request));
+        self.job = None;
         let duration = self.duration();
         self.animation.time = self.animation.time.min(duration);
+    }
+
+    /// Whether a simulation is in progress, and how far (0…1).
+    #[must_use]
+    pub fn simulation_progress(&self) -> Option<f64> {
+        self.job.as_ref().map(|j| j.work.progress())
     }
 
     /// Duration of the primary series, s (0 without one).
@@ -659,11 +741,12 @@ impl KickStudio {
             })
             .response
             .on_disabled_hover_text(
-                "Needs the engine's balance simulation, which is not yet available.",
+                "The balance simulation refused this kick (see the note above the views); the controllers apply to simulations only.",
             );
             if let Some(run) = self.outcome.runs().first() {
                 ui.label(RichText::new(run.source.label()).italics().weak());
             }
+            progress_label(ui, self.progress_text().as_deref());
         });
         ui.label(RichText::new(self.ui.plot.heading()).strong());
         let runs = self.outcome.runs();
@@ -676,6 +759,14 @@ impl KickStudio {
             self.animation.time = t;
             self.animation.playing = false;
         }
+    }
+
+    /// "simulating … %" while the views show the previous design's runs.
+    fn progress_text(&self) -> Option<String> {
+        (self.outcome.runs_are_stale() && self.outcome.plan().is_some()).then(|| {
+            let percent = self.simulation_progress().unwrap_or(0.0) * 100.0;
+            format!("simulating the new design … {percent:.0} %")
+        })
     }
 
     fn central(&mut self, ui: &mut egui::Ui) {
@@ -716,6 +807,7 @@ impl KickStudio {
             ui.colored_label(Color32::RED, "The robot model could not be set up.");
             return;
         };
+        let progress = self.progress_text();
         let mut design = self.design;
         ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
             ui.label(RichText::new("Designer").strong());
@@ -728,6 +820,7 @@ impl KickStudio {
                 if let Some(run) = self.outcome.runs().first() {
                     ui.label(RichText::new(run.source.label()).italics().weak());
                 }
+                progress_label(ui, progress.as_deref());
             });
             match &mut self.view3d {
                 Some(view) => {
@@ -820,7 +913,11 @@ impl KickStudio {
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         // Edits of this frame are planned now, so the next frame draws them.
         if self.outcome.design != self.design || self.outcome.request != self.run_request() {
-            self.refresh();
+            self.replan();
+        }
+        if self.outcome.design != self.design || self.job.is_some() || self.outcome.runs_are_stale()
+        {
+            // The next frame simulates on.
             ctx.request_repaint();
         }
         let fragment = self.design.to_fragment();
@@ -882,6 +979,33 @@ impl KickStudio {
             );
             self.drag_costs.clear();
         }
+    }
+}
+
+/// egui's fonts with its monospace font (Hack) as the last fallback of the proportional family:
+/// the engine's messages use arrows and norms (→, ‖) that Ubuntu-Light lacks.
+fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    if fonts.font_data.contains_key("Hack")
+        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+        && !family.iter().any(|f| f == "Hack")
+    {
+        family.push("Hack".to_owned());
+    }
+    ctx.set_fonts(fonts);
+}
+
+/// The simulation progress (see `KickStudio::progress_text`), if any.
+fn progress_label(ui: &mut egui::Ui, text: Option<&str>) {
+    if let Some(text) = text {
+        ui.label(
+            RichText::new(text)
+                .italics()
+                .color(Color32::from_rgb(220, 130, 20)),
+        )
+        .on_hover_text(
+            "Until it is done, the animation and the plots show the previous design's simulation.",
+        );
     }
 }
 

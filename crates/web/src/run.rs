@@ -12,17 +12,20 @@
 //! Frames: everything is in the support-foot frame of the support foot (origin on the ground
 //! below the support ankle, x forward, y left, z up), SI units.
 
+use kick_core::engine::EngineError;
 use kick_core::engine::{ControllerKind, KickParams, Phase as EnginePhase};
 use kick_core::robot::posture::lean_target;
 use kick_core::robot::{
     IkMode, JointId, Joints, KinematicsData, Pose, PostureError, RobotModel, Stance, StandParams,
     forward_kinematics, lean_posture, stance_ik, stand_posture,
 };
-use kick_core::sim::Simulation;
+use kick_core::sim::plant::ServoPlant;
+use kick_core::sim::{Simulation, Simulator};
 use kick_core::{Foot, KickPlan};
 use nalgebra::{Translation3, Vector2, Vector3};
 use serde::Serialize;
 use std::fmt::Write as _;
+use web_time::{Duration, Instant};
 
 /// Gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -74,7 +77,9 @@ impl RunSource {
     #[must_use]
     pub const fn label(self) -> &'static str {
         match self {
-            Self::KinematicPreview => "kinematic preview (balance simulation not yet available)",
+            Self::KinematicPreview => {
+                "kinematic preview (the balance simulation refused this kick)"
+            }
             Self::Simulation(Controller::Preview) => "simulation: cart-table preview controller",
             Self::Simulation(Controller::Lqr) => "simulation: LQR controller",
         }
@@ -337,7 +342,8 @@ pub const NOISE_SEED: u64 = 1;
 /// The series for `design` (planned as `plan`): the first entry is the one the animation shows,
 /// further entries are overlays (dashed in the plots). The engine's simulation with
 /// `request.controller` (and the other controller if `request.overlay`); the kinematic preview,
-/// with a note saying why, if the engine refuses the kick.
+/// with a note saying why, if the engine refuses the kick. All at once; [`SimulationJob`] spreads
+/// the same work over frames.
 ///
 /// # Errors
 /// [`RunError`] if the robot cannot take the postures of the preview.
@@ -347,37 +353,170 @@ pub fn simulate(
     plan: &KickPlan,
     request: &RunRequest,
 ) -> Result<Vec<SimulatedKick>, RunError> {
-    let mut controllers = vec![request.controller];
-    if request.overlay {
-        controllers.extend(Controller::ALL.iter().filter(|c| **c != request.controller));
-    }
-    let mut runs = Vec::with_capacity(controllers.len());
-    for controller in controllers {
-        let params = KickParams {
-            controller: match controller {
-                Controller::Preview => ControllerKind::Preview,
-                Controller::Lqr => ControllerKind::Lqr,
-            },
-            planner: design.params,
-            // The user's planner geometry as edited (its defaults already come from the stand).
-            derive_planner_geometry: false,
-            ..KickParams::default()
-        };
-        match kick_core::sim::simulate(&setup.model, &params, &design.request, NOISE_SEED) {
-            Ok(sim) => runs.push(from_simulation(&sim, controller)),
-            Err(e) if runs.is_empty() => {
-                let mut preview = kinematic_preview(setup, plan);
-                preview.note = Some(format!(
-                    "the balance simulation ({}) refused this kick: {e}",
-                    controller.label()
-                ));
-                return Ok(vec![preview]);
-            }
-            // An overlay that fails is left out; the primary run is shown.
-            Err(_) => {}
+    let mut job = SimulationJob::new(setup, design, plan, request);
+    loop {
+        if let Some(done) = job.advance(setup, None) {
+            return done;
         }
     }
-    Ok(runs)
+}
+
+/// Cycles simulated between two looks at the clock in [`SimulationJob::advance`] (about 0.1 ms
+/// natively, 0.5 ms in the browser).
+const CYCLES_PER_CHECK: usize = 8;
+
+/// The simulations of one design in progress, advanced within a time budget per frame so that
+/// the app stays interactive while the engine runs every cycle of the kick (and of the overlay).
+/// Gives exactly the runs of [`simulate`].
+pub struct SimulationJob {
+    /// The plan the fallback preview shows.
+    plan: KickPlan,
+    /// The simulations still to run or running, in order (primary first).
+    pending: Vec<(Controller, Result<Simulator<ServoPlant>, EngineError>)>,
+    /// The finished runs, in order.
+    done: Vec<SimulatedKick>,
+    /// Total time spent in [`SimulationJob::advance`], ms.
+    spent_ms: f64,
+    /// Cycles simulated so far (all controllers).
+    cycles: usize,
+}
+
+impl SimulationJob {
+    /// Prepares the simulations of `design` (planned as `plan`) for `request`: builds the engines
+    /// (this designs the controllers and rehearses the kick, a few ms) but runs no cycle.
+    #[must_use]
+    pub fn new(
+        setup: &RobotSetup,
+        design: &crate::design::Design,
+        plan: &KickPlan,
+        request: &RunRequest,
+    ) -> Self {
+        let t0 = Instant::now();
+        let mut controllers = vec![request.controller];
+        if request.overlay {
+            controllers.extend(Controller::ALL.iter().filter(|c| **c != request.controller));
+        }
+        let pending = controllers
+            .into_iter()
+            .map(|controller| {
+                let params = KickParams {
+                    controller: match controller {
+                        Controller::Preview => ControllerKind::Preview,
+                        Controller::Lqr => ControllerKind::Lqr,
+                    },
+                    planner: design.params,
+                    // The user's planner geometry as edited (its defaults already come from the
+                    // stand).
+                    derive_planner_geometry: false,
+                    ..KickParams::default()
+                };
+                let sim = Simulator::new(&setup.model, &params, &design.request, NOISE_SEED);
+                (controller, sim)
+            })
+            .collect();
+        Self {
+            plan: *plan,
+            pending,
+            done: Vec::new(),
+            spent_ms: t0.elapsed().as_secs_f64() * 1e3,
+            cycles: 0,
+        }
+    }
+
+    /// Runs cycles until `budget` is used up (`None`: to the end). Returns the runs once all are
+    /// finished (as [`simulate`] does), `None` while some remain.
+    pub fn advance(
+        &mut self,
+        setup: &RobotSetup,
+        budget: Option<Duration>,
+    ) -> Option<Result<Vec<SimulatedKick>, RunError>> {
+        let t0 = Instant::now();
+        let out = loop {
+            let Some((controller, first)) = self.pending.first_mut() else {
+                break Some(Ok(std::mem::take(&mut self.done)));
+            };
+            let controller = *controller;
+            // Ok(true): this simulation ended; Err: it failed.
+            let status = match first {
+                Ok(sim) => {
+                    let before = sim.samples().len();
+                    let step = sim.step(CYCLES_PER_CHECK);
+                    self.cycles += sim.samples().len() - before;
+                    step.map_err(|e| e.to_string())
+                }
+                Err(e) => Err(e.to_string()),
+            };
+            match status {
+                Ok(false) => {}
+                Ok(true) => {
+                    if let (_, Ok(sim)) = self.pending.remove(0) {
+                        self.done
+                            .push(from_simulation(&sim.into_simulation(), controller));
+                    }
+                }
+                Err(e) => {
+                    let _failed = self.pending.remove(0);
+                    if self.done.is_empty() {
+                        // The primary run failed: show the kinematic preview, saying why.
+                        self.pending.clear();
+                        break Some(Ok(kinematic_preview_with_note(
+                            setup, &self.plan, controller, &e,
+                        )));
+                    }
+                    // An overlay that fails is left out; the primary run is shown.
+                }
+            }
+            if budget.is_some_and(|b| t0.elapsed() >= b) {
+                break None;
+            }
+        };
+        self.spent_ms += t0.elapsed().as_secs_f64() * 1e3;
+        out
+    }
+
+    /// Total time spent on this job so far (engine construction and cycles), ms.
+    #[must_use]
+    pub const fn spent_ms(&self) -> f64 {
+        self.spent_ms
+    }
+
+    /// Cycles simulated so far, all controllers together.
+    #[must_use]
+    pub const fn cycles(&self) -> usize {
+        self.cycles
+    }
+
+    /// An estimate of the fraction done, in [0, 1].
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        let total = self.done.len() + self.pending.len();
+        if total == 0 {
+            return 1.0;
+        }
+        let running = self
+            .pending
+            .first()
+            .and_then(|(_, s)| s.as_ref().ok())
+            .map_or(0.0, Simulator::progress);
+        #[allow(clippy::cast_precision_loss)]
+        let fraction = (self.done.len() as f64 + running) / total as f64;
+        fraction
+    }
+}
+
+/// The kinematic preview of `plan`, with a note that the `controller`'s simulation refused it.
+fn kinematic_preview_with_note(
+    setup: &RobotSetup,
+    plan: &KickPlan,
+    controller: Controller,
+    reason: &str,
+) -> Vec<SimulatedKick> {
+    let mut preview = kinematic_preview(setup, plan);
+    preview.note = Some(format!(
+        "the balance simulation ({}) refused this kick: {reason}",
+        controller.label()
+    ));
+    vec![preview]
 }
 
 /// Converts the engine's simulation to the app's series: the true joint angles, COM and ZMP
@@ -400,7 +539,7 @@ pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKic
             zmp_ref: Some(s.zmp_ref),
             kick_sole: s.kick_foot_position,
             foot_speed: 0.0,
-            ik_clamped: false,
+            ik_clamped: s.ik_clamped,
             double_support: s.double_support,
         })
         .collect();
@@ -417,7 +556,7 @@ pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKic
         .phases
         .iter()
         .map(|p| Phase {
-            name: p.phase.name(),
+            name: p.phase.label(),
             start: p.start,
             end: p.start + p.duration,
         })

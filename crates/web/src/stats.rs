@@ -1,5 +1,6 @@
-//! Measured per-frame costs: re-plan, re-simulate, and the whole frame on the CPU (UI, designer,
-//! scene building, including any re-plan and re-simulation in that frame).
+//! Measured costs: re-plan, the engine's simulation of a design (spread over frames within the
+//! app's budget), and the whole frame on the CPU (UI, designer, scene building, including any
+//! re-plan and simulation cycles in that frame).
 
 use web_time::Instant;
 
@@ -11,8 +12,12 @@ const EMA: f64 = 0.1;
 pub struct FrameStats {
     /// Last re-plan, ms.
     pub plan_ms: f64,
-    /// Last re-simulation, ms.
+    /// Engine time of the last finished simulation (all controllers, all its frames), ms.
     pub simulate_ms: f64,
+    /// Frames the last finished simulation was spread over.
+    pub simulate_frames: u32,
+    /// Cycles of the last finished simulation (all controllers).
+    pub simulate_cycles: usize,
     /// Last frame, ms.
     pub frame_ms: f64,
     /// Moving average of frames, ms.
@@ -65,21 +70,29 @@ impl FrameStats {
         }
     }
 
-    /// Records a re-plan and re-simulation.
-    pub fn record_replan(&mut self, plan_ms: f64, simulate_ms: f64) {
+    /// Records a re-plan.
+    pub fn record_replan(&mut self, plan_ms: f64) {
         self.plan_ms = plan_ms;
-        self.simulate_ms = simulate_ms;
         self.replans += 1;
         self.replanned = true;
+    }
+
+    /// Records a finished simulation: its engine time, the frames and the cycles it took.
+    pub fn record_simulation(&mut self, ms: f64, frames: u32, cycles: usize) {
+        self.simulate_ms = ms;
+        self.simulate_frames = frames;
+        self.simulate_cycles = cycles;
     }
 
     /// The one-line summary shown on screen.
     #[must_use]
     pub fn line(&self) -> String {
         format!(
-            "re-plan {:.3} ms · re-simulate {:.3} ms · frame with re-plan {:.2} ms · frame (CPU) {:.2} ms (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
+            "re-plan {:.3} ms · simulation {:.1} ms over {} frames ({} cycles) · frame with re-plan {:.2} ms · frame (CPU) {:.2} ms (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
             self.plan_ms,
             self.simulate_ms,
+            self.simulate_frames,
+            self.simulate_cycles,
             self.edit_frame_ms,
             self.frame_ms,
             self.frame_avg_ms,
@@ -91,8 +104,10 @@ impl FrameStats {
 
     /// Named values, for the browser test.
     #[must_use]
-    pub fn fields(&self) -> [(&'static str, f64); 9] {
+    pub fn fields(&self) -> [(&'static str, f64); 11] {
         [
+            ("simulateFrames", f64::from(self.simulate_frames)),
+            ("simulateCycles", self.simulate_cycles as f64),
             ("editFrameMs", self.edit_frame_ms),
             ("intervalMs", self.interval_ms),
             ("planMs", self.plan_ms),

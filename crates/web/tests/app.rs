@@ -189,12 +189,114 @@ fn the_controller_switch_re_simulates_and_overlays() {
 
 #[test]
 fn the_kinematic_preview_stands_in_when_the_engine_refuses() {
+    // A kick the planner accepts but the engine refuses (the kick leg cannot follow it within
+    // its joint limits): far out to the side, kicked outwards.
     let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
-    let design = Design::default();
+    let mut refused = None;
+    'search: for lateral_mm in [60, 80, 100, 120, 140] {
+        for deg in [-90, -75, -60, 60, 75, 90] {
+            let mut design = Design::default();
+            design.request.ball = Vector2::new(0.15, -f64::from(lateral_mm) * 1e-3);
+            design.request.direction = f64::from(deg).to_radians();
+            let Ok(plan) = kick_core::plan(&design.request, &design.params) else {
+                continue;
+            };
+            let params = kick_core::engine::KickParams {
+                planner: design.params,
+                derive_planner_geometry: false,
+                ..Default::default()
+            };
+            if kick_core::engine::KickEngine::new(&setup.model, &params, &design.request).is_err() {
+                refused = Some((design, plan));
+                break 'search;
+            }
+        }
+    }
+    let (design, plan) = refused.expect("some planned kick is refused by the engine");
+    let runs = kick_studio::run::simulate(
+        &setup,
+        &design,
+        &plan,
+        &kick_studio::run::RunRequest::default(),
+    )
+    .unwrap();
+    assert_eq!(runs.len(), 1);
+    assert_eq!(runs[0].source, RunSource::KinematicPreview);
+    let note = runs[0].note.as_deref().unwrap_or_default();
+    assert!(note.contains("refused this kick"), "{note}");
+
+    // The app shows it, labelled, with the controller switch disabled.
+    let mut harness = support::app(0.0);
+    harness.state_mut().design = design;
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.outcome.runs()[0].source, RunSource::KinematicPreview);
+    assert_eq!(
+        harness
+            .query_all_by_label(RunSource::KinematicPreview.label())
+            .count(),
+        2
+    );
+    harness
+        .get_by_label_contains("the balance simulation (cart-table preview) refused this kick: ");
+}
+
+#[test]
+fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
+    let mut harness = support::app(0.0);
+    let before = harness.state().outcome.runs()[0].clone();
+    harness.state_mut().simulation_budget = Some(std::time::Duration::from_millis(1));
+    harness.state_mut().ui.overlay = true;
+    let mut design = harness.state().design;
+    design.request.ball.x += 0.01;
+    harness.state_mut().design = design;
+    harness.step();
+    {
+        let app = harness.state();
+        // The plan follows at once; the views keep the previous runs until the new ones are done.
+        assert_eq!(
+            app.outcome.plan().unwrap().request.ball,
+            design.request.ball
+        );
+        assert!(app.outcome.runs_are_stale());
+        assert_eq!(app.outcome.runs()[0].samples, before.samples);
+        assert!(app.simulation_progress().is_some());
+    }
+    harness.step();
+    // In the 3D header and next to the plots.
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("simulating the new design")
+            .count(),
+        2
+    );
+    let mut frames: u32 = 2;
+    while harness.state().outcome.runs_are_stale() {
+        harness.step();
+        frames += 1;
+        assert!(frames < 2000, "the simulation does not finish");
+    }
+    assert!(frames > 3, "{frames} frames: the budget was not applied");
+    let app = harness.state();
+    assert!(app.simulation_progress().is_none());
+    // One engine slice per frame (egui may run a frame's UI twice, for a sizing pass).
+    assert!(
+        app.stats.simulate_frames >= frames,
+        "{}",
+        app.stats.simulate_frames
+    );
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
     let plan = kick_core::plan(&design.request, &design.params).unwrap();
-    let run = kick_studio::run::kinematic_preview(&setup, &plan);
-    assert_eq!(run.source, RunSource::KinematicPreview);
-    assert!(run.source.label().contains("kinematic preview"));
+    let request = kick_studio::run::RunRequest {
+        controller: Controller::Preview,
+        overlay: true,
+    };
+    let expected = kick_studio::run::simulate(&setup, &design, &plan, &request).unwrap();
+    assert_eq!(app.outcome.runs(), expected.as_slice());
+    assert_eq!(
+        app.stats.simulate_cycles,
+        expected.iter().map(|r| r.samples.len()).sum::<usize>()
+    );
 }
 
 #[test]

@@ -126,7 +126,7 @@ pub fn riccati_step<const N: usize, const M: usize>(
     let s = r + b.transpose() * pb;
     let chol = Cholesky::new(s).ok_or(RiccatiError::Singular {
         iteration: 0,
-        what: "R + BᵀPB",
+        what: "R + B^T·P·B",
     })?;
     let k = chol.solve(&(pb.transpose() * a)); // (R + BᵀPB)⁻¹ BᵀPA
     let next = q + a.transpose() * pa - (a.transpose() * pb) * k;
@@ -146,7 +146,7 @@ pub fn lqr_gain<const N: usize, const M: usize>(
     let pb = p * b;
     let chol = Cholesky::new(r + b.transpose() * pb).ok_or(RiccatiError::Singular {
         iteration: 0,
-        what: "R + BᵀPB",
+        what: "R + B^T·P·B",
     })?;
     Ok(chol.solve(&(pb.transpose() * a)))
 }

@@ -116,6 +116,22 @@ impl Phase {
             Self::Done => "done",
         }
     }
+
+    /// Human-readable name for a user interface ("shift to support", …).
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::ShiftToSupport => "shift to support",
+            Self::StrikeOut => "strike-out",
+            Self::Approach => "approach",
+            Self::BallContact => "ball contact",
+            Self::SwingOut => "swing-out",
+            Self::Retract => "retract",
+            Self::LowerFoot => "lower foot",
+            Self::ShiftBack => "shift back",
+            Self::Done => "done",
+        }
+    }
 }
 
 /// Why a phase ended.

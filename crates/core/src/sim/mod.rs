@@ -59,6 +59,8 @@ pub struct SimSample {
     pub vertical_moment: f64,
     /// Whether both feet are down.
     pub double_support: bool,
+    /// Whether inverse kinematics or a joint limit clamped this cycle's command.
+    pub ik_clamped: bool,
 }
 
 /// The outcome of a simulated kick.
@@ -281,6 +283,7 @@ impl<P: Plant> Simulator<P> {
             support_margin,
             vertical_moment: r.moment.z,
             double_support,
+            ik_clamped: out.ik_clamped,
         });
         if out.finished || self.samples.len() >= self.max_cycles {
             self.finished = true;

@@ -305,6 +305,8 @@ fn stepping_in_chunks_gives_the_whole_simulation() {
         let stepped = sim.into_simulation();
         assert_eq!(stepped.samples, whole.samples);
         assert_eq!(stepped.summary, whole.summary);
+        let flagged = whole.samples.iter().filter(|s| s.ik_clamped).count();
+        assert_eq!(flagged, whole.summary.clamped_cycles);
     }
 }
 

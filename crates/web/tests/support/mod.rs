@@ -9,12 +9,15 @@ use kick_studio::KickStudio;
 pub const SIZE: Vec2 = Vec2::new(1400.0, 900.0);
 
 /// The app as `KickStudio::new` builds it (wgpu renderer, no storage, no URL), paused at
-/// `time` with the frame-cost line hidden so that frames are deterministic.
+/// `time` with the frame-cost line hidden so that frames are deterministic, and without a
+/// per-frame simulation budget.
 pub fn app(time: f64) -> Harness<'static, KickStudio> {
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .wgpu()
         .build_eframe(|cc| KickStudio::new(cc));
+    // Each edit is simulated to the end in its frame, so that `Harness::run` settles.
+    harness.state_mut().simulation_budget = None;
     pause(&mut harness, time);
     harness
 }
