@@ -147,7 +147,7 @@ try {
     };
     requestAnimationFrame(tick);
   });
-  const frameMs = [], planMs = [], simulateMs = [], editFrameMs = [], appIntervals = [];
+  const frameMs = [], planMs = [], simulateMs = [], editFrameMs = [], appIntervals = [], engineMs = [], uiMs = [];
   await page.mouse.move(ballX, ballY);
   await page.mouse.down();
   const steps = 40;
@@ -160,6 +160,8 @@ try {
     simulateMs.push(s.simulateMs);
     editFrameMs.push(s.editFrameMs);
     appIntervals.push(s.intervalMs);
+    engineMs.push(s.engineMs);
+    uiMs.push(s.uiMs);
   }
   await page.mouse.up();
   await page.waitForTimeout(300);
@@ -256,13 +258,15 @@ try {
   console.log(`  re-simulate (engine simulation) ${fmt(stats(simulateMs))}`);
   console.log(`  whole frame with re-plan (CPU)  ${fmt(stats(editFrameMs))}`);
   console.log(`  last frame (CPU)                ${fmt(stats(frameMs))}`);
+  console.log(`    of it engine (plan, sim slice) ${fmt(stats(engineMs))}`);
+  console.log(`    of it UI, designer, 3D, plots ${fmt(stats(uiMs))}`);
   console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
   console.log(`  rAF interval during the drag    ${fmt(stats(intervals))}`);
   console.log(`  rAF interval, playing, no input ${fmt(stats(idle))}`);
   for (const line of dragLogs) console.log(`  app log: ${line}`);
   writeFileSync(
     join(outDir, "drag-costs.json"),
-    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, appIntervals, intervals, idle }, null, 1),
+    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, appIntervals, intervals, idle }, null, 1),
   );
 } finally {
   await browser.close();

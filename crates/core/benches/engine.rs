@@ -63,6 +63,10 @@ fn bench_engine(c: &mut Criterion) {
             ..KickParams::default()
         };
         let request = KickRequest::default();
+        // Construction alone: plan, stand posture, controller design and (preview) rehearsal.
+        c.bench_function(&format!("new/{name}"), |b| {
+            b.iter(|| KickEngine::new(black_box(&model), &params, &request).unwrap());
+        });
         c.bench_function(&format!("kick/{name}"), |b| {
             b.iter(|| simulate(black_box(&model), &params, &request, 1).unwrap());
         });

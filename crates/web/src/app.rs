@@ -17,9 +17,33 @@ pub const STORAGE_KEY: &str = "kick-studio";
 /// The line logged once the app is running (the browser test waits for it).
 pub const STARTED_MESSAGE: &str = "kick-studio: app started";
 
-/// The time the engine's simulation may take per frame, so that dragging stays at 60 frames per
-/// second: a whole kick (about 370 cycles per controller) then spreads over a few frames.
+/// The most time the engine's simulation may take per frame (building the engines of a new
+/// design included): a whole kick (about 300–370 cycles per controller) then spreads over a few
+/// frames.
 pub const SIMULATION_BUDGET: Duration = Duration::from_millis(8);
+
+/// The CPU time a frame should take at most, so that dragging stays at 60 frames per second
+/// (16.7 ms, less what the browser or the driver needs): the simulation gets what the rest of the
+/// frame (UI, designer, scene, plots; its moving average) leaves of it, between
+/// [`MIN_SIMULATION_BUDGET`] and [`SIMULATION_BUDGET`].
+pub const FRAME_TARGET: Duration = Duration::from_millis(13);
+
+/// The least time the simulation gets per frame, so that it finishes on a slow machine too.
+pub const MIN_SIMULATION_BUDGET: Duration = Duration::from_millis(2);
+
+/// The simulation's share of a frame whose other work takes `rest_ms` (ms):
+/// [`FRAME_TARGET`] − rest, within [`MIN_SIMULATION_BUDGET`]…`most` (never above `most`).
+#[must_use]
+pub fn simulation_share(rest_ms: f64, most: Duration) -> Duration {
+    let rest = if rest_ms.is_finite() && rest_ms > 0.0 {
+        Duration::from_secs_f64(rest_ms / 1e3)
+    } else {
+        Duration::ZERO
+    };
+    FRAME_TARGET
+        .saturating_sub(rest)
+        .clamp(MIN_SIMULATION_BUDGET.min(most), most)
+}
 
 /// Height of the notice strip above the designer and the 3D view, points (three lines).
 const NOTICE_HEIGHT: f32 = 54.0;
@@ -164,8 +188,9 @@ pub struct KickStudio {
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
     job: Option<Job>,
-    /// The engine time per frame ([`SIMULATION_BUDGET`]); `None` simulates each design to the
-    /// end in the frame that changed it (tests).
+    /// The most engine time per frame ([`SIMULATION_BUDGET`]; less when the rest of the frame
+    /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
+    /// that changed it (tests).
     pub simulation_budget: Option<Duration>,
 }
 
@@ -309,6 +334,7 @@ impl KickStudio {
         let Ok(setup) = &self.setup else {
             return;
         };
+        let t0 = Instant::now();
         if self.job.is_none()
             && self.outcome.runs_are_stale()
             && let Ok(plan) = &self.outcome.plan
@@ -320,11 +346,17 @@ impl KickStudio {
                 frames: 0,
             });
         }
+        let ui_avg_ms = self.stats.ui_avg_ms;
         let Some(job) = &mut self.job else {
             return;
         };
         job.frames += 1;
-        let Some(runs) = job.work.advance(setup, self.simulation_budget) else {
+        // What the rest of the frame needs and what building the engines took come off the
+        // budget.
+        let budget = self
+            .simulation_budget
+            .map(|b| simulation_share(ui_avg_ms, b).saturating_sub(t0.elapsed()));
+        let Some(runs) = job.work.advance(setup, budget) else {
             return;
         };
         self.stats
@@ -888,7 +920,9 @@ impl KickStudio {
         self.stats.begin_frame();
         let ctx = ui.ctx().clone();
         self.poll_files(&ctx);
+        let engine_start = Instant::now();
         self.refresh();
+        let mut engine_time = engine_start.elapsed();
         self.advance(&ctx);
         egui::Panel::top("menu").show(ui, |ui| self.menu(ui));
         if self.ui.show_stats {
@@ -913,8 +947,12 @@ impl KickStudio {
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         // Edits of this frame are planned now, so the next frame draws them.
         if self.outcome.design != self.design || self.outcome.request != self.run_request() {
+            let replan_start = Instant::now();
             self.replan();
+            engine_time += replan_start.elapsed();
         }
+        self.stats
+            .record_engine_time(engine_time.as_secs_f64() * 1e3);
         if self.outcome.design != self.design || self.job.is_some() || self.outcome.runs_are_stale()
         {
             // The next frame simulates on.
@@ -1047,5 +1085,32 @@ impl eframe::App for KickStudio {
                 ui: self.ui,
             },
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_simulation_gets_what_the_rest_of_the_frame_leaves() {
+        let ms = Duration::from_millis;
+        assert_eq!(FRAME_TARGET, ms(13));
+        // A light UI: the full budget.
+        assert_eq!(simulation_share(2.0, SIMULATION_BUDGET), SIMULATION_BUDGET);
+        // A heavier UI: the rest of the frame target.
+        assert_eq!(simulation_share(7.0, SIMULATION_BUDGET), ms(13 - 7));
+        // A UI that alone overruns the target: the least share, so the simulation still ends.
+        assert_eq!(
+            simulation_share(30.0, SIMULATION_BUDGET),
+            MIN_SIMULATION_BUDGET
+        );
+        // Never more than asked for, and nonsense measurements count as nothing.
+        assert_eq!(simulation_share(0.0, ms(1)), ms(1));
+        assert_eq!(
+            simulation_share(f64::NAN, SIMULATION_BUDGET),
+            SIMULATION_BUDGET
+        );
+        assert_eq!(simulation_share(-3.0, SIMULATION_BUDGET), SIMULATION_BUDGET);
     }
 }

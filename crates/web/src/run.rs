@@ -423,8 +423,9 @@ impl SimulationJob {
         }
     }
 
-    /// Runs cycles until `budget` is used up (`None`: to the end). Returns the runs once all are
-    /// finished (as [`simulate`] does), `None` while some remain.
+    /// Runs cycles, a few at a time, while `budget` lasts (`None`: to the end; a budget already
+    /// used up runs none). Returns the runs once all are finished (as [`simulate`] does), `None`
+    /// while some remain.
     pub fn advance(
         &mut self,
         setup: &RobotSetup,
@@ -435,6 +436,9 @@ impl SimulationJob {
             let Some((controller, first)) = self.pending.first_mut() else {
                 break Some(Ok(std::mem::take(&mut self.done)));
             };
+            if budget.is_some_and(|b| t0.elapsed() >= b) {
+                break None;
+            }
             let controller = *controller;
             // Ok(true): this simulation ended; Err: it failed.
             let status = match first {
@@ -465,9 +469,6 @@ impl SimulationJob {
                     }
                     // An overlay that fails is left out; the primary run is shown.
                 }
-            }
-            if budget.is_some_and(|b| t0.elapsed() >= b) {
-                break None;
             }
         };
         self.spent_ms += t0.elapsed().as_secs_f64() * 1e3;

@@ -34,6 +34,13 @@ pub struct FrameStats {
     pub edit_frame_ms: f64,
     /// Whether the last ended frame re-planned.
     pub last_frame_replanned: bool,
+    /// Engine time (plan and simulation slice) of the last frame, ms.
+    pub engine_ms: f64,
+    /// The rest of the last frame (UI, designer, scene, plots), ms.
+    pub ui_ms: f64,
+    /// Moving average of [`FrameStats::ui_ms`], ms.
+    pub ui_avg_ms: f64,
+    engine_this_frame: f64,
     replanned: bool,
     started: Option<Instant>,
     previous_start: Option<Instant>,
@@ -61,6 +68,14 @@ impl FrameStats {
                 self.frame_avg_ms + EMA * (ms - self.frame_avg_ms)
             };
             self.frame_max_ms = self.frame_max_ms.max(ms);
+            self.engine_ms = self.engine_this_frame;
+            self.ui_ms = (ms - self.engine_ms).max(0.0);
+            self.ui_avg_ms = if self.frames == 0 {
+                self.ui_ms
+            } else {
+                self.ui_avg_ms + EMA * (self.ui_ms - self.ui_avg_ms)
+            };
+            self.engine_this_frame = 0.0;
             self.frames += 1;
             self.last_frame_replanned = self.replanned;
             if self.replanned {
@@ -68,6 +83,11 @@ impl FrameStats {
                 self.replanned = false;
             }
         }
+    }
+
+    /// Adds engine time (re-plan, simulation slice) spent in this frame, ms.
+    pub fn record_engine_time(&mut self, ms: f64) {
+        self.engine_this_frame += ms;
     }
 
     /// Records a re-plan.
@@ -88,13 +108,15 @@ impl FrameStats {
     #[must_use]
     pub fn line(&self) -> String {
         format!(
-            "re-plan {:.3} ms · simulation {:.1} ms over {} frames ({} cycles) · frame with re-plan {:.2} ms · frame (CPU) {:.2} ms (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
+            "re-plan {:.3} ms · simulation {:.1} ms over {} frames ({} cycles) · frame with re-plan {:.2} ms · frame (CPU) {:.2} ms = engine {:.2} + UI {:.2} (avg {:.2}, max {:.2}) · frame interval {:.1} ms · {} re-plans",
             self.plan_ms,
             self.simulate_ms,
             self.simulate_frames,
             self.simulate_cycles,
             self.edit_frame_ms,
             self.frame_ms,
+            self.engine_ms,
+            self.ui_ms,
             self.frame_avg_ms,
             self.frame_max_ms,
             self.interval_ms,
@@ -104,8 +126,10 @@ impl FrameStats {
 
     /// Named values, for the browser test.
     #[must_use]
-    pub fn fields(&self) -> [(&'static str, f64); 11] {
+    pub fn fields(&self) -> [(&'static str, f64); 13] {
         [
+            ("engineMs", self.engine_ms),
+            ("uiMs", self.ui_ms),
             ("simulateFrames", f64::from(self.simulate_frames)),
             ("simulateCycles", self.simulate_cycles as f64),
             ("editFrameMs", self.edit_frame_ms),
@@ -118,5 +142,34 @@ impl FrameStats {
             ("frames", self.frames as f64),
             ("replans", self.replans as f64),
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_frame_splits_into_engine_and_ui_time() {
+        let mut stats = FrameStats::default();
+        stats.begin_frame();
+        stats.record_engine_time(1.5);
+        stats.record_engine_time(0.5);
+        stats.record_replan(0.1);
+        std::thread::sleep(std::time::Duration::from_millis(3));
+        stats.end_frame();
+        assert!((stats.engine_ms - 2.0).abs() < 1e-12);
+        assert!(stats.frame_ms >= 3.0);
+        assert!((stats.engine_ms + stats.ui_ms - stats.frame_ms).abs() < 1e-9);
+        assert!((stats.ui_avg_ms - stats.ui_ms).abs() < 1e-12);
+        assert!(stats.last_frame_replanned);
+        assert!((stats.edit_frame_ms - stats.frame_ms).abs() < 1e-12);
+        // The next frame starts with no engine time.
+        stats.begin_frame();
+        stats.end_frame();
+        assert!(stats.engine_ms.abs() < 1e-12);
+        assert!(!stats.last_frame_replanned);
+        assert!(stats.line().contains("engine"));
+        assert_eq!(stats.fields().len(), 13);
     }
 }
