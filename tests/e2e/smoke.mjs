@@ -147,7 +147,7 @@ try {
     };
     requestAnimationFrame(tick);
   });
-  const frameMs = [], planMs = [], simulateMs = [], editFrameMs = [], appIntervals = [], engineMs = [], uiMs = [];
+  const frameMs = [], planMs = [], simulateMs = [], editFrameMs = [], appIntervals = [], engineMs = [], uiMs = [], editEngineMs = [];
   await page.mouse.move(ballX, ballY);
   await page.mouse.down();
   const steps = 40;
@@ -162,8 +162,13 @@ try {
     appIntervals.push(s.intervalMs);
     engineMs.push(s.engineMs);
     uiMs.push(s.uiMs);
+    editEngineMs.push(s.editEngineMs);
   }
   await page.mouse.up();
+  // The app writes the URL fragment once the button is released (not in every frame of a drag).
+  await page
+    .waitForFunction((h) => location.hash !== h, before.hash, { timeout: 30000 })
+    .catch(() => {});
   await page.waitForTimeout(300);
   const intervals = await page.evaluate(() => {
     window.__stopTicks = true;
@@ -257,16 +262,18 @@ try {
   console.log(`  re-plan                         ${fmt(stats(planMs))}`);
   console.log(`  re-simulate (engine simulation) ${fmt(stats(simulateMs))}`);
   console.log(`  whole frame with re-plan (CPU)  ${fmt(stats(editFrameMs))}`);
+  console.log(`    engine: plan, sim slice       ${fmt(stats(editEngineMs))}`);
+  console.log(`    the rest: UI, views           ${fmt(stats(editFrameMs.map((f, i) => f - editEngineMs[i])))}`);
   console.log(`  last frame (CPU)                ${fmt(stats(frameMs))}`);
-  console.log(`    of it engine (plan, sim slice) ${fmt(stats(engineMs))}`);
-  console.log(`    of it UI, designer, 3D, plots ${fmt(stats(uiMs))}`);
+  console.log(`    engine: plan, sim slice       ${fmt(stats(engineMs))}`);
+  console.log(`    the rest: UI, views           ${fmt(stats(uiMs))}`);
   console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
   console.log(`  rAF interval during the drag    ${fmt(stats(intervals))}`);
   console.log(`  rAF interval, playing, no input ${fmt(stats(idle))}`);
   for (const line of dragLogs) console.log(`  app log: ${line}`);
   writeFileSync(
     join(outDir, "drag-costs.json"),
-    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, appIntervals, intervals, idle }, null, 1),
+    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, editEngineMs, appIntervals, intervals, idle }, null, 1),
   );
 } finally {
   await browser.close();

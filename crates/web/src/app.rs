@@ -958,10 +958,15 @@ impl KickStudio {
             // The next frame simulates on.
             ctx.request_repaint();
         }
-        let fragment = self.design.to_fragment();
-        if fragment != self.last_fragment {
-            platform::set_fragment(&fragment);
-            self.last_fragment = fragment;
+        // The URL follows the design once no button is held: writing the fragment costs the
+        // browser several milliseconds (about 8 ms in headless Chromium, more than the rest of
+        // the frame), too much for every frame of a drag.
+        if !ctx.input(|i| i.pointer.any_down()) {
+            let fragment = self.design.to_fragment();
+            if fragment != self.last_fragment {
+                platform::set_fragment(&fragment);
+                self.last_fragment = fragment;
+            }
         }
         if let Some(view) = &self.view3d {
             self.ui.camera = view.camera;

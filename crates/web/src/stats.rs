@@ -32,6 +32,8 @@ pub struct FrameStats {
     pub interval_ms: f64,
     /// The last frame that re-planned and re-simulated, ms (CPU, whole frame).
     pub edit_frame_ms: f64,
+    /// Engine time (plan and simulation slice) of that frame, ms.
+    pub edit_engine_ms: f64,
     /// Whether the last ended frame re-planned.
     pub last_frame_replanned: bool,
     /// Engine time (plan and simulation slice) of the last frame, ms.
@@ -70,6 +72,9 @@ impl FrameStats {
             self.frame_max_ms = self.frame_max_ms.max(ms);
             self.engine_ms = self.engine_this_frame;
             self.ui_ms = (ms - self.engine_ms).max(0.0);
+            if self.replanned {
+                self.edit_engine_ms = self.engine_ms;
+            }
             self.ui_avg_ms = if self.frames == 0 {
                 self.ui_ms
             } else {
@@ -126,8 +131,9 @@ impl FrameStats {
 
     /// Named values, for the browser test.
     #[must_use]
-    pub fn fields(&self) -> [(&'static str, f64); 13] {
+    pub fn fields(&self) -> [(&'static str, f64); 14] {
         [
+            ("editEngineMs", self.edit_engine_ms),
             ("engineMs", self.engine_ms),
             ("uiMs", self.ui_ms),
             ("simulateFrames", f64::from(self.simulate_frames)),
@@ -170,6 +176,7 @@ mod tests {
         assert!(stats.engine_ms.abs() < 1e-12);
         assert!(!stats.last_frame_replanned);
         assert!(stats.line().contains("engine"));
-        assert_eq!(stats.fields().len(), 13);
+        assert_eq!(stats.fields().len(), 14);
+        assert!((stats.edit_engine_ms - 2.0).abs() < 1e-12);
     }
 }
