@@ -1212,8 +1212,9 @@ pub const SPEED_TOLERANCE: f64 = 1e-7;
 
 /// Step 4 (eq. 7): the largest speed v′ ∈ [v_min, v] whose curve stays within d_max, when the
 /// curve at v does not. D(v) − d_max (D the largest ankle–hip distance, continuous in v) is
-/// positive at v; the speed is lowered geometrically (×0.9) until D ≤ d_max, bounding the root,
-/// which the Illinois variant of regula falsi then brackets to [`SPEED_TOLERANCE`]. Speeds below
+/// positive at v; the speed is lowered (first ×0.9, then by secant steps through the last two
+/// speeds aimed 10 % past the root, each between ×0.5 and ×0.95) until D ≤ d_max, bounding the
+/// root, which the Illinois variant of regula falsi then brackets to [`SPEED_TOLERANCE`]. Speeds below
 /// (λ₁ + λ₂ + 4‖r₅ − r₄‖)/(0.95·T), at which Δ₂ + Δ₄ would leave less than 5 % of T for the
 /// other three segments, are not tried.
 fn max_feasible_speed(
@@ -1229,16 +1230,27 @@ fn max_feasible_speed(
     let floor = params.min_speed.max(time_floor);
     let mut hi = (requested, infeasible.max_distance - reach);
     let mut lo = None;
-    let mut v = requested;
     let mut last_plan = *infeasible;
+    let mut v = requested;
+    let mut step = (v * 0.9).max(floor);
     while v > floor {
-        v = (v * 0.9).max(floor);
+        v = step;
         let plan = geo.at_speed(v)?;
         let f = plan.max_distance - reach;
         if f <= 0.0 {
             lo = Some((v, f, plan));
             break;
         }
+        // The secant through the last two infeasible speeds, aimed 10 % beyond its root so that
+        // it usually lands just inside the feasible side; lowered by 5 % at least and halved at
+        // most (×0.9 when the secant does not fall towards a root).
+        let slope = (hi.1 - f) / (hi.0 - v);
+        let secant = if slope > 0.0 && slope.is_finite() {
+            v - 1.1 * f / slope
+        } else {
+            v * 0.9
+        };
+        step = secant.clamp(v * 0.5, v * 0.95).max(floor);
         hi = (v, f);
         last_plan = plan;
     }
