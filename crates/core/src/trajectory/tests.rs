@@ -428,3 +428,48 @@ fn defaults_come_from_the_model() {
     assert!(hip.y > -0.08 && hip.y < -0.03, "{hip}");
     assert_ne!(from_model, PlannerParams::from_constants());
 }
+
+#[test]
+fn the_power_form_of_the_contour_is_the_same_curve() {
+    // PlanarCubic (the contour's clearance search) against the Bernstein form of eq. (1)–(2).
+    let curves = [
+        CubicBezier {
+            points: [
+                Vector2::new(0.05, -0.03),
+                Vector2::new(0.09, -0.02),
+                Vector2::new(0.1, 0.02),
+                Vector2::new(0.06, 0.04),
+            ],
+            start: 0.0,
+            end: 1.0,
+        },
+        CubicBezier {
+            points: [
+                Vector2::new(-1.0, 2.0),
+                Vector2::new(3.0, -1.5),
+                Vector2::new(0.5, 0.25),
+                Vector2::new(2.0, 1.0),
+            ],
+            start: 0.3,
+            end: 1.7,
+        },
+    ];
+    for curve in &curves {
+        let cubic = PlanarCubic::new(curve);
+        for k in 0..=50 {
+            let t = curve.start + (curve.end - curve.start) * f64::from(k) / 50.0;
+            let (c, d1, d2) = cubic.derivatives(t);
+            let scale = 1.0
+                + curve
+                    .points
+                    .iter()
+                    .map(nalgebra::Matrix::norm)
+                    .fold(0.0, f64::max);
+            let tol = 1e-14 * scale / (curve.end - curve.start).powi(2).min(1.0);
+            assert!((c - curve.position(t)).norm() < tol, "{t}");
+            assert!((cubic.position(t) - c).norm() == 0.0, "{t}");
+            assert!((d1 - curve.derivative(t)).norm() < tol, "{t}");
+            assert!((d2 - curve.second_derivative(t)).norm() < tol, "{t}");
+        }
+    }
+}
