@@ -1,7 +1,9 @@
 //! The Kick Studio app: panels, the edit → re-plan → re-simulate loop, animation, persistence,
 //! import and export.
 
-use crate::design::{Design, PARAM_FIELDS, Unit};
+use crate::design::{
+    BALANCE_FIELDS, BalanceField, BalanceSettings, BalanceUnit, Design, PARAM_FIELDS, Unit,
+};
 use crate::designer::{Designer, DesignerView};
 use crate::platform::{self, PendingOpen};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
@@ -600,7 +602,52 @@ impl KickStudio {
             self.propose(d, changed_label);
         }
         ui.add_space(6.0);
+        self.balance_panel(ui);
+        ui.add_space(6.0);
         self.plan_summary(ui);
+    }
+
+    /// The balance settings: the controller to simulate, the motion cycle and both balancers'
+    /// tuning (refused with the engine's reason when out of range).
+    fn balance_panel(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.heading("Balance");
+            if ui
+                .small_button("reset")
+                .on_hover_text(
+                    "Reset the cycle time and the controller tuning to the engine's defaults",
+                )
+                .clicked()
+            {
+                let mut d = self.design;
+                d.balance = BalanceSettings::default();
+                self.propose(d, "reset");
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("controller")
+                .on_hover_text("The balancer simulated (the plots can overlay the other).");
+            for c in Controller::ALL {
+                ui.selectable_value(&mut self.ui.controller, c, c.label());
+            }
+        });
+        let mut d = self.design;
+        let mut changed_label = "";
+        egui::Grid::new("balance")
+            .num_columns(2)
+            .striped(true)
+            .show(ui, |ui| {
+                for field in BALANCE_FIELDS {
+                    let mut v = field.unit.to_ui((field.get)(&d.balance));
+                    if balance_row(ui, field, &mut v) {
+                        (field.set)(&mut d.balance, field.unit.from_ui(v));
+                        changed_label = field.label;
+                    }
+                }
+            });
+        if !changed_label.is_empty() {
+            self.propose(d, changed_label);
+        }
     }
 
     fn plan_summary(&self, ui: &mut egui::Ui) {
@@ -1072,6 +1119,26 @@ fn number_row(
         )
         .on_hover_text(help)
         .changed();
+    ui.end_row();
+    changed
+}
+
+/// One balance-setting row: milliseconds and plain numbers drag linearly, weights in steps of
+/// their own size (shown as 1.0e-8), horizons in whole cycles. Returns whether it changed.
+fn balance_row(ui: &mut egui::Ui, field: &BalanceField, value: &mut f64) -> bool {
+    ui.label(field.label).on_hover_text(field.help);
+    let weight_step = value.abs().max(1e-12) * 0.02;
+    let drag = egui::DragValue::new(value);
+    let drag = match field.unit {
+        BalanceUnit::Millisecond => drag.speed(0.1).suffix(" ms").max_decimals(2),
+        BalanceUnit::Number => drag.speed(0.01).max_decimals(3),
+        BalanceUnit::Weight => drag
+            .speed(weight_step)
+            .custom_formatter(|v, _| format!("{v:.2e}"))
+            .custom_parser(|t| t.trim().parse::<f64>().ok()),
+        BalanceUnit::Cycles => drag.speed(0.2).fixed_decimals(0).suffix(" cycles"),
+    };
+    let changed = ui.add(drag).on_hover_text(field.help).changed();
     ui.end_row();
     changed
 }

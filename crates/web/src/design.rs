@@ -1,8 +1,12 @@
-//! The design the user edits: a kick request and the planner parameters, with the three ways it
-//! leaves the app — JSON files, the URL fragment and eframe storage.
+//! The design the user edits: a kick request, the planner parameters and the balance settings
+//! (cycle time, preview controller, LQR), with the three ways it leaves the app — JSON files,
+//! the URL fragment and eframe storage.
 //!
 //! Everything here is SI (m, s, rad); the UI converts to mm and degrees at its edge.
 
+use kick_core::control::lqr::LqrParams;
+use kick_core::control::preview::{PreviewGains, PreviewParams};
+use kick_core::engine::{ControllerKind, KickParams};
 use kick_core::{Foot, KickRequest, PlanError, PlannerParams};
 use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
@@ -13,7 +17,7 @@ pub const DESIGN_FORMAT: &str = "kick-studio-design";
 /// The version of the design file and URL fragment format.
 pub const DESIGN_VERSION: u32 = 1;
 
-/// A complete kick design: what is kicked and how the planner is tuned.
+/// A complete kick design: what is kicked, how the planner is tuned and how the kick is balanced.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Design {
@@ -22,6 +26,64 @@ pub struct Design {
     /// Planner parameters (given for a right-foot kick; mirrored by the planner for the left).
     #[serde(default)]
     pub params: PlannerParams,
+    /// Motion cycle and controller tuning (the engine's defaults unless edited).
+    #[serde(default)]
+    pub balance: BalanceSettings,
+}
+
+/// The balance settings a design carries: the motion cycle ΔT and the tuning of both balancers
+/// (paper Section 3.2–3.3). Everything else the engine needs takes its documented defaults
+/// ([`KickParams::default`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BalanceSettings {
+    /// Motion cycle ΔT, s (12 ms, the NAO V6 cycle; 10 ms for the V5).
+    pub cycle_time: f64,
+    /// Cart-table preview controller: Q_e, R, preview horizon N.
+    pub preview: PreviewParams,
+    /// LQR balancer: β of the pitch and roll pairs, Q, R, horizon k.
+    pub lqr: LqrParams,
+}
+
+impl Default for BalanceSettings {
+    fn default() -> Self {
+        let k = KickParams::default();
+        Self {
+            cycle_time: k.cycle_time,
+            preview: k.preview,
+            lqr: k.lqr,
+        }
+    }
+}
+
+impl BalanceSettings {
+    /// The engine parameters for `controller`: these settings, the rest at their defaults.
+    #[must_use]
+    pub fn kick_params(&self, controller: ControllerKind) -> KickParams {
+        KickParams {
+            cycle_time: self.cycle_time,
+            controller,
+            preview: self.preview,
+            lqr: self.lqr,
+            ..KickParams::default()
+        }
+    }
+
+    /// Checks the settings with the engine's own checks: the cycle time and the LQR tuning as
+    /// [`KickParams::validate`] does, the preview tuning by designing its gains (DARE) at the
+    /// default COM height.
+    ///
+    /// # Errors
+    /// The engine's message naming the first bad value and the valid range.
+    pub fn validate(&self) -> Result<(), DesignError> {
+        let params = self.kick_params(ControllerKind::Preview);
+        params
+            .validate()
+            .map_err(|e| DesignError::Balance(e.to_string()))?;
+        PreviewGains::design(self.cycle_time, params.stand.com_height, &self.preview)
+            .map_err(|e| DesignError::Balance(e.to_string()))?;
+        Ok(())
+    }
 }
 
 /// Why a design file or URL fragment was refused.
@@ -45,6 +107,9 @@ pub enum DesignError {
     /// A value is out of range for the engine.
     #[error("the design is invalid: {0}")]
     Invalid(#[from] PlanError),
+    /// A balance setting is out of range for the engine.
+    #[error("the balance settings are invalid: {0}")]
+    Balance(String),
     /// A URL fragment entry could not be read.
     #[error("URL fragment entry {entry:?}: {reason}")]
     Fragment {
@@ -72,6 +137,7 @@ impl Design {
     pub fn validate(&self) -> Result<(), DesignError> {
         self.request.validate()?;
         self.params.validate()?;
+        self.balance.validate()?;
         Ok(())
     }
 
@@ -115,7 +181,8 @@ impl Design {
     }
 
     /// The design as a URL fragment (without `#`): `v=1&foot=right&ball=170,-50&dir=0&T=0.9&speed=1`
-    /// followed by every planner parameter that differs from its default (`p.kick_height=40.1`).
+    /// followed by every planner parameter that differs from its default (`p.kick_height=40.1`)
+    /// and every balance setting that does (`b.cycle=10`, `b.lqr.k=60`).
     /// Lengths in mm, angles in degrees, durations in s, speeds in m/s: the units of the UI.
     #[must_use]
     pub fn to_fragment(&self) -> String {
@@ -135,6 +202,13 @@ impl Design {
             // Exactly the defaults are left out; any other value is written.
             if value.to_bits() != (field.get)(&defaults).to_bits() {
                 let _ = write!(out, "&p.{}={}", field.key, fmt_num(field.unit.to_ui(value)));
+            }
+        }
+        let defaults = BalanceSettings::default();
+        for field in BALANCE_FIELDS {
+            let value = (field.get)(&self.balance);
+            if value.to_bits() != (field.get)(&defaults).to_bits() {
+                let _ = write!(out, "&b.{}={}", field.key, fmt_num(field.unit.to_ui(value)));
             }
         }
         out
@@ -181,6 +255,17 @@ impl Design {
                 "dir" => r.direction = number(value)?.to_radians(),
                 "T" => r.duration = number(value)?,
                 "speed" => r.speed = number(value)?,
+                _ if key.starts_with("b.") => {
+                    let field = BALANCE_FIELDS
+                        .iter()
+                        .find(|f| key.strip_prefix("b.") == Some(f.key))
+                        .ok_or_else(|| bad("unknown key"))?;
+                    let v = field.unit.from_ui(number(value)?);
+                    if field.unit == BalanceUnit::Cycles && !(v.fract() == 0.0 && v >= 0.0) {
+                        return Err(bad("expected a whole number of cycles"));
+                    }
+                    (field.set)(&mut design.balance, v);
+                }
                 _ => {
                     let field = key
                         .strip_prefix("p.")
@@ -442,6 +527,164 @@ pub const PARAM_FIELDS: &[ParamField] = &[
     ),
 ];
 
+/// How a balance setting is shown in the UI.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BalanceUnit {
+    /// Seconds shown as milliseconds.
+    Millisecond,
+    /// A plain number.
+    Number,
+    /// A weight, shown in scientific notation.
+    Weight,
+    /// A whole number of motion cycles.
+    Cycles,
+}
+
+impl BalanceUnit {
+    /// SI → UI.
+    #[must_use]
+    pub fn to_ui(self, si: f64) -> f64 {
+        match self {
+            Self::Millisecond => si * 1e3,
+            Self::Number | Self::Weight | Self::Cycles => si,
+        }
+    }
+
+    /// UI → SI.
+    #[must_use]
+    pub fn from_ui(self, ui: f64) -> f64 {
+        match self {
+            Self::Millisecond => ui * 1e-3,
+            Self::Number | Self::Weight | Self::Cycles => ui,
+        }
+    }
+}
+
+/// One balance setting: its key (`b.KEY` in the URL fragment), label, help, unit and accessors.
+pub struct BalanceField {
+    /// Key in the URL fragment.
+    pub key: &'static str,
+    /// Label in the parameters panel.
+    pub label: &'static str,
+    /// Tooltip.
+    pub help: &'static str,
+    /// UI unit.
+    pub unit: BalanceUnit,
+    /// Reads the value (SI; cycles as a whole number).
+    pub get: fn(&BalanceSettings) -> f64,
+    /// Writes the value (SI; cycles are rounded to a whole number ≥ 0).
+    pub set: fn(&mut BalanceSettings, f64),
+}
+
+/// A horizon in cycles as f64 (exact below 2⁵³).
+#[allow(clippy::cast_precision_loss)]
+fn cycles_to_f64(n: usize) -> f64 {
+    n as f64
+}
+
+/// A whole number of cycles from f64: rounded, at least 0, at most 10⁶ (the engine refuses
+/// horizons far below that; the cap only keeps the conversion exact).
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+fn cycles_from_f64(v: f64) -> usize {
+    if v.is_finite() {
+        v.round().clamp(0.0, 1e6) as usize
+    } else {
+        0
+    }
+}
+
+/// Every balance setting the UI edits, in panel order.
+pub const BALANCE_FIELDS: &[BalanceField] = &[
+    BalanceField {
+        key: "cycle",
+        label: "cycle time ΔT",
+        help: "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it.",
+        unit: BalanceUnit::Millisecond,
+        get: |b| b.cycle_time,
+        set: |b, v| b.cycle_time = v,
+    },
+    BalanceField {
+        key: "preview.q",
+        label: "preview Q",
+        help: "Preview controller (Section 3.3, Kajita 2003): weight of the squared ZMP error, 1/m².",
+        unit: BalanceUnit::Weight,
+        get: |b| b.preview.q_error,
+        set: |b, v| b.preview.q_error = v,
+    },
+    BalanceField {
+        key: "preview.r",
+        label: "preview R",
+        help: "Preview controller: weight of the squared COM jerk, s⁶/m². Smaller tracks the demanded ZMP more tightly with more jerk.",
+        unit: BalanceUnit::Weight,
+        get: |b| b.preview.r_jerk,
+        set: |b, v| b.preview.r_jerk = v,
+    },
+    BalanceField {
+        key: "preview.n",
+        label: "preview N",
+        help: "Preview horizon: how many future cycles of the demanded ZMP the controller looks ahead (1 … 2000).",
+        unit: BalanceUnit::Cycles,
+        get: |b| cycles_to_f64(b.preview.horizon),
+        set: |b, v| b.preview.horizon = cycles_from_f64(v),
+    },
+    BalanceField {
+        key: "lqr.beta_pitch",
+        label: "LQR β pitch",
+        help: "LQR balancer (Section 3.2): AnklePitch change = β · HipPitch change of the support leg's pitch pair. −1 keeps the torso's orientation.",
+        unit: BalanceUnit::Number,
+        get: |b| b.lqr.beta_pitch,
+        set: |b, v| b.lqr.beta_pitch = v,
+    },
+    BalanceField {
+        key: "lqr.beta_roll",
+        label: "LQR β roll",
+        help: "LQR balancer: AnkleRoll change = β · HipRoll change of the roll pair.",
+        unit: BalanceUnit::Number,
+        get: |b| b.lqr.beta_roll,
+        set: |b, v| b.lqr.beta_roll = v,
+    },
+    BalanceField {
+        key: "lqr.q",
+        label: "LQR Q (ZMP error)",
+        help: "LQR balancer: weight of the squared ZMP error, 1/m².",
+        unit: BalanceUnit::Weight,
+        get: |b| b.lqr.q_error,
+        set: |b, v| b.lqr.q_error = v,
+    },
+    BalanceField {
+        key: "lqr.q_rate",
+        label: "LQR Q (pair rate)",
+        help: "LQR balancer: weight of the squared pair angular velocities, s²/rad².",
+        unit: BalanceUnit::Weight,
+        get: |b| b.lqr.q_rate,
+        set: |b, v| b.lqr.q_rate = v,
+    },
+    BalanceField {
+        key: "lqr.q_acc",
+        label: "LQR Q (pair acc.)",
+        help: "LQR balancer: weight of the squared pair angular accelerations, s⁴/rad².",
+        unit: BalanceUnit::Weight,
+        get: |b| b.lqr.q_acceleration,
+        set: |b, v| b.lqr.q_acceleration = v,
+    },
+    BalanceField {
+        key: "lqr.r",
+        label: "LQR R (pair jerk)",
+        help: "LQR balancer: weight of the squared pair jerks (the controls), s⁶/rad².",
+        unit: BalanceUnit::Weight,
+        get: |b| b.lqr.r_jerk,
+        set: |b, v| b.lqr.r_jerk = v,
+    },
+    BalanceField {
+        key: "lqr.k",
+        label: "LQR horizon k",
+        help: "LQR balancer: horizon of the finite-horizon Riccati recursion, cycles. Below about 35 the receding-horizon gain destabilises the ZMP model.",
+        unit: BalanceUnit::Cycles,
+        get: |b| cycles_to_f64(b.lqr.horizon),
+        set: |b, v| b.lqr.horizon = cycles_from_f64(v),
+    },
+];
+
 /// The kick-foot start r0 for `foot` as the planner will use it (the parameters are given for
 /// a right-foot kick and mirrored for the left).
 #[must_use]
@@ -499,6 +742,55 @@ mod tests {
         assert_eq!(back.request.kick_foot, Foot::Left);
         assert!((back.params.circle_radius - 0.12).abs() < 1e-15);
         assert_eq!(back.params.kick_height, d.params.kick_height);
+    }
+
+    #[test]
+    fn balance_settings_travel_with_the_design() {
+        let mut d = Design::default();
+        d.balance.cycle_time = 0.010;
+        d.balance.preview.r_jerk = 3e-8;
+        d.balance.lqr.horizon = 60;
+        d.balance.lqr.beta_roll = -0.8;
+        let text = d.to_fragment();
+        assert!(text.contains("b.cycle=10"), "{text}");
+        assert!(text.contains("b.lqr.k=60"), "{text}");
+        assert!(!text.contains("b.preview.n"), "{text}");
+        let back = Design::from_fragment(&text).unwrap();
+        assert_eq!(back.balance.lqr.horizon, 60);
+        assert!((back.balance.cycle_time - 0.010).abs() < 1e-15);
+        assert!((back.balance.preview.r_jerk - 3e-8).abs() < 1e-20);
+        assert!((back.balance.lqr.beta_roll + 0.8).abs() < 1e-15);
+        assert_eq!(Design::from_json(&d.to_json()).unwrap(), d);
+        // The engine parameters carry them.
+        let k = d.balance.kick_params(ControllerKind::Lqr);
+        assert_eq!(k.controller, ControllerKind::Lqr);
+        assert_eq!(k.lqr, d.balance.lqr);
+        assert_eq!(k.preview, d.balance.preview);
+        assert!((k.cycle_time - 0.010).abs() < 1e-15);
+        // Older files without balance settings read with the defaults.
+        let old = r#"{"format":"kick-studio-design","version":1,"design":{"request":{"ball":[0.17,-0.05],"direction":0.0,"duration":1.2,"speed":1.0,"kick_foot":"right"}}}"#;
+        assert_eq!(
+            Design::from_json(old).unwrap().balance,
+            BalanceSettings::default()
+        );
+    }
+
+    #[test]
+    fn bad_balance_settings_are_refused_with_the_engine_reason() {
+        let mut d = Design::default();
+        d.balance.cycle_time = 0.2;
+        let e = d.validate().unwrap_err();
+        assert!(e.to_string().contains("cycle_time"), "{e}");
+        let mut d = Design::default();
+        d.balance.preview.r_jerk = 0.0;
+        let e = d.validate().unwrap_err();
+        assert!(e.to_string().contains("r_jerk"), "{e}");
+        let mut d = Design::default();
+        d.balance.lqr.horizon = 0;
+        assert!(d.validate().is_err());
+        for bad in ["b.nope=1", "b.lqr.k=2.5", "b.preview.n=-3", "b.cycle=0"] {
+            assert!(Design::from_fragment(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

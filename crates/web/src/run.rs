@@ -399,16 +399,17 @@ impl SimulationJob {
         let pending = controllers
             .into_iter()
             .map(|controller| {
+                let kind = match controller {
+                    Controller::Preview => ControllerKind::Preview,
+                    Controller::Lqr => ControllerKind::Lqr,
+                };
                 let params = KickParams {
-                    controller: match controller {
-                        Controller::Preview => ControllerKind::Preview,
-                        Controller::Lqr => ControllerKind::Lqr,
-                    },
                     planner: design.params,
                     // The user's planner geometry as edited (its defaults already come from the
                     // stand).
                     derive_planner_geometry: false,
-                    ..KickParams::default()
+                    // The design's cycle time and controller tuning.
+                    ..design.balance.kick_params(kind)
                 };
                 let sim = Simulator::new(&setup.model, &params, &design.request, NOISE_SEED);
                 (controller, sim)

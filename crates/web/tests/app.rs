@@ -164,7 +164,13 @@ fn plot_selection_switches_the_plots() {
 fn the_controller_switch_re_simulates_and_overlays() {
     let mut harness = support::app(0.0);
     let preview = harness.state().outcome.runs()[0].clone();
-    harness.get_by_label("LQR").click();
+    // Two switches: in the balance panel and above the plots.
+    assert_eq!(harness.query_all_by_label("LQR").count(), 2);
+    harness
+        .query_all_by_label("LQR")
+        .next()
+        .expect("the LQR switch")
+        .click();
     harness.run();
     let app = harness.state();
     assert_eq!(app.ui.controller, Controller::Lqr);
@@ -308,6 +314,49 @@ fn the_kick_foot_switch_mirrors_the_design() {
     assert_eq!(app.design.request.kick_foot, Foot::Left);
     assert!(app.design.request.ball.y > 0.0);
     assert_eq!(app.outcome.runs()[0].support, Foot::Right);
+}
+
+#[test]
+fn balance_settings_retune_the_simulation() {
+    let mut harness = support::app(0.0);
+    // The panel shows the controller tuning and the cycle time.
+    for label in ["cycle time ΔT", "preview N", "LQR β pitch", "LQR horizon k"] {
+        harness.get_by_label(label);
+    }
+    let before = harness.state().outcome.runs()[0].clone();
+    assert!((before.samples[1].t - before.samples[0].t - 0.012).abs() < 1e-9);
+    // A 10 ms cycle: the simulation is re-run with it.
+    let mut d = harness.state().design;
+    d.balance.cycle_time = 0.010;
+    harness.state_mut().propose(d, "cycle time ΔT");
+    harness.run();
+    let run = harness.state().outcome.runs()[0].clone();
+    assert_eq!(harness.state().design.balance.cycle_time, 0.010);
+    assert!((run.samples[1].t - run.samples[0].t - 0.010).abs() < 1e-9);
+    assert!(run.source.is_simulation());
+    // A different preview weight changes the motion.
+    let mut d = harness.state().design;
+    d.balance.preview.r_jerk = 1e-7;
+    harness.state_mut().propose(d, "preview R");
+    harness.run();
+    let softer = harness.state().outcome.runs()[0].clone();
+    assert_ne!(softer.samples, run.samples);
+    // Out of range: refused with the engine's reason, the design kept.
+    let kept = harness.state().design;
+    let mut bad = kept;
+    bad.balance.lqr.horizon = 0;
+    harness.state_mut().propose(bad, "LQR horizon k");
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.design, kept);
+    let notice = app.notice.as_ref().expect("a notice");
+    assert!(
+        notice.error && notice.text.contains("horizon"),
+        "{}",
+        notice.text
+    );
+    // The URL fragment carries the settings.
+    assert!(app.design.to_fragment().contains("b.cycle=10"));
 }
 
 #[test]
