@@ -185,7 +185,8 @@ pub struct KickStudio {
     setup: Result<RobotSetup, String>,
     view3d: Option<View3d>,
     pending_open: PendingOpen,
-    last_fragment: String,
+    /// The design the URL fragment shows (`None` before the first write).
+    fragment_design: Option<Design>,
     /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
@@ -269,7 +270,7 @@ impl KickStudio {
             setup,
             view3d: None,
             pending_open: PendingOpen::default(),
-            last_fragment: String::new(),
+            fragment_design: None,
             drag_costs: Vec::new(),
             job: None,
             simulation_budget: None,
@@ -390,7 +391,7 @@ impl KickStudio {
         if candidate == self.design {
             return;
         }
-        match candidate.validate() {
+        match candidate.validate_edit(&self.design) {
             Ok(()) => {
                 self.design = candidate;
                 if self.notice.as_ref().is_some_and(|n| n.error) {
@@ -1008,12 +1009,9 @@ impl KickStudio {
         // The URL follows the design once no button is held: writing the fragment costs the
         // browser several milliseconds (about 8 ms in headless Chromium, more than the rest of
         // the frame), too much for every frame of a drag.
-        if !ctx.input(|i| i.pointer.any_down()) {
-            let fragment = self.design.to_fragment();
-            if fragment != self.last_fragment {
-                platform::set_fragment(&fragment);
-                self.last_fragment = fragment;
-            }
+        if self.fragment_design != Some(self.design) && !ctx.input(|i| i.pointer.any_down()) {
+            platform::set_fragment(&self.design.to_fragment());
+            self.fragment_design = Some(self.design);
         }
         if let Some(view) = &self.view3d {
             self.ui.camera = view.camera;

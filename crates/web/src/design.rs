@@ -141,6 +141,21 @@ impl Design {
         Ok(())
     }
 
+    /// Checks an edit of `accepted` (a design already checked): the request and the planner
+    /// parameters always, the balance settings only when they changed, since their check designs
+    /// the preview gains (a DARE) and a designer drag proposes an edit every frame.
+    ///
+    /// # Errors
+    /// As [`Design::validate`].
+    pub fn validate_edit(&self, accepted: &Self) -> Result<(), DesignError> {
+        self.request.validate()?;
+        self.params.validate()?;
+        if self.balance != accepted.balance {
+            self.balance.validate()?;
+        }
+        Ok(())
+    }
+
     /// The design as a pretty-printed JSON file.
     #[must_use]
     pub fn to_json(&self) -> String {
@@ -593,32 +608,42 @@ fn cycles_from_f64(v: f64) -> usize {
     }
 }
 
+macro_rules! balance {
+    ($key:literal, $label:literal, $help:literal, $unit:ident, $($path:tt)+) => {
+        BalanceField {
+            key: $key,
+            label: $label,
+            help: $help,
+            unit: BalanceUnit::$unit,
+            get: |b| b.$($path)+,
+            set: |b, v| b.$($path)+ = v,
+        }
+    };
+}
+
 /// Every balance setting the UI edits, in panel order.
 pub const BALANCE_FIELDS: &[BalanceField] = &[
-    BalanceField {
-        key: "cycle",
-        label: "cycle time ΔT",
-        help: "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it.",
-        unit: BalanceUnit::Millisecond,
-        get: |b| b.cycle_time,
-        set: |b, v| b.cycle_time = v,
-    },
-    BalanceField {
-        key: "preview.q",
-        label: "preview Q",
-        help: "Preview controller (Section 3.3, Kajita 2003): weight of the squared ZMP error, 1/m².",
-        unit: BalanceUnit::Weight,
-        get: |b| b.preview.q_error,
-        set: |b, v| b.preview.q_error = v,
-    },
-    BalanceField {
-        key: "preview.r",
-        label: "preview R",
-        help: "Preview controller: weight of the squared COM jerk, s⁶/m². Smaller tracks the demanded ZMP more tightly with more jerk.",
-        unit: BalanceUnit::Weight,
-        get: |b| b.preview.r_jerk,
-        set: |b, v| b.preview.r_jerk = v,
-    },
+    balance!(
+        "cycle",
+        "cycle time ΔT",
+        "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it.",
+        Millisecond,
+        cycle_time
+    ),
+    balance!(
+        "preview.q",
+        "preview Q",
+        "Preview controller (Section 3.3, Kajita 2003): weight of the squared ZMP error, 1/m².",
+        Weight,
+        preview.q_error
+    ),
+    balance!(
+        "preview.r",
+        "preview R",
+        "Preview controller: weight of the squared COM jerk, s⁶/m². Smaller tracks the demanded ZMP more tightly with more jerk.",
+        Weight,
+        preview.r_jerk
+    ),
     BalanceField {
         key: "preview.n",
         label: "preview N",
@@ -627,54 +652,48 @@ pub const BALANCE_FIELDS: &[BalanceField] = &[
         get: |b| cycles_to_f64(b.preview.horizon),
         set: |b, v| b.preview.horizon = cycles_from_f64(v),
     },
-    BalanceField {
-        key: "lqr.beta_pitch",
-        label: "LQR β pitch",
-        help: "LQR balancer (Section 3.2): AnklePitch change = β · HipPitch change of the support leg's pitch pair. −1 keeps the torso's orientation.",
-        unit: BalanceUnit::Number,
-        get: |b| b.lqr.beta_pitch,
-        set: |b, v| b.lqr.beta_pitch = v,
-    },
-    BalanceField {
-        key: "lqr.beta_roll",
-        label: "LQR β roll",
-        help: "LQR balancer: AnkleRoll change = β · HipRoll change of the roll pair.",
-        unit: BalanceUnit::Number,
-        get: |b| b.lqr.beta_roll,
-        set: |b, v| b.lqr.beta_roll = v,
-    },
-    BalanceField {
-        key: "lqr.q",
-        label: "LQR Q (ZMP error)",
-        help: "LQR balancer: weight of the squared ZMP error, 1/m².",
-        unit: BalanceUnit::Weight,
-        get: |b| b.lqr.q_error,
-        set: |b, v| b.lqr.q_error = v,
-    },
-    BalanceField {
-        key: "lqr.q_rate",
-        label: "LQR Q (pair rate)",
-        help: "LQR balancer: weight of the squared pair angular velocities, s²/rad².",
-        unit: BalanceUnit::Weight,
-        get: |b| b.lqr.q_rate,
-        set: |b, v| b.lqr.q_rate = v,
-    },
-    BalanceField {
-        key: "lqr.q_acc",
-        label: "LQR Q (pair acc.)",
-        help: "LQR balancer: weight of the squared pair angular accelerations, s⁴/rad².",
-        unit: BalanceUnit::Weight,
-        get: |b| b.lqr.q_acceleration,
-        set: |b, v| b.lqr.q_acceleration = v,
-    },
-    BalanceField {
-        key: "lqr.r",
-        label: "LQR R (pair jerk)",
-        help: "LQR balancer: weight of the squared pair jerks (the controls), s⁶/rad².",
-        unit: BalanceUnit::Weight,
-        get: |b| b.lqr.r_jerk,
-        set: |b, v| b.lqr.r_jerk = v,
-    },
+    balance!(
+        "lqr.beta_pitch",
+        "LQR β pitch",
+        "LQR balancer (Section 3.2): AnklePitch change = β · HipPitch change of the support leg's pitch pair. −1 keeps the torso's orientation.",
+        Number,
+        lqr.beta_pitch
+    ),
+    balance!(
+        "lqr.beta_roll",
+        "LQR β roll",
+        "LQR balancer: AnkleRoll change = β · HipRoll change of the roll pair.",
+        Number,
+        lqr.beta_roll
+    ),
+    balance!(
+        "lqr.q",
+        "LQR Q (ZMP error)",
+        "LQR balancer: weight of the squared ZMP error, 1/m².",
+        Weight,
+        lqr.q_error
+    ),
+    balance!(
+        "lqr.q_rate",
+        "LQR Q (pair rate)",
+        "LQR balancer: weight of the squared pair angular velocities, s²/rad².",
+        Weight,
+        lqr.q_rate
+    ),
+    balance!(
+        "lqr.q_acc",
+        "LQR Q (pair acc.)",
+        "LQR balancer: weight of the squared pair angular accelerations, s⁴/rad².",
+        Weight,
+        lqr.q_acceleration
+    ),
+    balance!(
+        "lqr.r",
+        "LQR R (pair jerk)",
+        "LQR balancer: weight of the squared pair jerks (the controls), s⁶/rad².",
+        Weight,
+        lqr.r_jerk
+    ),
     BalanceField {
         key: "lqr.k",
         label: "LQR horizon k",
@@ -788,6 +807,17 @@ mod tests {
         let mut d = Design::default();
         d.balance.lqr.horizon = 0;
         assert!(d.validate().is_err());
+        // An edit is checked where it changes the design.
+        let accepted = Design::default();
+        let mut edit = accepted;
+        edit.balance.lqr.horizon = 0;
+        assert!(edit.validate_edit(&accepted).is_err());
+        edit = accepted;
+        edit.request.duration = -1.0;
+        assert!(edit.validate_edit(&accepted).is_err());
+        edit = accepted;
+        edit.request.ball.x += 0.01;
+        assert!(edit.validate_edit(&accepted).is_ok());
         for bad in ["b.nope=1", "b.lqr.k=2.5", "b.preview.n=-3", "b.cycle=0"] {
             assert!(Design::from_fragment(bad).is_err(), "{bad}");
         }
