@@ -100,6 +100,57 @@ impl<const D: usize> CubicBezier<D> {
     }
 }
 
+/// A cubic Bézier curve C(t), t ∈ [α, β], in power form of its local parameter
+/// s = (t − α)/(β − α): C = a₀ + a₁s + a₂s² + a₃s³ with a₀ = p₀, a₁ = 3(p₁ − p₀),
+/// a₂ = 3(p₂ − 2p₁ + p₀), a₃ = p₃ − 3p₂ + 3p₁ − p₀. The same curve as eq. (1), evaluated by
+/// Horner's rule in about a quarter of the operations, for inner loops (the foot contour's
+/// clearance search); on s ∈ [0, 1] with coordinates of a few cm the two forms agree to ~1e−17 m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PowerCubic<const D: usize> {
+    a: [SVector<f64, D>; 4],
+    start: f64,
+    inv_h: f64,
+}
+
+impl<const D: usize> CubicBezier<D> {
+    /// The same curve in power form.
+    #[must_use]
+    pub fn power_form(&self) -> PowerCubic<D> {
+        let p = &self.points;
+        PowerCubic {
+            a: [
+                p[0],
+                (p[1] - p[0]) * 3.0,
+                (p[2] - p[1] * 2.0 + p[0]) * 3.0,
+                p[3] - p[2] * 3.0 + p[1] * 3.0 - p[0],
+            ],
+            start: self.start,
+            inv_h: 1.0 / (self.end - self.start),
+        }
+    }
+}
+
+impl<const D: usize> PowerCubic<D> {
+    /// C(t).
+    #[must_use]
+    pub fn position(&self, t: f64) -> SVector<f64, D> {
+        let s = (t - self.start) * self.inv_h;
+        let a = &self.a;
+        a[0] + (a[1] + (a[2] + a[3] * s) * s) * s
+    }
+
+    /// C(t), dC/dt and d²C/dt².
+    #[must_use]
+    pub fn derivatives(&self, t: f64) -> (SVector<f64, D>, SVector<f64, D>, SVector<f64, D>) {
+        let s = (t - self.start) * self.inv_h;
+        let a = &self.a;
+        let c = a[0] + (a[1] + (a[2] + a[3] * s) * s) * s;
+        let d1 = (a[1] + (a[2] * 2.0 + a[3] * (3.0 * s)) * s) * self.inv_h;
+        let d2 = (a[2] * 2.0 + a[3] * (6.0 * s)) * (self.inv_h * self.inv_h);
+        (c, d1, d2)
+    }
+}
+
 #[cfg(test)]
 #[allow(
     clippy::float_cmp,
@@ -167,5 +218,50 @@ mod tests {
         }
         assert!((b.position(0.5) - b.points[0]).norm() < 1e-15);
         assert!((b.position(2.0) - b.points[3]).norm() < 1e-15);
+    }
+
+    #[test]
+    fn the_power_form_is_the_same_curve() {
+        // The power form against the Bernstein form of eq. (1)–(2).
+        let curves = [
+            CubicBezier {
+                points: [
+                    Vector2::new(0.05, -0.03),
+                    Vector2::new(0.09, -0.02),
+                    Vector2::new(0.1, 0.02),
+                    Vector2::new(0.06, 0.04),
+                ],
+                start: 0.0,
+                end: 1.0,
+            },
+            CubicBezier {
+                points: [
+                    Vector2::new(-1.0, 2.0),
+                    Vector2::new(3.0, -1.5),
+                    Vector2::new(0.5, 0.25),
+                    Vector2::new(2.0, 1.0),
+                ],
+                start: 0.3,
+                end: 1.7,
+            },
+        ];
+        for curve in &curves {
+            let cubic = curve.power_form();
+            for k in 0..=50 {
+                let t = curve.start + (curve.end - curve.start) * f64::from(k) / 50.0;
+                let (c, d1, d2) = cubic.derivatives(t);
+                let scale = 1.0
+                    + curve
+                        .points
+                        .iter()
+                        .map(nalgebra::Matrix::norm)
+                        .fold(0.0, f64::max);
+                let tol = 1e-14 * scale / (curve.end - curve.start).powi(2).min(1.0);
+                assert!((c - curve.position(t)).norm() < tol, "{t}");
+                assert!((cubic.position(t) - c).norm() == 0.0, "{t}");
+                assert!((d1 - curve.derivative(t)).norm() < tol, "{t}");
+                assert!((d2 - curve.second_derivative(t)).norm() < tol, "{t}");
+            }
+        }
     }
 }

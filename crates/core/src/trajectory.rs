@@ -1052,7 +1052,7 @@ pub fn contour_clearance(
 ) -> f64 {
     const N: u32 = 12;
     let rel = ball - origin;
-    let cubic = PlanarCubic::new(curve);
+    let cubic = curve.power_form();
     let mut best = (f64::INFINITY, 0.0);
     for k in 0..=N {
         let s = f64::from(k) / f64::from(N);
@@ -1085,50 +1085,6 @@ pub fn contour_clearance(
     // Behind the contour: only meaningful where the nearest point is an interior one.
     let behind = s > 1e-9 && s < 1.0 - 1e-9 && (rel - nearest).dot(&normal) < 0.0;
     if behind { -d - radius } else { d - radius }
-}
-
-/// A planar cubic Bézier C(t), t ∈ [α, β], in power form of its local parameter
-/// σ = (t − α)/(β − α): C = a₀ + a₁σ + a₂σ² + a₃σ³ with a₀ = p₀, a₁ = 3(p₁ − p₀),
-/// a₂ = 3(p₂ − 2p₁ + p₀), a₃ = p₃ − 3p₂ + 3p₁ − p₀ (the same curve as eq. 1, evaluated by Horner's
-/// rule with a quarter of the operations; on σ ∈ [0, 1] and coordinates of a few cm the two forms
-/// agree to ~1e−17 m).
-struct PlanarCubic {
-    a: [Vector2<f64>; 4],
-    start: f64,
-    inv_h: f64,
-}
-
-impl PlanarCubic {
-    fn new(curve: &CubicBezier<2>) -> Self {
-        let p = &curve.points;
-        Self {
-            a: [
-                p[0],
-                (p[1] - p[0]) * 3.0,
-                (p[2] - p[1] * 2.0 + p[0]) * 3.0,
-                p[3] - p[2] * 3.0 + p[1] * 3.0 - p[0],
-            ],
-            start: curve.start,
-            inv_h: 1.0 / (curve.end - curve.start),
-        }
-    }
-
-    /// C(t).
-    fn position(&self, t: f64) -> Vector2<f64> {
-        let s = (t - self.start) * self.inv_h;
-        let a = &self.a;
-        a[0] + (a[1] + (a[2] + a[3] * s) * s) * s
-    }
-
-    /// C(t), dC/dt and d²C/dt².
-    fn derivatives(&self, t: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
-        let s = (t - self.start) * self.inv_h;
-        let a = &self.a;
-        let c = a[0] + (a[1] + (a[2] + a[3] * s) * s) * s;
-        let d1 = (a[1] + (a[2] * 2.0 + a[3] * (3.0 * s)) * s) * self.inv_h;
-        let d2 = (a[2] * 2.0 + a[3] * (6.0 * s)) * (self.inv_h * self.inv_h);
-        (c, d1, d2)
-    }
 }
 
 /// The time at which the moving foot-front contour first touches the ball (seen from above, the
