@@ -9,18 +9,50 @@ const P1: f64 = 1.570_796_326_734_125_6;
 const P2: f64 = 6.077_100_506_303_966e-11;
 const P3: f64 = 2.022_266_248_795_950_6e-21;
 
-/// (sin x, cos x). For |x| < 10⁵ (all joint angles): x = kπ/2 + r with |r| ≤ π/4 by the
-/// three-part reduction above, then the Taylor polynomials
-/// sin r = Σ_{n=0}^{7} (−1)ⁿ r^{2n+1}/(2n+1)!, cos r = Σ_{n=0}^{8} (−1)ⁿ r^{2n}/(2n)!
-/// (truncation below 7e−17 and 2e−18 on |r| ≤ π/4) evaluated by Horner's rule, and the quadrant
-/// of k. Within 2 ulp of the correctly rounded values (tested against `f64::sin_cos`); larger or
-/// non-finite arguments use `f64::sin_cos`.
+/// 1.5·2⁵²: for |y| < 2⁵¹, (y + M) − M is y rounded to the nearest integer.
+const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
+
+/// (sin x, cos x) of one argument; see [`sin_cos_reduced`] for the method and accuracy.
+/// Arguments with |x| ≥ 10⁵ or non-finite ones use `f64::sin_cos`.
 #[must_use]
+#[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() < 1e5) {
         return x.sin_cos();
     }
-    let k = (x * FRAC_2_PI).round();
+    sin_cos_reduced(x)
+}
+
+/// (sin xᵢ, cos xᵢ) of every element, into `sin` and `cos`: the branch-free kernel
+/// [`sin_cos_reduced`] over the whole array (which the compiler can vectorise), then
+/// `f64::sin_cos` for the rare elements with |x| ≥ 10⁵ or non-finite ones.
+#[inline]
+pub fn sin_cos_array<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) {
+    for i in 0..N {
+        (sin[i], cos[i]) = sin_cos_reduced(x[i]);
+    }
+    for i in 0..N {
+        if !(x[i].abs() < 1e5) {
+            (sin[i], cos[i]) = x[i].sin_cos();
+        }
+    }
+}
+
+/// (sin x, cos x) for |x| < 10⁵ (all joint angles), without branches: x = kπ/2 + r with
+/// |r| ≤ π/4 by the three-part reduction above, then the Taylor polynomials
+/// sin r = Σ_{n=0}^{7} (−1)ⁿ r^{2n+1}/(2n+1)!, cos r = Σ_{n=0}^{8} (−1)ⁿ r^{2n}/(2n)!
+/// (truncation below 7e−17 and 2e−18 on |r| ≤ π/4) evaluated by Horner's rule, and the quadrant
+/// n = k mod 4: sin x = (n odd ? cos r : sin r)·(n ∈ {2,3} ? −1 : 1),
+/// cos x = (n odd ? sin r : cos r)·(n ∈ {1,2} ? −1 : 1). Within 2 ulp of the correctly rounded
+/// values (tested against `f64::sin_cos`). Meaningless for larger arguments.
+#[inline]
+fn sin_cos_reduced(x: f64) -> (f64, f64) {
+    // k = nearest integer to 2x/π: adding 1.5·2⁵² rounds to an integer in floating point (ties to
+    // even), which baseline x86-64 (no SSE4.1 `roundsd`) would otherwise do with a library call;
+    // the low bits of the sum's mantissa are then k mod 4 (two's complement, as 2⁵¹ ≡ 0 mod 4).
+    let shifted = x * FRAC_2_PI + ROUND_MAGIC;
+    let k = shifted - ROUND_MAGIC;
+    let n = shifted.to_bits();
     let r = ((x - k * P1) - k * P2) - k * P3;
     let r2 = r * r;
     let s = r + r
@@ -40,14 +72,18 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
                             + r2 * (1.0 / 479_001_600.0
                                 + r2 * (-1.0 / 87_178_291_200.0
                                     + r2 * (1.0 / 20_922_789_888_000.0)))))));
-    // k is an integer of magnitude < 10⁵ here.
-    #[allow(clippy::cast_possible_truncation)]
-    match (k as i64).rem_euclid(4) {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    // Bit masks: swap the two when n is odd; flip the sign bit of sin when n & 2, of cos when
+    // (n + 1) & 2.
+    let swap = 0u64.wrapping_sub(n & 1);
+    let (sb, cb) = (s.to_bits(), c.to_bits());
+    let sin = (cb & swap) | (sb & !swap);
+    let cos = (sb & swap) | (cb & !swap);
+    let sin_sign = (n & 2) << 62;
+    let cos_sign = (n.wrapping_add(1) & 2) << 62;
+    (
+        f64::from_bits(sin ^ sin_sign),
+        f64::from_bits(cos ^ cos_sign),
+    )
 }
 
 #[cfg(test)]
@@ -80,5 +116,29 @@ mod tests {
             assert!((c - ec).abs() <= 2.0 * f64::EPSILON || (c.is_nan() && ec.is_nan()));
         }
         assert!(sin_cos(f64::NAN).0.is_nan());
+    }
+
+    #[test]
+    fn the_array_form_agrees_with_the_scalar_one() {
+        let x = [
+            0.3,
+            -2.0,
+            1e6,
+            f64::NAN,
+            7.9,
+            -1e-8,
+            3.141_592_653_589_793,
+            1e5,
+        ];
+        let (mut s, mut c) = ([0.0; 8], [0.0; 8]);
+        sin_cos_array(&x, &mut s, &mut c);
+        for i in 0..x.len() {
+            let (es, ec) = sin_cos(x[i]);
+            assert!(
+                s[i].to_bits() == es.to_bits() && c[i].to_bits() == ec.to_bits(),
+                "{}",
+                x[i]
+            );
+        }
     }
 }

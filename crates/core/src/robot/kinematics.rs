@@ -8,7 +8,7 @@
 //! c = Σᵢ mᵢ (ᵗpᵢ + ᵗRᵢ cᵢ) / Σᵢ mᵢ. Everything is first computed in the torso frame (the tree's
 //! root) and re-rooted at a sole on request: support_from_link = (torso_from_sole)⁻¹ · torso_from_link.
 
-use super::joint::{JointId, Joints, LINK_COUNT};
+use super::joint::{JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use super::model::{AxisKind, RobotModel};
 use crate::Foot;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
@@ -35,18 +35,22 @@ pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
     ))
 }
 
-/// R·R(a, θ) for the joint's axis a, exploiting coordinate axes: for a = x the product keeps the
-/// first column and turns the other two, r₁′ = r₁ cos θ + r₂ sin θ, r₂′ = r₂ cos θ − r₁ sin θ
-/// (likewise for y and z).
-fn rotate_about(r: &Matrix3<f64>, joint: &super::model::Joint, angle: f64) -> Rotation3<f64> {
-    // Columns (i, j) turn: cᵢ′ = cᵢ cos θ + cⱼ sin θ, cⱼ′ = cⱼ cos θ − cᵢ sin θ.
+/// R·R(a, θ) for the joint's axis a, given (sin θ, cos θ), exploiting coordinate axes: for a = x
+/// the product keeps the first column and turns the other two, r₁′ = r₁ cos θ + r₂ sin θ,
+/// r₂′ = r₂ cos θ − r₁ sin θ (likewise for y and z; θ changes sign for the axis −e).
+#[inline]
+fn rotate_about(
+    r: &Matrix3<f64>,
+    joint: &super::model::Joint,
+    (sin, cos): (f64, f64),
+) -> Rotation3<f64> {
     let turn = |i: usize, j: usize, sign: i8| {
-        let (s, c) = crate::math::sin_cos(angle * f64::from(sign));
+        let s = if sign < 0 { -sin } else { sin };
         let mut out = *r;
         for row in 0..3 {
             let (a, b) = (r[(row, i)], r[(row, j)]);
-            out[(row, i)] = a * c + b * s;
-            out[(row, j)] = b * c - a * s;
+            out[(row, i)] = a * cos + b * s;
+            out[(row, j)] = b * cos - a * s;
         }
         out
     };
@@ -54,7 +58,21 @@ fn rotate_about(r: &Matrix3<f64>, joint: &super::model::Joint, angle: f64) -> Ro
         AxisKind::X(sign) => turn(1, 2, sign),
         AxisKind::Y(sign) => turn(2, 0, sign),
         AxisKind::Z(sign) => turn(0, 1, sign),
-        AxisKind::General => r * axis_rotation(&joint.axis, angle).matrix(),
+        AxisKind::General => {
+            let (x, y, z) = (joint.axis.x, joint.axis.y, joint.axis.z);
+            let k = 1.0 - cos;
+            r * Matrix3::new(
+                cos + k * x * x,
+                k * x * y - sin * z,
+                k * x * z + sin * y,
+                k * x * y + sin * z,
+                cos + k * y * y,
+                k * y * z - sin * x,
+                k * x * z - sin * y,
+                k * y * z + sin * x,
+                cos + k * z * z,
+            )
+        }
     };
     Rotation3::from_matrix_unchecked(m)
 }
@@ -117,13 +135,15 @@ impl KinematicsData {
 /// No allocation. `q` is used as given: keep RHipYawPitch equal to LHipYawPitch (see
 /// [`Joints::couple_hip_yaw_pitch`]) for physically consistent poses.
 pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsData) {
+    let (mut sin, mut cos) = ([0.0; JOINT_COUNT], [0.0; JOINT_COUNT]);
+    crate::math::sin_cos_array(&q.0, &mut sin, &mut cos);
     let torso = &model.links[0];
     data.torso_from_link[0] = Pose::identity();
     let mut weighted = torso.com * torso.mass;
     data.link_com[0] = torso.com;
-    for joint in &model.joints {
+    for (k, joint) in model.joints.iter().enumerate() {
         let parent = data.torso_from_link[joint.parent];
-        let rotation = rotate_about(parent.rotation.matrix(), joint, q[joint.id]);
+        let rotation = rotate_about(parent.rotation.matrix(), joint, (sin[k], cos[k]));
         let translation = parent.translation.vector + parent.rotation * joint.origin;
         let child = joint.id.child_link();
         data.torso_from_link[child] = Pose::from_parts(Translation3::from(translation), rotation);
@@ -147,7 +167,7 @@ pub fn chain_mass_moment(model: &RobotModel, q: &Joints, chain: &[JointId]) -> V
     for id in chain {
         let joint = model.joint(*id);
         position += rotation * joint.origin;
-        rotation = *rotate_about(&rotation, joint, q[*id]).matrix();
+        rotation = *rotate_about(&rotation, joint, crate::math::sin_cos(q[*id])).matrix();
         let link = &model.links[id.child_link()];
         moment += (position + rotation * link.com) * link.mass;
     }
