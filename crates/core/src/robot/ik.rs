@@ -23,7 +23,7 @@ use super::model::RobotModel;
 use crate::Foot;
 use nalgebra::{Matrix3, Rotation3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
-use std::f64::consts::FRAC_PI_4;
+use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_4};
 
 /// What to do with a target outside the reach or joint limits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -116,16 +116,33 @@ impl LegsSolution {
     }
 }
 
+/// Rotation about x by `a`, rad.
 fn rot_x(a: f64) -> Rotation3<f64> {
-    Rotation3::from_axis_angle(&Vector3::x_axis(), a)
+    let (s, c) = crate::math::sin_cos(a);
+    Rotation3::from_matrix_unchecked(Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c))
 }
+
+/// Rotation about y by `a`, rad.
 fn rot_y(a: f64) -> Rotation3<f64> {
-    Rotation3::from_axis_angle(&Vector3::y_axis(), a)
+    let (s, c) = crate::math::sin_cos(a);
+    Rotation3::from_matrix_unchecked(Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c))
 }
 
 /// Wraps an angle to (−π, π].
 fn wrap(a: f64) -> f64 {
-    let w = a.rem_euclid(std::f64::consts::TAU);
+    use std::f64::consts::{PI, TAU};
+    // The callers pass differences of two atan2 values, within (−2π, 2π): one add at most,
+    // without the library call of `rem_euclid` (fmod).
+    if a > PI && a <= 3.0 * PI {
+        return a - TAU;
+    }
+    if a <= -PI && a > -3.0 * PI {
+        return a + TAU;
+    }
+    if a.abs() <= PI {
+        return a;
+    }
+    let w = a.rem_euclid(TAU);
     if w > std::f64::consts::PI {
         w - std::f64::consts::TAU
     } else {
@@ -227,11 +244,15 @@ pub fn leg_ik(
     let sz = if v.z < 0.0 { -1.0 } else { 1.0 };
     let t5 = (sz * v.y).atan2(sz * v.z);
     let (ux, uz) = (v.x, sz * v.y.hypot(v.z));
-    let (wx, wz) = (l1 * t3.sin(), -l2 - l1 * t3.cos());
+    let (st3, ct3) = crate::math::sin_cos(t3);
+    let (wx, wz) = (l1 * st3, -l2 - l1 * ct3);
     let t4 = wrap(wx.atan2(wz) - ux.atan2(uz));
     // Hip angles: N = Cᵀ R Rₓ(−θ₅) R_y(−θ₃ − θ₄) = R_z(a) Rₓ(b) R_y(c).
     let side = foot.lateral_sign(); // left +1: C = Rₓ(π/4), a = −θ₀, b = θ₁ − π/4
-    let c_t = rot_x(-side * FRAC_PI_4);
+    // Cᵀ = Rₓ(−side·π/4), written out (cos = 1/√2, sin = −side/√2).
+    let (cs, sn) = (FRAC_1_SQRT_2, -side * FRAC_1_SQRT_2);
+    let c_t =
+        Rotation3::from_matrix_unchecked(Matrix3::new(1.0, 0.0, 0.0, 0.0, cs, -sn, 0.0, sn, cs));
     let n = (c_t * r * rot_x(-t5) * rot_y(-(t3 + t4))).into_inner();
     let b = n[(2, 1)].clamp(-1.0, 1.0).asin();
     let c = (-n[(2, 0)]).atan2(n[(2, 2)]);
@@ -303,7 +324,8 @@ fn solve_with_hip_yaw_pitch(
     let sz = if p.z < 0.0 { -1.0 } else { 1.0 };
     let t1 = (-sz * p.y).atan2(sz * p.z);
     let (mx, mz) = (p.x, sz * p.y.hypot(p.z));
-    let (kx, kz) = (-l2 * t3.sin(), -l1 - l2 * t3.cos());
+    let (st3, ct3) = crate::math::sin_cos(t3);
+    let (kx, kz) = (-l2 * st3, -l1 - l2 * ct3);
     let t2 = wrap(mx.atan2(mz) - kx.atan2(kz));
     // Q = (Rₓ(θ₁) R_y(θ₂ + θ₃))ᵀ R = R_y(θ₄) Rₓ(θ₅) R_z(e).
     let q: Matrix3<f64> = ((rot_x(t1) * rot_y(t2 + t3)).inverse() * r).into_inner();
