@@ -35,13 +35,21 @@
 //! The ZMP derivatives follow by the quotient rule (eq. 10). The two HipYawPitch joints are one
 //! degree of freedom: their columns are added.
 //!
+//! **Two implementations.** [`zmp`] alone runs the classical recursive Newton–Euler in each
+//! link's own frame instead (Luh, Walker & Paul 1980; Featherstone 2008 §5.3), rooted at the
+//! support ankle: ω, ω̇ and the origin's acceleration outwards, then the body forces
+//! f = m a_c and moments Ī ω̇ + ω × Ī ω + c × f inwards, each step a rotation about one
+//! coordinate axis, without the whole-body forward kinematics. [`zmp_with_derivatives`] needs the
+//! subtree aggregates of the spatial form above. The two agree to rounding (tested) and both
+//! agree with Pinocchio's RNEA (committed fixtures).
+//!
 //! Cost: O(n) for the ZMP, O(n) 6×6 operations for all derivatives; no allocation.
 
 use super::spatial::{Force, Inertia, Motion};
 use crate::Foot;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use crate::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
-use crate::robot::model::{AxisKind, RobotModel};
+use crate::robot::model::{AxisKind, Joint, RobotModel};
 use nalgebra::{Matrix6, Point3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -240,6 +248,8 @@ struct RootedTree {
     joint: [JointId; LINK_COUNT],
     /// +1 where the joint is traversed parent → child as in the model, −1 where reversed.
     sign: [f64; LINK_COUNT],
+    /// Mass of each link's rooted subtree (the link and everything beyond it), kg.
+    subtree_mass: [f64; LINK_COUNT],
 }
 
 impl RootedTree {
@@ -250,6 +260,7 @@ impl RootedTree {
             parent: [root; LINK_COUNT],
             joint: [JointId::HeadYaw; LINK_COUNT],
             sign: [1.0; LINK_COUNT],
+            subtree_mass: [0.0; LINK_COUNT],
         };
         let mut visited = [false; LINK_COUNT];
         visited[root] = true;
@@ -276,6 +287,13 @@ impl RootedTree {
                 }
             }
         }
+        for (k, link) in model.links.iter().enumerate() {
+            tree.subtree_mass[k] = link.mass;
+        }
+        for &k in tree.order[1..].iter().rev() {
+            let p = tree.parent[k];
+            tree.subtree_mass[p] += tree.subtree_mass[k];
+        }
         tree
     }
 }
@@ -293,6 +311,71 @@ pub struct ZmpWorkspace {
     momentum: [Force; LINK_COUNT],
     wrench: [Force; LINK_COUNT],
     cross: [Matrix6<f64>; LINK_COUNT],
+    local: LocalFrames,
+}
+
+/// Per-link quantities of the body-frame Newton–Euler pass of [`zmp`], each in its own link's
+/// frame.
+#[derive(Clone, Debug)]
+struct LocalFrames {
+    sin: [f64; JOINT_COUNT],
+    cos: [f64; JOINT_COUNT],
+    /// Angular velocity ω, rad/s.
+    omega: [Vector3<f64>; LINK_COUNT],
+    /// Angular acceleration ω̇, rad/s².
+    omega_dot: [Vector3<f64>; LINK_COUNT],
+    /// Linear acceleration of the link origin (gravity included as a base acceleration), m/s².
+    accel: [Vector3<f64>; LINK_COUNT],
+    /// Origin of the link in its rooted parent's frame, m.
+    offset: [Vector3<f64>; LINK_COUNT],
+    /// Force on the link's subtree (its rate of change of momentum), N.
+    force: [Vector3<f64>; LINK_COUNT],
+    /// Moment about the link origin of the same, N·m.
+    moment: [Vector3<f64>; LINK_COUNT],
+    /// Σ m c of the subtree about the link origin, kg·m.
+    mass_moment: [Vector3<f64>; LINK_COUNT],
+}
+
+impl LocalFrames {
+    const fn new() -> Self {
+        let z = Vector3::new(0.0, 0.0, 0.0);
+        Self {
+            sin: [0.0; JOINT_COUNT],
+            cos: [0.0; JOINT_COUNT],
+            omega: [z; LINK_COUNT],
+            omega_dot: [z; LINK_COUNT],
+            accel: [z; LINK_COUNT],
+            offset: [z; LINK_COUNT],
+            force: [z; LINK_COUNT],
+            moment: [z; LINK_COUNT],
+            mass_moment: [z; LINK_COUNT],
+        }
+    }
+}
+
+/// R(a, θ)·v for the joint's axis a, given (sin θ, cos θ): two components turn for a coordinate
+/// axis (the sign of ±e flips θ), Rodrigues' v cos θ + (a × v) sin θ + a (a·v)(1 − cos θ)
+/// otherwise.
+#[inline]
+fn rotate_vector(joint: &Joint, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3<f64> {
+    match joint.axis_kind {
+        AxisKind::X(sign) => {
+            let s = f64::from(sign) * s;
+            Vector3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z)
+        }
+        AxisKind::Y(sign) => {
+            let s = f64::from(sign) * s;
+            Vector3::new(c * v.x + s * v.z, v.y, c * v.z - s * v.x)
+        }
+        AxisKind::Z(sign) => {
+            let s = f64::from(sign) * s;
+            Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
+        }
+        AxisKind::General => {
+            let a = joint.axis.into_inner();
+            v * c + a.cross(v) * s + a * (a.dot(v) * (1.0 - c))
+        }
+    }
 }
 
 impl ZmpWorkspace {
@@ -313,13 +396,8 @@ impl ZmpWorkspace {
             momentum: [Force::ZERO; LINK_COUNT],
             wrench: [Force::ZERO; LINK_COUNT],
             cross: [Matrix6::zeros(); LINK_COUNT],
+            local: LocalFrames::new(),
         }
-    }
-
-    /// The forward kinematics of the last evaluation (torso-rooted).
-    #[must_use]
-    pub const fn kinematics(&self) -> &KinematicsData {
-        &self.kinematics
     }
 
     const fn tree(&self, support: Foot) -> &RootedTree {
@@ -382,19 +460,8 @@ impl ZmpWorkspace {
 
     fn result(&self, model: &RobotModel, total_torso: &Force) -> ZmpResult {
         let total = self.to_support(total_torso);
-        let mass = model.total_mass();
         let com = (self.support_from_torso * Point3::from(self.kinematics.com)).coords;
-        let com_acceleration = total.force / mass + Vector3::new(0.0, 0.0, -GRAVITY);
-        let (n, f) = (total.moment, total.force);
-        let zmp = (f.z > 0.0).then(|| Vector2::new(-n.y / f.z, n.x / f.z));
-        ZmpResult {
-            force: f,
-            moment: n,
-            com,
-            com_acceleration,
-            zmp,
-            zmp_cart_table: com.xy() - com_acceleration.xy() * (com.z / GRAVITY),
-        }
+        zmp_result(model, total.force, total.moment, com)
     }
 }
 
@@ -409,31 +476,99 @@ pub fn zmp(
     state: &JointState,
 ) -> Result<ZmpResult, DynamicsError> {
     state.validate()?;
-    ws.forward(model, support, state);
-    // Body wrenches in the classical form: f = m a_c, n = c × m a_c + Ī ω̇ + ω × Ī ω with the
-    // COM acceleration a_c = a_O + ω̇ × c + ω × (v_O + ω × c) (spatial → classical).
-    let mut total = Force::ZERO;
-    let kin = &ws.kinematics;
-    for (i, link) in model.links.iter().enumerate() {
-        let (v, a, c, r) = (
-            &ws.velocity[i],
-            &ws.acceleration[i],
-            &kin.link_com[i],
-            kin.torso_from_link[i].rotation.matrix(),
-        );
-        let w = v.angular;
-        let vc = v.linear + w.cross(c);
-        let ac = a.linear + a.angular.cross(c) + w.cross(&vc);
-        let f = ac * link.mass;
-        // Rotational part in body axes: Rᵀω, Rᵀω̇.
-        let wb = r.transpose() * w;
-        let wdb = r.transpose() * a.angular;
-        let ib = &link.inertia;
-        let nb = ib * wdb + wb.cross(&(ib * wb));
-        total.force += f;
-        total.moment += c.cross(&f) + r * nb;
+    let tree = match support {
+        Foot::Left => &ws.trees[0],
+        Foot::Right => &ws.trees[1],
+    };
+    let l = &mut ws.local;
+    crate::math::sin_cos_array(&state.q.0, &mut l.sin, &mut l.cos);
+    // Root: the support ankle link, at rest, its axes those of the sole frame; gravity as the
+    // base acceleration (0, 0, g).
+    let root = tree.order[0];
+    l.omega[root] = Vector3::zeros();
+    l.omega_dot[root] = Vector3::zeros();
+    l.accel[root] = Vector3::new(0.0, 0.0, GRAVITY);
+    // Outwards, for the edge P → C with x_P = d + E x_C, E = R(a, τθ) and τ = ±1 (reversed on
+    // the support leg), in P's axes: ω_C = ω_P + τ a θ̇, ω̇_C = ω̇_P + τ a θ̈ + ω_P × τ a θ̇. The
+    // joint axis passes through C's origin (d = o) when τ = +1, so that point moves with P:
+    // a_C = a_P + ω̇_P × d + ω_P × (ω_P × d); when τ = −1 it passes through P's origin
+    // (d = −E o), which then moves with C: a_C = a_P + ω̇_C × d + ω_C × (ω_C × d). Then into C's
+    // axes by Eᵀ.
+    for &k in &tree.order[1..] {
+        let id = tree.joint[k];
+        let j = model.joint(id);
+        let tau = tree.sign[k];
+        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
+        let p = tree.parent[k];
+        let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
+        let axis = j.axis.into_inner();
+        let rel = axis * (tau * state.qd[id]);
+        let w = wp + rel;
+        let wd = wdp + axis * (tau * state.qdd[id]) + wp.cross(&rel);
+        let (d, a) = if tau > 0.0 {
+            let d = j.origin;
+            (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+        } else {
+            let d = -rotate_vector(j, (-s, c), &j.origin);
+            (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
+        };
+        let to_child = (-tau * s, c);
+        l.omega[k] = rotate_vector(j, to_child, &w);
+        l.omega_dot[k] = rotate_vector(j, to_child, &wd);
+        l.accel[k] = rotate_vector(j, to_child, &a);
+        l.offset[k] = d;
     }
-    Ok(ws.result(model, &total))
+    // Body terms in each link's axes, about its origin: a_c = a + ω̇ × c + ω × (ω × c),
+    // f = m a_c, n = Ī ω̇ + ω × Ī ω + c × f.
+    for (i, link) in model.links.iter().enumerate() {
+        let (w, wd) = (&l.omega[i], &l.omega_dot[i]);
+        let c = &link.com;
+        let a_c = l.accel[i] + wd.cross(c) + w.cross(&w.cross(c));
+        let f = a_c * link.mass;
+        l.force[i] = f;
+        l.moment[i] = link.inertia * wd + w.cross(&(link.inertia * w)) + c.cross(&f);
+        l.mass_moment[i] = c * link.mass;
+    }
+    // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C.
+    for &k in tree.order[1..].iter().rev() {
+        let id = tree.joint[k];
+        let j = model.joint(id);
+        let to_parent = (tree.sign[k] * l.sin[id.index()], l.cos[id.index()]);
+        let p = tree.parent[k];
+        let d = l.offset[k];
+        let f = rotate_vector(j, to_parent, &l.force[k]);
+        let n = rotate_vector(j, to_parent, &l.moment[k]) + d.cross(&f);
+        let mc = rotate_vector(j, to_parent, &l.mass_moment[k]) + d * tree.subtree_mass[k];
+        l.force[p] += f;
+        l.moment[p] += n;
+        l.mass_moment[p] += mc;
+    }
+    // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
+    let up = Vector3::new(0.0, 0.0, model.foot_height);
+    let f = l.force[root];
+    let n = l.moment[root] + up.cross(&f);
+    let com = l.mass_moment[root] / model.total_mass() + up;
+    Ok(zmp_result(model, f, n, com))
+}
+
+/// The result for the ground wrench (f, n) about the sole origin and the COM `com`, all in the
+/// support frame.
+fn zmp_result(
+    model: &RobotModel,
+    f: Vector3<f64>,
+    n: Vector3<f64>,
+    com: Vector3<f64>,
+) -> ZmpResult {
+    let com_acceleration = f / model.total_mass() + Vector3::new(0.0, 0.0, -GRAVITY);
+    let zmp = (f.z > 0.0).then(|| Vector2::new(-n.y / f.z, n.x / f.z));
+    ZmpResult {
+        force: f,
+        moment: n,
+        com,
+        com_acceleration,
+        zmp,
+        zmp_cart_table: com.xy() - com_acceleration.xy() * (com.z / GRAVITY),
+    }
 }
 
 /// A set of degrees of freedom (bit i = `DOF_JOINTS[i]`).

@@ -38,7 +38,8 @@ use crate::estimation::{JointEstimator, SensorReading};
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{
-    KinematicsData, Pose, chain_mass_moment, forward_kinematics, upper_body_mass_moment,
+    KinematicsData, Pose, chain_mass_moment, forward_kinematics, leg_forward_kinematics,
+    upper_body_mass_moment,
 };
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{PostureError, Stance, lean_posture, stand_posture};
@@ -236,6 +237,8 @@ pub struct KickEngine {
     zmp_ws: ZmpWorkspace,
     derivatives: ZmpDerivatives,
     kin: KinematicsData,
+    /// Joint angles of the previous cycle's estimate (where the gyro Jacobian is taken).
+    last_estimate_q: Joints,
     balancer: Balancer,
     q_cmd: Joints,
     last_zmp: Option<Vector2<f64>>,
@@ -483,6 +486,7 @@ impl KickEngine {
             zmp_ws: ZmpWorkspace::new(model),
             derivatives: ZmpDerivatives::default(),
             kin: KinematicsData::new(),
+            last_estimate_q: stand.q,
             balancer,
             q_cmd: stand.q,
             last_zmp: None,
@@ -636,14 +640,16 @@ impl KickEngine {
     pub fn step(&mut self, reading: &SensorReading) -> Result<CycleOutput, EngineError> {
         let dt = self.params.cycle_time;
         // 1. Estimation and the estimated ZMP. The gyro Jacobian is taken at the posture of the
-        //    previous estimate (its forward kinematics is still in the ZMP workspace; the legs move
-        //    little in one cycle), or at the first cycle at the commanded posture.
-        if self.time == 0.0 {
-            forward_kinematics(&self.model, &self.estimator.commanded_now(), &mut self.kin);
+        //    previous estimate (the legs move little in one cycle), or at the first cycle at the
+        //    commanded posture; only the support leg's link rotations enter it.
+        let q_jacobian = if self.time == 0.0 {
+            self.estimator.commanded_now()
         } else {
-            self.kin.clone_from(self.zmp_ws.kinematics());
-        }
+            self.last_estimate_q
+        };
+        leg_forward_kinematics(&self.model, &q_jacobian, self.support, &mut self.kin);
         let estimate = *self.estimator.update(reading, Some(&self.kin), &self.model);
+        self.last_estimate_q = estimate.q;
         // Only the derivatives the balancer and the arms use: the LQR's hip/ankle pairs of the
         // support leg, the arms' shoulder pitches.
         let leg = JointId::leg(self.support);

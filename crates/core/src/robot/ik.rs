@@ -143,11 +143,7 @@ fn wrap(a: f64) -> f64 {
         return a;
     }
     let w = a.rem_euclid(TAU);
-    if w > std::f64::consts::PI {
-        w - std::f64::consts::TAU
-    } else {
-        w
-    }
+    if w > PI { w - TAU } else { w }
 }
 
 /// Hip joint position and ±1 side factor of `foot` in the torso frame.

@@ -155,6 +155,26 @@ pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsD
     data.com = weighted / model.total_mass();
 }
 
+/// Forward kinematics of one leg only: the poses of `foot`'s six leg links in the torso frame,
+/// into `data.torso_from_link` (the other entries, `link_com` and `com` are left as they are).
+/// The same recursion as [`forward_kinematics`] for a quarter of its cost; enough for a sole pose
+/// or the support leg's gyro Jacobian.
+pub fn leg_forward_kinematics(
+    model: &RobotModel,
+    q: &Joints,
+    foot: Foot,
+    data: &mut KinematicsData,
+) {
+    for id in JointId::leg(foot) {
+        let joint = model.joint(id);
+        let parent = data.torso_from_link[joint.parent];
+        let rotation = rotate_about(parent.rotation.matrix(), joint, crate::math::sin_cos(q[id]));
+        let translation = parent.translation.vector + parent.rotation * joint.origin;
+        data.torso_from_link[id.child_link()] =
+            Pose::from_parts(Translation3::from(translation), rotation);
+    }
+}
+
 /// Σ mᵢ ᵗcᵢ (kg·m, torso frame) of the links moved by `chain`, a serial chain of joints whose
 /// first joint hangs from the torso and each next one from the previous one's link (a leg, an arm,
 /// the head). With the torso's own m·c and the other chains this gives the whole-body COM without
@@ -292,6 +312,33 @@ mod tests {
                 + chain_mass_moment(&model, &q, &JointId::LEFT_LEG)
                 + chain_mass_moment(&model, &q, &JointId::RIGHT_LEG);
             assert!((total / model.total_mass() - data.com).norm() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn leg_kinematics_agrees_with_the_whole_body() {
+        let model = RobotModel::nao_v6();
+        let mut rng = crate::test_util::Rng::new(9);
+        let (mut all, mut leg) = (KinematicsData::new(), KinematicsData::new());
+        for _ in 0..20 {
+            let mut q = Joints::ZERO;
+            for j in &model.joints {
+                q[j.id] = rng.uniform(j.lower, j.upper);
+            }
+            forward_kinematics(&model, &q, &mut all);
+            for foot in [Foot::Left, Foot::Right] {
+                leg_forward_kinematics(&model, &q, foot, &mut leg);
+                for id in JointId::leg(foot) {
+                    let (a, b) = (
+                        all.torso_from_link[id.child_link()],
+                        leg.torso_from_link[id.child_link()],
+                    );
+                    assert!(
+                        (a.to_homogeneous() - b.to_homogeneous()).norm() < 1e-15,
+                        "{id}"
+                    );
+                }
+            }
         }
     }
 

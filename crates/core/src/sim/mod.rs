@@ -16,6 +16,7 @@ use crate::engine::{
 };
 use crate::geometry::{convex_hull, convex_margin};
 use crate::robot::joint::Joints;
+use crate::robot::kinematics::{KinematicsData, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use crate::trajectory::{KickPlan, KickRequest};
 use nalgebra::{Vector2, Vector3};
@@ -163,6 +164,8 @@ pub struct Simulator<P: Plant> {
     engine: KickEngine,
     plant: P,
     ws: ZmpWorkspace,
+    /// Leg kinematics of the true posture (for the kick sole's pose).
+    kin: KinematicsData,
     samples: Vec<SimSample>,
     double: Vec<Vector2<f64>>,
     single: Vec<Vector2<f64>>,
@@ -218,6 +221,7 @@ impl<P: Plant> Simulator<P> {
             engine,
             plant,
             ws: ZmpWorkspace::new(model),
+            kin: KinematicsData::new(),
             samples: Vec::with_capacity(max_cycles),
             double,
             single,
@@ -252,8 +256,10 @@ impl<P: Plant> Simulator<P> {
         let out = self.engine.step(&reading)?;
         let model_ref = self.engine.model();
         let r = zmp(model_ref, &mut self.ws, support, &truth)?;
-        // The inverse dynamics just ran the forward kinematics of the true posture.
-        let kin = self.ws.kinematics();
+        // Both legs' forward kinematics of the true posture give the kick sole's pose.
+        let kin = &mut self.kin;
+        leg_forward_kinematics(model_ref, &truth.q, support, kin);
+        leg_forward_kinematics(model_ref, &truth.q, support.other(), kin);
         let support_from_torso = kin.support_from_torso(model_ref, support);
         let kick_sole = support_from_torso * kin.torso_from_sole(model_ref, support.other());
         let double_support = out.phase.double_support();

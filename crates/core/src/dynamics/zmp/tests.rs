@@ -35,7 +35,9 @@ fn static_zmp_is_the_com_projection() {
             assert!((r.force - Vector3::new(0.0, 0.0, mg)).norm() < 1e-12);
             assert!((r.zmp_cart_table - p).norm() < 1e-14);
             // the COM agrees with the re-rooted forward kinematics
-            let c = ws.kinematics().com_in_support(&model, support);
+            let mut kin = KinematicsData::new();
+            forward_kinematics(&model, &s.q, &mut kin);
+            let c = kin.com_in_support(&model, support);
             assert!((c - r.com).norm() < 1e-14);
         }
     }
