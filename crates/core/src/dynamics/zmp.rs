@@ -142,6 +142,20 @@ impl JointState {
     /// # Errors
     /// [`DynamicsError::NonFinite`] or [`DynamicsError::Decoupled`].
     pub fn validate(&self) -> Result<(), DynamicsError> {
+        // Fast path: x·0 is 0 for every finite x and NaN otherwise, so one sum over all values
+        // tells whether any is non-finite; the loop below then names it.
+        let mut probe = 0.0;
+        for v in [&self.q, &self.qd, &self.qdd] {
+            for x in v.0 {
+                probe += x * 0.0;
+            }
+        }
+        let coupled = [&self.q, &self.qd, &self.qdd].iter().all(|v| {
+            (v[JointId::LHipYawPitch] - v[JointId::RHipYawPitch]).abs() <= 1e-9
+        });
+        if probe == 0.0 && coupled {
+            return Ok(());
+        }
         for (quantity, v) in [
             ("angle", &self.q),
             ("velocity", &self.qd),
@@ -378,6 +392,37 @@ fn rotate_vector(joint: &Joint, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3
     }
 }
 
+/// For a joint about ±eᵢ traversed with sign τ: (i, ±τ); `None` for other axes.
+#[inline]
+fn coordinate_axis(joint: &Joint, tau: f64) -> Option<(usize, f64)> {
+    match joint.axis_kind {
+        AxisKind::X(sign) => Some((0, f64::from(sign) * tau)),
+        AxisKind::Y(sign) => Some((1, f64::from(sign) * tau)),
+        AxisKind::Z(sign) => Some((2, f64::from(sign) * tau)),
+        AxisKind::General => None,
+    }
+}
+
+/// R(eᵢ, φ)·v for (sin φ, cos φ).
+#[inline]
+fn rotate_axis(i: usize, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3<f64> {
+    match i {
+        0 => Vector3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z),
+        1 => Vector3::new(c * v.x + s * v.z, v.y, c * v.z - s * v.x),
+        _ => Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z),
+    }
+}
+
+/// v × eᵢ.
+#[inline]
+fn cross_axis(v: &Vector3<f64>, i: usize) -> Vector3<f64> {
+    match i {
+        0 => Vector3::new(0.0, v.z, -v.y),
+        1 => Vector3::new(-v.z, 0.0, v.x),
+        _ => Vector3::new(v.y, -v.x, 0.0),
+    }
+}
+
 impl ZmpWorkspace {
     /// A workspace for `model` (both support feet).
     #[must_use]
@@ -501,22 +546,45 @@ pub fn zmp(
         let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
         let p = tree.parent[k];
         let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
-        let axis = j.axis.into_inner();
-        let rel = axis * (tau * state.qd[id]);
-        let w = wp + rel;
-        let wd = wdp + axis * (tau * state.qdd[id]) + wp.cross(&rel);
-        let (d, a) = if tau > 0.0 {
-            let d = j.origin;
-            (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+        let (qd, qdd) = (state.qd[id], state.qdd[id]);
+        if let Some((i, kappa)) = coordinate_axis(j, tau) {
+            // a = ±eᵢ: E = R(eᵢ, κθ) with κ = ±τ, and only component i of τ a θ̇ is non-zero.
+            let sk = kappa * s;
+            let r = kappa * qd;
+            let mut w = wp;
+            w[i] += r;
+            let mut wd = wdp + cross_axis(&wp, i) * r;
+            wd[i] += kappa * qdd;
+            let (d, a) = if tau > 0.0 {
+                let d = j.origin;
+                (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+            } else {
+                let d = -rotate_axis(i, (sk, c), &j.origin);
+                (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
+            };
+            let to_child = (-sk, c);
+            l.omega[k] = rotate_axis(i, to_child, &w);
+            l.omega_dot[k] = rotate_axis(i, to_child, &wd);
+            l.accel[k] = rotate_axis(i, to_child, &a);
+            l.offset[k] = d;
         } else {
-            let d = -rotate_vector(j, (-s, c), &j.origin);
-            (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
-        };
-        let to_child = (-tau * s, c);
-        l.omega[k] = rotate_vector(j, to_child, &w);
-        l.omega_dot[k] = rotate_vector(j, to_child, &wd);
-        l.accel[k] = rotate_vector(j, to_child, &a);
-        l.offset[k] = d;
+            let axis = j.axis.into_inner();
+            let rel = axis * (tau * qd);
+            let w = wp + rel;
+            let wd = wdp + axis * (tau * qdd) + wp.cross(&rel);
+            let (d, a) = if tau > 0.0 {
+                let d = j.origin;
+                (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+            } else {
+                let d = -rotate_vector(j, (-s, c), &j.origin);
+                (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
+            };
+            let to_child = (-tau * s, c);
+            l.omega[k] = rotate_vector(j, to_child, &w);
+            l.omega_dot[k] = rotate_vector(j, to_child, &wd);
+            l.accel[k] = rotate_vector(j, to_child, &a);
+            l.offset[k] = d;
+        }
     }
     // Body terms in each link's axes, about its origin: a_c = a + ω̇ × c + ω × (ω × c),
     // f = m a_c, n = Ī ω̇ + ω × Ī ω + c × f.
@@ -533,15 +601,28 @@ pub fn zmp(
     for &k in tree.order[1..].iter().rev() {
         let id = tree.joint[k];
         let j = model.joint(id);
-        let to_parent = (tree.sign[k] * l.sin[id.index()], l.cos[id.index()]);
+        let tau = tree.sign[k];
+        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
         let p = tree.parent[k];
         let d = l.offset[k];
-        let f = rotate_vector(j, to_parent, &l.force[k]);
-        let n = rotate_vector(j, to_parent, &l.moment[k]) + d.cross(&f);
-        let mc = rotate_vector(j, to_parent, &l.mass_moment[k]) + d * tree.subtree_mass[k];
+        let (f, n, mc) = if let Some((i, kappa)) = coordinate_axis(j, tau) {
+            let to_parent = (kappa * s, c);
+            (
+                rotate_axis(i, to_parent, &l.force[k]),
+                rotate_axis(i, to_parent, &l.moment[k]),
+                rotate_axis(i, to_parent, &l.mass_moment[k]),
+            )
+        } else {
+            let to_parent = (tau * s, c);
+            (
+                rotate_vector(j, to_parent, &l.force[k]),
+                rotate_vector(j, to_parent, &l.moment[k]),
+                rotate_vector(j, to_parent, &l.mass_moment[k]),
+            )
+        };
         l.force[p] += f;
-        l.moment[p] += n;
-        l.mass_moment[p] += mc;
+        l.moment[p] += n + d.cross(&f);
+        l.mass_moment[p] += mc + d * tree.subtree_mass[k];
     }
     // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
     let up = Vector3::new(0.0, 0.0, model.foot_height);
