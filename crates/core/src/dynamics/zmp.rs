@@ -150,9 +150,9 @@ impl JointState {
                 probe += x * 0.0;
             }
         }
-        let coupled = [&self.q, &self.qd, &self.qdd].iter().all(|v| {
-            (v[JointId::LHipYawPitch] - v[JointId::RHipYawPitch]).abs() <= 1e-9
-        });
+        let coupled = [&self.q, &self.qd, &self.qdd]
+            .iter()
+            .all(|v| (v[JointId::LHipYawPitch] - v[JointId::RHipYawPitch]).abs() <= 1e-9);
         if probe == 0.0 && coupled {
             return Ok(());
         }

@@ -196,8 +196,8 @@ struct PreviewState {
     window: Vec<Vector2<f64>>,
     window_x: Vec<f64>,
     window_y: Vec<f64>,
-    /// Torso position in the support frame of the last solution, m.
-    torso: Vector3<f64>,
+    /// Torso positions in the support frame of the last solutions, m.
+    torso: TorsoTrack,
     /// Inverse of ∂COM/∂torso at the stand posture.
     jacobian_inv: Matrix3<f64>,
 }
@@ -441,7 +441,7 @@ impl KickEngine {
                     window: vec![Vector2::zeros(); n],
                     window_x: vec![0.0; n],
                     window_y: vec![0.0; n],
-                    torso: support_from_torso_stand.translation.vector,
+                    torso: TorsoTrack::at(support_from_torso_stand.translation.vector),
                     jacobian_inv: Matrix3::identity(),
                 };
                 state.jacobian_inv = com_jacobian_inverse(
@@ -994,10 +994,45 @@ fn com_with_torso(
     ((pose * nalgebra::Point3::from(com)).coords, clamped)
 }
 
+/// The last three torso positions the solver found, newest first, for its starting guess.
+#[derive(Clone, Copy, Debug)]
+struct TorsoTrack {
+    recent: [Vector3<f64>; 3],
+    len: usize,
+}
+
+impl TorsoTrack {
+    /// A track that starts at `torso`.
+    const fn at(torso: Vector3<f64>) -> Self {
+        Self {
+            recent: [torso; 3],
+            len: 1,
+        }
+    }
+
+    /// The starting guess: the quadratic through the last three solutions extrapolated one cycle,
+    /// 3t₁ − 3t₂ + t₃ (exact for a torso path of constant second difference; with fewer
+    /// solutions the linear 2t₁ − t₂ or the last one).
+    fn guess(&self) -> Vector3<f64> {
+        let [t1, t2, t3] = self.recent;
+        match self.len {
+            0 | 1 => t1,
+            2 => 2.0 * t1 - t2,
+            _ => 3.0 * (t1 - t2) + t3,
+        }
+    }
+
+    /// Records a solution.
+    fn push(&mut self, torso: Vector3<f64>) {
+        self.recent = [torso, self.recent[0], self.recent[1]];
+        self.len = (self.len + 1).min(3);
+    }
+}
+
 /// Newton's method (chord variant with a fixed Jacobian) on the torso position so that the
 /// whole-body COM reaches `com` (support frame) within 10 µm (far below the ZMP errors that
-/// matter); warm-started at and writing back
-/// `torso`, the legs of the final torso position in `q`. Returns whether IK had to clamp.
+/// matter); started at the track's extrapolation of the previous solutions and recording the new
+/// one, the legs of the final torso position in `q`. Returns whether IK had to clamp.
 #[allow(clippy::too_many_arguments)]
 fn place_torso(
     model: &RobotModel,
@@ -1005,21 +1040,23 @@ fn place_torso(
     rotation: &Rotation3<f64>,
     kick_sole: &Pose,
     com: &Vector3<f64>,
-    torso: &mut Vector3<f64>,
+    track: &mut TorsoTrack,
     jacobian_inv: &Matrix3<f64>,
     q: &mut Joints,
 ) -> bool {
     let upper = upper_body_mass_moment(model, q);
     let mut clamped = false;
+    let mut torso = track.guess();
     for _ in 0..10 {
-        let (c, cl) = com_with_torso(model, support, rotation, kick_sole, torso, &upper, q);
+        let (c, cl) = com_with_torso(model, support, rotation, kick_sole, &torso, &upper, q);
         clamped = cl;
         let residual = com - c;
         if residual.norm() < 1e-5 {
             break;
         }
-        *torso += jacobian_inv * residual;
+        torso += jacobian_inv * residual;
     }
+    track.push(torso);
     clamped
 }
 
