@@ -205,60 +205,57 @@ impl LegFilter {
     ) -> bool {
         // The measurement noise is uncorrelated (R diagonal), so the batch update equals nine
         // scalar updates in sequence, each with a sparse H row: an encoder picks δ_k, a gyro axis
-        // sums J_{r,k} δ̇_k.
-        enum Row {
-            Encoder(usize),
-            Gyro([f64; 6]),
-        }
-        let mut rows: [(Row, f64, f64); LEG_MEAS] =
-            std::array::from_fn(|_| (Row::Encoder(0), 0.0, 0.0));
-        let mut count = 0;
-        for (k, z) in encoders.iter().enumerate() {
-            rows[count] = (Row::Encoder(k), *z, r_enc);
-            count += 1;
-        }
-        if let Some((w, j, r_gyro)) = gyro {
-            for axis in 0..3 {
-                rows[count] = (
-                    Row::Gyro(std::array::from_fn(|k| j[(axis, k)])),
-                    w[axis],
-                    r_gyro,
-                );
-                count += 1;
-            }
-        }
-        for (row, z, r) in &rows[..count] {
-            // P hᵀ, h x and h P hᵀ of this row.
-            let (ph, hx, hph) = match row {
-                Row::Encoder(k) => {
-                    let ph: SVector<f64, LEG_STATES> = self.p.column(3 * k).into_owned();
-                    (ph, self.x[3 * k], ph[3 * k])
-                }
-                Row::Gyro(h) => {
-                    let mut ph = SVector::<f64, LEG_STATES>::zeros();
-                    let mut hx = 0.0;
-                    for (k, hk) in h.iter().enumerate() {
-                        ph += self.p.column(3 * k + 1) * *hk;
-                        hx += hk * self.x[3 * k + 1];
+        // sums J_{r,k} δ̇_k. P is column-major, so P hᵀ is a combination of columns.
+        const N: usize = LEG_STATES;
+        let gyro_rows = gyro.map_or(0, |_| 3);
+        for row in 0..6 + gyro_rows {
+            let mut ph = [0.0; N];
+            let (z, r, hx, hph);
+            let p = self.p.as_slice();
+            if row < 6 {
+                let k = 3 * row;
+                ph.copy_from_slice(&p[k * N..(k + 1) * N]);
+                (z, r, hx, hph) = (encoders[row], r_enc, self.x[k], ph[k]);
+            } else if let Some((w, j, r_gyro)) = gyro {
+                let axis = row - 6;
+                let mut hx_sum = 0.0;
+                for k in 0..6 {
+                    let (hk, col) = (j[(axis, k)], 3 * k + 1);
+                    for (out, v) in ph.iter_mut().zip(&p[col * N..(col + 1) * N]) {
+                        *out += hk * v;
                     }
-                    let hph = h
-                        .iter()
-                        .enumerate()
-                        .map(|(k, hk)| hk * ph[3 * k + 1])
-                        .sum::<f64>();
-                    (ph, hx, hph)
+                    hx_sum += hk * self.x[col];
                 }
-            };
+                let hph_sum: f64 = (0..6).map(|k| j[(axis, k)] * ph[3 * k + 1]).sum();
+                (z, r, hx, hph) = (w[axis], r_gyro, hx_sum, hph_sum);
+            } else {
+                break;
+            }
             let s = hph + r;
             if !(s > 0.0 && s.is_finite()) {
                 return false;
             }
-            let gain = ph / s;
-            self.x.axpy(z - hx, &gain, 1.0);
-            // P ← P − K (P hᵀ)ᵀ in place (rank-one update).
-            self.p.ger(-1.0, &gain, &ph, 1.0);
+            let gain = ph.map(|v| v / s);
+            let innovation = z - hx;
+            for (x, g) in self.x.iter_mut().zip(&gain) {
+                *x += innovation * g;
+            }
+            // P ← P − K (P hᵀ)ᵀ in place (rank-one update), column by column.
+            let p = self.p.as_mut_slice();
+            for (c, phc) in ph.iter().enumerate() {
+                for (v, g) in p[c * N..(c + 1) * N].iter_mut().zip(&gain) {
+                    *v -= g * phc;
+                }
+            }
         }
-        self.p = (self.p + self.p.transpose()) * 0.5;
+        // Symmetrise in place: P ← (P + Pᵀ)/2.
+        for c in 0..N {
+            for r in 0..c {
+                let avg = 0.5 * (self.p[(r, c)] + self.p[(c, r)]);
+                self.p[(r, c)] = avg;
+                self.p[(c, r)] = avg;
+            }
+        }
         true
     }
 }

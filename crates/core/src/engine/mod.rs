@@ -38,7 +38,7 @@ use crate::estimation::{JointEstimator, SensorReading};
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{
-    KinematicsData, Pose, chain_mass_moment, forward_kinematics, leg_forward_kinematics,
+    KinematicsData, Pose, forward_kinematics, leg_forward_kinematics, legs_mass_moment,
     upper_body_mass_moment,
 };
 use crate::robot::model::RobotModel;
@@ -987,9 +987,7 @@ fn com_with_torso(
         }
         Err(_) => true,
     };
-    let moment = upper
-        + chain_mass_moment(model, q, &JointId::LEFT_LEG)
-        + chain_mass_moment(model, q, &JointId::RIGHT_LEG);
+    let moment = upper + legs_mass_moment(model, q);
     let com = moment / model.total_mass();
     ((pose * nalgebra::Point3::from(com)).coords, clamped)
 }

@@ -194,6 +194,32 @@ pub fn chain_mass_moment(model: &RobotModel, q: &Joints, chain: &[JointId]) -> V
     moment
 }
 
+/// Σ mᵢ ᵗcᵢ of both legs (torso frame), kg·m: [`chain_mass_moment`] of the two leg chains with
+/// the twelve sines and cosines computed together ([`crate::math::sin_cos_array`]).
+#[must_use]
+pub fn legs_mass_moment(model: &RobotModel, q: &Joints) -> Vector3<f64> {
+    let legs = [JointId::LEFT_LEG, JointId::RIGHT_LEG];
+    let mut angles = [0.0; 12];
+    for (k, id) in legs.iter().flatten().enumerate() {
+        angles[k] = q[*id];
+    }
+    let (mut sin, mut cos) = ([0.0; 12], [0.0; 12]);
+    crate::math::sin_cos_array(&angles, &mut sin, &mut cos);
+    let mut moment = Vector3::zeros();
+    for (l, chain) in legs.iter().enumerate() {
+        let mut rotation = Matrix3::identity();
+        let mut position = Vector3::zeros();
+        for (k, id) in chain.iter().enumerate() {
+            let joint = model.joint(*id);
+            position += rotation * joint.origin;
+            rotation = *rotate_about(&rotation, joint, (sin[6 * l + k], cos[6 * l + k])).matrix();
+            let link = &model.links[id.child_link()];
+            moment += (position + rotation * link.com) * link.mass;
+        }
+    }
+    moment
+}
+
 /// The head and arm chains (everything but the legs), in tree order.
 pub const UPPER_CHAINS: [&[JointId]; 3] = [
     &[JointId::HeadYaw, JointId::HeadPitch],
@@ -308,10 +334,11 @@ mod tests {
             }
             q.couple_hip_yaw_pitch();
             forward_kinematics(&model, &q, &mut data);
-            let total = upper_body_mass_moment(&model, &q)
-                + chain_mass_moment(&model, &q, &JointId::LEFT_LEG)
+            let legs = chain_mass_moment(&model, &q, &JointId::LEFT_LEG)
                 + chain_mass_moment(&model, &q, &JointId::RIGHT_LEG);
+            let total = upper_body_mass_moment(&model, &q) + legs;
             assert!((total / model.total_mass() - data.com).norm() < 1e-15);
+            assert!((legs_mass_moment(&model, &q) - legs).norm() < 1e-15);
         }
     }
 
