@@ -125,9 +125,8 @@ impl OffsetFilter {
     }
 }
 
+/// (δ, δ̇, δ̈) for each of the six leg joints.
 const LEG_STATES: usize = 18;
-/// Six encoders and three gyro axes.
-const LEG_MEAS: usize = 9;
 
 /// The 18-state filter of the six support-leg offsets with the gyroscope.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -86,9 +86,66 @@ fn sin_cos_reduced(x: f64) -> (f64, f64) {
     )
 }
 
+/// x rounded to the nearest integer, halfway cases away from zero: the same value as
+/// `f64::round`, which baseline x86-64 (no SSE4.1 `roundsd`) computes with a library call. Here
+/// t = trunc x by the integer conversion, f = x − t (exact), and t ± 1 when |f| ≥ ½. For
+/// |x| ≥ 2⁵² (already integers) and non-finite x it returns `f64::round(x)`.
+#[must_use]
+#[inline]
+pub fn round(x: f64) -> f64 {
+    if !(x.abs() < 4_503_599_627_370_496.0) {
+        return x.round();
+    }
+    // |x| < 2⁵², so the conversion is exact truncation.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_precision_loss)]
+    let t = (x as i64) as f64;
+    let f = x - t;
+    if f >= 0.5 {
+        t + 1.0
+    } else if f <= -0.5 {
+        t - 1.0
+    } else {
+        // keeps the sign of zero, as f64::round does (−0.3 → −0)
+        t.copysign(x)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn round_agrees_with_the_standard_library() {
+        let mut cases = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            0.499_999_999_999_999_94,
+            -0.3,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+        ];
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            #[allow(clippy::cast_precision_loss)]
+            let u = (state >> 11) as f64 / 9_007_199_254_740_992.0;
+            cases.push((u - 0.5) * 2e4);
+        }
+        for x in cases {
+            assert_eq!(round(x).to_bits(), x.round().to_bits(), "{x}");
+        }
+        assert!(round(f64::NAN).is_nan());
+    }
 
     #[test]
     fn sin_cos_is_within_two_ulp() {

@@ -171,8 +171,10 @@ impl MultibodyCorrection {
             return Vector2::zeros();
         }
         let x = s / self.dt;
+        // x ≥ 0 here, so truncation is the floor (without the library call `floor` is on
+        // baseline x86-64).
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let i = x.floor() as usize;
+        let i = x as usize;
         if i + 1 >= self.delta.len() {
             return if i + 1 == self.delta.len() {
                 self.delta[i]

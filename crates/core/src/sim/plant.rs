@@ -15,7 +15,7 @@ use crate::dynamics::JointState;
 use crate::engine::PlantParams;
 use crate::estimation::{SensorReading, gyro_jacobian};
 use crate::robot::joint::{JointId, Joints};
-use crate::robot::kinematics::{KinematicsData, forward_kinematics};
+use crate::robot::kinematics::{KinematicsData, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use nalgebra::{Vector3, Vector6};
 
@@ -105,12 +105,12 @@ impl Plant for ServoPlant {
         for j in JointId::ALL {
             let mut v = self.state.q[j] + p.encoder_noise * self.noise.normal();
             if p.encoder_resolution > 0.0 {
-                v = (v / p.encoder_resolution).round() * p.encoder_resolution;
+                v = crate::math::round(v / p.encoder_resolution) * p.encoder_resolution;
             }
             q[j] = v;
         }
         q[JointId::RHipYawPitch] = q[JointId::LHipYawPitch];
-        forward_kinematics(&self.model, &self.state.q, &mut self.kin);
+        leg_forward_kinematics(&self.model, &self.state.q, self.support, &mut self.kin);
         let jac = gyro_jacobian(&self.model, &self.kin, self.support);
         let mut rates = Vector6::zeros();
         for (k, j) in JointId::leg(self.support).iter().enumerate() {
