@@ -1173,6 +1173,20 @@ fn illinois(
     b
 }
 
+/// The root of the parabola x(f) through three points (xᵢ, fᵢ) (inverse quadratic
+/// interpolation, as in Brent's method): x = Σᵢ xᵢ Πⱼ≠ᵢ fⱼ/(fⱼ − fᵢ). `None` when two f values
+/// coincide or the result is not finite.
+fn inverse_quadratic(points: &[(f64, f64); 3]) -> Option<f64> {
+    let [(x0, f0), (x1, f1), (x2, f2)] = *points;
+    if f0 == f1 || f1 == f2 || f0 == f2 {
+        return None;
+    }
+    let x = x0 * f1 * f2 / ((f0 - f1) * (f0 - f2))
+        + x1 * f0 * f2 / ((f1 - f0) * (f1 - f2))
+        + x2 * f0 * f1 / ((f2 - f0) * (f2 - f1));
+    x.is_finite().then_some(x)
+}
+
 /// The part of a plan that depends on the speed: durations, spline and reach.
 #[derive(Clone, Copy, Debug)]
 struct SpeedPlan {
@@ -1214,7 +1228,10 @@ pub const SPEED_TOLERANCE: f64 = 1e-7;
 /// curve at v does not. D(v) − d_max (D the largest ankle–hip distance, continuous in v) is
 /// positive at v; the speed is lowered (first ×0.9, then by secant steps through the last two
 /// speeds aimed 10 % past the root, each between ×0.5 and ×0.95) until D ≤ d_max, bounding the
-/// root, which the Illinois variant of regula falsi then brackets to [`SPEED_TOLERANCE`]. Speeds below
+/// root. The bracket is then narrowed to [`SPEED_TOLERANCE`] as in Brent's method: inverse
+/// quadratic interpolation through the last three speeds (regula falsi when two residuals
+/// coincide, bisection when the estimate leaves the bracket), never closer than half the
+/// tolerance to an end, so that an accurate estimate closes the bracket in one more step. Speeds below
 /// (λ₁ + λ₂ + 4‖r₅ − r₄‖)/(0.95·T), at which Δ₂ + Δ₄ would leave less than 5 % of T for the
 /// other three segments, are not tried.
 fn max_feasible_speed(
@@ -1229,6 +1246,8 @@ fn max_feasible_speed(
         (params.lambda_before + params.lambda_after + 4.0 * geo.chords[4]) / (0.95 * geo.duration);
     let floor = params.min_speed.max(time_floor);
     let mut hi = (requested, infeasible.max_distance - reach);
+    // The evaluation before `hi` (none yet: a copy of it).
+    let mut previous = hi;
     let mut lo = None;
     let mut last_plan = *infeasible;
     let mut v = requested;
@@ -1251,6 +1270,7 @@ fn max_feasible_speed(
             v * 0.9
         };
         step = secant.clamp(v * 0.5, v * 0.95).max(floor);
+        previous = hi;
         hi = (v, f);
         last_plan = plan;
     }
@@ -1263,33 +1283,28 @@ fn max_feasible_speed(
         });
     };
     let (mut v_hi, mut f_hi) = hi;
-    let mut side = 0i8;
+    // The last three evaluations (newest first), for inverse quadratic interpolation.
+    let mut recent = [(v_lo, f_lo), (v_hi, f_hi), previous];
     for _ in 0..200 {
-        if v_hi - v_lo <= SPEED_TOLERANCE * v_hi {
+        let tol = SPEED_TOLERANCE * v_hi;
+        if v_hi - v_lo <= tol {
             break;
         }
-        // Regula falsi point, kept strictly inside the bracket.
-        let mut vm = v_lo - f_lo * (v_hi - v_lo) / (f_hi - f_lo);
+        let mut vm = inverse_quadratic(&recent)
+            .unwrap_or_else(|| v_lo - f_lo * (v_hi - v_lo) / (f_hi - f_lo));
         if !(vm > v_lo && vm < v_hi) {
             vm = 0.5 * (v_lo + v_hi);
         }
+        // Never closer than tol/2 to an end (Brent's minimum step): an accurate estimate next to
+        // one end then lands just across the root and closes the bracket.
+        vm = vm.clamp(v_lo + 0.5 * tol, v_hi - 0.5 * tol);
         let plan = geo.at_speed(vm)?;
         let fm = plan.max_distance - reach;
+        recent = [(vm, fm), recent[0], recent[1]];
         if fm <= 0.0 {
-            v_lo = vm;
-            f_lo = fm;
-            plan_lo = plan;
-            if side == -1 {
-                f_hi *= 0.5;
-            }
-            side = -1;
+            (v_lo, f_lo, plan_lo) = (vm, fm, plan);
         } else {
-            v_hi = vm;
-            f_hi = fm;
-            if side == 1 {
-                f_lo *= 0.5;
-            }
-            side = 1;
+            (v_hi, f_hi) = (vm, fm);
         }
     }
     Ok((v_lo, plan_lo))
