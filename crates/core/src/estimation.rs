@@ -207,6 +207,9 @@ impl LegFilter {
         // sums J_{r,k} δ̇_k. P is column-major, so P hᵀ is a combination of columns.
         const N: usize = LEG_STATES;
         let gyro_rows = gyro.map_or(0, |_| 3);
+        // `row` is the measurement index (encoders 0–5, then the gyro axes), not only an index
+        // into `encoders`.
+        #[allow(clippy::needless_range_loop)]
         for row in 0..6 + gyro_rows {
             let mut ph = [0.0; N];
             let (z, r, hx, hph);

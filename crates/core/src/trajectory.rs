@@ -1176,6 +1176,8 @@ fn illinois(
 /// The root of the parabola x(f) through three points (xᵢ, fᵢ) (inverse quadratic
 /// interpolation, as in Brent's method): x = Σᵢ xᵢ Πⱼ≠ᵢ fⱼ/(fⱼ − fᵢ). `None` when two f values
 /// coincide or the result is not finite.
+// Exact equality is the case to exclude: it makes a denominator zero.
+#[allow(clippy::float_cmp)]
 fn inverse_quadratic(points: &[(f64, f64); 3]) -> Option<f64> {
     let [(x0, f0), (x1, f1), (x2, f2)] = *points;
     if f0 == f1 || f1 == f2 || f0 == f2 {
