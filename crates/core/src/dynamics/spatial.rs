@@ -206,6 +206,20 @@ impl Inertia {
         out
     }
 
+    /// The symmetric part S = I·crm(v) + (I·crm(v))ᵀ of [`Inertia::times_cross`] in compressed
+    /// form ([`VelocityProduct`]): with M = Ī_O W + H V,
+    /// S = [[M + Mᵀ, [s]ₓ], [−[s]ₓ, 0]], s = h × ω − m v_O
+    /// (the off-diagonal blocks are HW − WH − mV = [h × ω]ₓ − m[v_O]ₓ and its transpose, and the
+    /// lower-right blocks mW + (mW)ᵀ cancel).
+    #[must_use]
+    pub fn velocity_product(&self, v: &Motion) -> VelocityProduct {
+        let m = self.rotational * skew(&v.angular) + skew(&self.first_moment) * skew(&v.linear);
+        VelocityProduct {
+            symmetric: m + m.transpose(),
+            skew: self.first_moment.cross(&v.angular) - v.linear * self.mass,
+        }
+    }
+
     /// The 6×6 matrix form [[Ī_O, H], [−H, m·1]].
     #[must_use]
     pub fn to_matrix(&self) -> Matrix6<f64> {
@@ -216,6 +230,53 @@ impl Inertia {
         out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-h));
         out.fixed_view_mut::<3, 3>(3, 3)
             .copy_from(&(Matrix3::identity() * self.mass));
+        out
+    }
+}
+
+/// S = [[A, [s]ₓ], [−[s]ₓ, 0]] with A symmetric: the form of I·crm(v) + (I·crm(v))ᵀ
+/// ([`Inertia::velocity_product`]) and of its sums over a subtree, 9 numbers instead of 36.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VelocityProduct {
+    /// The symmetric upper-left block A.
+    pub symmetric: Matrix3<f64>,
+    /// The vector s of the off-diagonal blocks.
+    pub skew: Vector3<f64>,
+}
+
+impl VelocityProduct {
+    /// Zero.
+    pub const ZERO: Self = Self {
+        symmetric: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        skew: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// Sum.
+    #[must_use]
+    pub fn add(&self, o: &Self) -> Self {
+        Self {
+            symmetric: self.symmetric + o.symmetric,
+            skew: self.skew + o.skew,
+        }
+    }
+
+    /// S·x as a force: (A x_ω + s × x_v; x_ω × s).
+    #[must_use]
+    pub fn apply(&self, x: &Motion) -> Force {
+        Force {
+            moment: self.symmetric * x.angular + self.skew.cross(&x.linear),
+            force: x.angular.cross(&self.skew),
+        }
+    }
+
+    /// The 6×6 matrix S.
+    #[must_use]
+    pub fn to_matrix(&self) -> Matrix6<f64> {
+        let s = skew(&self.skew);
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.symmetric);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&s);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-s));
         out
     }
 }
@@ -281,5 +342,18 @@ mod tests {
         assert!((i.to_matrix() - i.to_matrix().transpose()).norm() < 1e-18);
         let tc = i.times_cross(&v);
         assert!((tc - i.to_matrix() * v.cross_matrix()).norm() < 1e-15);
+        // the compressed symmetric part
+        let vp = i.velocity_product(&v);
+        assert!((vp.to_matrix() - (tc + tc.transpose())).norm() < 1e-15);
+        let x = m([0.7, 0.2, -0.4, 0.1, -1.5, 0.8]);
+        let a = vp.apply(&x);
+        let e = vp.to_matrix() * x.to_vector();
+        assert!(
+            (Vector6::new(
+                a.moment.x, a.moment.y, a.moment.z, a.force.x, a.force.y, a.force.z
+            ) - e)
+                .norm()
+                < 1e-15
+        );
     }
 }

@@ -45,12 +45,12 @@
 //!
 //! Cost: O(n) for the ZMP, O(n) 6×6 operations for all derivatives; no allocation.
 
-use super::spatial::{Force, Inertia, Motion};
+use super::spatial::{Force, Inertia, Motion, VelocityProduct};
 use crate::Foot;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use crate::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use crate::robot::model::{AxisKind, Joint, RobotModel};
-use nalgebra::{Matrix6, Point3, Vector2, Vector3};
+use nalgebra::{Point3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity, m/s² (the value of the paper's sources and of Kajita et al. 2003).
@@ -324,7 +324,7 @@ pub struct ZmpWorkspace {
     inertia: [Inertia; LINK_COUNT],
     momentum: [Force; LINK_COUNT],
     wrench: [Force; LINK_COUNT],
-    cross: [Matrix6<f64>; LINK_COUNT],
+    cross: [VelocityProduct; LINK_COUNT],
     local: LocalFrames,
 }
 
@@ -440,7 +440,7 @@ impl ZmpWorkspace {
             inertia: [Inertia::ZERO; LINK_COUNT],
             momentum: [Force::ZERO; LINK_COUNT],
             wrench: [Force::ZERO; LINK_COUNT],
-            cross: [Matrix6::zeros(); LINK_COUNT],
+            cross: [VelocityProduct::ZERO; LINK_COUNT],
             local: LocalFrames::new(),
         }
     }
@@ -714,21 +714,18 @@ pub fn zmp_with_derivatives_of(
         ws.inertia[i] = inertia;
         ws.momentum[i] = h;
         ws.wrench[i] = inertia.apply(&ws.acceleration[i]).add(&v.cross_force(&h));
-        let tc = inertia.times_cross(&v);
-        ws.cross[i] = tc + tc.transpose();
+        ws.cross[i] = inertia.velocity_product(&v);
     }
     for &k in tree.order[1..].iter().rev() {
         let p = tree.parent[k];
         ws.inertia[p] = ws.inertia[p].add(&ws.inertia[k]);
         ws.momentum[p] = ws.momentum[p].add(&ws.momentum[k]);
         ws.wrench[p] = ws.wrench[p].add(&ws.wrench[k]);
-        let child = ws.cross[k];
-        ws.cross[p] += child;
+        ws.cross[p] = ws.cross[p].add(&ws.cross[k]);
     }
     let result = ws.result(model, &ws.wrench[tree.order[0]]);
 
     *out = ZmpDerivatives::default();
-    let as_force = |v: nalgebra::Vector6<f64>| Force::from_vector(&v);
     for &k in &tree.order[1..] {
         let joint = tree.joint[k];
         let d = dof_index(joint);
@@ -739,16 +736,15 @@ pub fn zmp_with_derivatives_of(
         let (s, vp, ap) = (ws.axis[k], ws.velocity[p], ws.acceleration[p]);
         let (ic, h, f, b) = (&ws.inertia[k], &ws.momentum[k], &ws.wrench[k], &ws.cross[k]);
         let psi = vp.cross(&s);
-        let (sv, psiv) = (s.to_vector(), psi.to_vector());
         let d_qdd = ic.apply(&s);
         let d_qd = ic
             .apply(&psi.scale(2.0))
-            .sub(&as_force(b * sv))
+            .sub(&b.apply(&s))
             .add(&s.cross_force(h));
         let d_q = s
             .cross_force(f)
             .add(&ic.apply(&ap.cross(&s)))
-            .sub(&as_force(b * psiv))
+            .sub(&b.apply(&psi))
             .sub(&ic.apply(&psi.cross(&vp)))
             .add(&psi.cross_force(h));
         out.wrench_d_q[d] = out.wrench_d_q[d].add(&ws.to_support(&d_q));
