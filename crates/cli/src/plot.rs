@@ -146,6 +146,13 @@ fn panel_svg(out: &mut String, p: &Panel, sim: &Simulation, title: &str, cart_ta
             "",
         ),
     ];
+    // The curves are clipped to the plot area (the estimate spikes at the first cycles).
+    let clip = format!("plot-area-{:.0}", p.x0);
+    let _ = writeln!(
+        out,
+        r#"<clipPath id="{clip}"><rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}"/></clipPath><g clip-path="url(#{clip})">"#,
+        p.x0, p.y0, p.w, p.h
+    );
     for (d, colour, width, dash) in &series {
         let _ = writeln!(
             out,
@@ -159,6 +166,7 @@ fn panel_svg(out: &mut String, p: &Panel, sim: &Simulation, title: &str, cart_ta
             r##"<path d="{d}" fill="none" stroke="#d03030" stroke-width="1.2" stroke-dasharray="5,3"/>"##
         );
     }
+    let _ = writeln!(out, "</g>");
     let _ = writeln!(
         out,
         r#"<text x="{:.1}" y="{:.1}" font-size="14" text-anchor="middle" font-weight="bold">{title}</text>"#,
