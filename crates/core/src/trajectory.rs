@@ -975,46 +975,69 @@ pub fn max_reach_distance(spline: &KickSpline, centre: &Vector3<f64>) -> (f64, f
 }
 
 /// The largest squared distance of one segment from `centre` (see [`max_reach_distance`]).
+///
+/// With the segment in power form around its start, B(τ) − c = a₀ + a₁τ + a₂τ² + a₃τ³, the
+/// half-derivative of the squared distance is the quintic
+/// h(τ) = (B − c)·Ḃ = Σₖ (k/2) gₖ τ^{k−1}, gₖ = Σ_{i+j=k} aᵢ·aⱼ,
+/// so sampling and Newton's method work on scalar polynomials (coefficients from ten dot
+/// products) instead of vector ones; the distance at a maximum found is evaluated directly.
+/// (g₀ = ‖a₀‖² does not enter h.)
 fn segment_max_distance(seg: &PolySegment, centre: &Vector3<f64>) -> (f64, f64) {
     const N: u32 = 8;
+    let c = &seg.coefficients;
+    let a0 = c[0] - centre;
+    let (d01, d02, d03) = (a0.dot(&c[1]), a0.dot(&c[2]), a0.dot(&c[3]));
+    let (d11, d12, d13) = (c[1].dot(&c[1]), c[1].dot(&c[2]), c[1].dot(&c[3]));
+    let (d22, d23, d33) = (c[2].dot(&c[2]), c[2].dot(&c[3]), c[3].dot(&c[3]));
+    // h(τ) = Σ hₖ τᵏ, h′(τ) = Σ (k + 1) hₖ₊₁ τᵏ.
+    let h = [
+        d01,
+        2.0 * d02 + d11,
+        3.0 * (d03 + d12),
+        2.0 * (2.0 * d13 + d22),
+        5.0 * d23,
+        3.0 * d33,
+    ];
+    let dh = [h[1], 2.0 * h[2], 3.0 * h[3], 4.0 * h[4], 5.0 * h[5]];
+    let horner = |p: &[f64], x: f64| p.iter().rev().fold(0.0, |acc, k| acc * x + k);
     let g = |t: f64| (seg.position(t) - centre).norm_squared();
-    let dg = |t: f64| (seg.position(t) - centre).dot(&seg.velocity(t));
-    let h = seg.duration() / f64::from(N);
+    let duration = seg.duration();
+    let step = duration / f64::from(N);
     let mut best = (g(seg.start), seg.start);
     let end = (g(seg.end), seg.end);
     if end.0 > best.0 {
         best = end;
     }
-    let mut prev_t = seg.start;
-    let mut prev_dg = dg(prev_t);
+    let mut prev_tau = 0.0;
+    let mut prev_h = horner(&h, 0.0);
     for k in 1..=N {
-        let t = if k == N {
-            seg.end
+        let tau = if k == N {
+            duration
         } else {
-            seg.start + h * f64::from(k)
+            step * f64::from(k)
         };
-        let cur = dg(t);
-        if prev_dg > 0.0 && cur <= 0.0 {
-            let tm = refine_max(seg, centre, prev_t, t);
+        let cur = horner(&h, tau);
+        if prev_h > 0.0 && cur <= 0.0 {
+            let tm = seg.start + refine_max(&h, &dh, prev_tau, tau);
             let val = g(tm);
             if val > best.0 {
                 best = (val, tm);
             }
         }
-        prev_t = t;
-        prev_dg = cur;
+        prev_tau = tau;
+        prev_h = cur;
     }
     best
 }
 
-/// Safeguarded Newton iteration for the root of (B − c)·Ḃ on [a, b] where it falls from + to −.
-fn refine_max(seg: &PolySegment, centre: &Vector3<f64>, mut a: f64, mut b: f64) -> f64 {
+/// Safeguarded Newton iteration for the root of the polynomial h (coefficients from τ⁰ up,
+/// derivative `dh`) on [a, b] where it falls from + to −, to 1e-13 s.
+fn refine_max(h: &[f64; 6], dh: &[f64; 5], mut a: f64, mut b: f64) -> f64 {
+    let horner = |p: &[f64], x: f64| p.iter().rev().fold(0.0, |acc, k| acc * x + k);
     let mut t = 0.5 * (a + b);
     for _ in 0..50 {
-        let p = seg.position(t) - centre;
-        let v = seg.velocity(t);
-        let f = p.dot(&v);
-        let df = v.norm_squared() + p.dot(&seg.acceleration(t));
+        let f = horner(h, t);
+        let df = horner(dh, t);
         if f > 0.0 {
             a = t;
         } else {
