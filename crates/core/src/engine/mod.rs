@@ -38,8 +38,8 @@ use crate::estimation::{JointEstimator, SensorReading};
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{
-    KinematicsData, Pose, forward_kinematics, leg_forward_kinematics, legs_mass_moment,
-    upper_body_mass_moment,
+    KinematicsData, Pose, UPPER_CHAINS, forward_kinematics, leg_forward_kinematics,
+    legs_mass_moment, upper_body_mass_moment,
 };
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{PostureError, Stance, lean_posture, stand_posture};
@@ -999,7 +999,15 @@ fn com_with_torso(
 struct TorsoTrack {
     recent: [Vector3<f64>; 3],
     len: usize,
+    /// The head and arm angles of the last call and their Σ m c (torso frame), reused while
+    /// they do not change (the arms hold still unless they counter-rotate).
+    upper: Option<([f64; UPPER_JOINTS], Vector3<f64>)>,
 }
+
+/// Number of head and arm joints ([`UPPER_CHAINS`]).
+const UPPER_JOINTS: usize = 12;
+const _: () =
+    assert!(UPPER_CHAINS[0].len() + UPPER_CHAINS[1].len() + UPPER_CHAINS[2].len() == UPPER_JOINTS);
 
 impl TorsoTrack {
     /// A track that starts at `torso`.
@@ -1007,7 +1015,31 @@ impl TorsoTrack {
         Self {
             recent: [torso; 3],
             len: 1,
+            upper: None,
         }
+    }
+
+    /// Σ m c of the torso, head and arms at `q` (torso frame), from the cache when the head and
+    /// arm angles are bit-for-bit those of the last call.
+    fn upper_moment(&mut self, model: &RobotModel, q: &Joints) -> Vector3<f64> {
+        let mut angles = [0.0; UPPER_JOINTS];
+        for (a, id) in angles
+            .iter_mut()
+            .zip(UPPER_CHAINS.iter().copied().flatten())
+        {
+            *a = q[*id];
+        }
+        if let Some((cached, moment)) = &self.upper
+            && cached
+                .iter()
+                .zip(&angles)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        {
+            return *moment;
+        }
+        let moment = upper_body_mass_moment(model, q);
+        self.upper = Some((angles, moment));
+        moment
     }
 
     /// The starting guess: the quadratic through the last three solutions extrapolated one cycle,
@@ -1044,7 +1076,7 @@ fn place_torso(
     jacobian_inv: &Matrix3<f64>,
     q: &mut Joints,
 ) -> bool {
-    let upper = upper_body_mass_moment(model, q);
+    let upper = track.upper_moment(model, q);
     let mut clamped = false;
     let mut torso = track.guess();
     for _ in 0..10 {
