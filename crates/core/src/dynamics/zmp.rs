@@ -367,27 +367,42 @@ impl LocalFrames {
     }
 }
 
-/// R(a, θ)·v for the joint's axis a, given (sin θ, cos θ): two components turn for a coordinate
-/// axis (the sign of ±e flips θ), Rodrigues' v cos θ + (a × v) sin θ + a (a·v)(1 − cos θ)
-/// otherwise.
-#[inline]
-fn rotate_vector(joint: &Joint, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3<f64> {
-    match joint.axis_kind {
-        AxisKind::X(sign) => {
-            let s = f64::from(sign) * s;
-            Vector3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z)
+/// The rotation E = R(a, τθ) of a rooted-tree edge (x_P = d + E x_C), with the axis kind
+/// dispatched once per edge: a coordinate axis ±eᵢ turns two components, any other axis uses
+/// Rodrigues' v cos φ + (a × v) sin φ + a (a·v)(1 − cos φ).
+#[derive(Clone, Copy)]
+enum EdgeRotation {
+    /// R(eᵢ, φ) with (sin φ, cos φ).
+    Axis(usize, f64, f64),
+    /// R(a, φ) with (sin φ, cos φ).
+    General(Vector3<f64>, f64, f64),
+}
+
+impl EdgeRotation {
+    /// E = R(a, τθ) for `joint` traversed with sign τ, from (sin θ, cos θ).
+    #[inline]
+    fn new(joint: &Joint, tau: f64, (s, c): (f64, f64)) -> Self {
+        match coordinate_axis(joint, tau) {
+            Some((i, kappa)) => Self::Axis(i, kappa * s, c),
+            None => Self::General(joint.axis.into_inner(), tau * s, c),
         }
-        AxisKind::Y(sign) => {
-            let s = f64::from(sign) * s;
-            Vector3::new(c * v.x + s * v.z, v.y, c * v.z - s * v.x)
+    }
+
+    /// E v.
+    #[inline]
+    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        match *self {
+            Self::Axis(i, s, c) => rotate_axis(i, (s, c), v),
+            Self::General(a, s, c) => v * c + a.cross(v) * s + a * (a.dot(v) * (1.0 - c)),
         }
-        AxisKind::Z(sign) => {
-            let s = f64::from(sign) * s;
-            Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
-        }
-        AxisKind::General => {
-            let a = joint.axis.into_inner();
-            v * c + a.cross(v) * s + a * (a.dot(v) * (1.0 - c))
+    }
+
+    /// Eᵀ v.
+    #[inline]
+    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        match *self {
+            Self::Axis(i, s, c) => rotate_axis(i, (-s, c), v),
+            Self::General(a, s, c) => v * c - a.cross(v) * s + a * (a.dot(v) * (1.0 - c)),
         }
     }
 }
@@ -547,44 +562,31 @@ pub fn zmp(
         let p = tree.parent[k];
         let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
         let (qd, qdd) = (state.qd[id], state.qdd[id]);
-        if let Some((i, kappa)) = coordinate_axis(j, tau) {
-            // a = ±eᵢ: E = R(eᵢ, κθ) with κ = ±τ, and only component i of τ a θ̇ is non-zero.
-            let sk = kappa * s;
+        let (w, wd) = if let Some((i, kappa)) = coordinate_axis(j, tau) {
+            // a = ±eᵢ: only component i of τ a θ̇ (= κ θ̇ eᵢ, κ = ±τ) is non-zero.
             let r = kappa * qd;
             let mut w = wp;
             w[i] += r;
             let mut wd = wdp + cross_axis(&wp, i) * r;
             wd[i] += kappa * qdd;
-            let (d, a) = if tau > 0.0 {
-                let d = j.origin;
-                (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
-            } else {
-                let d = -rotate_axis(i, (sk, c), &j.origin);
-                (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
-            };
-            let to_child = (-sk, c);
-            l.omega[k] = rotate_axis(i, to_child, &w);
-            l.omega_dot[k] = rotate_axis(i, to_child, &wd);
-            l.accel[k] = rotate_axis(i, to_child, &a);
-            l.offset[k] = d;
+            (w, wd)
         } else {
             let axis = j.axis.into_inner();
             let rel = axis * (tau * qd);
-            let w = wp + rel;
-            let wd = wdp + axis * (tau * qdd) + wp.cross(&rel);
-            let (d, a) = if tau > 0.0 {
-                let d = j.origin;
-                (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
-            } else {
-                let d = -rotate_vector(j, (-s, c), &j.origin);
-                (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
-            };
-            let to_child = (-tau * s, c);
-            l.omega[k] = rotate_vector(j, to_child, &w);
-            l.omega_dot[k] = rotate_vector(j, to_child, &wd);
-            l.accel[k] = rotate_vector(j, to_child, &a);
-            l.offset[k] = d;
-        }
+            (wp + rel, wdp + axis * (tau * qdd) + wp.cross(&rel))
+        };
+        let e = EdgeRotation::new(j, tau, (s, c));
+        let (d, a) = if tau > 0.0 {
+            let d = j.origin;
+            (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+        } else {
+            let d = -e.apply(&j.origin);
+            (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
+        };
+        l.omega[k] = e.apply_transpose(&w);
+        l.omega_dot[k] = e.apply_transpose(&wd);
+        l.accel[k] = e.apply_transpose(&a);
+        l.offset[k] = d;
     }
     // Body terms in each link's axes, about its origin: a_c = a + ω̇ × c + ω × (ω × c),
     // f = m a_c, n = Ī ω̇ + ω × Ī ω + c × f.
@@ -600,26 +602,13 @@ pub fn zmp(
     // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C.
     for &k in tree.order[1..].iter().rev() {
         let id = tree.joint[k];
-        let j = model.joint(id);
-        let tau = tree.sign[k];
-        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
+        let sin_cos = (l.sin[id.index()], l.cos[id.index()]);
         let p = tree.parent[k];
         let d = l.offset[k];
-        let (f, n, mc) = if let Some((i, kappa)) = coordinate_axis(j, tau) {
-            let to_parent = (kappa * s, c);
-            (
-                rotate_axis(i, to_parent, &l.force[k]),
-                rotate_axis(i, to_parent, &l.moment[k]),
-                rotate_axis(i, to_parent, &l.mass_moment[k]),
-            )
-        } else {
-            let to_parent = (tau * s, c);
-            (
-                rotate_vector(j, to_parent, &l.force[k]),
-                rotate_vector(j, to_parent, &l.moment[k]),
-                rotate_vector(j, to_parent, &l.mass_moment[k]),
-            )
-        };
+        let e = EdgeRotation::new(model.joint(id), tree.sign[k], sin_cos);
+        let f = e.apply(&l.force[k]);
+        let n = e.apply(&l.moment[k]);
+        let mc = e.apply(&l.mass_moment[k]);
         l.force[p] += f;
         l.moment[p] += n + d.cross(&f);
         l.mass_moment[p] += mc + d * tree.subtree_mass[k];

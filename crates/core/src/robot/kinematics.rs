@@ -19,10 +19,14 @@ pub type Pose = IsometryMatrix3<f64>;
 /// Rotation by `angle` about the unit axis `a` (Rodrigues' formula).
 #[must_use]
 pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
-    let (s, c) = crate::math::sin_cos(angle);
+    Rotation3::from_matrix_unchecked(rodrigues(a, crate::math::sin_cos(angle)))
+}
+
+/// The matrix of R(a, θ) = I + sin θ [a]ₓ + (1 − cos θ) [a]ₓ² for (sin θ, cos θ).
+fn rodrigues(a: &Vector3<f64>, (s, c): (f64, f64)) -> Matrix3<f64> {
     let k = 1.0 - c;
     let (x, y, z) = (a.x, a.y, a.z);
-    Rotation3::from_matrix_unchecked(Matrix3::new(
+    Matrix3::new(
         c + k * x * x,
         k * x * y - s * z,
         k * x * z + s * y,
@@ -32,7 +36,7 @@ pub fn axis_rotation(a: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
         k * x * z - s * y,
         k * y * z + s * x,
         c + k * z * z,
-    ))
+    )
 }
 
 /// R·R(a, θ) for the joint's axis a, given (sin θ, cos θ), exploiting coordinate axes: for a = x
@@ -58,23 +62,18 @@ fn rotate_about(
         AxisKind::X(sign) => turn(1, 2, sign),
         AxisKind::Y(sign) => turn(2, 0, sign),
         AxisKind::Z(sign) => turn(0, 1, sign),
-        AxisKind::General => {
-            let (x, y, z) = (joint.axis.x, joint.axis.y, joint.axis.z);
-            let k = 1.0 - cos;
-            r * Matrix3::new(
-                cos + k * x * x,
-                k * x * y - sin * z,
-                k * x * z + sin * y,
-                k * x * y + sin * z,
-                cos + k * y * y,
-                k * y * z - sin * x,
-                k * x * z - sin * y,
-                k * y * z + sin * x,
-                cos + k * z * z,
-            )
-        }
+        AxisKind::General => r * rodrigues(&joint.axis, (sin, cos)),
     };
     Rotation3::from_matrix_unchecked(m)
+}
+
+/// The pose of `joint`'s child link from its parent's pose and (sin θ, cos θ) of the joint:
+/// ᵗR_child = ᵗR_parent · R(a, θ), ᵗp_child = ᵗp_parent + ᵗR_parent · o.
+#[inline]
+fn child_pose(parent: &Pose, joint: &super::model::Joint, sin_cos: (f64, f64)) -> Pose {
+    let rotation = rotate_about(parent.rotation.matrix(), joint, sin_cos);
+    let translation = parent.translation.vector + parent.rotation * joint.origin;
+    Pose::from_parts(Translation3::from(translation), rotation)
 }
 
 /// Preallocated results of forward kinematics (the "data" of the model/data split).
@@ -142,13 +141,11 @@ pub fn forward_kinematics(model: &RobotModel, q: &Joints, data: &mut KinematicsD
     let mut weighted = torso.com * torso.mass;
     data.link_com[0] = torso.com;
     for (k, joint) in model.joints.iter().enumerate() {
-        let parent = data.torso_from_link[joint.parent];
-        let rotation = rotate_about(parent.rotation.matrix(), joint, (sin[k], cos[k]));
-        let translation = parent.translation.vector + parent.rotation * joint.origin;
+        let pose = child_pose(&data.torso_from_link[joint.parent], joint, (sin[k], cos[k]));
         let child = joint.id.child_link();
-        data.torso_from_link[child] = Pose::from_parts(Translation3::from(translation), rotation);
+        data.torso_from_link[child] = pose;
         let link = &model.links[child];
-        let c = translation + rotation * link.com;
+        let c = pose.translation.vector + pose.rotation * link.com;
         data.link_com[child] = c;
         weighted += c * link.mass;
     }
@@ -167,11 +164,11 @@ pub fn leg_forward_kinematics(
 ) {
     for id in JointId::leg(foot) {
         let joint = model.joint(id);
-        let parent = data.torso_from_link[joint.parent];
-        let rotation = rotate_about(parent.rotation.matrix(), joint, crate::math::sin_cos(q[id]));
-        let translation = parent.translation.vector + parent.rotation * joint.origin;
-        data.torso_from_link[id.child_link()] =
-            Pose::from_parts(Translation3::from(translation), rotation);
+        data.torso_from_link[id.child_link()] = child_pose(
+            &data.torso_from_link[joint.parent],
+            joint,
+            crate::math::sin_cos(q[id]),
+        );
     }
 }
 
@@ -181,13 +178,23 @@ pub fn leg_forward_kinematics(
 /// a full forward-kinematics pass.
 #[must_use]
 pub fn chain_mass_moment(model: &RobotModel, q: &Joints, chain: &[JointId]) -> Vector3<f64> {
+    chain_moment(model, chain, |k| crate::math::sin_cos(q[chain[k]]))
+}
+
+/// Σ mᵢ ᵗcᵢ of `chain` with (sin θ, cos θ) of its k-th joint from `sin_cos(k)`.
+#[inline]
+fn chain_moment(
+    model: &RobotModel,
+    chain: &[JointId],
+    sin_cos: impl Fn(usize) -> (f64, f64),
+) -> Vector3<f64> {
     let mut rotation = Matrix3::identity();
     let mut position = Vector3::zeros();
     let mut moment = Vector3::zeros();
-    for id in chain {
+    for (k, id) in chain.iter().enumerate() {
         let joint = model.joint(*id);
         position += rotation * joint.origin;
-        rotation = *rotate_about(&rotation, joint, crate::math::sin_cos(q[*id])).matrix();
+        rotation = *rotate_about(&rotation, joint, sin_cos(k)).matrix();
         let link = &model.links[id.child_link()];
         moment += (position + rotation * link.com) * link.mass;
     }
@@ -205,19 +212,8 @@ pub fn legs_mass_moment(model: &RobotModel, q: &Joints) -> Vector3<f64> {
     }
     let (mut sin, mut cos) = ([0.0; 12], [0.0; 12]);
     crate::math::sin_cos_array(&angles, &mut sin, &mut cos);
-    let mut moment = Vector3::zeros();
-    for (l, chain) in legs.iter().enumerate() {
-        let mut rotation = Matrix3::identity();
-        let mut position = Vector3::zeros();
-        for (k, id) in chain.iter().enumerate() {
-            let joint = model.joint(*id);
-            position += rotation * joint.origin;
-            rotation = *rotate_about(&rotation, joint, (sin[6 * l + k], cos[6 * l + k])).matrix();
-            let link = &model.links[id.child_link()];
-            moment += (position + rotation * link.com) * link.mass;
-        }
-    }
-    moment
+    chain_moment(model, &JointId::LEFT_LEG, |k| (sin[k], cos[k]))
+        + chain_moment(model, &JointId::RIGHT_LEG, |k| (sin[6 + k], cos[6 + k]))
 }
 
 /// The head and arm chains (everything but the legs), in tree order.
