@@ -76,6 +76,15 @@ impl Motion {
         }
     }
 
+    /// Difference.
+    #[must_use]
+    pub fn sub(&self, m: &Self) -> Self {
+        Self {
+            angular: self.angular - m.angular,
+            linear: self.linear - m.linear,
+        }
+    }
+
     /// As a 6-vector (angular first).
     #[must_use]
     pub fn to_vector(&self) -> Vector6<f64> {
@@ -158,13 +167,28 @@ impl Inertia {
 
     /// A body of mass `m` with COM `c` and rotational inertia `i_c` about the COM (all in the
     /// common frame).
+    ///
+    /// Ī_O = I_c − m[c]ₓ² = I_c + m(|c|² 1 − c cᵀ), by [c]ₓ² = c cᵀ − |c|² 1.
     #[must_use]
     pub fn from_com(m: f64, c: &Vector3<f64>, i_c: &Matrix3<f64>) -> Self {
-        let cx = skew(c);
+        let h = c * m;
+        let d = h.dot(c);
+        let (xy, xz, yz) = (h.x * c.y, h.x * c.z, h.y * c.z);
+        let shift = Matrix3::new(
+            d - h.x * c.x,
+            -xy,
+            -xz,
+            -xy,
+            d - h.y * c.y,
+            -yz,
+            -xz,
+            -yz,
+            d - h.z * c.z,
+        );
         Self {
             mass: m,
-            first_moment: c * m,
-            rotational: i_c - cx * cx * m,
+            first_moment: h,
+            rotational: i_c + shift,
         }
     }
 
@@ -211,12 +235,41 @@ impl Inertia {
     /// S = [[M + Mᵀ, [s]ₓ], [−[s]ₓ, 0]], s = h × ω − m v_O
     /// (the off-diagonal blocks are HW − WH − mV = [h × ω]ₓ − m[v_O]ₓ and its transpose, and the
     /// lower-right blocks mW + (mW)ᵀ cancel).
+    ///
+    /// In closed form, with Ī_O symmetric and W skew: Ī_O W + (Ī_O W)ᵀ = Ī_O W − W Ī_O, and by
+    /// [a]ₓ[b]ₓ = b aᵀ − (a·b) 1, H V + (H V)ᵀ = v_O hᵀ + h v_Oᵀ − 2 (h·v_O) 1.
     #[must_use]
     pub fn velocity_product(&self, v: &Motion) -> VelocityProduct {
-        let m = self.rotational * skew(&v.angular) + skew(&self.first_moment) * skew(&v.linear);
+        let (i, w, h, u) = (&self.rotational, &v.angular, &self.first_moment, &v.linear);
+        // Column k of Ī_O W is Ī_O (ω × e_k): (Ī_O W)_{i·} = (Ī_{i1} ω_z − Ī_{i2} ω_y,
+        // Ī_{i2} ω_x − Ī_{i0} ω_z, Ī_{i0} ω_y − Ī_{i1} ω_x).
+        let iw = |r: usize| {
+            (
+                i[(r, 1)] * w.z - i[(r, 2)] * w.y,
+                i[(r, 2)] * w.x - i[(r, 0)] * w.z,
+                i[(r, 0)] * w.y - i[(r, 1)] * w.x,
+            )
+        };
+        let (m00, m01, m02) = iw(0);
+        let (m10, m11, m12) = iw(1);
+        let (m20, m21, m22) = iw(2);
+        let hv2 = 2.0 * h.dot(u);
+        let a01 = m01 + m10 + u.x * h.y + h.x * u.y;
+        let a02 = m02 + m20 + u.x * h.z + h.x * u.z;
+        let a12 = m12 + m21 + u.y * h.z + h.y * u.z;
         VelocityProduct {
-            symmetric: m + m.transpose(),
-            skew: self.first_moment.cross(&v.angular) - v.linear * self.mass,
+            symmetric: Matrix3::new(
+                2.0 * (m00 + u.x * h.x) - hv2,
+                a01,
+                a02,
+                a01,
+                2.0 * (m11 + u.y * h.y) - hv2,
+                a12,
+                a02,
+                a12,
+                2.0 * (m22 + u.z * h.z) - hv2,
+            ),
+            skew: h.cross(w) - u * self.mass,
         }
     }
 
@@ -329,6 +382,12 @@ mod tests {
             &Vector3::new(0.01, -0.02, -0.05),
             &Matrix3::new(5e-4, 2e-6, 5e-5, 2e-6, 4.6e-4, -8e-6, 5e-5, -8e-6, 3e-4),
         );
+        // the closed form of the parallel-axis shift
+        let (c, i_c) = (
+            Vector3::new(0.01, -0.02, -0.05),
+            Matrix3::new(5e-4, 2e-6, 5e-5, 2e-6, 4.6e-4, -8e-6, 5e-5, -8e-6, 3e-4),
+        );
+        assert!((i.rotational - (i_c - skew(&c) * skew(&c) * 0.4)).norm() < 1e-18);
         let v = m([0.3, -1.2, 0.5, 2.0, 0.1, -0.7]);
         let f = i.apply(&v);
         let mv = i.to_matrix() * v.to_vector();

@@ -10,9 +10,10 @@
 //! (the paper writes it with the robot's torque τ = −n).
 //!
 //! **Method** (aggregated Newton–Euler, Fang & Pollard 2003). All spatial quantities are in one
-//! inertial frame and about its origin (see [`super::spatial`]); the code uses the frame that
-//! coincides with the torso at this instant and moves the results to the support frame. With the tree rooted at the support
-//! foot, link k reached through joint j with signed motion axis Sⱼ (the axis reverses on the
+//! inertial frame and about its origin (see [`super::spatial`]): the support frame itself, whose
+//! link poses the forward pass builds edge by edge from the support ankle outwards, so no
+//! whole-body forward kinematics and no change of frame of the results is needed. With the tree
+//! rooted at the support foot, link k reached through joint j with signed motion axis Sⱼ (the axis reverses on the
 //! support leg, whose joints are traversed from child to parent), velocities and accelerations run
 //! from the root outwards,
 //!
@@ -48,9 +49,8 @@
 use super::spatial::{Force, Inertia, Motion, VelocityProduct};
 use crate::Foot;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
-use crate::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use crate::robot::model::{AxisKind, Joint, RobotModel};
-use nalgebra::{Point3, Vector2, Vector3};
+use nalgebra::{Matrix3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity, m/s² (the value of the paper's sources and of Kajita et al. 2003).
@@ -262,8 +262,18 @@ struct RootedTree {
     joint: [JointId; LINK_COUNT],
     /// +1 where the joint is traversed parent → child as in the model, −1 where reversed.
     sign: [f64; LINK_COUNT],
-    /// Mass of each link's rooted subtree (the link and everything beyond it), kg.
-    subtree_mass: [f64; LINK_COUNT],
+    /// The joint's axis kind with that sign applied (cached: every NAO version has the same
+    /// axes).
+    axis: [EdgeAxis; LINK_COUNT],
+}
+
+/// The signed axis τ a of a rooted-tree edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum EdgeAxis {
+    /// τ a = κ eᵢ: (i, κ).
+    Coordinate(usize, f64),
+    /// Any other direction: τ.
+    General(f64),
 }
 
 impl RootedTree {
@@ -274,7 +284,7 @@ impl RootedTree {
             parent: [root; LINK_COUNT],
             joint: [JointId::HeadYaw; LINK_COUNT],
             sign: [1.0; LINK_COUNT],
-            subtree_mass: [0.0; LINK_COUNT],
+            axis: [EdgeAxis::General(1.0); LINK_COUNT],
         };
         let mut visited = [false; LINK_COUNT];
         visited[root] = true;
@@ -297,16 +307,15 @@ impl RootedTree {
                     tree.parent[next] = link;
                     tree.joint[next] = j.id;
                     tree.sign[next] = sign;
+                    tree.axis[next] = match j.axis_kind {
+                        AxisKind::X(a) => EdgeAxis::Coordinate(0, f64::from(a) * sign),
+                        AxisKind::Y(a) => EdgeAxis::Coordinate(1, f64::from(a) * sign),
+                        AxisKind::Z(a) => EdgeAxis::Coordinate(2, f64::from(a) * sign),
+                        AxisKind::General => EdgeAxis::General(sign),
+                    };
                     tail += 1;
                 }
             }
-        }
-        for (k, link) in model.links.iter().enumerate() {
-            tree.subtree_mass[k] = link.mass;
-        }
-        for &k in tree.order[1..].iter().rev() {
-            let p = tree.parent[k];
-            tree.subtree_mass[p] += tree.subtree_mass[k];
         }
         tree
     }
@@ -316,8 +325,10 @@ impl RootedTree {
 #[derive(Clone, Debug)]
 pub struct ZmpWorkspace {
     trees: [RootedTree; 2],
-    kinematics: KinematicsData,
-    support_from_torso: Pose,
+    /// Rotation support_from_link of each link.
+    rotation: [Matrix3<f64>; LINK_COUNT],
+    /// Origin of each link in the support frame, m.
+    origin: [Vector3<f64>; LINK_COUNT],
     axis: [Motion; LINK_COUNT],
     velocity: [Motion; LINK_COUNT],
     acceleration: [Motion; LINK_COUNT],
@@ -348,6 +359,8 @@ struct LocalFrames {
     moment: [Vector3<f64>; LINK_COUNT],
     /// Σ m c of the subtree about the link origin, kg·m.
     mass_moment: [Vector3<f64>; LINK_COUNT],
+    /// Mass of the subtree, kg.
+    mass: [f64; LINK_COUNT],
 }
 
 impl LocalFrames {
@@ -363,6 +376,7 @@ impl LocalFrames {
             force: [z; LINK_COUNT],
             moment: [z; LINK_COUNT],
             mass_moment: [z; LINK_COUNT],
+            mass: [0.0; LINK_COUNT],
         }
     }
 }
@@ -379,12 +393,12 @@ enum EdgeRotation {
 }
 
 impl EdgeRotation {
-    /// E = R(a, τθ) for `joint` traversed with sign τ, from (sin θ, cos θ).
+    /// E = R(a, τθ) for `joint` on an edge with signed axis `axis`, from (sin θ, cos θ).
     #[inline]
-    fn new(joint: &Joint, tau: f64, (s, c): (f64, f64)) -> Self {
-        match coordinate_axis(joint, tau) {
-            Some((i, kappa)) => Self::Axis(i, kappa * s, c),
-            None => Self::General(joint.axis.into_inner(), tau * s, c),
+    fn new(joint: &Joint, axis: EdgeAxis, (s, c): (f64, f64)) -> Self {
+        match axis {
+            EdgeAxis::Coordinate(i, kappa) => Self::Axis(i, kappa * s, c),
+            EdgeAxis::General(tau) => Self::General(joint.axis.into_inner(), tau * s, c),
         }
     }
 
@@ -397,6 +411,43 @@ impl EdgeRotation {
         }
     }
 
+    /// R E, column by column: (R E) e_k = R (E e_k).
+    #[expect(
+        clippy::inline_always,
+        reason = "not inlined otherwise; measured 2 % of zmp_with_derivatives"
+    )]
+    #[inline(always)]
+    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
+        // E turns the plane of the two other axes (n, m) = (i + 1, i + 2) mod 3:
+        // E e_n = c e_n + s e_m, E e_m = −s e_n + c e_m.
+        let turn = |n: usize, m: usize, s: f64, c: f64| {
+            let (rn, rm) = (r.column(n), r.column(m));
+            (rn * c + rm * s, rm * c - rn * s)
+        };
+        match *self {
+            Self::Axis(0, s, c) => {
+                let (y, z) = turn(1, 2, s, c);
+                Matrix3::from_columns(&[r.column(0).into_owned(), y, z])
+            }
+            Self::Axis(1, s, c) => {
+                let (z, x) = turn(2, 0, s, c);
+                Matrix3::from_columns(&[x, r.column(1).into_owned(), z])
+            }
+            Self::Axis(_, s, c) => {
+                let (x, y) = turn(0, 1, s, c);
+                Matrix3::from_columns(&[x, y, r.column(2).into_owned()])
+            }
+            Self::General(..) => {
+                let e = Matrix3::from_columns(&[
+                    self.apply(&Vector3::x()),
+                    self.apply(&Vector3::y()),
+                    self.apply(&Vector3::z()),
+                ]);
+                r * e
+            }
+        }
+    }
+
     /// Eᵀ v.
     #[inline]
     fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
@@ -404,17 +455,6 @@ impl EdgeRotation {
             Self::Axis(i, s, c) => rotate_axis(i, (-s, c), v),
             Self::General(a, s, c) => v * c - a.cross(v) * s + a * (a.dot(v) * (1.0 - c)),
         }
-    }
-}
-
-/// For a joint about ±eᵢ traversed with sign τ: (i, ±τ); `None` for other axes.
-#[inline]
-fn coordinate_axis(joint: &Joint, tau: f64) -> Option<(usize, f64)> {
-    match joint.axis_kind {
-        AxisKind::X(sign) => Some((0, f64::from(sign) * tau)),
-        AxisKind::Y(sign) => Some((1, f64::from(sign) * tau)),
-        AxisKind::Z(sign) => Some((2, f64::from(sign) * tau)),
-        AxisKind::General => None,
     }
 }
 
@@ -447,8 +487,8 @@ impl ZmpWorkspace {
                 RootedTree::new(model, Foot::Left),
                 RootedTree::new(model, Foot::Right),
             ],
-            kinematics: KinematicsData::new(),
-            support_from_torso: Pose::identity(),
+            rotation: [Matrix3::identity(); LINK_COUNT],
+            origin: [Vector3::new(0.0, 0.0, 0.0); LINK_COUNT],
             axis: [Motion::ZERO; LINK_COUNT],
             velocity: [Motion::ZERO; LINK_COUNT],
             acceleration: [Motion::ZERO; LINK_COUNT],
@@ -467,61 +507,59 @@ impl ZmpWorkspace {
         }
     }
 
-    /// Forward pass. All spatial quantities are expressed in the inertial frame that coincides
-    /// with the torso at this instant (so the forward kinematics is used as it is); only the
-    /// results are moved to the support frame. Gravity enters as the root acceleration
-    /// (0; ᵀR_S·(0, 0, g)).
+    /// Forward pass in the support frame, outwards along the rooted tree: each link's pose
+    /// (R_C = R_P E, and o_C = o_P + R_P d with E = R(a, τθ) and d the edge offset of
+    /// [`zmp`]'s pass), its COM o + R c, its joint's spatial axis S = (u; o_axis × u) with
+    /// u = R_P τ a through the joint's point o_axis (o_C when τ = +1, o_P when τ = −1), and the
+    /// spatial velocity and acceleration (module docs) with gravity as the root acceleration
+    /// (0; 0, 0, g). The root is the support ankle, `foot_height` above the sole origin with the
+    /// sole's axes.
     fn forward(&mut self, model: &RobotModel, support: Foot, state: &JointState) {
-        forward_kinematics(model, &state.q, &mut self.kinematics);
-        self.support_from_torso = self.kinematics.support_from_torso(model, support);
-        let tree = *self.tree(support);
+        let tree = match support {
+            Foot::Left => &self.trees[0],
+            Foot::Right => &self.trees[1],
+        };
+        let l = &mut self.local;
+        crate::math::sin_cos_array(&state.q.0, &mut l.sin, &mut l.cos);
         let root = tree.order[0];
-        let g_torso = self.support_from_torso.rotation.inverse() * Vector3::new(0.0, 0.0, GRAVITY);
+        self.rotation[root] = Matrix3::identity();
+        self.origin[root] = Vector3::new(0.0, 0.0, model.foot_height);
         self.velocity[root] = Motion::ZERO;
         self.acceleration[root] = Motion {
             angular: Vector3::zeros(),
-            linear: g_torso,
+            linear: Vector3::new(0.0, 0.0, GRAVITY),
         };
-        let kin = &self.kinematics;
         for &k in &tree.order[1..] {
-            let joint = tree.joint[k];
-            let j = model.joint(joint);
-            let frame = &kin.torso_from_link[joint.child_link()];
-            // The joint axis passes through the origin of the model's child frame.
-            let r = frame.rotation.matrix();
-            let u = match j.axis_kind {
-                AxisKind::X(sign) => r.column(0) * (tree.sign[k] * f64::from(sign)),
-                AxisKind::Y(sign) => r.column(1) * (tree.sign[k] * f64::from(sign)),
-                AxisKind::Z(sign) => r.column(2) * (tree.sign[k] * f64::from(sign)),
-                AxisKind::General => r * j.axis.into_inner() * tree.sign[k],
+            let id = tree.joint[k];
+            let j = model.joint(id);
+            let tau = tree.sign[k];
+            let p = tree.parent[k];
+            let axis = tree.axis[k];
+            let e = EdgeRotation::new(j, axis, (l.sin[id.index()], l.cos[id.index()]));
+            let (r_p, o_p) = (&self.rotation[p], self.origin[p]);
+            let r_c = e.right_multiply(r_p);
+            let u = match axis {
+                EdgeAxis::Coordinate(i, kappa) => r_p.column(i) * kappa,
+                EdgeAxis::General(tau) => r_p * (j.axis.into_inner() * tau),
             };
+            let (o_c, through) = if tau > 0.0 {
+                let o_c = o_p + r_p * j.origin;
+                (o_c, o_c)
+            } else {
+                (o_p - r_c * j.origin, o_p)
+            };
+            self.rotation[k] = r_c;
+            self.origin[k] = o_c;
             let s = Motion {
                 angular: u,
-                linear: frame.translation.vector.cross(&u),
+                linear: through.cross(&u),
             };
-            let p = tree.parent[k];
             let (vp, ap) = (self.velocity[p], self.acceleration[p]);
-            let (qd, qdd) = (state.qd[joint], state.qdd[joint]);
+            let (qd, qdd) = (state.qd[id], state.qdd[id]);
             self.axis[k] = s;
             self.velocity[k] = vp.add(&s.scale(qd));
             self.acceleration[k] = ap.add(&s.scale(qdd)).add(&vp.cross(&s).scale(qd));
         }
-    }
-
-    /// A wrench about the torso origin in torso axes, moved to the support frame.
-    fn to_support(&self, w: &Force) -> Force {
-        let x = &self.support_from_torso;
-        let f = x.rotation * w.force;
-        Force {
-            force: f,
-            moment: x.rotation * w.moment + x.translation.vector.cross(&f),
-        }
-    }
-
-    fn result(&self, model: &RobotModel, total_torso: &Force) -> ZmpResult {
-        let total = self.to_support(total_torso);
-        let com = (self.support_from_torso * Point3::from(self.kinematics.com)).coords;
-        zmp_result(model, total.force, total.moment, com)
     }
 }
 
@@ -562,7 +600,8 @@ pub fn zmp(
         let p = tree.parent[k];
         let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
         let (qd, qdd) = (state.qd[id], state.qdd[id]);
-        let (w, wd) = if let Some((i, kappa)) = coordinate_axis(j, tau) {
+        let axis = tree.axis[k];
+        let (w, wd) = if let EdgeAxis::Coordinate(i, kappa) = axis {
             // a = ±eᵢ: only component i of τ a θ̇ (= κ θ̇ eᵢ, κ = ±τ) is non-zero.
             let r = kappa * qd;
             let mut w = wp;
@@ -575,7 +614,7 @@ pub fn zmp(
             let rel = axis * (tau * qd);
             (wp + rel, wdp + axis * (tau * qdd) + wp.cross(&rel))
         };
-        let e = EdgeRotation::new(j, tau, (s, c));
+        let e = EdgeRotation::new(j, axis, (s, c));
         let (d, a) = if tau > 0.0 {
             let d = j.origin;
             (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
@@ -598,27 +637,40 @@ pub fn zmp(
         l.force[i] = f;
         l.moment[i] = link.inertia * wd + w.cross(&(link.inertia * w)) + c.cross(&f);
         l.mass_moment[i] = c * link.mass;
+        l.mass[i] = link.mass;
     }
-    // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C.
+    // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C,
+    // m_P += m_C.
     for &k in tree.order[1..].iter().rev() {
         let id = tree.joint[k];
         let sin_cos = (l.sin[id.index()], l.cos[id.index()]);
         let p = tree.parent[k];
         let d = l.offset[k];
-        let e = EdgeRotation::new(model.joint(id), tree.sign[k], sin_cos);
+        let e = EdgeRotation::new(model.joint(id), tree.axis[k], sin_cos);
         let f = e.apply(&l.force[k]);
         let n = e.apply(&l.moment[k]);
         let mc = e.apply(&l.mass_moment[k]);
         l.force[p] += f;
         l.moment[p] += n + d.cross(&f);
-        l.mass_moment[p] += mc + d * tree.subtree_mass[k];
+        l.mass_moment[p] += mc + d * l.mass[k];
+        l.mass[p] += l.mass[k];
     }
     // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
     let up = Vector3::new(0.0, 0.0, model.foot_height);
     let f = l.force[root];
     let n = l.moment[root] + up.cross(&f);
-    let com = l.mass_moment[root] / model.total_mass() + up;
+    let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
     Ok(zmp_result(model, f, n, com))
+}
+
+/// R A Rᵀ for a symmetric A, computing the six distinct entries only.
+#[inline]
+fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
+    let t = r * a;
+    let e =
+        |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
+    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+    Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
 }
 
 /// The result for the ground wrench (f, n) about the sole origin and the COM `com`, all in the
@@ -629,8 +681,11 @@ fn zmp_result(
     n: Vector3<f64>,
     com: Vector3<f64>,
 ) -> ZmpResult {
-    let com_acceleration = f / model.total_mass() + Vector3::new(0.0, 0.0, -GRAVITY);
-    let zmp = (f.z > 0.0).then(|| Vector2::new(-n.y / f.z, n.x / f.z));
+    let com_acceleration = f * (1.0 / model.total_mass()) + Vector3::new(0.0, 0.0, -GRAVITY);
+    let zmp = (f.z > 0.0).then(|| {
+        let inv_fz = 1.0 / f.z;
+        Vector2::new(-n.y * inv_fz, n.x * inv_fz)
+    });
     ZmpResult {
         force: f,
         moment: n,
@@ -695,9 +750,9 @@ pub fn zmp_with_derivatives_of(
     let tree = *ws.tree(support);
     // Per-link spatial inertia, momentum, wrench and I·crm(v), then aggregate leaves → root.
     for (i, link) in model.links.iter().enumerate() {
-        let r = ws.kinematics.torso_from_link[i].rotation.matrix();
-        let i_c = r * link.inertia * r.transpose();
-        let inertia = Inertia::from_com(link.mass, &ws.kinematics.link_com[i], &i_c);
+        let r = &ws.rotation[i];
+        let i_c = rotate_symmetric(r, &link.inertia);
+        let inertia = Inertia::from_com(link.mass, &(ws.origin[i] + r * link.com), &i_c);
         let v = ws.velocity[i];
         let h = inertia.apply(&v);
         ws.inertia[i] = inertia;
@@ -712,9 +767,28 @@ pub fn zmp_with_derivatives_of(
         ws.wrench[p] = ws.wrench[p].add(&ws.wrench[k]);
         ws.cross[p] = ws.cross[p].add(&ws.cross[k]);
     }
-    let result = ws.result(model, &ws.wrench[tree.order[0]]);
+    let root = tree.order[0];
+    let (total, composite) = (ws.wrench[root], ws.inertia[root]);
+    let result = zmp_result(
+        model,
+        total.force,
+        total.moment,
+        composite.first_moment / composite.mass,
+    );
 
-    *out = ZmpDerivatives::default();
+    // Every column is written below except those outside `dofs`, which are zeroed here, and
+    // the shared HipYawPitch column, which its two joints add to.
+    let hip = dof_index(JointId::LHipYawPitch);
+    for d in 0..DOF_COUNT {
+        if d == hip || !dofs.contains(d) {
+            out.wrench_d_q[d] = Force::ZERO;
+            out.wrench_d_qd[d] = Force::ZERO;
+            out.wrench_d_qdd[d] = Force::ZERO;
+            out.d_q[d] = Vector2::zeros();
+            out.d_qd[d] = Vector2::zeros();
+            out.d_qdd[d] = Vector2::zeros();
+        }
+    }
     for &k in &tree.order[1..] {
         let joint = tree.joint[k];
         let d = dof_index(joint);
@@ -726,34 +800,47 @@ pub fn zmp_with_derivatives_of(
         let (ic, h, f, b) = (&ws.inertia[k], &ws.momentum[k], &ws.wrench[k], &ws.cross[k]);
         let psi = vp.cross(&s);
         let d_qdd = ic.apply(&s);
-        let d_qd = ic
-            .apply(&psi.scale(2.0))
-            .sub(&b.apply(&s))
-            .add(&s.cross_force(h));
+        let ic_psi = ic.apply(&psi);
+        let d_qd = Force {
+            moment: ic_psi.moment * 2.0,
+            force: ic_psi.force * 2.0,
+        }
+        .sub(&b.apply(&s))
+        .add(&s.cross_force(h));
+        // I^C (a_λ × S) − I^C (ψ × v_λ) as one product.
         let d_q = s
             .cross_force(f)
-            .add(&ic.apply(&ap.cross(&s)))
+            .add(&ic.apply(&ap.cross(&s).sub(&psi.cross(&vp))))
             .sub(&b.apply(&psi))
-            .sub(&ic.apply(&psi.cross(&vp)))
             .add(&psi.cross_force(h));
-        out.wrench_d_q[d] = out.wrench_d_q[d].add(&ws.to_support(&d_q));
-        out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&ws.to_support(&d_qd));
-        out.wrench_d_qdd[d] = out.wrench_d_qdd[d].add(&ws.to_support(&d_qdd));
+        if d == hip {
+            out.wrench_d_q[d] = out.wrench_d_q[d].add(&d_q);
+            out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&d_qd);
+            out.wrench_d_qdd[d] = out.wrench_d_qdd[d].add(&d_qdd);
+        } else {
+            out.wrench_d_q[d] = d_q;
+            out.wrench_d_qd[d] = d_qd;
+            out.wrench_d_qdd[d] = d_qdd;
+        }
     }
-    // Quotient rule (eq. 10): p = (−n_y, n_x)/f_z.
-    let (n, fz) = (result.moment, result.force.z);
-    if fz > 0.0 {
+    // Quotient rule (eq. 10): p = (−n_y, n_x)/f_z, so ∂p = (−∂n_y − p_x ∂f_z, ∂n_x − p_y ∂f_z)/f_z.
+    let fz = result.force.z;
+    if let Some(p) = result.zmp {
+        let inv_fz = 1.0 / fz;
         let zmp_d = |dw: &Force| {
             let (dn, dfz) = (dw.moment, dw.force.z);
-            Vector2::new(
-                (-dn.y * fz + n.y * dfz) / (fz * fz),
-                (dn.x * fz - n.x * dfz) / (fz * fz),
-            )
+            Vector2::new((-dn.y - p.x * dfz) * inv_fz, (dn.x - p.y * dfz) * inv_fz)
         };
         for d in (0..DOF_COUNT).filter(|d| dofs.contains(*d)) {
             out.d_q[d] = zmp_d(&out.wrench_d_q[d]);
             out.d_qd[d] = zmp_d(&out.wrench_d_qd[d]);
             out.d_qdd[d] = zmp_d(&out.wrench_d_qdd[d]);
+        }
+    } else {
+        for d in 0..DOF_COUNT {
+            out.d_q[d] = Vector2::zeros();
+            out.d_qd[d] = Vector2::zeros();
+            out.d_qdd[d] = Vector2::zeros();
         }
     }
     Ok(result)

@@ -1,7 +1,8 @@
 use super::*;
+use crate::robot::kinematics::{KinematicsData, forward_kinematics};
 use crate::robot::posture::{StandParams, stand_posture};
 use crate::test_util::Rng;
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Point3};
 
 fn random_state(rng: &mut Rng, model: &RobotModel, speed: f64) -> JointState {
     let mut s = JointState::default();
