@@ -112,17 +112,29 @@ impl OffsetFilter {
     /// Prediction x ← F x, P ← F P Fᵀ + Q.
     pub fn predict(&mut self, f: &Matrix3<f64>, q: &Matrix3<f64>) {
         self.x = f * self.x;
-        self.p = f * self.p * f.transpose() + q;
+        self.p = predicted_covariance(f, &self.p, q);
     }
 
     /// Update with a measurement z of δ with variance r.
     pub fn update(&mut self, z: f64, r: f64) {
-        let s = self.p[(0, 0)] + r;
-        let k = self.p.column(0) / s;
+        let (k, p) = updated_covariance(&self.p, r);
         self.x += k * (z - self.x[0]);
-        self.p -= k * self.p.row(0);
-        self.p = (self.p + self.p.transpose()) * 0.5;
+        self.p = p;
     }
+}
+
+/// P ← F P Fᵀ + Q.
+fn predicted_covariance(f: &Matrix3<f64>, p: &Matrix3<f64>, q: &Matrix3<f64>) -> Matrix3<f64> {
+    f * p * f.transpose() + q
+}
+
+/// The gain K = P hᵀ / (h P hᵀ + r) for h = (1, 0, 0) and the updated covariance
+/// (P − K h P, symmetrised).
+fn updated_covariance(p: &Matrix3<f64>, r: f64) -> (Vector3<f64>, Matrix3<f64>) {
+    let s = p[(0, 0)] + r;
+    let k = p.column(0) / s;
+    let p = p - k * p.row(0);
+    (k, (p + p.transpose()) * 0.5)
 }
 
 /// (δ, δ̇, δ̈) for each of the six leg joints.
@@ -237,7 +249,8 @@ impl LegFilter {
             if !(s > 0.0 && s.is_finite()) {
                 return false;
             }
-            let gain = ph.map(|v| v / s);
+            let inv_s = 1.0 / s;
+            let gain = ph.map(|v| v * inv_s);
             let innovation = z - hx;
             for (x, g) in self.x.iter_mut().zip(&gain) {
                 *x += innovation * g;
@@ -291,7 +304,12 @@ pub struct JointEstimator {
     r_enc: f64,
     /// Commands of the last `delay + 3` cycles, newest last.
     history: Vec<Joints>,
-    joints: [OffsetFilter; JOINT_COUNT],
+    /// The per-joint filters' states (δ, δ̇, δ̈), indexed by joint (support-leg entries unused).
+    offsets: [Vector3<f64>; JOINT_COUNT],
+    /// Their common covariance: the per-joint filters share F, Q, r and their prior, and a Kalman
+    /// filter's covariance and gain do not depend on the measurements, so one P and one K serve
+    /// them all (exactly what each [`OffsetFilter`] would compute).
+    offset_covariance: Matrix3<f64>,
     leg: LegFilter,
     estimate: JointState,
 }
@@ -311,7 +329,8 @@ impl JointEstimator {
             q_noise,
             r_enc,
             history: vec![*q0; params.delay_cycles + 3],
-            joints: [OffsetFilter::new(prior); JOINT_COUNT],
+            offsets: [Vector3::zeros(); JOINT_COUNT],
+            offset_covariance: Matrix3::from_diagonal(&prior),
             leg: LegFilter::new(prior),
             estimate: JointState::at_rest(*q0),
         }
@@ -354,14 +373,20 @@ impl JointEstimator {
     ) -> &JointState {
         let c = self.commanded();
         let leg = JointId::leg(self.support);
-        // Per-joint filters for every joint outside the support leg.
+        // Per-joint filters for every joint outside the support leg: one covariance step, the
+        // same gain for every state.
+        let (gain, p) = updated_covariance(
+            &predicted_covariance(&self.f, &self.offset_covariance, &self.q_noise),
+            self.r_enc,
+        );
+        self.offset_covariance = p;
         for j in JointId::ALL {
             if leg.contains(&j) || j == JointId::RHipYawPitch || j == JointId::LHipYawPitch {
                 continue;
             }
-            let filter = &mut self.joints[j.index()];
-            filter.predict(&self.f, &self.q_noise);
-            filter.update(reading.q[j] - c.q[j], self.r_enc);
+            let x = &mut self.offsets[j.index()];
+            *x = self.f * *x;
+            *x += gain * (reading.q[j] - c.q[j] - x[0]);
         }
         // The support-leg filter with the gyro.
         self.leg.predict(&self.f, &self.q_noise);
@@ -398,7 +423,7 @@ impl JointEstimator {
                 // The other leg's HipYawPitch is the support leg's (one motor).
                 self.leg.x.fixed_rows::<3>(0).into_owned()
             } else {
-                self.joints[j.index()].x
+                self.offsets[j.index()]
             };
             e.q[j] += x[0];
             e.qd[j] += x[1];
@@ -585,5 +610,43 @@ mod tests {
             }
         }
         assert!(e_with < 0.8 * e_without, "{e_with} vs {e_without}");
+    }
+
+    #[test]
+    fn shared_covariance_equals_one_filter_per_joint() {
+        // Constant command, so the commanded motion is (q0, 0, 0) and the estimate of a joint
+        // outside the support leg is q0 + δ̂ of its own filter.
+        let params = EstimatorParams::default();
+        let dt = 0.012;
+        let q0 = Joints::ZERO;
+        let mut estimator = JointEstimator::new(&params, Foot::Left, dt, &q0);
+        let (f, q) = constant_acceleration(dt, params.process_jerk);
+        let r_enc = params.encoder_variance + params.encoder_resolution.powi(2) / 12.0;
+        let mut filters = [OffsetFilter::new(Vector3::new(r_enc, 1e-4, 1e-2)); JOINT_COUNT];
+        let model = RobotModel::nao_v6();
+        let mut rng = Rng::new(11);
+        let others = [
+            JointId::HeadYaw,
+            JointId::LShoulderRoll,
+            JointId::RKneePitch,
+        ];
+        for k in 0..300 {
+            let t = f64::from(k) * dt;
+            let mut reading = SensorReading::default();
+            for (i, j) in others.iter().enumerate() {
+                reading.q[*j] = 0.02 * (t * (1.0 + f64::from(u8::try_from(i).unwrap_or(0)))).sin()
+                    + 5e-4 * normal(&mut rng);
+            }
+            estimator.push_command(&q0);
+            let e = *estimator.update(&reading, None, &model);
+            for j in others {
+                let filter = &mut filters[j.index()];
+                filter.predict(&f, &q);
+                filter.update(reading.q[j], r_enc);
+                assert_eq!(e.q[j], filter.x[0], "{j:?} at cycle {k}");
+                assert_eq!(e.qd[j], filter.x[1], "{j:?} at cycle {k}");
+                assert_eq!(e.qdd[j], filter.x[2], "{j:?} at cycle {k}");
+            }
+        }
     }
 }
