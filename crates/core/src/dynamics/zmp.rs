@@ -265,6 +265,9 @@ struct RootedTree {
     /// The joint's axis kind with that sign applied (cached: every NAO version has the same
     /// axes).
     axis: [EdgeAxis; LINK_COUNT],
+    /// Whether the joint sits at its parent's origin (offset o = 0, as for HipRoll after
+    /// HipYawPitch): the edge then moves no origin and its translation terms vanish.
+    at_origin: [bool; LINK_COUNT],
 }
 
 /// The signed axis τ a of a rooted-tree edge.
@@ -285,6 +288,7 @@ impl RootedTree {
             joint: [JointId::HeadYaw; LINK_COUNT],
             sign: [1.0; LINK_COUNT],
             axis: [EdgeAxis::General(1.0); LINK_COUNT],
+            at_origin: [false; LINK_COUNT],
         };
         let mut visited = [false; LINK_COUNT];
         visited[root] = true;
@@ -313,6 +317,7 @@ impl RootedTree {
                         AxisKind::Z(a) => EdgeAxis::Coordinate(2, f64::from(a) * sign),
                         AxisKind::General => EdgeAxis::General(sign),
                     };
+                    tree.at_origin[next] = j.origin == Vector3::zeros();
                     tail += 1;
                 }
             }
@@ -321,7 +326,9 @@ impl RootedTree {
     }
 }
 
-/// Preallocated workspace of the ZMP computation for one model.
+/// Preallocated workspace of the ZMP computation for one model (it caches that model's tree
+/// structure: which joints connect which links, their axis directions and which sit at their
+/// parent's origin; use it with the model it was built from).
 #[derive(Clone, Debug)]
 pub struct ZmpWorkspace {
     trees: [RootedTree; 2],
@@ -542,7 +549,9 @@ impl ZmpWorkspace {
                 EdgeAxis::Coordinate(i, kappa) => r_p.column(i) * kappa,
                 EdgeAxis::General(tau) => r_p * (j.axis.into_inner() * tau),
             };
-            let (o_c, through) = if tau > 0.0 {
+            let (o_c, through) = if tree.at_origin[k] {
+                (o_p, o_p)
+            } else if tau > 0.0 {
                 let o_c = o_p + r_p * j.origin;
                 (o_c, o_c)
             } else {
@@ -559,6 +568,89 @@ impl ZmpWorkspace {
             self.axis[k] = s;
             self.velocity[k] = vp.add(&s.scale(qd));
             self.acceleration[k] = ap.add(&s.scale(qdd)).add(&vp.cross(&s).scale(qd));
+        }
+    }
+    /// Each link's spatial inertia I_k (about the support origin), momentum I_k v_k, wrench
+    /// I_k a_k + v_k ×* I_k v_k and velocity product I_k crm(v_k) + (I_k crm(v_k))ᵀ.
+    fn link_terms(&mut self, model: &RobotModel) {
+        for (i, link) in model.links.iter().enumerate() {
+            let r = &self.rotation[i];
+            let i_c = rotate_symmetric(r, &link.inertia);
+            let inertia = Inertia::from_com(link.mass, &(self.origin[i] + r * link.com), &i_c);
+            let v = self.velocity[i];
+            let h = inertia.apply(&v);
+            self.inertia[i] = inertia;
+            self.momentum[i] = h;
+            self.wrench[i] = inertia.apply(&self.acceleration[i]).add(&v.cross_force(&h));
+            self.cross[i] = inertia.velocity_product(&v);
+        }
+    }
+
+    /// The subtree sums of [`ZmpWorkspace::link_terms`], leaves → root.
+    fn aggregate(&mut self, tree: &RootedTree) {
+        for &k in tree.order[1..].iter().rev() {
+            let p = tree.parent[k];
+            self.inertia[p] = self.inertia[p].add(&self.inertia[k]);
+            self.momentum[p] = self.momentum[p].add(&self.momentum[k]);
+            self.wrench[p] = self.wrench[p].add(&self.wrench[k]);
+            self.cross[p] = self.cross[p].add(&self.cross[k]);
+        }
+    }
+
+    /// The wrench columns ∂W/∂qⱼ, ∂W/∂q̇ⱼ, ∂W/∂q̈ⱼ of the degrees of freedom in `dofs` (module
+    /// docs), HipYawPitch summed; the ZMP columns outside `dofs` and of HipYawPitch zeroed.
+    fn derivative_columns(&self, tree: &RootedTree, dofs: DofMask, out: &mut ZmpDerivatives) {
+        // Every column is written below except those outside `dofs`, which are zeroed here, and
+        // the shared HipYawPitch column, which its two joints add to.
+        let hip = dof_index(JointId::LHipYawPitch);
+        for d in 0..DOF_COUNT {
+            if d == hip || !dofs.contains(d) {
+                out.wrench_d_q[d] = Force::ZERO;
+                out.wrench_d_qd[d] = Force::ZERO;
+                out.wrench_d_qdd[d] = Force::ZERO;
+                out.d_q[d] = Vector2::zeros();
+                out.d_qd[d] = Vector2::zeros();
+                out.d_qdd[d] = Vector2::zeros();
+            }
+        }
+        for &k in &tree.order[1..] {
+            let joint = tree.joint[k];
+            let d = dof_index(joint);
+            if !dofs.contains(d) {
+                continue;
+            }
+            let p = tree.parent[k];
+            let (s, vp, ap) = (self.axis[k], self.velocity[p], self.acceleration[p]);
+            let (ic, h, f, b) = (
+                &self.inertia[k],
+                &self.momentum[k],
+                &self.wrench[k],
+                &self.cross[k],
+            );
+            let psi = vp.cross(&s);
+            let d_qdd = ic.apply(&s);
+            let ic_psi = ic.apply(&psi);
+            let d_qd = Force {
+                moment: ic_psi.moment * 2.0,
+                force: ic_psi.force * 2.0,
+            }
+            .sub(&b.apply(&s))
+            .add(&s.cross_force(h));
+            // I^C (a_λ × S) − I^C (ψ × v_λ) as one product.
+            let d_q = s
+                .cross_force(f)
+                .add(&ic.apply(&ap.cross(&s).sub(&psi.cross(&vp))))
+                .sub(&b.apply(&psi))
+                .add(&psi.cross_force(h));
+            if d == hip {
+                out.wrench_d_q[d] = out.wrench_d_q[d].add(&d_q);
+                out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&d_qd);
+                out.wrench_d_qdd[d] = out.wrench_d_qdd[d].add(&d_qdd);
+            } else {
+                out.wrench_d_q[d] = d_q;
+                out.wrench_d_qd[d] = d_qd;
+                out.wrench_d_qdd[d] = d_qdd;
+            }
         }
     }
 }
@@ -586,6 +678,33 @@ pub fn zmp(
     l.omega[root] = Vector3::zeros();
     l.omega_dot[root] = Vector3::zeros();
     l.accel[root] = Vector3::new(0.0, 0.0, GRAVITY);
+    outward_pass(model, tree, l, state);
+    body_terms(model, l);
+    inward_pass(model, tree, l);
+    // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
+    let up = Vector3::new(0.0, 0.0, model.foot_height);
+    let f = l.force[root];
+    let n = l.moment[root] + up.cross(&f);
+    let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
+    Ok(zmp_result(model, f, n, com))
+}
+
+/// R A Rᵀ for a symmetric A, computing the six distinct entries only.
+#[inline]
+fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
+    let t = r * a;
+    let e =
+        |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
+    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+    Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
+}
+
+// The three passes of [`zmp`] are separate functions: inlined into one body they compile to
+// about 3 % more instructions (register pressure), as measured with callgrind.
+
+/// [`zmp`]'s outward pass: ω, ω̇ and the origin acceleration of every link in its own axes.
+#[inline(never)]
+fn outward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames, state: &JointState) {
     // Outwards, for the edge P → C with x_P = d + E x_C, E = R(a, τθ) and τ = ±1 (reversed on
     // the support leg), in P's axes: ω_C = ω_P + τ a θ̇, ω̇_C = ω̇_P + τ a θ̈ + ω_P × τ a θ̇. The
     // joint axis passes through C's origin (d = o) when τ = +1, so that point moves with P:
@@ -615,7 +734,9 @@ pub fn zmp(
             (wp + rel, wdp + axis * (tau * qdd) + wp.cross(&rel))
         };
         let e = EdgeRotation::new(j, axis, (s, c));
-        let (d, a) = if tau > 0.0 {
+        let (d, a) = if tree.at_origin[k] {
+            (Vector3::zeros(), ap)
+        } else if tau > 0.0 {
             let d = j.origin;
             (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
         } else {
@@ -627,6 +748,11 @@ pub fn zmp(
         l.accel[k] = e.apply_transpose(&a);
         l.offset[k] = d;
     }
+}
+
+/// [`zmp`]'s body terms: each link's force and moment about its origin, in its own axes.
+#[inline(never)]
+fn body_terms(model: &RobotModel, l: &mut LocalFrames) {
     // Body terms in each link's axes, about its origin: a_c = a + ω̇ × c + ω × (ω × c),
     // f = m a_c, n = Ī ω̇ + ω × Ī ω + c × f.
     for (i, link) in model.links.iter().enumerate() {
@@ -639,6 +765,11 @@ pub fn zmp(
         l.mass_moment[i] = c * link.mass;
         l.mass[i] = link.mass;
     }
+}
+
+/// [`zmp`]'s inward pass: the subtree forces, moments and mass moments summed into the root.
+#[inline(never)]
+fn inward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames) {
     // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C,
     // m_P += m_C.
     for &k in tree.order[1..].iter().rev() {
@@ -651,26 +782,15 @@ pub fn zmp(
         let n = e.apply(&l.moment[k]);
         let mc = e.apply(&l.mass_moment[k]);
         l.force[p] += f;
-        l.moment[p] += n + d.cross(&f);
-        l.mass_moment[p] += mc + d * l.mass[k];
         l.mass[p] += l.mass[k];
+        if tree.at_origin[k] {
+            l.moment[p] += n;
+            l.mass_moment[p] += mc;
+        } else {
+            l.moment[p] += n + d.cross(&f);
+            l.mass_moment[p] += mc + d * l.mass[k];
+        }
     }
-    // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
-    let up = Vector3::new(0.0, 0.0, model.foot_height);
-    let f = l.force[root];
-    let n = l.moment[root] + up.cross(&f);
-    let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
-    Ok(zmp_result(model, f, n, com))
-}
-
-/// R A Rᵀ for a symmetric A, computing the six distinct entries only.
-#[inline]
-fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
-    let t = r * a;
-    let e =
-        |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
-    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
-    Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
 }
 
 /// The result for the ground wrench (f, n) about the sole origin and the COM `com`, all in the
@@ -748,25 +868,8 @@ pub fn zmp_with_derivatives_of(
     state.validate()?;
     ws.forward(model, support, state);
     let tree = *ws.tree(support);
-    // Per-link spatial inertia, momentum, wrench and I·crm(v), then aggregate leaves → root.
-    for (i, link) in model.links.iter().enumerate() {
-        let r = &ws.rotation[i];
-        let i_c = rotate_symmetric(r, &link.inertia);
-        let inertia = Inertia::from_com(link.mass, &(ws.origin[i] + r * link.com), &i_c);
-        let v = ws.velocity[i];
-        let h = inertia.apply(&v);
-        ws.inertia[i] = inertia;
-        ws.momentum[i] = h;
-        ws.wrench[i] = inertia.apply(&ws.acceleration[i]).add(&v.cross_force(&h));
-        ws.cross[i] = inertia.velocity_product(&v);
-    }
-    for &k in tree.order[1..].iter().rev() {
-        let p = tree.parent[k];
-        ws.inertia[p] = ws.inertia[p].add(&ws.inertia[k]);
-        ws.momentum[p] = ws.momentum[p].add(&ws.momentum[k]);
-        ws.wrench[p] = ws.wrench[p].add(&ws.wrench[k]);
-        ws.cross[p] = ws.cross[p].add(&ws.cross[k]);
-    }
+    ws.link_terms(model);
+    ws.aggregate(&tree);
     let root = tree.order[0];
     let (total, composite) = (ws.wrench[root], ws.inertia[root]);
     let result = zmp_result(
@@ -776,53 +879,7 @@ pub fn zmp_with_derivatives_of(
         composite.first_moment / composite.mass,
     );
 
-    // Every column is written below except those outside `dofs`, which are zeroed here, and
-    // the shared HipYawPitch column, which its two joints add to.
-    let hip = dof_index(JointId::LHipYawPitch);
-    for d in 0..DOF_COUNT {
-        if d == hip || !dofs.contains(d) {
-            out.wrench_d_q[d] = Force::ZERO;
-            out.wrench_d_qd[d] = Force::ZERO;
-            out.wrench_d_qdd[d] = Force::ZERO;
-            out.d_q[d] = Vector2::zeros();
-            out.d_qd[d] = Vector2::zeros();
-            out.d_qdd[d] = Vector2::zeros();
-        }
-    }
-    for &k in &tree.order[1..] {
-        let joint = tree.joint[k];
-        let d = dof_index(joint);
-        if !dofs.contains(d) {
-            continue;
-        }
-        let p = tree.parent[k];
-        let (s, vp, ap) = (ws.axis[k], ws.velocity[p], ws.acceleration[p]);
-        let (ic, h, f, b) = (&ws.inertia[k], &ws.momentum[k], &ws.wrench[k], &ws.cross[k]);
-        let psi = vp.cross(&s);
-        let d_qdd = ic.apply(&s);
-        let ic_psi = ic.apply(&psi);
-        let d_qd = Force {
-            moment: ic_psi.moment * 2.0,
-            force: ic_psi.force * 2.0,
-        }
-        .sub(&b.apply(&s))
-        .add(&s.cross_force(h));
-        // I^C (a_λ × S) − I^C (ψ × v_λ) as one product.
-        let d_q = s
-            .cross_force(f)
-            .add(&ic.apply(&ap.cross(&s).sub(&psi.cross(&vp))))
-            .sub(&b.apply(&psi))
-            .add(&psi.cross_force(h));
-        if d == hip {
-            out.wrench_d_q[d] = out.wrench_d_q[d].add(&d_q);
-            out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&d_qd);
-            out.wrench_d_qdd[d] = out.wrench_d_qdd[d].add(&d_qdd);
-        } else {
-            out.wrench_d_q[d] = d_q;
-            out.wrench_d_qd[d] = d_qd;
-            out.wrench_d_qdd[d] = d_qdd;
-        }
-    }
+    ws.derivative_columns(&tree, dofs, out);
     // Quotient rule (eq. 10): p = (−n_y, n_x)/f_z, so ∂p = (−∂n_y − p_x ∂f_z, ∂n_x − p_y ∂f_z)/f_z.
     let fz = result.force.z;
     if let Some(p) = result.zmp {
