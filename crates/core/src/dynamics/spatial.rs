@@ -10,6 +10,7 @@
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// Skew-symmetric cross-product matrix [a]ₓ with [a]ₓ b = a × b.
+#[inline]
 #[must_use]
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
@@ -41,6 +42,7 @@ impl Motion {
     };
 
     /// Motion cross product self × m.
+    #[inline]
     #[must_use]
     pub fn cross(&self, m: &Self) -> Self {
         Self {
@@ -50,6 +52,7 @@ impl Motion {
     }
 
     /// Force cross product self ×* f.
+    #[inline]
     #[must_use]
     pub fn cross_force(&self, f: &Force) -> Force {
         Force {
@@ -59,6 +62,7 @@ impl Motion {
     }
 
     /// Scaled by `s`.
+    #[inline]
     #[must_use]
     pub fn scale(&self, s: f64) -> Self {
         Self {
@@ -68,6 +72,7 @@ impl Motion {
     }
 
     /// Sum.
+    #[inline]
     #[must_use]
     pub fn add(&self, m: &Self) -> Self {
         Self {
@@ -77,6 +82,7 @@ impl Motion {
     }
 
     /// Difference.
+    #[inline]
     #[must_use]
     pub fn sub(&self, m: &Self) -> Self {
         Self {
@@ -86,6 +92,7 @@ impl Motion {
     }
 
     /// As a 6-vector (angular first).
+    #[inline]
     #[must_use]
     pub fn to_vector(&self) -> Vector6<f64> {
         Vector6::new(
@@ -99,6 +106,7 @@ impl Motion {
     }
 
     /// The 6×6 matrix crm(v) with crm(v)·m = v × m.
+    #[inline]
     #[must_use]
     pub fn cross_matrix(&self) -> Matrix6<f64> {
         let w = skew(&self.angular);
@@ -119,6 +127,7 @@ impl Force {
     };
 
     /// Sum.
+    #[inline]
     #[must_use]
     pub fn add(&self, f: &Self) -> Self {
         Self {
@@ -128,6 +137,7 @@ impl Force {
     }
 
     /// Difference.
+    #[inline]
     #[must_use]
     pub fn sub(&self, f: &Self) -> Self {
         Self {
@@ -137,6 +147,7 @@ impl Force {
     }
 
     /// From a 6-vector (moment first).
+    #[inline]
     #[must_use]
     pub fn from_vector(v: &Vector6<f64>) -> Self {
         Self {
@@ -169,6 +180,7 @@ impl Inertia {
     /// common frame).
     ///
     /// Ī_O = I_c − m[c]ₓ² = I_c + m(|c|² 1 − c cᵀ), by [c]ₓ² = c cᵀ − |c|² 1.
+    #[inline]
     #[must_use]
     pub fn from_com(m: f64, c: &Vector3<f64>, i_c: &Matrix3<f64>) -> Self {
         let h = c * m;
@@ -193,6 +205,7 @@ impl Inertia {
     }
 
     /// I·v (momentum of the body moving with `v`).
+    #[inline]
     #[must_use]
     pub fn apply(&self, v: &Motion) -> Force {
         Force {
@@ -202,6 +215,7 @@ impl Inertia {
     }
 
     /// Sum of two inertias (composite body).
+    #[inline]
     #[must_use]
     pub fn add(&self, o: &Self) -> Self {
         Self {
@@ -214,6 +228,7 @@ impl Inertia {
     /// The 6×6 matrix I·crm(v), whose sums over a subtree give the velocity-product aggregates
     /// of the ZMP derivatives: with H = [h]ₓ, W = [ω]ₓ, V = [v_O]ₓ,
     /// I·crm(v) = [[Ī_O W + H V, H W], [−H W + m V, m W]].
+    #[inline]
     #[must_use]
     pub fn times_cross(&self, v: &Motion) -> Matrix6<f64> {
         let h = skew(&self.first_moment);
@@ -238,6 +253,7 @@ impl Inertia {
     ///
     /// In closed form, with Ī_O symmetric and W skew: Ī_O W + (Ī_O W)ᵀ = Ī_O W − W Ī_O, and by
     /// [a]ₓ[b]ₓ = b aᵀ − (a·b) 1, H V + (H V)ᵀ = v_O hᵀ + h v_Oᵀ − 2 (h·v_O) 1.
+    #[inline]
     #[must_use]
     pub fn velocity_product(&self, v: &Motion) -> VelocityProduct {
         let (i, w, h, u) = (&self.rotational, &v.angular, &self.first_moment, &v.linear);
@@ -274,6 +290,7 @@ impl Inertia {
     }
 
     /// The 6×6 matrix form [[Ī_O, H], [−H, m·1]].
+    #[inline]
     #[must_use]
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let h = skew(&self.first_moment);
@@ -305,6 +322,7 @@ impl VelocityProduct {
     };
 
     /// Sum.
+    #[inline]
     #[must_use]
     pub fn add(&self, o: &Self) -> Self {
         Self {
@@ -314,6 +332,7 @@ impl VelocityProduct {
     }
 
     /// S·x as a force: (A x_ω + s × x_v; x_ω × s).
+    #[inline]
     #[must_use]
     pub fn apply(&self, x: &Motion) -> Force {
         Force {
@@ -323,6 +342,7 @@ impl VelocityProduct {
     }
 
     /// The 6×6 matrix S.
+    #[inline]
     #[must_use]
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let s = skew(&self.skew);
