@@ -46,7 +46,7 @@
 //!
 //! Cost: O(n) for the ZMP, O(n) 6×6 operations for all derivatives; no allocation.
 
-use super::spatial::{Force, Inertia, Motion, VelocityProduct};
+use super::spatial::{Force, Inertia, Motion, VelocityProduct, skew};
 use crate::Foot;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use crate::robot::model::{AxisKind, Joint, RobotModel};
@@ -630,18 +630,24 @@ impl ZmpWorkspace {
             let psi = vp.cross(&s);
             let d_qdd = ic.apply(&s);
             let ic_psi = ic.apply(&psi);
+            // x ↦ x ×* h − (B + Bᵀ) x in closed form: with h = (h_n; h_f) and B + Bᵀ =
+            // [[A, [σ]ₓ], [−[σ]ₓ, 0]], it is (−(A + [h_n]ₓ) x_ω − (σ + h_f) × x_v; (σ − h_f) × x_ω).
+            let g = -(b.symmetric + skew(&h.moment));
+            let (plus, minus) = (b.skew + h.force, b.skew - h.force);
+            let momentum_terms = |x: &Motion| Force {
+                moment: g * x.angular - plus.cross(&x.linear),
+                force: minus.cross(&x.angular),
+            };
             let d_qd = Force {
                 moment: ic_psi.moment * 2.0,
                 force: ic_psi.force * 2.0,
             }
-            .sub(&b.apply(&s))
-            .add(&s.cross_force(h));
+            .add(&momentum_terms(&s));
             // I^C (a_λ × S) − I^C (ψ × v_λ) as one product.
             let d_q = s
                 .cross_force(f)
                 .add(&ic.apply(&ap.cross(&s).sub(&psi.cross(&vp))))
-                .sub(&b.apply(&psi))
-                .add(&psi.cross_force(h));
+                .add(&momentum_terms(&psi));
             if d == hip {
                 out.wrench_d_q[d] = out.wrench_d_q[d].add(&d_q);
                 out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&d_qd);
