@@ -38,8 +38,8 @@ use crate::estimation::{JointEstimator, SensorReading};
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{
-    KinematicsData, Pose, UPPER_CHAINS, forward_kinematics, leg_forward_kinematics,
-    legs_mass_moment, upper_body_mass_moment,
+    KinematicsData, Pose, UPPER_CHAINS, leg_forward_kinematics, legs_mass_moment,
+    upper_body_mass_moment,
 };
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{PostureError, Stance, lean_posture, stand_posture};
@@ -750,7 +750,8 @@ impl KickEngine {
                     }
                 }
                 q = lqr.apply(&base, self.support, &self.params.lqr);
-                forward_kinematics(&self.model, &q, &mut self.kin);
+                // Only the support leg's chain is needed for support_from_torso.
+                leg_forward_kinematics(&self.model, &q, self.support, &mut self.kin);
                 let support_from_torso = self.kin.support_from_torso(&self.model, self.support);
                 let kick = self.support.other();
                 let target = ankle_from_sole(
