@@ -388,83 +388,6 @@ impl LocalFrames {
     }
 }
 
-/// The rotation E = R(a, τθ) of a rooted-tree edge (x_P = d + E x_C), with the axis kind
-/// dispatched once per edge: a coordinate axis ±eᵢ turns two components, any other axis uses
-/// Rodrigues' v cos φ + (a × v) sin φ + a (a·v)(1 − cos φ).
-#[derive(Clone, Copy)]
-enum EdgeRotation {
-    /// R(eᵢ, φ) with (sin φ, cos φ).
-    Axis(usize, f64, f64),
-    /// R(a, φ) with (sin φ, cos φ).
-    General(Vector3<f64>, f64, f64),
-}
-
-impl EdgeRotation {
-    /// E = R(a, τθ) for `joint` on an edge with signed axis `axis`, from (sin θ, cos θ).
-    #[inline]
-    fn new(joint: &Joint, axis: EdgeAxis, (s, c): (f64, f64)) -> Self {
-        match axis {
-            EdgeAxis::Coordinate(i, kappa) => Self::Axis(i, kappa * s, c),
-            EdgeAxis::General(tau) => Self::General(joint.axis.into_inner(), tau * s, c),
-        }
-    }
-
-    /// E v.
-    #[inline]
-    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        match *self {
-            Self::Axis(i, s, c) => rotate_axis(i, (s, c), v),
-            Self::General(a, s, c) => v * c + a.cross(v) * s + a * (a.dot(v) * (1.0 - c)),
-        }
-    }
-
-    /// R E, column by column: (R E) e_k = R (E e_k).
-    #[expect(
-        clippy::inline_always,
-        reason = "not inlined otherwise; measured 2 % of zmp_with_derivatives"
-    )]
-    #[inline(always)]
-    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
-        // E turns the plane of the two other axes (n, m) = (i + 1, i + 2) mod 3:
-        // E e_n = c e_n + s e_m, E e_m = −s e_n + c e_m.
-        let turn = |n: usize, m: usize, s: f64, c: f64| {
-            let (rn, rm) = (r.column(n), r.column(m));
-            (rn * c + rm * s, rm * c - rn * s)
-        };
-        match *self {
-            Self::Axis(0, s, c) => {
-                let (y, z) = turn(1, 2, s, c);
-                Matrix3::from_columns(&[r.column(0).into_owned(), y, z])
-            }
-            Self::Axis(1, s, c) => {
-                let (z, x) = turn(2, 0, s, c);
-                Matrix3::from_columns(&[x, r.column(1).into_owned(), z])
-            }
-            Self::Axis(_, s, c) => {
-                let (x, y) = turn(0, 1, s, c);
-                Matrix3::from_columns(&[x, y, r.column(2).into_owned()])
-            }
-            Self::General(..) => {
-                let e = Matrix3::from_columns(&[
-                    self.apply(&Vector3::x()),
-                    self.apply(&Vector3::y()),
-                    self.apply(&Vector3::z()),
-                ]);
-                r * e
-            }
-        }
-    }
-
-    /// Eᵀ v.
-    #[inline]
-    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        match *self {
-            Self::Axis(i, s, c) => rotate_axis(i, (-s, c), v),
-            Self::General(a, s, c) => v * c - a.cross(v) * s + a * (a.dot(v) * (1.0 - c)),
-        }
-    }
-}
-
 /// R(eᵢ, φ)·v for (sin φ, cos φ).
 #[inline]
 fn rotate_axis(i: usize, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3<f64> {
@@ -539,23 +462,24 @@ impl ZmpWorkspace {
         for &k in &tree.order[1..] {
             let id = tree.joint[k];
             let j = model.joint(id);
-            let tau = tree.sign[k];
             let p = tree.parent[k];
-            let axis = tree.axis[k];
-            let e = EdgeRotation::new(j, axis, (l.sin[id.index()], l.cos[id.index()]));
+            let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
             let (r_p, o_p) = (&self.rotation[p], self.origin[p]);
-            let r_c = e.right_multiply(r_p);
-            let u = match axis {
-                EdgeAxis::Coordinate(i, kappa) => r_p.column(i) * kappa,
-                EdgeAxis::General(tau) => r_p * (j.axis.into_inner() * tau),
-            };
-            let (o_c, through) = if tree.at_origin[k] {
-                (o_p, o_p)
-            } else if tau > 0.0 {
-                let o_c = o_p + r_p * j.origin;
-                (o_c, o_c)
-            } else {
-                (o_p - r_c * j.origin, o_p)
+            let edge = (j, tree.at_origin[k], tree.sign[k]);
+            let (r_c, o_c, u, through) = match tree.axis[k] {
+                EdgeAxis::Coordinate(0, kappa) => {
+                    edge_pose(&CoordinateFrame::<0>::new(kappa, s, c), r_p, o_p, edge)
+                }
+                EdgeAxis::Coordinate(1, kappa) => {
+                    edge_pose(&CoordinateFrame::<1>::new(kappa, s, c), r_p, o_p, edge)
+                }
+                EdgeAxis::Coordinate(_, kappa) => {
+                    edge_pose(&CoordinateFrame::<2>::new(kappa, s, c), r_p, o_p, edge)
+                }
+                EdgeAxis::General(tau) => {
+                    let frame = GeneralFrame::new(j.axis.into_inner() * tau, s, c);
+                    edge_pose(&frame, r_p, o_p, edge)
+                }
             };
             self.rotation[k] = r_c;
             self.origin[k] = o_c;
@@ -716,44 +640,104 @@ fn outward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames, stat
     // joint axis passes through C's origin (d = o) when τ = +1, so that point moves with P:
     // a_C = a_P + ω̇_P × d + ω_P × (ω_P × d); when τ = −1 it passes through P's origin
     // (d = −E o), which then moves with C: a_C = a_P + ω̇_C × d + ω_C × (ω_C × d). Then into C's
-    // axes by Eᵀ.
+    // axes by Eᵀ. Each edge runs code specialised for its axis ([`EdgeFrame`]).
     for &k in &tree.order[1..] {
         let id = tree.joint[k];
         let j = model.joint(id);
-        let tau = tree.sign[k];
         let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
-        let p = tree.parent[k];
-        let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
         let (qd, qdd) = (state.qd[id], state.qdd[id]);
-        let axis = tree.axis[k];
-        let (w, wd) = if let EdgeAxis::Coordinate(i, kappa) = axis {
-            // a = ±eᵢ: only component i of τ a θ̇ (= κ θ̇ eᵢ, κ = ±τ) is non-zero.
-            let r = kappa * qd;
-            let mut w = wp;
-            w[i] += r;
-            let mut wd = wdp + cross_axis(&wp, i) * r;
-            wd[i] += kappa * qdd;
-            (w, wd)
-        } else {
-            let axis = j.axis.into_inner();
-            let rel = axis * (tau * qd);
-            (wp + rel, wdp + axis * (tau * qdd) + wp.cross(&rel))
-        };
-        let e = EdgeRotation::new(j, axis, (s, c));
-        let (d, a) = if tree.at_origin[k] {
-            (Vector3::zeros(), ap)
-        } else if tau > 0.0 {
-            let d = j.origin;
-            (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
-        } else {
-            let d = -e.apply(&j.origin);
-            (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
-        };
-        l.omega[k] = e.apply_transpose(&w);
-        l.omega_dot[k] = e.apply_transpose(&wd);
-        l.accel[k] = e.apply_transpose(&a);
-        l.offset[k] = d;
+        match tree.axis[k] {
+            EdgeAxis::Coordinate(0, kappa) => {
+                outward_edge(
+                    &CoordinateFrame::<0>::new(kappa, s, c),
+                    tree,
+                    l,
+                    k,
+                    j,
+                    qd,
+                    qdd,
+                );
+            }
+            EdgeAxis::Coordinate(1, kappa) => {
+                outward_edge(
+                    &CoordinateFrame::<1>::new(kappa, s, c),
+                    tree,
+                    l,
+                    k,
+                    j,
+                    qd,
+                    qdd,
+                );
+            }
+            EdgeAxis::Coordinate(_, kappa) => {
+                outward_edge(
+                    &CoordinateFrame::<2>::new(kappa, s, c),
+                    tree,
+                    l,
+                    k,
+                    j,
+                    qd,
+                    qdd,
+                );
+            }
+            EdgeAxis::General(tau) => {
+                let frame = GeneralFrame::new(j.axis.into_inner() * tau, s, c);
+                outward_edge(&frame, tree, l, k, j, qd, qdd);
+            }
+        }
     }
+}
+
+/// The pose of the child of one edge in the support frame from its parent's (R_P, o_P):
+/// (R_C = R_P E, o_C, the joint axis u = R_P τ a and a point of it), for `edge` = (joint, at its
+/// parent's origin, τ); see [`ZmpWorkspace::forward`].
+#[inline]
+fn edge_pose<E: EdgeFrame>(
+    e: &E,
+    r_p: &Matrix3<f64>,
+    o_p: Vector3<f64>,
+    (j, at_origin, tau): (&Joint, bool, f64),
+) -> (Matrix3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let r_c = e.right_multiply(r_p);
+    let u = e.axis_in(r_p);
+    let (o_c, through) = if at_origin {
+        (o_p, o_p)
+    } else if tau > 0.0 {
+        let o_c = o_p + r_p * j.origin;
+        (o_c, o_c)
+    } else {
+        (o_p - r_c * j.origin, o_p)
+    };
+    (r_c, o_c, u, through)
+}
+
+/// One edge of [`outward_pass`] into link `k`.
+#[inline]
+fn outward_edge<E: EdgeFrame>(
+    e: &E,
+    tree: &RootedTree,
+    l: &mut LocalFrames,
+    k: usize,
+    j: &Joint,
+    qd: f64,
+    qdd: f64,
+) {
+    let p = tree.parent[k];
+    let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
+    let (w, wd) = e.add_joint_motion(&wp, &wdp, qd, qdd);
+    let (d, a) = if tree.at_origin[k] {
+        (Vector3::zeros(), ap)
+    } else if tree.sign[k] > 0.0 {
+        let d = j.origin;
+        (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
+    } else {
+        let d = -e.apply(&j.origin);
+        (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
+    };
+    l.omega[k] = e.apply_transpose(&w);
+    l.omega_dot[k] = e.apply_transpose(&wd);
+    l.accel[k] = e.apply_transpose(&a);
+    l.offset[k] = d;
 }
 
 /// [`zmp`]'s body terms: each link's force and moment about its origin, in its own axes.
@@ -780,22 +764,198 @@ fn inward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames) {
     // m_P += m_C.
     for &k in tree.order[1..].iter().rev() {
         let id = tree.joint[k];
-        let sin_cos = (l.sin[id.index()], l.cos[id.index()]);
-        let p = tree.parent[k];
-        let d = l.offset[k];
-        let e = EdgeRotation::new(model.joint(id), tree.axis[k], sin_cos);
-        let f = e.apply(&l.force[k]);
-        let n = e.apply(&l.moment[k]);
-        let mc = e.apply(&l.mass_moment[k]);
-        l.force[p] += f;
-        l.mass[p] += l.mass[k];
-        if tree.at_origin[k] {
-            l.moment[p] += n;
-            l.mass_moment[p] += mc;
-        } else {
-            l.moment[p] += n + d.cross(&f);
-            l.mass_moment[p] += mc + d * l.mass[k];
+        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
+        match tree.axis[k] {
+            EdgeAxis::Coordinate(0, kappa) => {
+                inward_edge(&CoordinateFrame::<0>::new(kappa, s, c), tree, l, k);
+            }
+            EdgeAxis::Coordinate(1, kappa) => {
+                inward_edge(&CoordinateFrame::<1>::new(kappa, s, c), tree, l, k);
+            }
+            EdgeAxis::Coordinate(_, kappa) => {
+                inward_edge(&CoordinateFrame::<2>::new(kappa, s, c), tree, l, k);
+            }
+            EdgeAxis::General(tau) => {
+                let a = model.joint(id).axis.into_inner() * tau;
+                inward_edge(&GeneralFrame::new(a, s, c), tree, l, k);
+            }
         }
+    }
+}
+
+/// One edge of [`inward_pass`] from link `k` into its parent.
+#[inline]
+fn inward_edge<E: EdgeFrame>(e: &E, tree: &RootedTree, l: &mut LocalFrames, k: usize) {
+    let p = tree.parent[k];
+    let d = l.offset[k];
+    let f = e.apply(&l.force[k]);
+    let n = e.apply(&l.moment[k]);
+    let mc = e.apply(&l.mass_moment[k]);
+    l.force[p] += f;
+    l.mass[p] += l.mass[k];
+    if tree.at_origin[k] {
+        l.moment[p] += n;
+        l.mass_moment[p] += mc;
+    } else {
+        l.moment[p] += n + d.cross(&f);
+        l.mass_moment[p] += mc + d * l.mass[k];
+    }
+}
+
+/// The rotation E = R(a, τθ) of one rooted-tree edge (x_P = d + E x_C) and the joint's
+/// contribution to the angular motion, as code specialised for the axis: [`CoordinateFrame`] for
+/// a ±eᵢ axis, [`GeneralFrame`] for any other.
+trait EdgeFrame {
+    /// E v.
+    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64>;
+    /// Eᵀ v.
+    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64>;
+    /// R E, column by column: (R E) e_k = R (E e_k).
+    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64>;
+    /// R τ a (the joint axis in the frame of R, the parent's rotation).
+    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64>;
+    /// (ω_P + τ a θ̇, ω̇_P + τ a θ̈ + ω_P × τ a θ̇) in P's axes.
+    fn add_joint_motion(
+        &self,
+        w: &Vector3<f64>,
+        wd: &Vector3<f64>,
+        qd: f64,
+        qdd: f64,
+    ) -> (Vector3<f64>, Vector3<f64>);
+}
+
+/// An edge about τ a = κ e_I: E turns the two other components by κθ.
+struct CoordinateFrame<const I: usize> {
+    kappa: f64,
+    /// sin κθ.
+    s: f64,
+    /// cos θ.
+    c: f64,
+}
+
+impl<const I: usize> CoordinateFrame<I> {
+    #[inline]
+    const fn new(kappa: f64, sin: f64, cos: f64) -> Self {
+        Self {
+            kappa,
+            s: kappa * sin,
+            c: cos,
+        }
+    }
+}
+
+impl<const I: usize> EdgeFrame for CoordinateFrame<I> {
+    #[inline]
+    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        rotate_axis(I, (self.s, self.c), v)
+    }
+
+    #[inline]
+    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        rotate_axis(I, (-self.s, self.c), v)
+    }
+
+    #[inline]
+    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
+        // E turns the plane of the two other axes (n, m) = (I + 1, I + 2) mod 3:
+        // E e_n = c e_n + s e_m, E e_m = −s e_n + c e_m.
+        let turn = |n: usize, m: usize| {
+            let (rn, rm) = (r.column(n), r.column(m));
+            (rn * self.c + rm * self.s, rm * self.c - rn * self.s)
+        };
+        match I {
+            0 => {
+                let (y, z) = turn(1, 2);
+                Matrix3::from_columns(&[r.column(0).into_owned(), y, z])
+            }
+            1 => {
+                let (z, x) = turn(2, 0);
+                Matrix3::from_columns(&[x, r.column(1).into_owned(), z])
+            }
+            _ => {
+                let (x, y) = turn(0, 1);
+                Matrix3::from_columns(&[x, y, r.column(2).into_owned()])
+            }
+        }
+    }
+
+    #[inline]
+    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64> {
+        r.column(I) * self.kappa
+    }
+
+    #[inline]
+    fn add_joint_motion(
+        &self,
+        w: &Vector3<f64>,
+        wd: &Vector3<f64>,
+        qd: f64,
+        qdd: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        // Only component I of τ a θ̇ = κ θ̇ e_I is non-zero.
+        let r = self.kappa * qd;
+        let mut w_c = *w;
+        w_c[I] += r;
+        let mut wd_c = wd + cross_axis(w, I) * r;
+        wd_c[I] += self.kappa * qdd;
+        (w_c, wd_c)
+    }
+}
+
+/// An edge about any unit axis τ a (Rodrigues' formula for R(τa, θ) = R(a, τθ)).
+struct GeneralFrame {
+    /// τ a.
+    axis: Vector3<f64>,
+    /// sin θ.
+    s: f64,
+    /// cos θ.
+    c: f64,
+}
+
+impl GeneralFrame {
+    #[inline]
+    const fn new(axis: Vector3<f64>, s: f64, c: f64) -> Self {
+        Self { axis, s, c }
+    }
+}
+
+impl EdgeFrame for GeneralFrame {
+    #[inline]
+    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let a = &self.axis;
+        v * self.c + a.cross(v) * self.s + a * (a.dot(v) * (1.0 - self.c))
+    }
+
+    #[inline]
+    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let a = &self.axis;
+        v * self.c - a.cross(v) * self.s + a * (a.dot(v) * (1.0 - self.c))
+    }
+
+    #[inline]
+    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
+        r * Matrix3::from_columns(&[
+            self.apply(&Vector3::x()),
+            self.apply(&Vector3::y()),
+            self.apply(&Vector3::z()),
+        ])
+    }
+
+    #[inline]
+    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64> {
+        r * self.axis
+    }
+
+    #[inline]
+    fn add_joint_motion(
+        &self,
+        w: &Vector3<f64>,
+        wd: &Vector3<f64>,
+        qd: f64,
+        qdd: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let rel = self.axis * qd;
+        (w + rel, wd + self.axis * qdd + w.cross(&rel))
     }
 }
 
