@@ -341,6 +341,18 @@ impl VelocityProduct {
         }
     }
 
+    /// The linear map x ↦ x ×* h − S x for a momentum h = (h_n; h_f), in closed form
+    /// ([`MomentumTerms`]): (−(A + [h_n]ₓ) x_ω − (s + h_f) × x_v; (s − h_f) × x_ω).
+    #[inline]
+    #[must_use]
+    pub fn momentum_terms(&self, h: &Force) -> MomentumTerms {
+        MomentumTerms {
+            angular: -(self.symmetric + skew(&h.moment)),
+            plus: self.skew + h.force,
+            minus: self.skew - h.force,
+        }
+    }
+
     /// The 6×6 matrix S.
     #[inline]
     #[must_use]
@@ -351,6 +363,31 @@ impl VelocityProduct {
         out.fixed_view_mut::<3, 3>(0, 3).copy_from(&s);
         out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-s));
         out
+    }
+}
+
+/// x ↦ x ×* h − S x for a [`VelocityProduct`] S = [[A, [s]ₓ], [−[s]ₓ, 0]] and a momentum h
+/// ([`VelocityProduct::momentum_terms`]): the terms of the ZMP derivatives that are linear in
+/// the subtree's momentum and velocity product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MomentumTerms {
+    /// −(A + [h_n]ₓ).
+    pub angular: Matrix3<f64>,
+    /// s + h_f.
+    pub plus: Vector3<f64>,
+    /// s − h_f.
+    pub minus: Vector3<f64>,
+}
+
+impl MomentumTerms {
+    /// x ×* h − S x.
+    #[inline]
+    #[must_use]
+    pub fn apply(&self, x: &Motion) -> Force {
+        Force {
+            moment: self.angular * x.angular - self.plus.cross(&x.linear),
+            force: self.minus.cross(&x.angular),
+        }
     }
 }
 
@@ -425,6 +462,12 @@ mod tests {
         let vp = i.velocity_product(&v);
         assert!((vp.to_matrix() - (tc + tc.transpose())).norm() < 1e-15);
         let x = m([0.7, 0.2, -0.4, 0.1, -1.5, 0.8]);
+        // the closed-form momentum terms x ×* h − S x
+        let h = Force::from_vector(&Vector6::new(0.2, -0.1, 0.4, 1.0, -2.0, 0.5));
+        let direct = x.cross_force(&h).sub(&vp.apply(&x));
+        let closed = vp.momentum_terms(&h).apply(&x);
+        assert!((direct.moment - closed.moment).norm() < 1e-15);
+        assert!((direct.force - closed.force).norm() < 1e-15);
         let a = vp.apply(&x);
         let e = vp.to_matrix() * x.to_vector();
         assert!(

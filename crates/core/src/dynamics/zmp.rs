@@ -46,7 +46,7 @@
 //!
 //! Cost: O(n) for the ZMP, O(n) 6×6 operations for all derivatives; no allocation.
 
-use super::spatial::{Force, Inertia, Motion, VelocityProduct, skew};
+use super::spatial::{Force, Inertia, Motion, VelocityProduct};
 use crate::Foot;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use crate::robot::model::{AxisKind, Joint, RobotModel};
@@ -279,6 +279,32 @@ enum EdgeAxis {
     General(f64),
 }
 
+/// Evaluates `$body` with `$e` bound to the [`EdgeFrame`] of an edge whose signed axis is
+/// `$axis` (of joint `$joint`, at sin θ = `$s`, cos θ = `$c`): one copy of `$body` specialised
+/// for each axis kind, chosen once per edge.
+macro_rules! with_edge_frame {
+    ($axis:expr, $joint:expr, $s:expr, $c:expr, |$e:ident| $body:expr) => {
+        match $axis {
+            EdgeAxis::Coordinate(0, kappa) => {
+                let $e = &CoordinateFrame::<0>::new(kappa, $s, $c);
+                $body
+            }
+            EdgeAxis::Coordinate(1, kappa) => {
+                let $e = &CoordinateFrame::<1>::new(kappa, $s, $c);
+                $body
+            }
+            EdgeAxis::Coordinate(_, kappa) => {
+                let $e = &CoordinateFrame::<2>::new(kappa, $s, $c);
+                $body
+            }
+            EdgeAxis::General(tau) => {
+                let $e = &GeneralFrame::new($joint.axis.into_inner() * tau, $s, $c);
+                $body
+            }
+        }
+    };
+}
+
 impl RootedTree {
     fn new(model: &RobotModel, support: Foot) -> Self {
         let root = RobotModel::ankle_link(support);
@@ -466,21 +492,8 @@ impl ZmpWorkspace {
             let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
             let (r_p, o_p) = (&self.rotation[p], self.origin[p]);
             let edge = (j, tree.at_origin[k], tree.sign[k]);
-            let (r_c, o_c, u, through) = match tree.axis[k] {
-                EdgeAxis::Coordinate(0, kappa) => {
-                    edge_pose(&CoordinateFrame::<0>::new(kappa, s, c), r_p, o_p, edge)
-                }
-                EdgeAxis::Coordinate(1, kappa) => {
-                    edge_pose(&CoordinateFrame::<1>::new(kappa, s, c), r_p, o_p, edge)
-                }
-                EdgeAxis::Coordinate(_, kappa) => {
-                    edge_pose(&CoordinateFrame::<2>::new(kappa, s, c), r_p, o_p, edge)
-                }
-                EdgeAxis::General(tau) => {
-                    let frame = GeneralFrame::new(j.axis.into_inner() * tau, s, c);
-                    edge_pose(&frame, r_p, o_p, edge)
-                }
-            };
+            let (r_c, o_c, u, through) =
+                with_edge_frame!(tree.axis[k], j, s, c, |e| edge_pose(e, r_p, o_p, edge));
             self.rotation[k] = r_c;
             self.origin[k] = o_c;
             let s = Motion {
@@ -551,27 +564,22 @@ impl ZmpWorkspace {
                 &self.wrench[k],
                 &self.cross[k],
             );
+            // ψ = v_λ × S is also formed in the forward pass; storing it there measured more
+            // instructions than recomputing it here (callgrind).
             let psi = vp.cross(&s);
             let d_qdd = ic.apply(&s);
             let ic_psi = ic.apply(&psi);
-            // x ↦ x ×* h − (B + Bᵀ) x in closed form: with h = (h_n; h_f) and B + Bᵀ =
-            // [[A, [σ]ₓ], [−[σ]ₓ, 0]], it is (−(A + [h_n]ₓ) x_ω − (σ + h_f) × x_v; (σ − h_f) × x_ω).
-            let g = -(b.symmetric + skew(&h.moment));
-            let (plus, minus) = (b.skew + h.force, b.skew - h.force);
-            let momentum_terms = |x: &Motion| Force {
-                moment: g * x.angular - plus.cross(&x.linear),
-                force: minus.cross(&x.angular),
-            };
+            let momentum_terms = b.momentum_terms(h);
             let d_qd = Force {
                 moment: ic_psi.moment * 2.0,
                 force: ic_psi.force * 2.0,
             }
-            .add(&momentum_terms(&s));
+            .add(&momentum_terms.apply(&s));
             // I^C (a_λ × S) − I^C (ψ × v_λ) as one product.
             let d_q = s
                 .cross_force(f)
                 .add(&ic.apply(&ap.cross(&s).sub(&psi.cross(&vp))))
-                .add(&momentum_terms(&psi));
+                .add(&momentum_terms.apply(&psi));
             if d == hip {
                 out.wrench_d_q[d] = out.wrench_d_q[d].add(&d_q);
                 out.wrench_d_qd[d] = out.wrench_d_qd[d].add(&d_qd);
@@ -646,45 +654,9 @@ fn outward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames, stat
         let j = model.joint(id);
         let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
         let (qd, qdd) = (state.qd[id], state.qdd[id]);
-        match tree.axis[k] {
-            EdgeAxis::Coordinate(0, kappa) => {
-                outward_edge(
-                    &CoordinateFrame::<0>::new(kappa, s, c),
-                    tree,
-                    l,
-                    k,
-                    j,
-                    qd,
-                    qdd,
-                );
-            }
-            EdgeAxis::Coordinate(1, kappa) => {
-                outward_edge(
-                    &CoordinateFrame::<1>::new(kappa, s, c),
-                    tree,
-                    l,
-                    k,
-                    j,
-                    qd,
-                    qdd,
-                );
-            }
-            EdgeAxis::Coordinate(_, kappa) => {
-                outward_edge(
-                    &CoordinateFrame::<2>::new(kappa, s, c),
-                    tree,
-                    l,
-                    k,
-                    j,
-                    qd,
-                    qdd,
-                );
-            }
-            EdgeAxis::General(tau) => {
-                let frame = GeneralFrame::new(j.axis.into_inner() * tau, s, c);
-                outward_edge(&frame, tree, l, k, j, qd, qdd);
-            }
-        }
+        with_edge_frame!(tree.axis[k], j, s, c, |e| outward_edge(
+            e, tree, l, k, j, qd, qdd
+        ));
     }
 }
 
@@ -765,21 +737,8 @@ fn inward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames) {
     for &k in tree.order[1..].iter().rev() {
         let id = tree.joint[k];
         let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
-        match tree.axis[k] {
-            EdgeAxis::Coordinate(0, kappa) => {
-                inward_edge(&CoordinateFrame::<0>::new(kappa, s, c), tree, l, k);
-            }
-            EdgeAxis::Coordinate(1, kappa) => {
-                inward_edge(&CoordinateFrame::<1>::new(kappa, s, c), tree, l, k);
-            }
-            EdgeAxis::Coordinate(_, kappa) => {
-                inward_edge(&CoordinateFrame::<2>::new(kappa, s, c), tree, l, k);
-            }
-            EdgeAxis::General(tau) => {
-                let a = model.joint(id).axis.into_inner() * tau;
-                inward_edge(&GeneralFrame::new(a, s, c), tree, l, k);
-            }
-        }
+        let j = model.joint(id);
+        with_edge_frame!(tree.axis[k], j, s, c, |e| inward_edge(e, tree, l, k));
     }
 }
 
