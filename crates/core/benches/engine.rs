@@ -23,6 +23,7 @@ fn mid_kick(model: &RobotModel, controller: ControllerKind) -> (KickEngine, Sens
             .step(&SensorReading {
                 q,
                 gyro: Vector3::zeros(),
+                ..Default::default()
             })
             .unwrap();
         q = out.q_cmd;
@@ -35,6 +36,7 @@ fn mid_kick(model: &RobotModel, controller: ControllerKind) -> (KickEngine, Sens
         SensorReading {
             q,
             gyro: Vector3::new(0.01, -0.02, 0.0),
+            ..Default::default()
         },
     )
 }

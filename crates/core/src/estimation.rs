@@ -67,6 +67,13 @@ pub struct SensorReading {
     pub q: Joints,
     /// Torso angular velocity in the torso frame, rad/s.
     pub gyro: Vector3<f64>,
+    /// The eight force-sensitive resistors under the soles, N (left foot front-left,
+    /// front-right, rear-left, rear-right, then the right foot), if the plant has them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fsr: Option<[f64; 8]>,
+    /// Torso accelerometer (specific force a − g in the torso frame), m/s², if the plant has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accelerometer: Option<Vector3<f64>>,
 }
 
 /// The transition F and process noise Q of the constant-acceleration model for cycle `dt`.

@@ -12,25 +12,45 @@ pub fn cross(a: &Vector2<f64>, b: &Vector2<f64>, c: &Vector2<f64>) -> f64 {
 /// without collinear points (Andrew's monotone chain, O(n log n)). Non-finite points are ignored.
 #[must_use]
 pub fn convex_hull(points: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
-    let mut p: Vec<Vector2<f64>> = points
+    let mut p: Vec<Vector2<f64>> = points.to_vec();
+    let mut hull = Vec::with_capacity(2 * p.len());
+    convex_hull_into(&mut p, &mut hull);
+    hull
+}
+
+/// [`convex_hull`] without allocating (when `hull` has room for 2·`points.len()` points): sorts
+/// `points` in place (non-finite points are dropped from its order) and writes the hull into
+/// `hull`.
+pub fn convex_hull_into(points: &mut [Vector2<f64>], hull: &mut Vec<Vector2<f64>>) {
+    hull.clear();
+    // Non-finite points sort last and are cut off.
+    points.sort_by(|a, b| {
+        let fa = a.x.is_finite() && a.y.is_finite();
+        let fb = b.x.is_finite() && b.y.is_finite();
+        fb.cmp(&fa)
+            .then(a.x.total_cmp(&b.x))
+            .then(a.y.total_cmp(&b.y))
+    });
+    let finite = points
         .iter()
-        .copied()
-        .filter(|v| v.x.is_finite() && v.y.is_finite())
-        .collect();
-    p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    p.dedup();
-    if p.len() < 3 {
-        return p;
+        .take_while(|v| v.x.is_finite() && v.y.is_finite())
+        .count();
+    let p = &points[..finite];
+    // Distinct points only (p is sorted, so duplicates are adjacent).
+    let distinct = |i: usize| i == 0 || p[i] != p[i - 1];
+    let count = (0..p.len()).filter(|i| distinct(*i)).count();
+    if count < 3 {
+        hull.extend((0..p.len()).filter(|i| distinct(*i)).map(|i| p[i]));
+        return;
     }
-    let mut hull: Vec<Vector2<f64>> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &Vector2<f64>>> = if pass == 0 {
-            Box::new(p.iter())
-        } else {
-            Box::new(p.iter().rev())
-        };
-        for q in iter {
+        for k in 0..p.len() {
+            let i = if pass == 0 { k } else { p.len() - 1 - k };
+            if !distinct(i) {
+                continue;
+            }
+            let q = &p[i];
             while hull.len() >= start + 2
                 && cross(&hull[hull.len() - 2], &hull[hull.len() - 1], q) <= 0.0
             {
@@ -40,7 +60,6 @@ pub fn convex_hull(points: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
         }
         hull.pop();
     }
-    hull
 }
 
 /// Signed area of a polygon (shoelace formula), positive when counter-clockwise.

@@ -4,6 +4,7 @@ use crate::control::lqr::LqrParams;
 use crate::control::preview::PreviewParams;
 use crate::estimation::EstimatorParams;
 use crate::robot::posture::StandParams;
+use crate::sim::world::PhysicsParams;
 use crate::trajectory::PlannerParams;
 use serde::{Deserialize, Serialize};
 
@@ -183,6 +184,9 @@ pub struct KickParams {
     pub arms: ArmParams,
     /// The simulated robot.
     pub plant: PlantParams,
+    /// The physics world of the physics plant (servos, feet, ball, contacts); the servo plant
+    /// ignores it.
+    pub physics: PhysicsParams,
 }
 
 impl Default for KickParams {
@@ -209,6 +213,7 @@ impl Default for KickParams {
             estimator: EstimatorParams::default(),
             arms: ArmParams::default(),
             plant: PlantParams::default(),
+            physics: PhysicsParams::default(),
         }
     }
 }
@@ -412,6 +417,13 @@ impl KickParams {
                 name: "estimator.encoder_variance",
                 value: self.estimator.encoder_variance,
                 expected: "> 0 (or a positive encoder resolution)",
+            });
+        }
+        if let Err((name, value, expected)) = self.physics.validate() {
+            return Err(InvalidParameter {
+                name,
+                value,
+                expected,
             });
         }
         if let Err((name, value, expected)) = self.lqr.validate() {

@@ -48,6 +48,7 @@ fn non_finite_sensor_readings_are_errors() {
     let mut reading = SensorReading {
         q: e.stand().q,
         gyro: Vector3::zeros(),
+        ..Default::default()
     };
     assert!(e.step(&reading).is_ok());
     reading.q[JointId::LKneePitch] = f64::NAN;
@@ -68,6 +69,7 @@ fn phase_ending_early_keeps_the_preview_in_step() {
             .step(&SensorReading {
                 q,
                 gyro: Vector3::zeros(),
+                ..Default::default()
             })
             .unwrap();
         q = out.q_cmd;

@@ -87,6 +87,9 @@ pub struct Joint {
     pub velocity_limit: f64,
     /// Effort limit, N·m (URDF value).
     pub effort: f64,
+    /// Stall torque of the joint's motor at the joint (motor stall torque × gear ratio), N·m:
+    /// the most its servo can exert, briefly ([`stall_torque`]).
+    pub stall_torque: f64,
     /// Whether the axis is a coordinate axis (derived from `axis`).
     pub axis_kind: AxisKind,
 }
@@ -254,6 +257,33 @@ fn velocity_limit_v6(id: JointId) -> f64 {
     }
 }
 
+/// The stall torque at joint `id` of the NAO V6, N·m. Legs: the NAO6 datasheet (H25600,
+/// 10/2024) gives 65 mN·m motor stall torque for the leg motors (types 1 and 5), × the gear
+/// ratios 201.3 (HipYawPitch, HipRoll, AnkleRoll) and 130.85 (HipPitch, KneePitch, AnklePitch):
+/// 13.1 and 8.5 N·m (`nao-model.md` §4, derived, no gear efficiency). Head and arms: the
+/// datasheet's figures for their smaller motors are not in the sources, so their stall torque is
+/// taken as 2.8 × the URDF effort, the ratio of the pitch joints (8.5 / 3.023) — an estimate.
+/// The V5 model uses the same values.
+#[must_use]
+pub fn stall_torque(id: JointId, urdf_effort: f64) -> f64 {
+    use JointId as J;
+    match id {
+        J::LHipYawPitch
+        | J::RHipYawPitch
+        | J::LHipRoll
+        | J::RHipRoll
+        | J::LAnkleRoll
+        | J::RAnkleRoll => 0.065 * 201.3,
+        J::LHipPitch
+        | J::RHipPitch
+        | J::LKneePitch
+        | J::RKneePitch
+        | J::LAnklePitch
+        | J::RAnklePitch => 0.065 * 130.85,
+        _ => 2.8 * urdf_effort,
+    }
+}
+
 // Sole outline of the left foot, mm, counter-clockwise from the inner front: B-Human 2025
 // `robotDimensions.cfg` `soleShape` (`nao-model.md` §5). Origin on the sole below AnkleRoll.
 // Numbers exactly as printed in the sources, to compare digit by digit.
@@ -287,6 +317,7 @@ impl RobotModel {
                 NaoVersion::V6 => velocity_limit_v6(id),
             },
             effort,
+            stall_torque: stall_torque(id, effort),
         });
         let mut rows = LINK_TABLE_V5;
         if version == NaoVersion::V6 {

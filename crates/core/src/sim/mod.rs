@@ -8,6 +8,7 @@
 
 pub mod noise;
 pub mod plant;
+pub mod world;
 
 use crate::Foot;
 use crate::dynamics::{JointState, ZmpWorkspace, zmp};
@@ -21,6 +22,7 @@ use crate::robot::model::RobotModel;
 use crate::trajectory::{KickPlan, KickRequest};
 use nalgebra::{Vector2, Vector3};
 use plant::{Plant, ServoPlant};
+use world::{BallPathPoint, PhysicsSummary, WorldSample};
 use serde::{Deserialize, Serialize};
 
 /// One recorded cycle (support-foot frame, SI units).
@@ -62,6 +64,9 @@ pub struct SimSample {
     pub double_support: bool,
     /// Whether inverse kinematics or a joint limit clamped this cycle's command.
     pub ik_clamped: bool,
+    /// The physics world (physics plant only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub world: Option<WorldSample>,
 }
 
 /// The outcome of a simulated kick.
@@ -71,7 +76,10 @@ pub struct SimSummary {
     pub controller: ControllerKind,
     /// The kicking foot.
     pub kick_foot: Foot,
-    /// The true ZMP stayed inside the support polygon in every cycle.
+    /// The kick ended and stayed balanced: on the servo plant the true ZMP stayed inside the
+    /// support polygon in every cycle; on the physics plant the robot did not fall, the support
+    /// sole stayed flat and the measured centre of pressure inside the support polygon at every
+    /// substep ([`PhysicsSummary::stable`]).
     pub balanced: bool,
     /// Smallest signed distance of the true ZMP to the support-polygon edge, m.
     pub min_margin: f64,
@@ -103,6 +111,10 @@ pub struct SimSummary {
     pub clamped_cycles: usize,
     /// Cycles simulated.
     pub cycles: usize,
+    /// The physics plant's verdicts, taken at every substep (`None` on the servo plant, which
+    /// does not check them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub physics: Option<PhysicsSummary>,
 }
 
 /// A simulated kick.
@@ -120,6 +132,9 @@ pub struct Simulation {
     pub double_support_polygon: Vec<Vector2<f64>>,
     /// Support polygon of the support sole.
     pub single_support_polygon: Vec<Vector2<f64>>,
+    /// The ball's path to its rest (physics plant only), world frame.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub ball_path: Vec<BallPathPoint>,
 }
 
 /// Roll, pitch, yaw (z-y-x Euler angles) of a rotation.
@@ -290,12 +305,13 @@ impl<P: Plant> Simulator<P> {
             vertical_moment: r.moment.z,
             double_support,
             ik_clamped: out.ik_clamped,
+            world: self.plant.world(),
         });
         if out.finished || self.samples.len() >= self.max_cycles {
             self.finished = true;
         } else {
             self.plant.command(&out.q_cmd);
-            self.plant.advance();
+            self.plant.advance(out.phase);
         }
         Ok(())
     }
@@ -348,19 +364,43 @@ impl<P: Plant> Simulator<P> {
     /// covers the recorded cycles only and `balanced` is false).
     #[must_use]
     pub fn into_simulation(self) -> Simulation {
-        let summary = summarise(&self.engine, &self.samples);
-        Simulation {
-            plan: *self.engine.plan(),
-            summary,
-            samples: self.samples,
-            params: *self.engine.params(),
-            double_support_polygon: self.double,
-            single_support_polygon: self.single,
+        self.into_parts().0
+    }
+
+    /// The plant (e.g. to read what a physics plant recorded).
+    #[must_use]
+    pub const fn plant(&self) -> &P {
+        &self.plant
+    }
+
+    /// Like [`Simulator::into_simulation`], also giving the plant back.
+    #[must_use]
+    pub fn into_parts(mut self) -> (Simulation, P) {
+        if self.finished && self.engine.finished() {
+            self.plant.finish();
         }
+        let summary = summarise(&self.engine, &self.samples, self.plant.physics_summary());
+        let ball_path = self.plant.ball_path().to_vec();
+        (
+            Simulation {
+                plan: *self.engine.plan(),
+                summary,
+                samples: self.samples,
+                params: *self.engine.params(),
+                double_support_polygon: self.double,
+                single_support_polygon: self.single,
+                ball_path,
+            },
+            self.plant,
+        )
     }
 }
 
-fn summarise(engine: &KickEngine, samples: &[SimSample]) -> SimSummary {
+fn summarise(
+    engine: &KickEngine,
+    samples: &[SimSample],
+    physics: Option<PhysicsSummary>,
+) -> SimSummary {
     let plan = engine.plan();
     let mut min_margin = (f64::INFINITY, 0.0);
     let (mut sum2, mut max_err, mut max_nz) = (0.0, 0.0f64, 0.0f64);
@@ -411,7 +451,10 @@ fn summarise(engine: &KickEngine, samples: &[SimSample]) -> SimSummary {
             end: PhaseEnd::Timeout,
         });
     }
-    let balanced = min_margin.0 >= 0.0 && engine.finished();
+    let balanced = engine.finished()
+        && physics
+            .as_ref()
+            .map_or(min_margin.0 >= 0.0, PhysicsSummary::stable);
     SimSummary {
         controller: engine.params().controller,
         kick_foot: plan.request.kick_foot,
@@ -431,6 +474,7 @@ fn summarise(engine: &KickEngine, samples: &[SimSample]) -> SimSummary {
         max_vertical_moment: max_nz,
         clamped_cycles: engine.ik_clamped_cycles(),
         cycles: samples.len(),
+        physics,
     }
 }
 

@@ -10,9 +10,10 @@
 //! the support leg, with Gaussian noise. All noise is seeded and deterministic.
 
 use super::noise::Noise;
+use super::world::{BallPathPoint, PhysicsSummary, WorldSample};
 use crate::Foot;
 use crate::dynamics::JointState;
-use crate::engine::PlantParams;
+use crate::engine::{Phase, PlantParams};
 use crate::estimation::{SensorReading, gyro_jacobian};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, leg_forward_kinematics};
@@ -30,8 +31,25 @@ pub trait Plant {
     fn sense(&mut self) -> SensorReading;
     /// Sends the joint command of this cycle.
     fn command(&mut self, q_cmd: &Joints);
-    /// Advances by one cycle.
-    fn advance(&mut self);
+    /// Advances by one cycle, in which the engine is in `phase` (a physics plant judges the
+    /// centre of pressure against the support polygon of that phase, and watches the kick foot
+    /// during the swing).
+    fn advance(&mut self, phase: Phase);
+    /// The physics world now, if the plant simulates one.
+    fn world(&self) -> Option<WorldSample> {
+        None
+    }
+    /// The verdicts of the physics world so far, if the plant simulates one.
+    fn physics_summary(&self) -> Option<PhysicsSummary> {
+        None
+    }
+    /// Called once when the engine has finished: a physics plant follows the ball until it
+    /// rests.
+    fn finish(&mut self) {}
+    /// The ball's path from the start to its rest, sampled every cycle (empty without a ball).
+    fn ball_path(&self) -> &[BallPathPoint] {
+        &[]
+    }
 }
 
 /// A borrowed plant is a plant (so [`super::simulate_with`] can drive a `&mut dyn Plant`).
@@ -48,8 +66,20 @@ impl<P: Plant + ?Sized> Plant for &mut P {
     fn command(&mut self, q_cmd: &Joints) {
         (**self).command(q_cmd);
     }
-    fn advance(&mut self) {
-        (**self).advance();
+    fn advance(&mut self, phase: Phase) {
+        (**self).advance(phase);
+    }
+    fn world(&self) -> Option<WorldSample> {
+        (**self).world()
+    }
+    fn physics_summary(&self) -> Option<PhysicsSummary> {
+        (**self).physics_summary()
+    }
+    fn finish(&mut self) {
+        (**self).finish();
+    }
+    fn ball_path(&self) -> &[BallPathPoint] {
+        (**self).ball_path()
     }
 }
 
@@ -124,6 +154,7 @@ impl Plant for ServoPlant {
         SensorReading {
             q,
             gyro: jac * rates + noise * p.gyro_noise,
+            ..SensorReading::default()
         }
     }
 
@@ -135,7 +166,7 @@ impl Plant for ServoPlant {
         }
     }
 
-    fn advance(&mut self) {
+    fn advance(&mut self, _phase: Phase) {
         let p = &self.params;
         // The ramp of this cycle: from the command of d + 1 cycles ago to that of d cycles ago.
         let n = self.queue.len();
@@ -206,7 +237,7 @@ mod tests {
         let mut history = Vec::new();
         for _ in 0..30 {
             plant.command(&cmd);
-            plant.advance();
+            plant.advance(Phase::ShiftToSupport);
             history.push(plant.state().q[JointId::HeadYaw]);
         }
         // nothing happens during the delay, then an approach to 0.1 without overshoot
@@ -236,7 +267,7 @@ mod tests {
         for k in 0..40 {
             cmd[JointId::LKneePitch] = if k < 20 { 2.0 } else { 0.5 };
             plant.command(&cmd);
-            plant.advance();
+            plant.advance(Phase::ShiftToSupport);
             let s = *plant.state();
             assert!(s.qd[JointId::LKneePitch].abs() <= limit + 1e-12);
             let avg = (s.q[JointId::LKneePitch] - prev.q[JointId::LKneePitch]) / dt;

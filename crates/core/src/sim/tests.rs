@@ -247,12 +247,13 @@ fn an_ideal_plant_through_the_trait() {
             crate::estimation::SensorReading {
                 q: self.state.q,
                 gyro: Vector3::zeros(),
+                ..Default::default()
             }
         }
         fn command(&mut self, q_cmd: &Joints) {
             self.next = *q_cmd;
         }
-        fn advance(&mut self) {
+        fn advance(&mut self, _phase: Phase) {
             let mut s = JointState::at_rest(self.next);
             for j in crate::robot::JointId::ALL {
                 s.qd[j] = (self.next[j] - self.state.q[j]) / self.dt;

@@ -1,0 +1,858 @@
+//! [`PhysicsPlant`]: the robot, the ground and the ball in rapier, behind the engine's
+//! [`Plant`] trait, so that the unchanged kick engine runs against it closed loop.
+//!
+//! Each engine cycle ΔT is split into n = ⌈ΔT / substep⌉ equal substeps h = ΔT / n. At the start
+//! of each substep the servos' proportional torques are applied ([`crate::servo`]), the ball's
+//! rolling resistance ([`crate::ball`]), and the world is stepped by h; then the joint state, the
+//! ground's load ([`crate::ground`]) and every verdict are read. Before the kick the robot stands
+//! for `settle_time` holding its start posture (not judged), so the kick starts from rest.
+//!
+//! The world frame is the support-foot frame at reset; the support foot is free to move in it.
+
+use crate::ball::{BallTrack, follow_ball, rolling_resistance};
+use crate::convert::{na_pose, na_rotation, na_vec3};
+use crate::ground::{FSR_LEFT, FSR_RIGHT, GroundReading, fsr_readings};
+use crate::robot::{BALL, GROUND, RobotBodies, SOLE_POINTS, build, foot_index, groups};
+use crate::servo::{CommandQueue, motor_torque, target};
+use crate::verdict::Verdicts;
+use kick_core::Foot;
+use kick_core::dynamics::JointState;
+use kick_core::engine::{ArmMode, KickParams, Phase, PlantParams};
+use kick_core::estimation::SensorReading;
+use kick_core::geometry::{convex_hull_into, convex_margin};
+use kick_core::robot::joint::{JointId, Joints};
+use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
+use kick_core::robot::model::RobotModel;
+use kick_core::sim::noise::Noise;
+use kick_core::sim::plant::Plant;
+use kick_core::sim::world::{
+    BallOutcome, BallPathPoint, PhysicsParams, PhysicsSummary, UpperBody, WorldSample,
+};
+use kick_core::trajectory::KickRequest;
+use nalgebra::{Translation3, Vector2, Vector3};
+use rapier3d_f64::glamx::DVec3;
+use rapier3d_f64::parry::query;
+use rapier3d_f64::prelude::{
+    ColliderBuilder, ColliderHandle, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
+};
+
+/// Standard gravity, m/s².
+pub const GRAVITY: f64 = 9.81;
+
+/// Accelerometer position in the torso frame, m (URDF, `nao-model.md` §2).
+const IMU: Vector3<f64> = Vector3::new(-0.008, 0.00606, 0.027);
+
+/// A support-sole vertex higher than this above the ground lifts the sole, m.
+const LIFT_HEIGHT: f64 = 0.002;
+/// A support sole tilted more than this has lifted, rad (2°).
+const LIFT_TILT: f64 = 2.0 * std::f64::consts::PI / 180.0;
+/// A torso tilted more than this has fallen, rad (45°).
+const FALL_TILT: f64 = std::f64::consts::FRAC_PI_4;
+/// A contact point carrying more than this touches the ground, N.
+const TOUCH_FORCE: f64 = 0.05;
+
+/// Errors of the physics plant.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PhysicsError {
+    /// A parameter is out of range.
+    #[error("invalid physics parameter {name} = {value}: {expected}")]
+    Parameter {
+        /// Its path, e.g. `physics.servo.stiffness`.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What would be valid.
+        expected: &'static str,
+    },
+    /// The robot could not be built (not expected for the NAO model).
+    #[error("the physics world could not be built: {0}")]
+    Build(String),
+}
+
+/// The physics plant (module documentation).
+pub struct PhysicsPlant {
+    model: RobotModel,
+    physics: PhysicsParams,
+    plant: PlantParams,
+    cycle: f64,
+    substeps: usize,
+    h: f64,
+    seed: u64,
+    noise: Noise,
+    ball_start: Vector2<f64>,
+    ball_radius: f64,
+    demanded_direction: f64,
+    upper_articulated: bool,
+    world: PhysicsWorld,
+    robot: Option<RobotBodies>,
+    ground: Option<ColliderHandle>,
+    ball: Option<RigidBodyHandle>,
+    ball_collider: Option<ColliderHandle>,
+    commands: CommandQueue,
+    state: JointState,
+    support: Foot,
+    /// Kick time of the current state, s.
+    time: f64,
+    /// The ground's load in the last substep.
+    reading: GroundReading,
+    /// Torque and speed ratios of every joint in the last substep (diagnostics).
+    last_torque: Joints,
+    /// Velocity of the IMU point at the start of the cycle (world), m/s.
+    imu_velocity: Vector3<f64>,
+    /// Specific force at the IMU over the last cycle (torso frame), m/s².
+    accelerometer: Vector3<f64>,
+    verdicts: Verdicts,
+    ball_track: BallTrack,
+    ball_path: Vec<BallPathPoint>,
+    ball_outcome: Option<BallOutcome>,
+    finished: bool,
+    /// Torso height above the ground in the stand posture, m.
+    stand_torso_height: f64,
+    /// The support sole's origin after settling, m.
+    support_start: Vector3<f64>,
+    substeps_done: usize,
+    /// Scratch for support polygons.
+    scratch: Vec<Vector2<f64>>,
+    hull: Vec<Vector2<f64>>,
+    kin: KinematicsData,
+    /// The start posture of the last reset.
+    q0: Joints,
+    /// Record the servo targets of every substep (for a replay in MuJoCo).
+    record_controls: bool,
+    controls: Vec<ControlRow>,
+}
+
+/// The servo targets of one substep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlRow {
+    /// Kick time at the start of the substep, s (negative while settling).
+    pub t: f64,
+    /// The target of every joint, rad (that of a welded or motorless joint is unused).
+    pub u: Joints,
+}
+
+impl PhysicsPlant {
+    /// A physics plant for a kick of `request` with `params` on `model`, sensor noise seeded by
+    /// `seed`: cycle ΔT, command delay and sensor noise from `params.plant`, the world from
+    /// `params.physics`, the ball (radius `params.planner.ball_radius`) at the request's ball.
+    ///
+    /// # Errors
+    /// [`PhysicsError::Parameter`] for an out-of-range parameter.
+    pub fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+        seed: u64,
+    ) -> Result<Self, PhysicsError> {
+        params
+            .validate()
+            .map_err(|e| PhysicsError::Parameter {
+                name: e.name,
+                value: e.value,
+                expected: e.expected,
+            })?;
+        let physics = params.physics;
+        let cycle = params.cycle_time;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let substeps = ((cycle / physics.substep - 1e-9).ceil() as usize).max(1);
+        #[allow(clippy::cast_precision_loss)]
+        let h = cycle / substeps as f64;
+        let upper_articulated = match physics.upper_body {
+            UpperBody::Auto => params.arms.mode == ArmMode::CounterRotate,
+            UpperBody::Rigid => false,
+            UpperBody::Articulated => true,
+        };
+        Ok(Self {
+            model: model.clone(),
+            physics,
+            plant: params.plant,
+            cycle,
+            substeps,
+            h,
+            seed,
+            noise: Noise::new(seed),
+            ball_start: request.ball,
+            ball_radius: params.planner.ball_radius,
+            demanded_direction: request.direction,
+            upper_articulated,
+            world: PhysicsWorld::new(),
+            robot: None,
+            ground: None,
+            ball: None,
+            ball_collider: None,
+            commands: CommandQueue::new(params.plant.delay_cycles, &Joints::ZERO),
+            state: JointState::default(),
+            support: request.kick_foot.other(),
+            time: 0.0,
+            reading: GroundReading::default(),
+            last_torque: Joints::ZERO,
+            imu_velocity: Vector3::zeros(),
+            accelerometer: Vector3::new(0.0, 0.0, GRAVITY),
+            verdicts: Verdicts::new(),
+            ball_track: BallTrack::default(),
+            ball_path: Vec::new(),
+            ball_outcome: None,
+            finished: false,
+            stand_torso_height: 0.0,
+            support_start: Vector3::zeros(),
+            substeps_done: 0,
+            scratch: Vec::with_capacity(64),
+            hull: Vec::with_capacity(128),
+            kin: KinematicsData::new(),
+            q0: Joints::ZERO,
+            record_controls: false,
+            controls: Vec::new(),
+        })
+    }
+
+    /// Records the servo targets of every substep from the next reset on
+    /// ([`PhysicsPlant::controls_csv`]).
+    pub fn record_controls(&mut self, on: bool) {
+        self.record_controls = on;
+    }
+
+    /// The recorded servo targets.
+    #[must_use]
+    pub fn controls(&self) -> &[ControlRow] {
+        &self.controls
+    }
+
+    /// The joints with a motor in this world, in the order of the MJCF's actuators.
+    #[must_use]
+    pub fn actuated_joints(&self) -> Vec<JointId> {
+        self.model
+            .joints
+            .iter()
+            .map(|j| j.id)
+            .filter(|id| {
+                (self.upper_articulated || crate::robot::is_leg(*id))
+                    && *id != JointId::RHipYawPitch
+            })
+            .collect()
+    }
+
+    /// The recorded servo targets as CSV: `t` (kick time at the start of the substep, s; negative
+    /// while the robot settles before the kick, the first row starting at the MJCF's keyframe) and
+    /// one column per actuator (rad), one row per substep; set them as MuJoCo's `ctrl` before each
+    /// step of the MJCF ([`PhysicsPlant::mjcf`]).
+    #[must_use]
+    pub fn controls_csv(&self) -> String {
+        use std::fmt::Write;
+        let joints = self.actuated_joints();
+        let mut out = String::from("t");
+        for j in &joints {
+            out.push(',');
+            out.push_str(j.name());
+        }
+        out.push('\n');
+        for row in &self.controls {
+            let _ = write!(out, "{:.6}", row.t);
+            for j in &joints {
+                let _ = write!(out, ",{:.9}", row.u[*j]);
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// This world as MJCF (robot in the start posture of the last reset, ball, floor, servos).
+    #[must_use]
+    pub fn mjcf(&self) -> String {
+        crate::mjcf::mjcf(&crate::mjcf::MjcfScene {
+            model: &self.model,
+            physics: &self.physics,
+            ball_radius: self.ball_radius,
+            ball: self.ball_start,
+            q0: &self.q0,
+            support: self.support,
+            upper_articulated: self.upper_articulated,
+        })
+    }
+
+    /// The substep length h, s.
+    #[must_use]
+    pub const fn substep_length(&self) -> f64 {
+        self.h
+    }
+
+    /// Substeps per engine cycle.
+    #[must_use]
+    pub const fn substeps_per_cycle(&self) -> usize {
+        self.substeps
+    }
+
+    /// Whether the head and arms are simulated (otherwise welded to the torso).
+    #[must_use]
+    pub const fn upper_body_articulated(&self) -> bool {
+        self.upper_articulated
+    }
+
+    /// The world (read-only), e.g. for drawing it.
+    #[must_use]
+    pub const fn world(&self) -> &PhysicsWorld {
+        &self.world
+    }
+
+    /// The motor torque of every joint in the last substep, N·m (welded joints: 0).
+    #[must_use]
+    pub const fn torques(&self) -> &Joints {
+        &self.last_torque
+    }
+
+    /// The pose of the sole of `foot` in the world.
+    fn sole_pose(&self, robot: &RobotBodies, foot: Foot) -> Pose {
+        let body = &self.world.bodies[robot.feet[foot_index(foot)].body];
+        na_pose(body.position()) * Translation3::new(0.0, 0.0, -self.model.foot_height)
+    }
+
+    /// Builds the world: ground, robot at `q0` with the sole of `support` as the world frame,
+    /// ball at rest on the ground.
+    fn build_world(&mut self, q0: &Joints, support: Foot) -> Result<(), PhysicsError> {
+        let mut world = PhysicsWorld::new();
+        world.gravity = DVec3::new(0.0, 0.0, -GRAVITY);
+        let ip = &mut world.integration_parameters;
+        ip.dt = self.h;
+        ip.num_solver_iterations = self.physics.contact.solver_iterations;
+        ip.static_contact_softness.natural_frequency = self.physics.contact.natural_frequency;
+        ip.static_contact_softness.damping_ratio = self.physics.contact.damping_ratio;
+        ip.contact_softness.natural_frequency = self.physics.contact.natural_frequency;
+        ip.contact_softness.damping_ratio = self.physics.contact.damping_ratio;
+        // Ground: a fixed slab, top face at z = 0.
+        let ground_body = world.insert_body(
+            RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)),
+        );
+        let ground = world.insert_collider(
+            ColliderBuilder::cuboid(50.0, 50.0, 0.5)
+                .friction(self.physics.foot.friction)
+                .restitution(0.0)
+                .collision_groups(groups(GROUND, SOLE_POINTS | BALL)),
+            Some(ground_body),
+        );
+        // Robot.
+        forward_kinematics(&self.model, q0, &mut self.kin);
+        let world_from_torso = self.kin.support_from_torso(&self.model, support);
+        let robot = build(
+            &mut world,
+            &self.model,
+            &self.physics,
+            q0,
+            &world_from_torso,
+            self.upper_articulated,
+        )
+        .map_err(PhysicsError::Build)?;
+        self.stand_torso_height = world_from_torso.translation.vector.z;
+        // Ball: a solid sphere resting on the ground.
+        let r = self.ball_radius;
+        let ball = world.insert_body(
+            RigidBodyBuilder::dynamic()
+                .translation(DVec3::new(self.ball_start.x, self.ball_start.y, r))
+                .ccd_enabled(true)
+                .can_sleep(false),
+        );
+        let ball_collider = world.insert_collider(
+            crate::ball::ball_collider(r, &self.physics.ball),
+            Some(ball),
+        );
+        self.world = world;
+        self.robot = Some(robot);
+        self.ground = Some(ground);
+        self.ball = Some(ball);
+        self.ball_collider = Some(ball_collider);
+        Ok(())
+    }
+
+    /// Reads the joint state from the multibody (welded joints at their angles, at rest);
+    /// accelerations by the difference of the velocities over the substep.
+    fn read_state(&mut self) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        let Some(mb) = self.world.multibody_joints.get_multibody(robot.multibody) else {
+            return;
+        };
+        let v = mb.generalized_velocity();
+        let previous = self.state;
+        for id in JointId::ALL {
+            match robot.joints[id.index()] {
+                Some(j) => {
+                    let q = mb.link(j.link).map_or(0.0, |l| l.joint().coords()[3]);
+                    self.state.q[id] = q;
+                    self.state.qd[id] = v[j.dof];
+                    self.state.qdd[id] = (v[j.dof] - previous.qd[id]) / self.h;
+                }
+                None => {
+                    self.state.q[id] = robot.welded[id];
+                    self.state.qd[id] = 0.0;
+                    self.state.qdd[id] = 0.0;
+                }
+            }
+        }
+        // The coupling q_R = q_L holds to the solver's tolerance (about 1e-7 rad); the motor's
+        // joint, LHipYawPitch, is the reading of both.
+        self.state.q.couple_hip_yaw_pitch();
+        self.state.qd.couple_hip_yaw_pitch();
+        self.state.qdd.couple_hip_yaw_pitch();
+    }
+
+    /// Applies the servo torques for fraction `s` of the cycle and records their ratios.
+    fn apply_servos(&mut self, s: f64) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        let (u0, u1) = self.commands.ramp();
+        let (u0, u1) = (*u0, *u1);
+        for body in robot.joints.iter().flatten().map(|j| j.body).chain([robot.torso]) {
+            self.world.bodies[body].reset_torques(false);
+        }
+        let servo = &self.physics.servo;
+        let mut row = ControlRow {
+            t: self.time,
+            u: Joints::ZERO,
+        };
+        for id in JointId::ALL {
+            let Some(j) = robot.joints[id.index()] else {
+                continue;
+            };
+            if id == JointId::RHipYawPitch {
+                continue;
+            }
+            let joint = self.model.joint(id);
+            let max = servo.torque_scale * joint.stall_torque;
+            let u = target(u0[id], u1[id], s).clamp(joint.lower, joint.upper);
+            row.u[id] = u;
+            let (explicit, total) = motor_torque(
+                servo.stiffness,
+                u,
+                self.state.q[id],
+                self.state.qd[id],
+                max,
+                max / joint.velocity_limit,
+            );
+            self.last_torque[id] = total;
+            let axis = *self.world.bodies[j.parent].rotation() * j.axis * explicit;
+            self.world.bodies[j.body].add_torque(axis, false);
+            self.world.bodies[j.parent].add_torque(-axis, false);
+        }
+        if self.record_controls {
+            self.controls.push(row);
+        }
+    }
+
+    /// One substep of length h at fraction `s` of the cycle; `phase` is `None` while settling.
+    fn substep(&mut self, s: f64, phase: Option<Phase>) {
+        self.apply_servos(s);
+        if let (Some(ball), Some(ground), Some(ball_collider)) =
+            (self.ball, self.ground, self.ball_collider)
+        {
+            rolling_resistance(
+                &mut self.world,
+                ball,
+                ground,
+                ball_collider,
+                self.ball_radius,
+                &self.physics.ball,
+            );
+        }
+        self.world.step();
+        self.read_state();
+        self.read_ground();
+        if let Some(phase) = phase {
+            self.time += self.h;
+            self.substeps_done += 1;
+            self.judge(phase);
+        }
+    }
+
+    /// The ground's load: every sole point's normal force and position.
+    fn read_ground(&mut self) {
+        let (Some(robot), Some(ground)) = (&self.robot, self.ground) else {
+            return;
+        };
+        let mut reading = GroundReading::default();
+        for (i, foot) in robot.feet.iter().enumerate() {
+            for c in &foot.points {
+                let Some(pair) = self.world.narrow_phase.contact_pair(ground, *c) else {
+                    continue;
+                };
+                let f = pair.total_impulse().z.abs() / self.h;
+                if f > 0.0 {
+                    let p = self.world.colliders[*c].position().translation;
+                    reading.force[i] += f;
+                    reading.moment[i] += Vector2::new(p.x, p.y) * f;
+                    if f > TOUCH_FORCE {
+                        reading.points[i] += 1;
+                    }
+                }
+            }
+        }
+        self.reading = reading;
+    }
+
+    /// The support polygon now (world, ground plane): the support sole's, or in double support
+    /// the hull of both soles', at their poses. Written into `self.hull`.
+    fn support_polygon(&mut self, double_support: bool) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        self.scratch.clear();
+        for foot in [Foot::Left, Foot::Right] {
+            if !double_support && foot != self.support {
+                continue;
+            }
+            let sole = self.sole_pose(robot, foot);
+            for v in &robot.feet[foot_index(foot)].polygon {
+                let p = sole * nalgebra::Point3::new(v.x, v.y, 0.0);
+                self.scratch.push(Vector2::new(p.x, p.y));
+            }
+        }
+        convex_hull_into(&mut self.scratch, &mut self.hull);
+    }
+
+    /// Every verdict at this substep.
+    fn judge(&mut self, phase: Phase) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        let t = self.time;
+        let sole = self.sole_pose(robot, self.support);
+        let v = &mut self.verdicts;
+        // Fall: torso tilt or height.
+        let torso = self.world.bodies[robot.torso].position();
+        let up = torso.rotation * DVec3::Z;
+        let tilt = up.z.clamp(-1.0, 1.0).acos();
+        if v.fall_time.is_none()
+            && (tilt > FALL_TILT || torso.translation.z < 0.5 * self.stand_torso_height)
+        {
+            v.fall_time = Some(t);
+        }
+        // Support sole: vertex heights and tilt.
+        let normal = sole.rotation * Vector3::z();
+        let sole_tilt = normal.z.clamp(-1.0, 1.0).acos();
+        v.max_tilt.raise(sole_tilt, t);
+        v.max_slip
+            .raise((sole.translation.vector.xy() - self.support_start.xy()).norm(), t);
+        v.max_yaw
+            .raise(sole.rotation.euler_angles().2.abs(), t);
+        let highest = robot.feet[foot_index(self.support)]
+            .polygon
+            .iter()
+            .map(|p| (sole * nalgebra::Point3::new(p.x, p.y, 0.0)).z)
+            .fold(f64::NEG_INFINITY, f64::max);
+        if v.lift_time.is_none() && (highest > LIFT_HEIGHT || sole_tilt > LIFT_TILT) {
+            v.lift_time = Some(t);
+        }
+        // Kick foot on the ground during the swing.
+        let kick = foot_index(self.support.other());
+        if phase.spline_segment().is_some() && self.reading.points[kick] > 0 {
+            v.kick_foot_ground_contact = true;
+        }
+        // Feet clearance.
+        let (l, r) = (&robot.feet[0], &robot.feet[1]);
+        let (pl, pr) = (
+            self.world.colliders[l.solid].position(),
+            self.world.colliders[r.solid].position(),
+        );
+        if let Ok(Some(contact)) = query::contact(pl, &*l.shape, pr, &*r.shape, 1.0) {
+            v.min_foot_clearance.lower(contact.dist, t);
+        }
+        // Torque and speed.
+        for id in JointId::ALL {
+            let Some(_) = robot.joints[id.index()] else {
+                continue;
+            };
+            let joint = self.model.joint(id);
+            if v
+                .peak_torque
+                .raise(self.last_torque[id].abs() / joint.effort, t)
+            {
+                v.peak_torque_joint = id;
+            }
+            v.peak_velocity
+                .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
+        }
+        // Ball.
+        if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
+            let kick_solid = robot.feet[kick].solid;
+            let touching = self
+                .world
+                .narrow_phase
+                .contact_pair(kick_solid, ball_collider)
+                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
+            let velocity = na_vec3(self.world.bodies[ball].linvel());
+            self.ball_track.update(t, touching, &velocity);
+        }
+        // Centre of pressure against the support polygon of this phase.
+        self.support_polygon(phase.double_support());
+        let weight = self.model.total_mass() * GRAVITY;
+        let margin = match self.reading.cop(0.01 * weight) {
+            Some(cop) => convex_margin(&self.hull, &cop),
+            // No ground force: as far out as the polygon is large.
+            None => -polygon_size(&self.hull),
+        };
+        self.verdicts.min_cop_margin.lower(margin, t);
+    }
+
+    /// The world now as a sample.
+    fn sample(&self) -> Option<WorldSample> {
+        let robot = self.robot.as_ref()?;
+        let ball = self.ball?;
+        let weight = self.model.total_mass() * GRAVITY;
+        let torso = na_pose(self.world.bodies[robot.torso].position());
+        let (roll, pitch, yaw) = torso.rotation.euler_angles();
+        let sole = self.sole_pose(robot, self.support);
+        let (sr, sp, sy) = sole.rotation.euler_angles();
+        Some(WorldSample {
+            ball_position: na_vec3(self.world.bodies[ball].translation()),
+            cop: self.reading.cop(0.01 * weight),
+            fsr: self.fsr(robot),
+            ground_force: self.reading.total(),
+            torso_position: torso.translation.vector,
+            torso_rotation: Vector3::new(roll, pitch, yaw),
+            support_sole_position: sole.translation.vector,
+            support_sole_rotation: Vector3::new(sr, sp, sy),
+        })
+    }
+
+    /// The eight FSR readings from each foot's force and centre of pressure.
+    fn fsr(&self, robot: &RobotBodies) -> [f64; 8] {
+        let mut out = [0.0; 8];
+        for (i, foot) in [Foot::Left, Foot::Right].into_iter().enumerate() {
+            let Some(cop) = self.reading.foot_cop(i) else {
+                continue;
+            };
+            let sole = self.sole_pose(robot, foot);
+            let local = sole.inverse() * nalgebra::Point3::new(cop.x, cop.y, 0.0);
+            let positions = match foot {
+                Foot::Left => &FSR_LEFT,
+                Foot::Right => &FSR_RIGHT,
+            };
+            let f = fsr_readings(positions, self.reading.force[i], &local.xy().coords);
+            out[4 * i..4 * i + 4].copy_from_slice(&f);
+        }
+        out
+    }
+
+    /// The world-frame velocity of the IMU point.
+    fn imu_velocity(&self) -> Vector3<f64> {
+        let Some(robot) = &self.robot else {
+            return Vector3::zeros();
+        };
+        let body = &self.world.bodies[robot.torso];
+        let torso = na_pose(body.position());
+        let p = (torso * nalgebra::Point3::from(IMU)).coords;
+        let com = na_vec3(body.center_of_mass());
+        na_vec3(body.linvel()) + na_vec3(body.angvel()).cross(&(p - com))
+    }
+
+    /// Records the ball's position in its path.
+    fn record_ball(&mut self) {
+        if let Some(ball) = self.ball {
+            self.ball_path.push(BallPathPoint {
+                t: self.time,
+                position: na_vec3(self.world.bodies[ball].translation()),
+            });
+        }
+    }
+}
+
+/// The largest distance of a polygon's vertices from their mean (its size), m.
+fn polygon_size(polygon: &[Vector2<f64>]) -> f64 {
+    if polygon.is_empty() {
+        return 0.0;
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let mean = polygon.iter().sum::<Vector2<f64>>() / polygon.len() as f64;
+    polygon
+        .iter()
+        .map(|p| (p - mean).norm())
+        .fold(0.0, f64::max)
+}
+
+impl Plant for PhysicsPlant {
+    fn reset(&mut self, q0: &Joints, support: Foot) {
+        let mut q = *q0;
+        q.couple_hip_yaw_pitch();
+        self.support = support;
+        self.noise = Noise::new(self.seed);
+        self.commands.reset(&q);
+        self.state = JointState::at_rest(q);
+        self.verdicts = Verdicts::new();
+        self.ball_track = BallTrack::default();
+        self.ball_path.clear();
+        self.ball_outcome = None;
+        self.finished = false;
+        self.substeps_done = 0;
+        self.q0 = q;
+        self.controls.clear();
+        // The settling runs before the kick's t = 0.
+        self.time = -self.physics.settle_time;
+        if self.build_world(&q, support).is_err() {
+            // Not expected for the NAO model; the plant then stays without a world and the
+            // simulator sees a robot at rest.
+            self.robot = None;
+            return;
+        }
+        // Settle: hold the start posture, not judged.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let settle = (self.physics.settle_time / self.h).round() as usize;
+        for k in 0..settle {
+            #[allow(clippy::cast_precision_loss)]
+            let s = (k % self.substeps) as f64 / self.substeps as f64;
+            self.substep(s, None);
+            self.time += self.h;
+        }
+        self.time = 0.0;
+        self.imu_velocity = self.imu_velocity();
+        if let Some(robot) = &self.robot {
+            self.support_start = self.sole_pose(robot, support).translation.vector;
+        }
+        self.record_ball();
+    }
+
+    fn state(&self) -> &JointState {
+        &self.state
+    }
+
+    fn sense(&mut self) -> SensorReading {
+        let p = &self.plant;
+        let mut q = Joints::ZERO;
+        for j in JointId::ALL {
+            let mut v = self.state.q[j] + p.encoder_noise * self.noise.normal();
+            if p.encoder_resolution > 0.0 {
+                v = kick_core::math::round(v / p.encoder_resolution) * p.encoder_resolution;
+            }
+            q[j] = v;
+        }
+        q[JointId::RHipYawPitch] = q[JointId::LHipYawPitch];
+        let noise = Vector3::new(
+            self.noise.normal(),
+            self.noise.normal(),
+            self.noise.normal(),
+        ) * p.gyro_noise;
+        let (gyro, fsr) = match &self.robot {
+            Some(robot) => {
+                let body = &self.world.bodies[robot.torso];
+                let r = na_rotation(*body.rotation());
+                (
+                    r.inverse() * na_vec3(body.angvel()) + noise,
+                    Some(self.fsr(robot)),
+                )
+            }
+            None => (noise, None),
+        };
+        SensorReading {
+            q,
+            gyro,
+            fsr,
+            accelerometer: Some(self.accelerometer),
+        }
+    }
+
+    fn command(&mut self, q_cmd: &Joints) {
+        self.commands.push(q_cmd);
+    }
+
+    fn advance(&mut self, phase: Phase) {
+        if self.robot.is_none() {
+            return;
+        }
+        if phase == Phase::StrikeOut && self.verdicts.kick_foot_load_at_lift_off.is_none() {
+            let kick = foot_index(self.support.other());
+            self.verdicts.kick_foot_load_at_lift_off = Some(self.reading.force[kick]);
+        }
+        for k in 0..self.substeps {
+            #[allow(clippy::cast_precision_loss)]
+            let s = k as f64 / self.substeps as f64;
+            self.substep(s, Some(phase));
+        }
+        let v = self.imu_velocity();
+        if let Some(robot) = &self.robot {
+            let r = na_rotation(*self.world.bodies[robot.torso].rotation());
+            let a = (v - self.imu_velocity) / self.cycle;
+            self.accelerometer = r.inverse() * (a + Vector3::new(0.0, 0.0, GRAVITY));
+        }
+        self.imu_velocity = v;
+        self.record_ball();
+    }
+
+    fn world(&self) -> Option<WorldSample> {
+        self.sample()
+    }
+
+    fn physics_summary(&self) -> Option<PhysicsSummary> {
+        self.robot.as_ref()?;
+        let v = &self.verdicts;
+        let ball = self.ball_outcome.or_else(|| {
+            let position = na_vec3(self.world.bodies[self.ball?].translation());
+            self.ball_track
+                .outcome(&self.ball_start, &position.xy(), self.demanded_direction, false)
+        });
+        Some(PhysicsSummary {
+            fell: v.fall_time.is_some(),
+            fall_time: v.fall_time,
+            support_sole_lifted: v.lift_time.is_some(),
+            lift_time: v.lift_time,
+            max_support_sole_tilt: v.max_tilt.value,
+            max_support_sole_slip: v.max_slip.value,
+            max_support_sole_yaw: v.max_yaw.value,
+            min_cop_margin: if v.min_cop_margin.value.is_finite() {
+                v.min_cop_margin.value
+            } else {
+                0.0
+            },
+            min_cop_margin_time: v.min_cop_margin.time,
+            kick_foot_load_at_lift_off: v.kick_foot_load_at_lift_off.unwrap_or(0.0),
+            weight: self.model.total_mass() * GRAVITY,
+            min_foot_clearance: if v.min_foot_clearance.value.is_finite() {
+                v.min_foot_clearance.value
+            } else {
+                1.0
+            },
+            min_foot_clearance_time: v.min_foot_clearance.time,
+            kick_foot_ground_contact: v.kick_foot_ground_contact,
+            peak_torque_ratio: v.peak_torque.value,
+            peak_torque_joint: v.peak_torque_joint,
+            peak_torque_time: v.peak_torque.time,
+            peak_velocity_ratio: v.peak_velocity.value,
+            ball,
+            substeps: self.substeps_done,
+            substep: self.h,
+            upper_body_articulated: self.upper_articulated,
+        })
+    }
+
+    fn finish(&mut self) {
+        if self.finished {
+            return;
+        }
+        self.finished = true;
+        let (Some(ball), Some(_)) = (self.ball, self.robot.as_ref()) else {
+            return;
+        };
+        let body = &self.world.bodies[ball];
+        let start = (
+            na_vec3(body.translation()),
+            na_vec3(body.linvel()),
+            na_vec3(body.angvel()),
+        );
+        let (rest, stopped) = follow_ball(
+            start,
+            self.ball_radius,
+            &self.physics,
+            self.time,
+            self.cycle,
+            &mut self.ball_path,
+        );
+        self.ball_outcome = self.ball_track.outcome(
+            &self.ball_start,
+            &rest.xy(),
+            self.demanded_direction,
+            stopped,
+        );
+    }
+
+    fn ball_path(&self) -> &[BallPathPoint] {
+        &self.ball_path
+    }
+}

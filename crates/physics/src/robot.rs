@@ -1,0 +1,346 @@
+//! The NAO as a rapier multibody, built from the engine's [`RobotModel`].
+//!
+//! - **Bodies**: the torso is the free-floating root; every simulated joint `j` adds link `j + 1`
+//!   as a dynamic body with the model's mass, COM and full inertia tensor (about the COM, in the
+//!   link frame), joined to its parent by a reduced-coordinate revolute joint about the model's
+//!   axis at the model's origin, with the model's position limits. In the zero pose every link
+//!   frame is parallel to its parent (the model's convention), so the rapier joint angle is the
+//!   engine's joint angle; a test checks the link poses against the engine's forward kinematics.
+//! - **Welded upper body**: when the head and arms are not simulated ([`UpperBody`]) their links
+//!   are merged into the torso body at their commanded angles (composite mass, COM and inertia).
+//! - **HipYawPitch**: both joints are DOFs, tied by the holonomic coupling q_R = q_L (one motor,
+//!   `nao-model.md` §2); only LHipYawPitch carries the motor.
+//! - **Collision shapes**, collision groups in brackets:
+//!   - each sole: a sphere of `foot.contact_radius` at each vertex of the support polygon (the
+//!     convex hull of the sole outline), touching the sole plane [sole points ↔ ground]. Single
+//!     point contacts: a convex sole shape would be reduced by rapier to at most four solver
+//!     contacts per manifold (`manifold_reduction.rs`), which keeps as little as 70 % of the
+//!     support polygon's area and moves its edges by up to 30 mm;
+//!   - each foot: a convex solid from the sole up to `foot.solid_height`, the hull of the sole
+//!     outline and of the planner's front contour [foot ↔ ball, foot ↔ other foot]. It does not
+//!     touch the ground, whose contact the sole points carry.
+//!   - no other link has a collision shape (other self-collisions off).
+
+use crate::convert::{mat3, pose, vec3};
+use kick_core::Foot;
+use kick_core::robot::joint::{JOINT_COUNT, JointId, Joints, LINK_COUNT};
+use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
+use kick_core::robot::model::RobotModel;
+use kick_core::sim::world::PhysicsParams;
+use nalgebra::{Matrix3, Vector2};
+use rapier3d_f64::glamx::DVec3;
+use rapier3d_f64::prelude::{
+    ColliderBuilder, ColliderHandle, CoefficientCombineRule, Group, InteractionGroups,
+    InteractionTestMode, MassProperties, MultibodyDofCoupling, MultibodyIndex, PhysicsWorld,
+    RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SharedShape,
+};
+
+/// Collision group of the ground.
+pub(crate) const GROUND: Group = Group::GROUP_1;
+/// Collision group of the sole contact points.
+pub(crate) const SOLE_POINTS: Group = Group::GROUP_2;
+/// Collision group of the left foot's solid.
+pub(crate) const LEFT_FOOT: Group = Group::GROUP_3;
+/// Collision group of the right foot's solid.
+pub(crate) const RIGHT_FOOT: Group = Group::GROUP_4;
+/// Collision group of the ball.
+pub(crate) const BALL: Group = Group::GROUP_5;
+
+/// Interaction groups: membership and filter.
+pub(crate) const fn groups(memberships: Group, filter: Group) -> InteractionGroups {
+    InteractionGroups::new(memberships, filter, InteractionTestMode::And)
+}
+
+/// Index of a foot in per-foot arrays: left 0, right 1.
+pub(crate) const fn foot_index(foot: Foot) -> usize {
+    match foot {
+        Foot::Left => 0,
+        Foot::Right => 1,
+    }
+}
+
+/// A simulated joint: its multibody link and generalized coordinate.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct JointDof {
+    /// Index of the generalized coordinate in the multibody's velocity vector.
+    pub dof: usize,
+    /// The link's id inside the multibody.
+    pub link: usize,
+    /// The child body.
+    pub body: RigidBodyHandle,
+    /// The parent body.
+    pub parent: RigidBodyHandle,
+    /// The axis in the parent's frame.
+    pub axis: DVec3,
+}
+
+/// One foot's colliders.
+#[derive(Clone, Debug)]
+pub(crate) struct FootColliders {
+    /// The foot (ankle link) body.
+    pub body: RigidBodyHandle,
+    /// The contact spheres, in support-polygon order.
+    pub points: Vec<ColliderHandle>,
+    /// The support-polygon vertices on the sole (sole frame, counter-clockwise), m.
+    pub polygon: Vec<Vector2<f64>>,
+    /// The solid.
+    pub solid: ColliderHandle,
+    /// The solid's shape (for clearance queries).
+    pub shape: SharedShape,
+}
+
+/// The robot in the world.
+#[derive(Clone, Debug)]
+pub(crate) struct RobotBodies {
+    /// The torso body (multibody root).
+    pub torso: RigidBodyHandle,
+    /// The multibody.
+    pub multibody: MultibodyIndex,
+    /// The simulated joints (`None`: welded to the torso).
+    pub joints: [Option<JointDof>; JOINT_COUNT],
+    /// Left and right foot.
+    pub feet: [FootColliders; 2],
+    /// The angles the welded joints are held at.
+    pub welded: Joints,
+}
+
+/// Whether `id` is a leg joint.
+pub(crate) fn is_leg(id: JointId) -> bool {
+    JointId::LEFT_LEG.contains(&id) || JointId::RIGHT_LEG.contains(&id)
+}
+
+/// The gear ratio of joint `id`'s motor: no-load motor speed over the joint's no-load speed.
+pub(crate) fn gear_ratio(model: &RobotModel, id: JointId, params: &PhysicsParams) -> f64 {
+    params.servo.motor_speed / model.joint(id).velocity_limit
+}
+
+/// Mass properties of the torso with the head and arms welded at `q` (torso frame): total mass,
+/// COM, and the inertia about that COM, Σ (Rᵢ Iᵢ Rᵢᵀ + mᵢ(‖dᵢ‖² 1 − dᵢ dᵢᵀ)) with dᵢ the offset of
+/// link i's COM from the composite COM.
+fn welded_torso(model: &RobotModel, kin: &KinematicsData, upper: &[usize]) -> MassProperties {
+    let mut mass = model.links[0].mass;
+    let mut moment = model.links[0].com * model.links[0].mass;
+    for &l in upper {
+        mass += model.links[l].mass;
+        moment += kin.link_com[l] * model.links[l].mass;
+    }
+    let com = moment / mass;
+    let mut inertia = Matrix3::zeros();
+    for &l in std::iter::once(&0).chain(upper) {
+        let link = &model.links[l];
+        let r = kin.torso_from_link[l].rotation.matrix();
+        let d = kin.link_com[l] - com;
+        inertia += r * link.inertia * r.transpose()
+            + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * link.mass;
+    }
+    MassProperties::with_inertia_matrix(vec3(&com), mass, mat3(&inertia))
+}
+
+/// The foot solid's vertices (ankle frame): the sole outline and the front contour, at the sole
+/// and at `height` above it.
+fn foot_solid_points(model: &RobotModel, foot: Foot, height: f64) -> Vec<DVec3> {
+    let mut outline: Vec<Vector2<f64>> = model.support_polygon_of(foot);
+    let contour = model.foot_contour.for_foot(foot);
+    for k in 0..=16 {
+        outline.push(contour.position(f64::from(k) / 16.0));
+    }
+    let z0 = -model.foot_height;
+    outline
+        .iter()
+        .flat_map(|p| [DVec3::new(p.x, p.y, z0), DVec3::new(p.x, p.y, z0 + height)])
+        .collect()
+}
+
+/// Builds the robot into `world` at posture `q`, with the sole of `support` as the world frame
+/// (`world_from_torso` placing the torso). Returns the handles.
+///
+/// # Errors
+/// A message if rapier refuses a joint or a shape (not expected for the NAO model).
+pub(crate) fn build(
+    world: &mut PhysicsWorld,
+    model: &RobotModel,
+    params: &PhysicsParams,
+    q: &Joints,
+    world_from_torso: &Pose,
+    upper_articulated: bool,
+) -> Result<RobotBodies, String> {
+    let mut kin = KinematicsData::new();
+    forward_kinematics(model, q, &mut kin);
+    let simulated = |id: JointId| upper_articulated || is_leg(id);
+    let upper_links: Vec<usize> = model
+        .joints
+        .iter()
+        .filter(|j| !simulated(j.id))
+        .map(|j| j.id.child_link())
+        .collect();
+
+    // Bodies.
+    let mut bodies: [Option<RigidBodyHandle>; LINK_COUNT] = [None; LINK_COUNT];
+    for (l, link) in model.links.iter().enumerate() {
+        if upper_links.contains(&l) {
+            continue;
+        }
+        let mprops = if l == 0 {
+            welded_torso(model, &kin, &upper_links)
+        } else {
+            MassProperties::with_inertia_matrix(vec3(&link.com), link.mass, mat3(&link.inertia))
+        };
+        let body = RigidBodyBuilder::dynamic()
+            .pose(pose(&(world_from_torso * kin.torso_from_link[l])))
+            .additional_mass_properties(mprops)
+            .can_sleep(false)
+            .ccd_enabled(false);
+        bodies[l] = Some(world.insert_body(body));
+    }
+    let torso = bodies[0].ok_or("the torso body is missing")?;
+
+    // Joints, in tree order (each parent exists before its child).
+    let mut handles = Vec::new();
+    for joint in &model.joints {
+        if !simulated(joint.id) {
+            continue;
+        }
+        let (Some(parent), Some(child)) = (bodies[joint.parent], bodies[joint.id.child_link()])
+        else {
+            return Err(format!("{}: a body of the joint is missing", joint.id));
+        };
+        let revolute = RevoluteJointBuilder::new(vec3(&joint.axis.into_inner()))
+            .local_anchor1(vec3(&joint.origin))
+            .local_anchor2(DVec3::ZERO)
+            .limits([joint.lower, joint.upper])
+            .contacts_enabled(false);
+        let handle = world
+            .insert_multibody_joint(parent, child, revolute)
+            .ok_or_else(|| format!("rapier refused the multibody joint {}", joint.id))?;
+        handles.push((joint.id, handle, parent, child));
+    }
+
+    // The multibody and each joint's coordinate.
+    let link_of = |world: &PhysicsWorld, body: RigidBodyHandle| {
+        world.multibody_joints.rigid_body_link(body).copied()
+    };
+    let root = link_of(world, torso).ok_or("the torso is not in a multibody")?;
+    let mut joints: [Option<JointDof>; JOINT_COUNT] = [None; JOINT_COUNT];
+    let mut displacement = Vec::new();
+    {
+        let mb = world
+            .multibody_joints
+            .get_multibody(root.multibody)
+            .ok_or("the multibody is missing")?;
+        displacement.resize(mb.ndofs(), 0.0);
+        for (id, _, parent, child) in &handles {
+            let link = world
+                .multibody_joints
+                .rigid_body_link(*child)
+                .ok_or("a link is not in the multibody")?;
+            let dof = mb
+                .link(link.id)
+                .ok_or("a multibody link is missing")?
+                .assembly_id();
+            displacement[dof] = q[*id];
+            joints[id.index()] = Some(JointDof {
+                dof,
+                link: link.id,
+                body: *child,
+                parent: *parent,
+                axis: vec3(&model.joint(*id).axis.into_inner()),
+            });
+        }
+    }
+    let (Some(lhyp), Some(rhyp)) = (
+        joints[JointId::LHipYawPitch.index()],
+        joints[JointId::RHipYawPitch.index()],
+    ) else {
+        return Err("the HipYawPitch joints are missing".into());
+    };
+    {
+        let mb = world
+            .multibody_joints
+            .get_multibody_mut(root.multibody)
+            .ok_or("the multibody is missing")?;
+        // q_RHipYawPitch = q_LHipYawPitch (revolute: the angle is the first angular coordinate).
+        mb.add_dof_coupling(MultibodyDofCoupling {
+            link1: lhyp.link,
+            dof1: 0,
+            axis1: 3,
+            link2: rhyp.link,
+            dof2: 0,
+            axis2: 3,
+            coeff: 1.0,
+            offset: 0.0,
+        });
+        mb.apply_displacements(&displacement);
+        mb.forward_kinematics(&world.bodies, true);
+        mb.update_rigid_bodies(&mut world.bodies, true);
+        // Servo damping (back-EMF) and reflected rotor inertia per simulated joint; the coupled
+        // RHipYawPitch has no motor of its own.
+        for (id, ..) in &handles {
+            let Some(j) = joints[id.index()] else {
+                continue;
+            };
+            if *id == JointId::RHipYawPitch {
+                continue;
+            }
+            let joint = model.joint(*id);
+            let n = gear_ratio(model, *id, params);
+            mb.damping_mut()[j.dof] =
+                params.servo.torque_scale * joint.stall_torque / joint.velocity_limit;
+            mb.armature_mut()[j.dof] = params.servo.rotor_inertia * n * n;
+        }
+    }
+
+    // Feet.
+    let mut feet = Vec::with_capacity(2);
+    for foot in [Foot::Left, Foot::Right] {
+        let ankle = bodies[RobotModel::ankle_link(foot)].ok_or("a foot body is missing")?;
+        let polygon = model.support_polygon_of(foot);
+        let r = params.foot.contact_radius;
+        let mut points = Vec::with_capacity(polygon.len());
+        for v in &polygon {
+            let sphere = ColliderBuilder::ball(r)
+                .translation(DVec3::new(v.x, v.y, -model.foot_height + r))
+                .density(0.0)
+                .friction(params.foot.friction)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0)
+                .collision_groups(groups(SOLE_POINTS, GROUND));
+            points.push(world.insert_collider(sphere, Some(ankle)));
+        }
+        let (own, other) = match foot {
+            Foot::Left => (LEFT_FOOT, RIGHT_FOOT),
+            Foot::Right => (RIGHT_FOOT, LEFT_FOOT),
+        };
+        let vertices = foot_solid_points(model, foot, params.foot.solid_height);
+        let solid = ColliderBuilder::convex_hull(&vertices)
+            .ok_or("the foot solid is degenerate")?
+            .density(0.0)
+            .friction(params.ball.friction)
+            .restitution(0.0)
+            .collision_groups(groups(own, other | BALL));
+        let shape = solid.shape.clone();
+        let solid = world.insert_collider(solid, Some(ankle));
+        feet.push(FootColliders {
+            body: ankle,
+            points,
+            polygon,
+            solid,
+            shape,
+        });
+    }
+    let [left, right]: [FootColliders; 2] = feet
+        .try_into()
+        .map_err(|_| "two feet expected".to_string())?;
+    let mut welded = Joints::ZERO;
+    for j in JointId::ALL {
+        if !simulated(j) {
+            welded[j] = q[j];
+        }
+    }
+    Ok(RobotBodies {
+        torso,
+        multibody: root.multibody,
+        joints,
+        feet: [left, right],
+        welded,
+    })
+}
