@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 /// Arguments of `kick model`.
 #[derive(Args, Debug)]
-#[command(group(clap::ArgGroup::new("format").required(true).args(["urdf", "json"])))]
+#[command(group(clap::ArgGroup::new("format").required(true).args(["urdf", "json", "mjcf"])))]
 pub struct ModelArgs {
     /// Write the model as URDF (links with inertials, joint limits, <mimic> for RHipYawPitch,
     /// fixed l_sole/r_sole frames).
@@ -17,6 +17,22 @@ pub struct ModelArgs {
     /// Write the model as JSON (joints, links, masses, COMs, inertias, limits, sole polygons).
     #[arg(long)]
     pub json: bool,
+    /// Write the physics world as a MuJoCo model (MJCF): the robot with its sole contacts, foot
+    /// solids and servos (position actuators with the physics plant's gains and force limits,
+    /// back-EMF damping, rotor armature), the floor and the ball; keyframe "start" is the stand
+    /// posture with the support sole at the origin.
+    #[arg(long)]
+    pub mjcf: bool,
+    /// MJCF: ball position X,Y in the support-foot frame, m.
+    #[arg(long, value_parser = crate::plan::parse_pair, allow_hyphen_values = true,
+          default_value = "0.17,-0.05")]
+    pub ball: [f64; 2],
+    /// MJCF: the kicking foot (the other is the support foot at the origin).
+    #[arg(long, default_value = "right")]
+    pub foot: kick_core::Foot,
+    /// MJCF: kick parameters as JSON (its stand posture and physics; see `kick defaults`).
+    #[arg(long)]
+    pub params: Option<PathBuf>,
     /// Robot version: v6 (default) or v5.
     #[arg(long = "robot", default_value = "v6")]
     pub version: NaoVersion,
@@ -33,6 +49,19 @@ pub fn run(args: &ModelArgs) -> Result<()> {
     let model = RobotModel::nao(args.version);
     let text = if args.urdf {
         to_urdf(&model)
+    } else if args.mjcf {
+        let params = crate::simulate::load_params(args.params.as_ref())?;
+        params.validate()?;
+        let stand = kick_core::robot::posture::stand_posture(&model, &params.stand)?;
+        kick_physics::mjcf::mjcf(&kick_physics::mjcf::MjcfScene {
+            model: &model,
+            physics: &params.physics,
+            ball_radius: params.planner.ball_radius,
+            ball: nalgebra::Vector2::new(args.ball[0], args.ball[1]),
+            q0: &stand.q,
+            support: args.foot.other(),
+            upper_articulated: kick_physics::upper_body_articulated(&params),
+        })
     } else {
         let mut t = serde_json::to_string_pretty(&describe(&model))?;
         t.push('\n');

@@ -7,11 +7,24 @@ use clap::Args;
 use kick_core::KickRequest;
 use kick_core::engine::{ControllerKind, KickParams, PhaseRecord};
 use kick_core::robot::{JointId, Joints, RobotModel};
-use kick_core::sim::{SimSample, SimSummary, Simulation, simulate};
+use kick_core::sim::world::{PhysicsSummary, WorldSample};
+use kick_core::sim::{SimSample, SimSummary, Simulation, Simulator, simulate};
+use kick_physics::PhysicsPlant;
 use nalgebra::Vector2;
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::PathBuf;
+
+/// The simulated robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlantKind {
+    /// Rigid-body physics (rapier): a free-floating robot on its sole contacts, torque-limited
+    /// servos, a ball that flies; every verdict at every 1 ms substep.
+    Physics,
+    /// The servo model: the support sole welded to the floor, joints following their commands
+    /// through delay, lag and velocity limit; the ZMP judged at the cycles.
+    Servo,
+}
 
 /// Arguments of `kick simulate`.
 #[derive(Args, Debug)]
@@ -43,6 +56,17 @@ pub struct SimulateArgs {
     /// Also write an SVG plot of the ZMP-y tracking of both controllers (the paper's Fig. 4).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// The simulated robot: physics (rigid bodies, contacts, ball) or servo (the servo model
+    /// with the support sole welded to the floor).
+    #[arg(long, value_enum, default_value = "physics")]
+    pub plant: PlantKind,
+    /// Physics plant: write the world as a MuJoCo model (MJCF) to this file.
+    #[arg(long)]
+    pub mjcf: Option<PathBuf>,
+    /// Physics plant: write the servo targets of every substep as CSV to this file (replay them
+    /// as MuJoCo's ctrl on the --mjcf model, from its keyframe "start").
+    #[arg(long)]
+    pub ctrl_csv: Option<PathBuf>,
 }
 
 /// Loads kick parameters from a JSON file (defaults for missing fields).
@@ -68,7 +92,7 @@ fn v2(p: Option<Vector2<f64>>) -> Value {
 }
 
 fn sample_json(s: &SimSample) -> Value {
-    json!({
+    let mut v = json!({
         "t": s.t,
         "phase": s.phase.name(),
         "q_cmd": joints_map(&s.q_cmd),
@@ -89,8 +113,63 @@ fn sample_json(s: &SimSample) -> Value {
         "vertical_moment": s.vertical_moment,
         "double_support": s.double_support,
         "ik_clamped": s.ik_clamped,
+    });
+    if let (Some(w), Value::Object(map)) = (&s.world, &mut v) {
+        map.insert("world".to_owned(), world_json(w));
+    }
+    v
+}
+
+fn world_json(w: &WorldSample) -> Value {
+    json!({
+        "ball_position": [w.ball_position.x, w.ball_position.y, w.ball_position.z],
+        "cop": v2(w.cop),
+        "fsr": w.fsr,
+        "ground_force": w.ground_force,
+        "torso_position": [w.torso_position.x, w.torso_position.y, w.torso_position.z],
+        "torso_rotation": [w.torso_rotation.x, w.torso_rotation.y, w.torso_rotation.z],
+        "support_sole_position": [
+            w.support_sole_position.x,
+            w.support_sole_position.y,
+            w.support_sole_position.z
+        ],
+        "support_sole_rotation": [
+            w.support_sole_rotation.x,
+            w.support_sole_rotation.y,
+            w.support_sole_rotation.z
+        ],
     })
 }
+
+/// The CSV columns of the physics world (after the joint columns), SI units.
+const WORLD_COLUMNS: [&str; 26] = [
+    "ball_x",
+    "ball_y",
+    "ball_z",
+    "cop_x",
+    "cop_y",
+    "fsr.LFoot.FrontLeft",
+    "fsr.LFoot.FrontRight",
+    "fsr.LFoot.RearLeft",
+    "fsr.LFoot.RearRight",
+    "fsr.RFoot.FrontLeft",
+    "fsr.RFoot.FrontRight",
+    "fsr.RFoot.RearLeft",
+    "fsr.RFoot.RearRight",
+    "ground_force",
+    "torso_x",
+    "torso_y",
+    "torso_z",
+    "torso_roll",
+    "torso_pitch",
+    "torso_yaw",
+    "support_sole_x",
+    "support_sole_y",
+    "support_sole_z",
+    "support_sole_roll",
+    "support_sole_pitch",
+    "support_sole_yaw",
+];
 
 fn csv(sim: &Simulation) -> String {
     let mut out = String::new();
@@ -122,6 +201,12 @@ fn csv(sim: &Simulation) -> String {
     for prefix in ["q_cmd", "q_true", "qd_true", "qdd_true", "q_est"] {
         for j in JointId::ALL {
             header.push(format!("{prefix}.{}", j.name()));
+        }
+    }
+    let physics = sim.samples.first().is_some_and(|s| s.world.is_some());
+    if physics {
+        for name in WORLD_COLUMNS {
+            header.push(name.to_owned());
         }
     }
     let _ = writeln!(out, "{}", header.join(","));
@@ -157,6 +242,18 @@ fn csv(sim: &Simulation) -> String {
                 row.push(format!("{v}"));
             }
         }
+        if let Some(w) = &s.world {
+            let b = &w.ball_position;
+            row.extend([b.x, b.y, b.z].map(|v| format!("{v}")));
+            row.push(num(w.cop.map(|p| p.x)));
+            row.push(num(w.cop.map(|p| p.y)));
+            row.extend(w.fsr.iter().map(|v| format!("{v}")));
+            row.push(format!("{}", w.ground_force));
+            let (p, r) = (&w.torso_position, &w.torso_rotation);
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(|v| format!("{v}")));
+            let (p, r) = (&w.support_sole_position, &w.support_sole_rotation);
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(|v| format!("{v}")));
+        }
         let _ = writeln!(out, "{}", row.join(","));
     }
     out
@@ -176,16 +273,115 @@ fn phases_text(phases: &[PhaseRecord]) -> Vec<String> {
         .collect()
 }
 
+/// The physics verdicts as lines of text.
+fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
+    let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at t = {t:.3} s"));
+    let mut v = vec![
+        format!(
+            "plant: physics (rapier; {} substeps of {:.1} ms; head and arms {}; every verdict \
+             at every substep)",
+            p.substeps,
+            p.substep * 1e3,
+            if p.upper_body_articulated {
+                "articulated"
+            } else {
+                "welded to the torso"
+            }
+        ),
+        format!(
+            "fell: {}",
+            if p.fell {
+                format!("YES{}", at(p.fall_time))
+            } else {
+                "no".to_owned()
+            }
+        ),
+        format!(
+            "support sole: {} (largest tilt {:.1}°, slip {:.1} mm, turn {:.1}°)",
+            if p.support_sole_lifted {
+                format!("LIFTED{}", at(p.lift_time))
+            } else {
+                "stayed flat".to_owned()
+            },
+            p.max_support_sole_tilt.to_degrees(),
+            p.max_support_sole_slip * 1e3,
+            p.max_support_sole_yaw.to_degrees()
+        ),
+        format!(
+            "min CoP margin (measured): {:.1} mm at t = {:.3} s",
+            p.min_cop_margin * 1e3,
+            p.min_cop_margin_time
+        ),
+        format!(
+            "kick-foot load at lift-off: {:.1} N ({:.0} % of the weight)",
+            p.kick_foot_load_at_lift_off,
+            100.0 * p.kick_foot_load_at_lift_off / p.weight
+        ),
+        format!(
+            "min foot clearance: {:.1} mm at t = {:.3} s{}",
+            p.min_foot_clearance * 1e3,
+            p.min_foot_clearance_time,
+            if p.min_foot_clearance < 0.0 {
+                " (the feet touched)"
+            } else {
+                ""
+            }
+        ),
+        format!(
+            "kick foot touched the ground during the swing: {}",
+            if p.kick_foot_ground_contact {
+                "YES"
+            } else {
+                "no"
+            }
+        ),
+        format!(
+            "peak torque: {:.2} × the effort limit ({} at t = {:.3} s); peak speed {:.2} × the \
+             no-load speed",
+            p.peak_torque_ratio,
+            p.peak_torque_joint.name(),
+            p.peak_torque_time,
+            p.peak_velocity_ratio
+        ),
+    ];
+    v.push(match &p.ball {
+        Some(b) => format!(
+            "ball: touched at t = {:.3} s, launched at {:.2} m/s toward {:.1}° (error {:+.1}°), \
+             {} at ({:.3}, {:.3}) m, {:.2} m from its start",
+            b.contact_time,
+            b.launch_speed,
+            b.launch_direction,
+            b.direction_error,
+            if b.stopped {
+                "rests"
+            } else {
+                "still rolling"
+            },
+            b.rest_position[0],
+            b.rest_position[1],
+            b.distance
+        ),
+        None => "ball: not touched".to_owned(),
+    });
+    v
+}
+
 /// The summary as lines of text (one column).
 fn summary_lines(s: &SimSummary) -> Vec<String> {
     let mut v = vec![
         format!("controller: {}", s.controller.name()),
         format!(
             "balanced: {}",
-            if s.balanced {
-                "yes".to_owned()
-            } else {
-                "NO — the true ZMP left the support polygon".to_owned()
+            match (&s.physics, s.balanced) {
+                (_, true) => "yes".to_owned(),
+                (Some(p), false) if p.fell => "NO — the robot fell".to_owned(),
+                (Some(p), false) if p.support_sole_lifted => {
+                    "NO — the support sole lifted".to_owned()
+                }
+                (Some(_), false) => {
+                    "NO — the centre of pressure left the support polygon".to_owned()
+                }
+                (None, false) => "NO — the true ZMP left the support polygon".to_owned(),
             }
         ),
         format!(
@@ -218,10 +414,55 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
         },
         format!("max |vertical moment|: {:.3} N·m", s.max_vertical_moment),
         format!("clamped cycles (IK or joint limits): {}", s.clamped_cycles),
-        "phases:".to_owned(),
     ];
+    match &s.physics {
+        Some(p) => v.extend(physics_lines(p)),
+        None => v.push(
+            "plant: servo (the support sole welded to the floor; physics not checked: no falls, \
+             slips, torque limits, foot collisions or ball — run with --plant physics)"
+                .to_owned(),
+        ),
+    }
+    v.push("phases:".to_owned());
     v.extend(phases_text(&s.phases).into_iter().map(|l| format!("  {l}")));
     v
+}
+
+/// Files a physics run writes besides its output.
+#[derive(Clone, Copy, Debug, Default)]
+struct Exports<'a> {
+    mjcf: Option<&'a PathBuf>,
+    ctrl_csv: Option<&'a PathBuf>,
+}
+
+/// One simulation on `plant`, writing the physics exports.
+fn simulate_on(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+    seed: u64,
+    plant: PlantKind,
+    exports: Exports<'_>,
+) -> Result<Simulation> {
+    match plant {
+        PlantKind::Servo => Ok(simulate(model, params, request, seed)?),
+        PlantKind::Physics => {
+            let mut plant = PhysicsPlant::new(model, params, request, seed)?;
+            plant.record_controls(exports.ctrl_csv.is_some());
+            let mut simulator = Simulator::with_plant(model, params, request, plant)?;
+            while !simulator.step(usize::MAX)? {}
+            let (sim, plant) = simulator.into_parts();
+            if let Some(path) = exports.mjcf {
+                std::fs::write(path, plant.mjcf())
+                    .with_context(|| format!("cannot write {}", path.display()))?;
+            }
+            if let Some(path) = exports.ctrl_csv {
+                std::fs::write(path, plant.controls_csv())
+                    .with_context(|| format!("cannot write {}", path.display()))?;
+            }
+            Ok(sim)
+        }
+    }
 }
 
 fn run_one(
@@ -229,11 +470,13 @@ fn run_one(
     params: &KickParams,
     request: &KickRequest,
     seed: u64,
+    plant: PlantKind,
+    exports: Exports<'_>,
 ) -> Result<Simulation> {
-    match simulate(model, params, request, seed) {
+    match simulate_on(model, params, request, seed, plant, exports) {
         Ok(s) => Ok(s),
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {e:#}");
             Err(Reported.into())
         }
     }
@@ -268,20 +511,38 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     };
     let request = args.request.request();
     let model = RobotModel::nao_v6();
+    if (args.mjcf.is_some() || args.ctrl_csv.is_some()) && args.plant != PlantKind::Physics {
+        bail!("--mjcf and --ctrl-csv export the physics world: use them with --plant physics");
+    }
+    let exports = Exports {
+        mjcf: args.mjcf.as_ref(),
+        ctrl_csv: args.ctrl_csv.as_ref(),
+    };
     if args.json {
-        return match simulate(&model, &params, &request, args.seed) {
+        return match simulate_on(&model, &params, &request, args.seed, args.plant, exports) {
             Ok(sim) => {
-                let doc = json!({
+                let mut doc = json!({
                     "summary": sim.summary,
                     "parameters": sim.params,
                     "series": sim.samples.iter().map(sample_json).collect::<Vec<_>>(),
                 });
+                if let Value::Object(map) = &mut doc
+                    && !sim.ball_path.is_empty()
+                {
+                    map.insert(
+                        "ball_path".to_owned(),
+                        sim.ball_path
+                            .iter()
+                            .map(|p| json!([p.t, p.position.x, p.position.y, p.position.z]))
+                            .collect(),
+                    );
+                }
                 crate::output::line(&doc.to_string())?;
                 write_plot(args, &model, &params, &request)
             }
             Err(e) => {
-                crate::output::line(&json!({ "error": e.to_string() }).to_string())?;
-                eprintln!("error: {e}");
+                crate::output::line(&json!({ "error": format!("{e:#}") }).to_string())?;
+                eprintln!("error: {e:#}");
                 Err(Reported.into())
             }
         };
@@ -294,7 +555,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 ..params
             };
             columns.push(summary_lines(
-                &run_one(&model, &p, &request, args.seed)?.summary,
+                &run_one(&model, &p, &request, args.seed, args.plant, Exports::default())?
+                    .summary,
             ));
         }
         let width = columns[0]
@@ -312,7 +574,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
         return write_plot(args, &model, &params, &request);
     }
-    let sim = run_one(&model, &params, &request, args.seed)?;
+    let sim = run_one(&model, &params, &request, args.seed, args.plant, exports)?;
     if args.csv {
         crate::output::stdout(&csv(&sim))?;
     } else {
@@ -338,7 +600,14 @@ fn write_plot(
             controller,
             ..*params
         };
-        runs.push(run_one(model, &p, request, args.seed)?);
+        runs.push(run_one(
+            model,
+            &p,
+            request,
+            args.seed,
+            args.plant,
+            Exports::default(),
+        )?);
     }
     let svg = plot::fig4_svg(&runs[0], &runs[1]);
     std::fs::write(path, svg).with_context(|| format!("cannot write {}", path.display()))?;

@@ -24,4 +24,4 @@ pub mod robot;
 pub mod servo;
 mod verdict;
 
-pub use plant::{ControlRow, PhysicsError, PhysicsPlant};
+pub use plant::{ControlRow, PhysicsError, PhysicsPlant, upper_body_articulated};

@@ -73,6 +73,12 @@ fn full_inertia(i: &Matrix3<f64>) -> String {
     )
 }
 
+/// MuJoCo's contact softness for the soles on the floor: time constant 5 ms (five substeps,
+/// within MuJoCo's advice of at least two), critically damped. MuJoCo's default, 20 ms, lets the
+/// centre of pressure lag the rapier world's by 3 mm RMS in the weight shift; 5 ms brings it to
+/// about 1 mm. (rapier's contacts are velocity constraints with a softened position correction.)
+const SOLE_SOLREF: &str = "0.005 1";
+
 /// Collision bits (MuJoCo's contype/conaffinity): floor, sole points, left foot, right foot, ball.
 const FLOOR: u32 = 1;
 const SOLE: u32 = 2;
@@ -140,7 +146,8 @@ pub fn mjcf(scene: &MjcfScene<'_>) -> String {
     let _ = writeln!(
         x,
         "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" friction=\"{} 0 0\" \
-         contype=\"{FLOOR}\" conaffinity=\"{}\" rgba=\"0.25 0.55 0.3 1\"/>",
+         solref=\"{SOLE_SOLREF}\" contype=\"{FLOOR}\" conaffinity=\"{}\" \
+         rgba=\"0.25 0.55 0.3 1\"/>",
         physics.foot.friction,
         SOLE | BALL
     );
@@ -321,8 +328,8 @@ fn write_foot(x: &mut String, scene: &MjcfScene<'_>, foot: Foot, pad: usize) {
         let _ = writeln!(
             x,
             "{:pad$}<geom name=\"{}_sole_{k}\" type=\"sphere\" size=\"{r}\" pos=\"{} {} {}\" \
-             friction=\"{} 0 0\" contype=\"{SOLE}\" conaffinity=\"0\" density=\"0\" \
-             group=\"3\"/>",
+             friction=\"{} 0 0\" solref=\"{SOLE_SOLREF}\" contype=\"{SOLE}\" conaffinity=\"0\" \
+             density=\"0\" group=\"3\"/>",
             "",
             foot.name(),
             v.x,

@@ -158,11 +158,7 @@ impl PhysicsPlant {
         let substeps = ((cycle / physics.substep - 1e-9).ceil() as usize).max(1);
         #[allow(clippy::cast_precision_loss)]
         let h = cycle / substeps as f64;
-        let upper_articulated = match physics.upper_body {
-            UpperBody::Auto => params.arms.mode == ArmMode::CounterRotate,
-            UpperBody::Rigid => false,
-            UpperBody::Articulated => true,
-        };
+        let upper_articulated = upper_body_articulated(params);
         Ok(Self {
             model: model.clone(),
             physics,
@@ -288,10 +284,49 @@ impl PhysicsPlant {
         self.upper_articulated
     }
 
-    /// The world (read-only), e.g. for drawing it.
+    /// The rapier world (read-only).
     #[must_use]
-    pub const fn world(&self) -> &PhysicsWorld {
+    pub const fn physics_world(&self) -> &PhysicsWorld {
         &self.world
+    }
+
+    /// The robot's whole-body centre of mass in the world (from the physics bodies), m.
+    #[must_use]
+    pub fn com(&self) -> Vector3<f64> {
+        let Some(robot) = &self.robot else {
+            return Vector3::zeros();
+        };
+        let (mut m, mut mc) = (0.0, Vector3::zeros());
+        for body in robot.joints.iter().flatten().map(|j| j.body).chain([robot.torso]) {
+            let b = &self.world.bodies[body];
+            m += b.mass();
+            mc += na_vec3(b.center_of_mass()) * b.mass();
+        }
+        if m > 0.0 { mc / m } else { mc }
+    }
+
+    /// The pose of every link in the world (welded links at their angles on the torso), for
+    /// drawing the robot where the physics has it.
+    #[must_use]
+    pub fn link_poses(&self) -> Option<[Pose; kick_core::robot::joint::LINK_COUNT]> {
+        let robot = self.robot.as_ref()?;
+        let mut poses = [Pose::identity(); kick_core::robot::joint::LINK_COUNT];
+        poses[0] = na_pose(self.world.bodies[robot.torso].position());
+        for joint in &self.model.joints {
+            let child = joint.id.child_link();
+            poses[child] = match robot.joints[joint.id.index()] {
+                Some(j) => na_pose(self.world.bodies[j.body].position()),
+                None => {
+                    poses[joint.parent]
+                        * Translation3::from(joint.origin)
+                        * kick_core::robot::kinematics::axis_rotation(
+                            &joint.axis.into_inner(),
+                            robot.welded[joint.id],
+                        )
+                }
+            };
+        }
+        Some(poses)
     }
 
     /// The motor torque of every joint in the last substep, N·m (welded joints: 0).
@@ -653,6 +688,17 @@ impl PhysicsPlant {
                 position: na_vec3(self.world.bodies[ball].translation()),
             });
         }
+    }
+}
+
+/// Whether the physics world simulates the head and arms for `params` (otherwise they are welded
+/// to the torso): [`UpperBody::Auto`] articulates them when the arms counter-rotate.
+#[must_use]
+pub fn upper_body_articulated(params: &KickParams) -> bool {
+    match params.physics.upper_body {
+        UpperBody::Auto => params.arms.mode == ArmMode::CounterRotate,
+        UpperBody::Rigid => false,
+        UpperBody::Articulated => true,
     }
 }
 

@@ -1,0 +1,173 @@
+//! The physics plant against MuJoCo, an engine nobody here wrote: the fixtures were made by
+//! `scripts/fixtures/physics_mujoco.py`, which replays the joint targets of each of these kicks
+//! (from this plant, closed loop with the engine) on the exported MJCF in MuJoCo 4.0.1. Regenerate
+//! them after any change to the model, the servos or the contacts.
+//!
+//! What must agree, and does: whether the robot fell and whether the support sole lifted; the
+//! centre of pressure through the weight shift (double support). What agrees only until the
+//! first bifurcation: once the centre of pressure reaches a sole edge, which happens in every one
+//! of these kicks, tiny differences of the two contact models decide whether and when the foot
+//! rolls, and the open-loop replay diverges (ARCHITECTURE.md, "Physics"). The table of every
+//! figure is printed (`cargo test -p kick-physics --test mujoco_agreement -- --nocapture`).
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+use kick_core::Foot;
+use kick_core::engine::{ControllerKind, KickParams, Phase};
+use kick_core::robot::model::RobotModel;
+use kick_core::sim::Simulator;
+use kick_core::trajectory::KickRequest;
+use kick_physics::PhysicsPlant;
+use nalgebra::Vector2;
+use serde_json::Value;
+
+struct Comparison {
+    name: String,
+    fell: (bool, bool),
+    lifted: (bool, bool),
+    lift_time: (f64, f64),
+    shift_rms: f64,
+    single_rms_before_lift: f64,
+    direction: (f64, f64),
+    speed: (f64, f64),
+    distance: (f64, f64),
+}
+
+fn compare(case: &Value) -> Comparison {
+    let foot: Foot = case["foot"].as_str().unwrap().parse().unwrap();
+    let ball = case["ball"].as_array().unwrap();
+    let request = KickRequest {
+        ball: Vector2::new(ball[0].as_f64().unwrap(), ball[1].as_f64().unwrap()),
+        direction: case["direction"].as_f64().unwrap().to_radians(),
+        duration: case["duration"].as_f64().unwrap(),
+        speed: case["speed"].as_f64().unwrap(),
+        kick_foot: foot,
+    };
+    let params = KickParams {
+        controller: case["controller"].as_str().unwrap().parse::<ControllerKind>().unwrap(),
+        ..KickParams::default()
+    };
+    let model = RobotModel::nao_v6();
+    let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+    let sim = Simulator::with_plant(&model, &params, &request, plant)
+        .unwrap()
+        .run_to_end()
+        .unwrap();
+    let ours = sim.summary.physics.unwrap();
+    let mj = &case["mujoco"];
+    let lift = |t: &Value| t.as_f64().unwrap_or(f64::INFINITY);
+    let first_lift = ours
+        .lift_time
+        .unwrap_or(f64::INFINITY)
+        .min(lift(&mj["lift_time"]));
+    // Centre of pressure at the cycles: MuJoCo's [t, x, y] against ours at the same t.
+    let (mut shift, mut single) = ((0.0, 0usize), (0.0, 0usize));
+    for row in mj["cop"].as_array().unwrap() {
+        let r = row.as_array().unwrap();
+        let (Some(t), Some(x), Some(y)) = (r[0].as_f64(), r[1].as_f64(), r[2].as_f64()) else {
+            continue;
+        };
+        let Some(s) = sim.samples.iter().find(|s| (s.t - t).abs() < 1e-6) else {
+            continue;
+        };
+        let Some(cop) = s.world.and_then(|w| w.cop) else {
+            continue;
+        };
+        let e2 = (cop - Vector2::new(x, y)).norm_squared();
+        if s.phase == Phase::ShiftToSupport {
+            shift = (shift.0 + e2, shift.1 + 1);
+        } else if !s.phase.double_support() && t < first_lift {
+            single = (single.0 + e2, single.1 + 1);
+        }
+    }
+    let rms = |(sum, n): (f64, usize)| (sum / n.max(1) as f64).sqrt();
+    let ball = ours.ball.unwrap();
+    let mj_ball = &mj["ball"];
+    Comparison {
+        name: case["name"].as_str().unwrap().to_owned(),
+        fell: (ours.fell, mj["fell"].as_bool().unwrap()),
+        lifted: (
+            ours.support_sole_lifted,
+            mj["support_sole_lifted"].as_bool().unwrap(),
+        ),
+        lift_time: (
+            ours.lift_time.unwrap_or(f64::NAN),
+            mj["lift_time"].as_f64().unwrap_or(f64::NAN),
+        ),
+        shift_rms: rms(shift),
+        single_rms_before_lift: rms(single),
+        direction: (
+            ball.launch_direction,
+            mj_ball["launch_direction"].as_f64().unwrap(),
+        ),
+        speed: (ball.launch_speed, mj_ball["launch_speed"].as_f64().unwrap()),
+        distance: (ball.distance, mj_ball["distance"].as_f64().unwrap()),
+    }
+}
+
+#[test]
+fn the_physics_agrees_with_mujoco() {
+    let fixtures: Value =
+        serde_json::from_str(include_str!("fixtures/mujoco_agreement.json")).unwrap();
+    let cases = fixtures["cases"].as_array().unwrap();
+    assert!(cases.len() >= 7);
+    let results: Vec<Comparison> = cases.iter().map(compare).collect();
+    println!(
+        "| kick | fell (rapier / MuJoCo) | sole lifted | lift time, s | CoP RMS, weight shift | \
+         CoP RMS, one foot before a lift | launch direction | launch speed, m/s | distance, m |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for c in &results {
+        println!(
+            "| {} | {} / {} | {} / {} | {:.3} / {:.3} | {:.1} mm | {:.1} mm | {:.1}° / {:.1}° | \
+             {:.2} / {:.2} | {:.2} / {:.2} |",
+            c.name,
+            c.fell.0,
+            c.fell.1,
+            c.lifted.0,
+            c.lifted.1,
+            c.lift_time.0,
+            c.lift_time.1,
+            c.shift_rms * 1e3,
+            c.single_rms_before_lift * 1e3,
+            c.direction.0,
+            c.direction.1,
+            c.speed.0,
+            c.speed.1,
+            c.distance.0,
+            c.distance.1
+        );
+    }
+    for c in &results {
+        assert_eq!(c.fell.0, c.fell.1, "{}: fell", c.name);
+        assert_eq!(c.lifted.0, c.lifted.1, "{}: support sole lifted", c.name);
+        assert!(c.shift_rms < 0.002, "{}: CoP {} m", c.name, c.shift_rms);
+        assert!(
+            c.single_rms_before_lift < 0.025,
+            "{}: CoP {} m",
+            c.name,
+            c.single_rms_before_lift
+        );
+    }
+    // The ball is hit after the replays have begun to diverge in most of these kicks (the edge
+    // events above), so its launch agrees only roughly: median direction difference 3.1°, worst
+    // 6.7°; median speed difference 11 % (README, "The physics plant"). Bounds with a margin.
+    let mut dir: Vec<f64> = results
+        .iter()
+        .map(|c| (c.direction.0 - c.direction.1).abs())
+        .collect();
+    let mut speed: Vec<f64> = results
+        .iter()
+        .map(|c| (c.speed.0 - c.speed.1).abs() / c.speed.1.max(1e-3))
+        .collect();
+    dir.sort_by(f64::total_cmp);
+    speed.sort_by(f64::total_cmp);
+    let median = |v: &[f64]| 0.5 * (v[(v.len() - 1) / 2] + v[v.len() / 2]);
+    println!(
+        "median |Δ direction| {:.1}°, median |Δ speed| {:.0} %",
+        median(&dir),
+        100.0 * median(&speed)
+    );
+    assert!(median(&dir) < 4.0, "{dir:?}");
+    assert!(dir[dir.len() - 1] < 8.0, "{dir:?}");
+    assert!(median(&speed) < 0.15, "{speed:?}");
+}

@@ -1,0 +1,107 @@
+//! The physics world against the engine's model, at rest, and for determinism.
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+use kick_core::Foot;
+use kick_core::engine::{KickParams, Phase};
+use kick_core::robot::joint::{JointId, Joints};
+use kick_core::robot::kinematics::{KinematicsData, forward_kinematics};
+use kick_core::robot::model::RobotModel;
+use kick_core::robot::posture::{StandParams, stand_posture};
+use kick_core::sim::Simulator;
+use kick_core::sim::plant::Plant;
+use kick_core::sim::world::UpperBody;
+use kick_core::trajectory::KickRequest;
+use kick_physics::PhysicsPlant;
+use kick_physics::plant::GRAVITY;
+
+fn stand_plant(upper: UpperBody) -> (RobotModel, Joints, PhysicsPlant) {
+    let model = RobotModel::nao_v6();
+    let stand = stand_posture(&model, &StandParams::default()).unwrap();
+    let mut params = KickParams::default();
+    params.physics.upper_body = upper;
+    let plant = PhysicsPlant::new(&model, &params, &KickRequest::default(), 3).unwrap();
+    (model, stand.q, plant)
+}
+
+/// At reset, every link sits where the engine's forward kinematics puts it (support sole at the
+/// world origin), articulated or welded.
+#[test]
+fn links_start_where_the_model_puts_them() {
+    for upper in [UpperBody::Articulated, UpperBody::Rigid] {
+        let (model, q, mut plant) = stand_plant(upper);
+        let mut params = KickParams::default();
+        params.physics.settle_time = 0.0;
+        params.physics.upper_body = upper;
+        plant = PhysicsPlant::new(&model, &params, &KickRequest::default(), 3).unwrap();
+        plant.reset(&q, Foot::Left);
+        let mut kin = KinematicsData::new();
+        forward_kinematics(&model, &q, &mut kin);
+        let support_from_torso = kin.support_from_torso(&model, Foot::Left);
+        let poses = plant.link_poses().unwrap();
+        for (l, pose) in poses.iter().enumerate() {
+            let expected = support_from_torso * kin.torso_from_link[l];
+            assert!(
+                (pose.translation.vector - expected.translation.vector).norm() < 1e-9,
+                "{upper:?} link {l}: {} vs {}",
+                pose.translation.vector,
+                expected.translation.vector
+            );
+            assert!((pose.rotation.matrix() - expected.rotation.matrix()).norm() < 1e-9);
+        }
+        // and the joint state reads the posture back
+        for j in JointId::ALL {
+            assert!((plant.state().q[j] - q[j]).abs() < 1e-9, "{j}");
+        }
+    }
+}
+
+/// Standing 5 s holding the stand posture: the centre of pressure is the ground projection of the
+/// COM within 1 mm and the ground carries m·g within 0.5 %.
+#[test]
+fn standing_still_the_cop_is_below_the_com_and_the_ground_carries_the_weight() {
+    for upper in [UpperBody::Rigid, UpperBody::Articulated] {
+        let (model, q, mut plant) = stand_plant(upper);
+        plant.reset(&q, Foot::Left);
+        let cycles = (5.0 / 0.012) as usize;
+        for _ in 0..cycles {
+            plant.command(&q);
+            plant.advance(Phase::ShiftToSupport);
+        }
+        let w = plant.world().unwrap();
+        let cop = w.cop.unwrap();
+        let com = plant.com();
+        let weight = model.total_mass() * GRAVITY;
+        assert!(
+            (cop - com.xy()).norm() < 1e-3,
+            "{upper:?}: CoP {cop} vs COM {}",
+            com.xy()
+        );
+        assert!(
+            (w.ground_force - weight).abs() < 0.005 * weight,
+            "{upper:?}: {} N vs {weight} N",
+            w.ground_force
+        );
+        let fsr: f64 = w.fsr.iter().sum();
+        assert!((fsr - w.ground_force).abs() < 1e-9);
+        let s = plant.physics_summary().unwrap();
+        assert!(!s.fell && !s.support_sole_lifted, "{s:?}");
+        assert!(s.min_cop_margin > 0.02, "{}", s.min_cop_margin);
+    }
+}
+
+/// The same seed gives the same bits; another seed other sensor noise.
+#[test]
+fn the_physics_kick_is_deterministic() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let request = KickRequest::default();
+    let run = |seed| {
+        let plant = PhysicsPlant::new(&model, &params, &request, seed).unwrap();
+        let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+        sim.step(60).unwrap();
+        sim.into_simulation()
+    };
+    let (a, b, c) = (run(7), run(7), run(8));
+    assert_eq!(a.samples, b.samples);
+    assert_ne!(a.samples, c.samples);
+}
