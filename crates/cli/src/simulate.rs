@@ -352,11 +352,7 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
             b.launch_speed,
             b.launch_direction,
             b.direction_error,
-            if b.stopped {
-                "rests"
-            } else {
-                "still rolling"
-            },
+            if b.stopped { "rests" } else { "still rolling" },
             b.rest_position[0],
             b.rest_position[1],
             b.distance
@@ -555,8 +551,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 ..params
             };
             columns.push(summary_lines(
-                &run_one(&model, &p, &request, args.seed, args.plant, Exports::default())?
-                    .summary,
+                &run_one(
+                    &model,
+                    &p,
+                    &request,
+                    args.seed,
+                    args.plant,
+                    Exports::default(),
+                )?
+                .summary,
             ));
         }
         let width = columns[0]

@@ -135,11 +135,14 @@ fn invalid_requests_fail_with_a_reason() {
 fn simulate_outputs_summary_json_csv_and_comparison() {
     let mut args = vec!["simulate"];
     args.extend(REQUEST);
+    args.extend(["--plant", "servo"]);
     let out = kick(&args);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.contains("balanced: yes") && text.contains("phases:"),
+        text.contains("balanced: yes")
+            && text.contains("phases:")
+            && text.contains("physics not checked"),
         "{text}"
     );
 
@@ -186,6 +189,89 @@ fn simulate_outputs_summary_json_csv_and_comparison() {
 }
 
 #[test]
+fn simulate_on_the_physics_plant_reports_its_verdicts_and_exports_the_world() {
+    let dir = std::env::temp_dir().join(format!("kick-cli-physics-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (mjcf, ctrl) = (dir.join("kick.xml"), dir.join("ctrl.csv"));
+    let (m, c) = (mjcf.to_str().unwrap(), ctrl.to_str().unwrap());
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    let text = String::from_utf8(kick(&args).stdout).unwrap();
+    for line in [
+        "plant: physics",
+        "fell:",
+        "support sole:",
+        "min CoP margin",
+        "ball:",
+    ] {
+        assert!(text.contains(line), "{line} missing in {text}");
+    }
+    args.extend(["--json", "--mjcf", m, "--ctrl-csv", c]);
+    let out = kick(&args);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let p = &v["summary"]["physics"];
+    for key in [
+        "fell",
+        "fall_time",
+        "support_sole_lifted",
+        "lift_time",
+        "max_support_sole_tilt",
+        "min_cop_margin",
+        "min_cop_margin_time",
+        "kick_foot_load_at_lift_off",
+        "min_foot_clearance",
+        "kick_foot_ground_contact",
+        "peak_torque_ratio",
+    ] {
+        assert!(p.get(key).is_some(), "summary.physics.{key} missing");
+    }
+    for key in [
+        "contact_time",
+        "launch_velocity",
+        "launch_direction",
+        "direction_error",
+        "rest_position",
+        "distance",
+    ] {
+        assert!(
+            p["ball"].get(key).is_some(),
+            "summary.physics.ball.{key} missing"
+        );
+    }
+    let w = &v["series"][10]["world"];
+    for key in ["ball_position", "cop", "fsr", "torso_rotation"] {
+        assert!(w.get(key).is_some(), "series[].world.{key} missing");
+    }
+    assert_eq!(w["fsr"].as_array().unwrap().len(), 8);
+    assert!(v["ball_path"].as_array().unwrap().len() > 10);
+    let xml = std::fs::read_to_string(&mjcf).unwrap();
+    assert!(xml.starts_with("<mujoco") && xml.contains("<key name=\"start\""));
+    assert!(xml.matches("<position ").count() >= 11);
+    let csv = std::fs::read_to_string(&ctrl).unwrap();
+    assert!(csv.starts_with("t,LHipYawPitch,"));
+    assert!(csv.lines().count() > 3000);
+    // the CSV series gains the world's columns
+    let mut csv_args = vec!["simulate"];
+    csv_args.extend(REQUEST);
+    csv_args.push("--csv");
+    let out = String::from_utf8(kick(&csv_args).stdout).unwrap();
+    assert!(
+        out.lines()
+            .next()
+            .unwrap()
+            .contains(",ball_x,ball_y,ball_z,cop_x,")
+    );
+    // exports need the physics plant
+    let mut servo = vec!["simulate"];
+    servo.extend(REQUEST);
+    servo.extend(["--plant", "servo", "--mjcf", m]);
+    assert!(!kick(&servo).status.success());
+    // and `kick model --mjcf` writes the same kind of world
+    let xml = String::from_utf8(kick(&["model", "--mjcf", "--foot", "left"]).stdout).unwrap();
+    assert!(xml.contains("<freejoint name=\"ball\"/>"));
+}
+
+#[test]
 fn simulate_writes_the_fig4_plot() {
     let dir = std::env::temp_dir().join(format!("kick-cli-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -193,7 +279,7 @@ fn simulate_writes_the_fig4_plot() {
     let mut args = vec!["simulate"];
     args.extend(REQUEST);
     let p = path.to_str().unwrap().to_owned();
-    args.extend(["--compare", "--plot", &p]);
+    args.extend(["--compare", "--plot", &p, "--plant", "servo"]);
     assert!(kick(&args).status.success());
     let svg = std::fs::read_to_string(&path).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("LQR") && svg.contains("preview"));

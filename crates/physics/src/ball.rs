@@ -19,7 +19,7 @@ use kick_core::sim::world::{BallOutcome, BallParams, BallPathPoint, PhysicsParam
 use nalgebra::{Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::prelude::{
-    ColliderBuilder, ColliderHandle, CoefficientCombineRule, MassProperties, PhysicsWorld,
+    CoefficientCombineRule, ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld,
     RigidBodyBuilder, RigidBodyHandle,
 };
 
@@ -65,7 +65,7 @@ pub(crate) fn rolling_resistance(
     let on_ground = world
         .narrow_phase
         .contact_pair(ground, ball_collider)
-        .is_some_and(|p| p.has_any_active_contact());
+        .is_some_and(rapier3d_f64::geometry::ContactPair::has_any_active_contact);
     let body = &mut world.bodies[ball];
     body.reset_torques(false);
     if !on_ground {
@@ -148,10 +148,14 @@ pub(crate) fn follow_ball(
     let mut world = PhysicsWorld::new();
     world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
     world.integration_parameters.dt = physics.substep;
-    world.integration_parameters.static_contact_softness.natural_frequency =
-        physics.contact.natural_frequency;
-    world.integration_parameters.static_contact_softness.damping_ratio =
-        physics.contact.damping_ratio;
+    world
+        .integration_parameters
+        .static_contact_softness
+        .natural_frequency = physics.contact.natural_frequency;
+    world
+        .integration_parameters
+        .static_contact_softness
+        .damping_ratio = physics.contact.damping_ratio;
     let ground_body =
         world.insert_body(RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)));
     let ground = world.insert_collider(
@@ -206,7 +210,12 @@ mod tests {
         position: Vector3<f64>,
         v: Vector3<f64>,
         w: Vector3<f64>,
-    ) -> (PhysicsWorld, RigidBodyHandle, ColliderHandle, ColliderHandle) {
+    ) -> (
+        PhysicsWorld,
+        RigidBodyHandle,
+        ColliderHandle,
+        ColliderHandle,
+    ) {
         let physics = PhysicsParams::default();
         let mut world = PhysicsWorld::new();
         world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
@@ -236,8 +245,11 @@ mod tests {
     fn a_dropped_ball_rebounds_as_its_restitution_says() {
         let r = 0.05;
         let e = PhysicsParams::default().ball.restitution;
-        let (mut world, ball, ..) =
-            ball_world(Vector3::new(0.0, 0.0, r + 0.2), Vector3::zeros(), Vector3::zeros());
+        let (mut world, ball, ..) = ball_world(
+            Vector3::new(0.0, 0.0, r + 0.2),
+            Vector3::zeros(),
+            Vector3::zeros(),
+        );
         let (mut bounced, mut apex) = (false, 0.0f64);
         for _ in 0..1500 {
             world.step();

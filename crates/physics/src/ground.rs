@@ -121,6 +121,7 @@ impl GroundReading {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -137,11 +138,9 @@ mod tests {
                 let f = fsr_readings(fsr, 26.0, &cop);
                 let sum: f64 = f.iter().sum();
                 assert!((sum - 26.0).abs() < 1e-12);
-                let c = fsr
-                    .iter()
-                    .zip(f)
-                    .fold(Vector2::zeros(), |a, (s, v)| a + Vector2::new(s[0], s[1]) * v)
-                    / sum;
+                let c = fsr.iter().zip(f).fold(Vector2::zeros(), |a, (s, v)| {
+                    a + Vector2::new(s[0], s[1]) * v
+                }) / sum;
                 assert!((c - cop).norm() < 1e-12, "{c} vs {cop}");
                 assert!(f.iter().all(|v| *v >= 0.0));
             }

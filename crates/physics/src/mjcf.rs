@@ -276,10 +276,7 @@ fn write_children(
             } else {
                 let max = physics.servo.torque_scale * j.stall_torque;
                 let n = gear_ratio(model, j.id, physics);
-                (
-                    max / j.velocity_limit,
-                    physics.servo.rotor_inertia * n * n,
-                )
+                (max / j.velocity_limit, physics.servo.rotor_inertia * n * n)
             };
             let _ = writeln!(
                 x,
@@ -294,10 +291,8 @@ fn write_children(
             );
         } else {
             // Welded at its start angle.
-            let rotation = kick_core::robot::kinematics::axis_rotation(
-                &j.axis.into_inner(),
-                scene.q0[j.id],
-            );
+            let rotation =
+                kick_core::robot::kinematics::axis_rotation(&j.axis.into_inner(), scene.q0[j.id]);
             let q = UnitQuaternion::from_rotation_matrix(&rotation);
             let _ = writeln!(
                 x,

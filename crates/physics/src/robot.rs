@@ -30,7 +30,7 @@ use kick_core::sim::world::PhysicsParams;
 use nalgebra::{Matrix3, Vector2};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::prelude::{
-    ColliderBuilder, ColliderHandle, CoefficientCombineRule, Group, InteractionGroups,
+    CoefficientCombineRule, ColliderBuilder, ColliderHandle, Group, InteractionGroups,
     InteractionTestMode, MassProperties, MultibodyDofCoupling, MultibodyIndex, PhysicsWorld,
     RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SharedShape,
 };

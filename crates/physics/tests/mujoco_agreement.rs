@@ -43,7 +43,11 @@ fn compare(case: &Value) -> Comparison {
         kick_foot: foot,
     };
     let params = KickParams {
-        controller: case["controller"].as_str().unwrap().parse::<ControllerKind>().unwrap(),
+        controller: case["controller"]
+            .as_str()
+            .unwrap()
+            .parse::<ControllerKind>()
+            .unwrap(),
         ..KickParams::default()
     };
     let model = RobotModel::nao_v6();

@@ -1,5 +1,6 @@
 //! The physics world against the engine's model, at rest, and for determinism.
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![allow(clippy::cast_precision_loss)]
 
 use kick_core::Foot;
 use kick_core::engine::{KickParams, Phase};
@@ -28,11 +29,11 @@ fn stand_plant(upper: UpperBody) -> (RobotModel, Joints, PhysicsPlant) {
 #[test]
 fn links_start_where_the_model_puts_them() {
     for upper in [UpperBody::Articulated, UpperBody::Rigid] {
-        let (model, q, mut plant) = stand_plant(upper);
+        let (model, q, _) = stand_plant(upper);
         let mut params = KickParams::default();
         params.physics.settle_time = 0.0;
         params.physics.upper_body = upper;
-        plant = PhysicsPlant::new(&model, &params, &KickRequest::default(), 3).unwrap();
+        let mut plant = PhysicsPlant::new(&model, &params, &KickRequest::default(), 3).unwrap();
         plant.reset(&q, Foot::Left);
         let mut kin = KinematicsData::new();
         forward_kinematics(&model, &q, &mut kin);
@@ -62,7 +63,7 @@ fn standing_still_the_cop_is_below_the_com_and_the_ground_carries_the_weight() {
     for upper in [UpperBody::Rigid, UpperBody::Articulated] {
         let (model, q, mut plant) = stand_plant(upper);
         plant.reset(&q, Foot::Left);
-        let cycles = (5.0 / 0.012) as usize;
+        let cycles = 417; // 5 s of 12 ms cycles
         for _ in 0..cycles {
             plant.command(&q);
             plant.advance(Phase::ShiftToSupport);

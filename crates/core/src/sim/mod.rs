@@ -22,8 +22,8 @@ use crate::robot::model::RobotModel;
 use crate::trajectory::{KickPlan, KickRequest};
 use nalgebra::{Vector2, Vector3};
 use plant::{Plant, ServoPlant};
-use world::{BallPathPoint, PhysicsSummary, WorldSample};
 use serde::{Deserialize, Serialize};
+use world::{BallPathPoint, PhysicsSummary, WorldSample};
 
 /// One recorded cycle (support-foot frame, SI units).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -371,6 +371,11 @@ impl<P: Plant> Simulator<P> {
     #[must_use]
     pub const fn plant(&self) -> &P {
         &self.plant
+    }
+
+    /// The plant, mutable (e.g. to let a physics plant settle in slices before the first cycle).
+    pub const fn plant_mut(&mut self) -> &mut P {
+        &mut self.plant
     }
 
     /// Like [`Simulator::into_simulation`], also giving the plant back.

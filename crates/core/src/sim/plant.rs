@@ -83,6 +83,37 @@ impl<P: Plant + ?Sized> Plant for &mut P {
     }
 }
 
+/// A boxed plant is a plant (so one simulator type can drive either plant).
+impl<P: Plant + ?Sized> Plant for Box<P> {
+    fn reset(&mut self, q0: &Joints, support: Foot) {
+        (**self).reset(q0, support);
+    }
+    fn state(&self) -> &JointState {
+        (**self).state()
+    }
+    fn sense(&mut self) -> SensorReading {
+        (**self).sense()
+    }
+    fn command(&mut self, q_cmd: &Joints) {
+        (**self).command(q_cmd);
+    }
+    fn advance(&mut self, phase: Phase) {
+        (**self).advance(phase);
+    }
+    fn world(&self) -> Option<WorldSample> {
+        (**self).world()
+    }
+    fn physics_summary(&self) -> Option<PhysicsSummary> {
+        (**self).physics_summary()
+    }
+    fn finish(&mut self) {
+        (**self).finish();
+    }
+    fn ball_path(&self) -> &[BallPathPoint] {
+        (**self).ball_path()
+    }
+}
+
 /// The servo-model plant (module documentation).
 #[derive(Clone, Debug)]
 pub struct ServoPlant {

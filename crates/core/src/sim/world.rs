@@ -368,6 +368,7 @@ pub struct BallOutcome {
 }
 
 /// The physics plant's verdicts, each taken at every substep (world frame, SI units).
+#[allow(clippy::struct_excessive_bools)] // independent verdicts, named as the issue names them
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PhysicsSummary {
     /// The torso tilted more than 45° or sank below half its stand height.

@@ -9,6 +9,9 @@
 //!
 //! The world frame is the support-foot frame at reset; the support foot is free to move in it.
 
+mod export;
+mod judge;
+
 use crate::ball::{BallTrack, follow_ball, rolling_resistance};
 use crate::convert::{na_pose, na_rotation, na_vec3};
 use crate::ground::{FSR_LEFT, FSR_RIGHT, GroundReading, fsr_readings};
@@ -19,7 +22,6 @@ use kick_core::Foot;
 use kick_core::dynamics::JointState;
 use kick_core::engine::{ArmMode, KickParams, Phase, PlantParams};
 use kick_core::estimation::SensorReading;
-use kick_core::geometry::{convex_hull_into, convex_margin};
 use kick_core::robot::joint::{JointId, Joints};
 use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use kick_core::robot::model::RobotModel;
@@ -31,7 +33,6 @@ use kick_core::sim::world::{
 use kick_core::trajectory::KickRequest;
 use nalgebra::{Translation3, Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
-use rapier3d_f64::parry::query;
 use rapier3d_f64::prelude::{
     ColliderBuilder, ColliderHandle, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
 };
@@ -71,6 +72,7 @@ pub enum PhysicsError {
 }
 
 /// The physics plant (module documentation).
+#[allow(clippy::struct_excessive_bools)] // independent switches and states
 pub struct PhysicsPlant {
     model: RobotModel,
     physics: PhysicsParams,
@@ -120,6 +122,10 @@ pub struct PhysicsPlant {
     q0: Joints,
     /// Record the servo targets of every substep (for a replay in MuJoCo).
     record_controls: bool,
+    /// Settle in slices ([`PhysicsPlant::settle`]) instead of in `reset`.
+    defer_settling: bool,
+    /// Settling substeps still to run.
+    settle_pending: usize,
     controls: Vec<ControlRow>,
 }
 
@@ -145,13 +151,11 @@ impl PhysicsPlant {
         request: &KickRequest,
         seed: u64,
     ) -> Result<Self, PhysicsError> {
-        params
-            .validate()
-            .map_err(|e| PhysicsError::Parameter {
-                name: e.name,
-                value: e.value,
-                expected: e.expected,
-            })?;
+        params.validate().map_err(|e| PhysicsError::Parameter {
+            name: e.name,
+            value: e.value,
+            expected: e.expected,
+        })?;
         let physics = params.physics;
         let cycle = params.cycle_time;
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
@@ -198,72 +202,49 @@ impl PhysicsPlant {
             kin: KinematicsData::new(),
             q0: Joints::ZERO,
             record_controls: false,
+            defer_settling: false,
+            settle_pending: 0,
             controls: Vec::new(),
         })
     }
 
-    /// Records the servo targets of every substep from the next reset on
-    /// ([`PhysicsPlant::controls_csv`]).
-    pub fn record_controls(&mut self, on: bool) {
-        self.record_controls = on;
+    /// Leaves the settling before the kick to [`PhysicsPlant::settle`] (to spread it over
+    /// frames) instead of running it in `reset`; the first cycle runs what is left of it.
+    pub fn defer_settling(&mut self, on: bool) {
+        self.defer_settling = on;
     }
 
-    /// The recorded servo targets.
-    #[must_use]
-    pub fn controls(&self) -> &[ControlRow] {
-        &self.controls
-    }
-
-    /// The joints with a motor in this world, in the order of the MJCF's actuators.
-    #[must_use]
-    pub fn actuated_joints(&self) -> Vec<JointId> {
-        self.model
-            .joints
-            .iter()
-            .map(|j| j.id)
-            .filter(|id| {
-                (self.upper_articulated || crate::robot::is_leg(*id))
-                    && *id != JointId::RHipYawPitch
-            })
-            .collect()
-    }
-
-    /// The recorded servo targets as CSV: `t` (kick time at the start of the substep, s; negative
-    /// while the robot settles before the kick, the first row starting at the MJCF's keyframe) and
-    /// one column per actuator (rad), one row per substep; set them as MuJoCo's `ctrl` before each
-    /// step of the MJCF ([`PhysicsPlant::mjcf`]).
-    #[must_use]
-    pub fn controls_csv(&self) -> String {
-        use std::fmt::Write;
-        let joints = self.actuated_joints();
-        let mut out = String::from("t");
-        for j in &joints {
-            out.push(',');
-            out.push_str(j.name());
-        }
-        out.push('\n');
-        for row in &self.controls {
-            let _ = write!(out, "{:.6}", row.t);
-            for j in &joints {
-                let _ = write!(out, ",{:.9}", row.u[*j]);
+    /// Runs up to `max_substeps` of the settling before the kick; returns whether it is done.
+    pub fn settle(&mut self, max_substeps: usize) -> bool {
+        for _ in 0..max_substeps.min(self.settle_pending) {
+            let k = self.settle_total() - self.settle_pending;
+            #[allow(clippy::cast_precision_loss)]
+            let s = (k % self.substeps) as f64 / self.substeps as f64;
+            self.substep(s, None);
+            self.time += self.h;
+            self.settle_pending -= 1;
+            if self.settle_pending == 0 {
+                self.settled();
             }
-            out.push('\n');
         }
-        out
+        self.settle_pending == 0
     }
 
-    /// This world as MJCF (robot in the start posture of the last reset, ball, floor, servos).
-    #[must_use]
-    pub fn mjcf(&self) -> String {
-        crate::mjcf::mjcf(&crate::mjcf::MjcfScene {
-            model: &self.model,
-            physics: &self.physics,
-            ball_radius: self.ball_radius,
-            ball: self.ball_start,
-            q0: &self.q0,
-            support: self.support,
-            upper_articulated: self.upper_articulated,
-        })
+    /// Substeps of the whole settling.
+    fn settle_total(&self) -> usize {
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let n = (self.physics.settle_time / self.h).round() as usize;
+        n
+    }
+
+    /// The state after settling: the kick's clock starts.
+    fn settled(&mut self) {
+        self.time = 0.0;
+        self.imu_velocity = self.imu_velocity();
+        if let Some(robot) = &self.robot {
+            self.support_start = self.sole_pose(robot, self.support).translation.vector;
+        }
+        self.record_ball();
     }
 
     /// The substep length h, s.
@@ -297,7 +278,13 @@ impl PhysicsPlant {
             return Vector3::zeros();
         };
         let (mut m, mut mc) = (0.0, Vector3::zeros());
-        for body in robot.joints.iter().flatten().map(|j| j.body).chain([robot.torso]) {
+        for body in robot
+            .joints
+            .iter()
+            .flatten()
+            .map(|j| j.body)
+            .chain([robot.torso])
+        {
             let b = &self.world.bodies[body];
             m += b.mass();
             mc += na_vec3(b.center_of_mass()) * b.mass();
@@ -354,9 +341,8 @@ impl PhysicsPlant {
         ip.contact_softness.natural_frequency = self.physics.contact.natural_frequency;
         ip.contact_softness.damping_ratio = self.physics.contact.damping_ratio;
         // Ground: a fixed slab, top face at z = 0.
-        let ground_body = world.insert_body(
-            RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)),
-        );
+        let ground_body =
+            world.insert_body(RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)));
         let ground = world.insert_collider(
             ColliderBuilder::cuboid(50.0, 50.0, 0.5)
                 .friction(self.physics.foot.friction)
@@ -409,18 +395,15 @@ impl PhysicsPlant {
         let v = mb.generalized_velocity();
         let previous = self.state;
         for id in JointId::ALL {
-            match robot.joints[id.index()] {
-                Some(j) => {
-                    let q = mb.link(j.link).map_or(0.0, |l| l.joint().coords()[3]);
-                    self.state.q[id] = q;
-                    self.state.qd[id] = v[j.dof];
-                    self.state.qdd[id] = (v[j.dof] - previous.qd[id]) / self.h;
-                }
-                None => {
-                    self.state.q[id] = robot.welded[id];
-                    self.state.qd[id] = 0.0;
-                    self.state.qdd[id] = 0.0;
-                }
+            if let Some(j) = robot.joints[id.index()] {
+                let q = mb.link(j.link).map_or(0.0, |l| l.joint().coords()[3]);
+                self.state.q[id] = q;
+                self.state.qd[id] = v[j.dof];
+                self.state.qdd[id] = (v[j.dof] - previous.qd[id]) / self.h;
+            } else {
+                self.state.q[id] = robot.welded[id];
+                self.state.qd[id] = 0.0;
+                self.state.qdd[id] = 0.0;
             }
         }
         // The coupling q_R = q_L holds to the solver's tolerance (about 1e-7 rad); the motor's
@@ -437,7 +420,13 @@ impl PhysicsPlant {
         };
         let (u0, u1) = self.commands.ramp();
         let (u0, u1) = (*u0, *u1);
-        for body in robot.joints.iter().flatten().map(|j| j.body).chain([robot.torso]) {
+        for body in robot
+            .joints
+            .iter()
+            .flatten()
+            .map(|j| j.body)
+            .chain([robot.torso])
+        {
             self.world.bodies[body].reset_torques(false);
         }
         let servo = &self.physics.servo;
@@ -524,110 +513,6 @@ impl PhysicsPlant {
         self.reading = reading;
     }
 
-    /// The support polygon now (world, ground plane): the support sole's, or in double support
-    /// the hull of both soles', at their poses. Written into `self.hull`.
-    fn support_polygon(&mut self, double_support: bool) {
-        let Some(robot) = &self.robot else {
-            return;
-        };
-        self.scratch.clear();
-        for foot in [Foot::Left, Foot::Right] {
-            if !double_support && foot != self.support {
-                continue;
-            }
-            let sole = self.sole_pose(robot, foot);
-            for v in &robot.feet[foot_index(foot)].polygon {
-                let p = sole * nalgebra::Point3::new(v.x, v.y, 0.0);
-                self.scratch.push(Vector2::new(p.x, p.y));
-            }
-        }
-        convex_hull_into(&mut self.scratch, &mut self.hull);
-    }
-
-    /// Every verdict at this substep.
-    fn judge(&mut self, phase: Phase) {
-        let Some(robot) = &self.robot else {
-            return;
-        };
-        let t = self.time;
-        let sole = self.sole_pose(robot, self.support);
-        let v = &mut self.verdicts;
-        // Fall: torso tilt or height.
-        let torso = self.world.bodies[robot.torso].position();
-        let up = torso.rotation * DVec3::Z;
-        let tilt = up.z.clamp(-1.0, 1.0).acos();
-        if v.fall_time.is_none()
-            && (tilt > FALL_TILT || torso.translation.z < 0.5 * self.stand_torso_height)
-        {
-            v.fall_time = Some(t);
-        }
-        // Support sole: vertex heights and tilt.
-        let normal = sole.rotation * Vector3::z();
-        let sole_tilt = normal.z.clamp(-1.0, 1.0).acos();
-        v.max_tilt.raise(sole_tilt, t);
-        v.max_slip
-            .raise((sole.translation.vector.xy() - self.support_start.xy()).norm(), t);
-        v.max_yaw
-            .raise(sole.rotation.euler_angles().2.abs(), t);
-        let highest = robot.feet[foot_index(self.support)]
-            .polygon
-            .iter()
-            .map(|p| (sole * nalgebra::Point3::new(p.x, p.y, 0.0)).z)
-            .fold(f64::NEG_INFINITY, f64::max);
-        if v.lift_time.is_none() && (highest > LIFT_HEIGHT || sole_tilt > LIFT_TILT) {
-            v.lift_time = Some(t);
-        }
-        // Kick foot on the ground during the swing.
-        let kick = foot_index(self.support.other());
-        if phase.spline_segment().is_some() && self.reading.points[kick] > 0 {
-            v.kick_foot_ground_contact = true;
-        }
-        // Feet clearance.
-        let (l, r) = (&robot.feet[0], &robot.feet[1]);
-        let (pl, pr) = (
-            self.world.colliders[l.solid].position(),
-            self.world.colliders[r.solid].position(),
-        );
-        if let Ok(Some(contact)) = query::contact(pl, &*l.shape, pr, &*r.shape, 1.0) {
-            v.min_foot_clearance.lower(contact.dist, t);
-        }
-        // Torque and speed.
-        for id in JointId::ALL {
-            let Some(_) = robot.joints[id.index()] else {
-                continue;
-            };
-            let joint = self.model.joint(id);
-            if v
-                .peak_torque
-                .raise(self.last_torque[id].abs() / joint.effort, t)
-            {
-                v.peak_torque_joint = id;
-            }
-            v.peak_velocity
-                .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
-        }
-        // Ball.
-        if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
-            let kick_solid = robot.feet[kick].solid;
-            let touching = self
-                .world
-                .narrow_phase
-                .contact_pair(kick_solid, ball_collider)
-                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
-            let velocity = na_vec3(self.world.bodies[ball].linvel());
-            self.ball_track.update(t, touching, &velocity);
-        }
-        // Centre of pressure against the support polygon of this phase.
-        self.support_polygon(phase.double_support());
-        let weight = self.model.total_mass() * GRAVITY;
-        let margin = match self.reading.cop(0.01 * weight) {
-            Some(cop) => convex_margin(&self.hull, &cop),
-            // No ground force: as far out as the polygon is large.
-            None => -polygon_size(&self.hull),
-        };
-        self.verdicts.min_cop_margin.lower(margin, t);
-    }
-
     /// The world now as a sample.
     fn sample(&self) -> Option<WorldSample> {
         let robot = self.robot.as_ref()?;
@@ -702,19 +587,6 @@ pub fn upper_body_articulated(params: &KickParams) -> bool {
     }
 }
 
-/// The largest distance of a polygon's vertices from their mean (its size), m.
-fn polygon_size(polygon: &[Vector2<f64>]) -> f64 {
-    if polygon.is_empty() {
-        return 0.0;
-    }
-    #[allow(clippy::cast_precision_loss)]
-    let mean = polygon.iter().sum::<Vector2<f64>>() / polygon.len() as f64;
-    polygon
-        .iter()
-        .map(|p| (p - mean).norm())
-        .fold(0.0, f64::max)
-}
-
 impl Plant for PhysicsPlant {
     fn reset(&mut self, q0: &Joints, support: Foot) {
         let mut q = *q0;
@@ -740,20 +612,12 @@ impl Plant for PhysicsPlant {
             return;
         }
         // Settle: hold the start posture, not judged.
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let settle = (self.physics.settle_time / self.h).round() as usize;
-        for k in 0..settle {
-            #[allow(clippy::cast_precision_loss)]
-            let s = (k % self.substeps) as f64 / self.substeps as f64;
-            self.substep(s, None);
-            self.time += self.h;
+        self.settle_pending = self.settle_total();
+        if self.settle_pending == 0 {
+            self.settled();
+        } else if !self.defer_settling {
+            self.settle(usize::MAX);
         }
-        self.time = 0.0;
-        self.imu_velocity = self.imu_velocity();
-        if let Some(robot) = &self.robot {
-            self.support_start = self.sole_pose(robot, support).translation.vector;
-        }
-        self.record_ball();
     }
 
     fn state(&self) -> &JointState {
@@ -803,6 +667,7 @@ impl Plant for PhysicsPlant {
         if self.robot.is_none() {
             return;
         }
+        self.settle(usize::MAX);
         if phase == Phase::StrikeOut && self.verdicts.kick_foot_load_at_lift_off.is_none() {
             let kick = foot_index(self.support.other());
             self.verdicts.kick_foot_load_at_lift_off = Some(self.reading.force[kick]);
@@ -831,8 +696,12 @@ impl Plant for PhysicsPlant {
         let v = &self.verdicts;
         let ball = self.ball_outcome.or_else(|| {
             let position = na_vec3(self.world.bodies[self.ball?].translation());
-            self.ball_track
-                .outcome(&self.ball_start, &position.xy(), self.demanded_direction, false)
+            self.ball_track.outcome(
+                &self.ball_start,
+                &position.xy(),
+                self.demanded_direction,
+                false,
+            )
         });
         Some(PhysicsSummary {
             fell: v.fall_time.is_some(),

@@ -1,0 +1,133 @@
+//! The verdicts at every substep: fall, support-sole lift, slip and turn, kick-foot ground contact,
+//! feet clearance, torque and speed ratios, the ball's launch, and the centre of pressure against
+//! the support polygon of the phase.
+
+use super::{FALL_TILT, GRAVITY, LIFT_HEIGHT, LIFT_TILT, PhysicsPlant};
+use crate::convert::na_vec3;
+use crate::robot::foot_index;
+use kick_core::Foot;
+use kick_core::engine::Phase;
+use kick_core::geometry::{convex_hull_into, convex_margin};
+use kick_core::robot::joint::JointId;
+use nalgebra::{Vector2, Vector3};
+use rapier3d_f64::glamx::DVec3;
+use rapier3d_f64::parry::query;
+
+impl PhysicsPlant {
+    /// The support polygon now (world, ground plane): the support sole's, or in double support
+    /// the hull of both soles', at their poses. Written into `self.hull`.
+    fn support_polygon(&mut self, double_support: bool) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        self.scratch.clear();
+        for foot in [Foot::Left, Foot::Right] {
+            if !double_support && foot != self.support {
+                continue;
+            }
+            let sole = self.sole_pose(robot, foot);
+            for v in &robot.feet[foot_index(foot)].polygon {
+                let p = sole * nalgebra::Point3::new(v.x, v.y, 0.0);
+                self.scratch.push(Vector2::new(p.x, p.y));
+            }
+        }
+        convex_hull_into(&mut self.scratch, &mut self.hull);
+    }
+
+    /// Every verdict at this substep.
+    pub(super) fn judge(&mut self, phase: Phase) {
+        let Some(robot) = &self.robot else {
+            return;
+        };
+        let t = self.time;
+        let sole = self.sole_pose(robot, self.support);
+        let v = &mut self.verdicts;
+        // Fall: torso tilt or height.
+        let torso = self.world.bodies[robot.torso].position();
+        let up = torso.rotation * DVec3::Z;
+        let tilt = up.z.clamp(-1.0, 1.0).acos();
+        if v.fall_time.is_none()
+            && (tilt > FALL_TILT || torso.translation.z < 0.5 * self.stand_torso_height)
+        {
+            v.fall_time = Some(t);
+        }
+        // Support sole: vertex heights and tilt.
+        let normal = sole.rotation * Vector3::z();
+        let sole_tilt = normal.z.clamp(-1.0, 1.0).acos();
+        v.max_tilt.raise(sole_tilt, t);
+        v.max_slip.raise(
+            (sole.translation.vector.xy() - self.support_start.xy()).norm(),
+            t,
+        );
+        v.max_yaw.raise(sole.rotation.euler_angles().2.abs(), t);
+        let highest = robot.feet[foot_index(self.support)]
+            .polygon
+            .iter()
+            .map(|p| (sole * nalgebra::Point3::new(p.x, p.y, 0.0)).z)
+            .fold(f64::NEG_INFINITY, f64::max);
+        if v.lift_time.is_none() && (highest > LIFT_HEIGHT || sole_tilt > LIFT_TILT) {
+            v.lift_time = Some(t);
+        }
+        // Kick foot on the ground during the swing.
+        let kick = foot_index(self.support.other());
+        if phase.spline_segment().is_some() && self.reading.points[kick] > 0 {
+            v.kick_foot_ground_contact = true;
+        }
+        // Feet clearance.
+        let (l, r) = (&robot.feet[0], &robot.feet[1]);
+        let (pl, pr) = (
+            self.world.colliders[l.solid].position(),
+            self.world.colliders[r.solid].position(),
+        );
+        if let Ok(Some(contact)) = query::contact(pl, &*l.shape, pr, &*r.shape, 1.0) {
+            v.min_foot_clearance.lower(contact.dist, t);
+        }
+        // Torque and speed.
+        for id in JointId::ALL {
+            let Some(_) = robot.joints[id.index()] else {
+                continue;
+            };
+            let joint = self.model.joint(id);
+            if v.peak_torque
+                .raise(self.last_torque[id].abs() / joint.effort, t)
+            {
+                v.peak_torque_joint = id;
+            }
+            v.peak_velocity
+                .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
+        }
+        // Ball.
+        if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
+            let kick_solid = robot.feet[kick].solid;
+            let touching = self
+                .world
+                .narrow_phase
+                .contact_pair(kick_solid, ball_collider)
+                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
+            let velocity = na_vec3(self.world.bodies[ball].linvel());
+            self.ball_track.update(t, touching, &velocity);
+        }
+        // Centre of pressure against the support polygon of this phase.
+        self.support_polygon(phase.double_support());
+        let weight = self.model.total_mass() * GRAVITY;
+        let margin = match self.reading.cop(0.01 * weight) {
+            Some(cop) => convex_margin(&self.hull, &cop),
+            // No ground force: as far out as the polygon is large.
+            None => -polygon_size(&self.hull),
+        };
+        self.verdicts.min_cop_margin.lower(margin, t);
+    }
+}
+
+/// The largest distance of a polygon's vertices from their mean (its size), m.
+fn polygon_size(polygon: &[Vector2<f64>]) -> f64 {
+    if polygon.is_empty() {
+        return 0.0;
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let mean = polygon.iter().sum::<Vector2<f64>>() / polygon.len() as f64;
+    polygon
+        .iter()
+        .map(|p| (p - mean).norm())
+        .fold(0.0, f64::max)
+}

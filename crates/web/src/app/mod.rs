@@ -1,0 +1,612 @@
+//! The Kick Studio app: panels, the edit → re-plan → re-simulate loop, animation, persistence,
+//! import and export.
+
+use crate::design::{
+    BALANCE_FIELDS, BalanceField, BalanceSettings, BalanceUnit, Design, PARAM_FIELDS, Unit,
+};
+use crate::designer::{Designer, DesignerView};
+use crate::platform::{self, PendingOpen};
+use crate::plots::{PlotInput, PlotKind, plots_ui};
+use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, SimulationJob, stand_sample};
+use crate::stats::FrameStats;
+use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
+use egui::{Color32, RichText};
+use kick_core::{Foot, KickPlan, PlanError, plan};
+use web_time::{Duration, Instant};
+
+mod menu;
+mod side_panel;
+mod views;
+
+/// Storage key of the persisted state.
+pub const STORAGE_KEY: &str = "kick-studio";
+/// The line logged once the app is running (the browser test waits for it).
+pub const STARTED_MESSAGE: &str = "kick-studio: app started";
+
+/// The most time the engine's simulation may take per frame (building the engines of a new
+/// design included): a whole kick (about 300–370 cycles per controller) then spreads over a few
+/// frames.
+pub const SIMULATION_BUDGET: Duration = Duration::from_millis(8);
+
+/// The CPU time a frame should take at most, so that dragging stays at 60 frames per second
+/// (16.7 ms, less what the browser or the driver needs): the simulation gets what the rest of the
+/// frame (UI, designer, scene, plots; its moving average) leaves of it, between
+/// [`MIN_SIMULATION_BUDGET`] and [`SIMULATION_BUDGET`].
+pub const FRAME_TARGET: Duration = Duration::from_millis(13);
+
+/// The least time the simulation gets per frame, so that it finishes on a slow machine too.
+pub const MIN_SIMULATION_BUDGET: Duration = Duration::from_millis(2);
+
+/// The simulation's share of a frame whose other work takes `rest_ms` (ms):
+/// [`FRAME_TARGET`] − rest, within [`MIN_SIMULATION_BUDGET`]…`most` (never above `most`).
+#[must_use]
+pub fn simulation_share(rest_ms: f64, most: Duration) -> Duration {
+    let rest = if rest_ms.is_finite() && rest_ms > 0.0 {
+        Duration::from_secs_f64(rest_ms / 1e3)
+    } else {
+        Duration::ZERO
+    };
+    FRAME_TARGET
+        .saturating_sub(rest)
+        .clamp(MIN_SIMULATION_BUDGET.min(most), most)
+}
+
+/// Height of the notice strip above the designer and the 3D view, points (three lines).
+const NOTICE_HEIGHT: f32 = 54.0;
+
+/// UI settings that persist with the design.
+#[allow(clippy::struct_excessive_bools)] // independent toggles
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct UiSettings {
+    /// The plot shown.
+    pub plot: PlotKind,
+    /// The controller to simulate (when the simulation exists).
+    pub controller: Controller,
+    /// Overlay the other controller's run.
+    pub overlay: bool,
+    /// Show the frame-cost line.
+    pub show_stats: bool,
+    /// Designer view.
+    pub designer_view: DesignerView,
+    /// 3D camera.
+    pub camera: OrbitCamera,
+    /// 3D overlays.
+    pub overlays: Overlays,
+    /// Playback speed factor.
+    pub playback_speed: f64,
+    /// Loop the animation.
+    pub looping: bool,
+}
+
+impl Default for UiSettings {
+    fn default() -> Self {
+        Self {
+            plot: PlotKind::Zmp,
+            controller: Controller::Preview,
+            overlay: false,
+            show_stats: true,
+            designer_view: DesignerView::default(),
+            camera: OrbitCamera::default(),
+            overlays: Overlays::default(),
+            playback_speed: 1.0,
+            looping: true,
+        }
+    }
+}
+
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Persisted {
+    design: Design,
+    ui: UiSettings,
+}
+
+/// The plan of the current design and the latest finished series.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// The design the plan was made for (the current one after [`KickStudio::refresh`]).
+    pub design: Design,
+    /// The controller request of the current design.
+    pub request: RunRequest,
+    /// The planner's result.
+    pub plan: Result<KickPlan, PlanError>,
+    /// The series (empty when the plan failed), or why they could not be made. While a new
+    /// simulation runs these are the previous design's (see [`Outcome::runs_for`]).
+    pub runs: Result<Vec<SimulatedKick>, String>,
+    /// The design and request [`Outcome::runs`] were simulated for (`None`: nothing yet).
+    pub runs_for: Option<(Design, RunRequest)>,
+}
+
+impl Outcome {
+    /// The plan, if feasible.
+    #[must_use]
+    pub fn plan(&self) -> Option<&KickPlan> {
+        self.plan.as_ref().ok()
+    }
+
+    /// The series (empty if none). While the current design is being simulated, the previous
+    /// design's series, unless the support foot changed (then none: they would be mirrored).
+    #[must_use]
+    pub fn runs(&self) -> &[SimulatedKick] {
+        match self.runs_for {
+            Some((d, _)) if d.request.kick_foot == self.design.request.kick_foot => {
+                self.runs.as_deref().unwrap_or(&[])
+            }
+            _ => &[],
+        }
+    }
+
+    /// Whether [`Outcome::runs`] belong to an earlier design or request (a simulation of the
+    /// current one is in progress).
+    #[must_use]
+    pub fn runs_are_stale(&self) -> bool {
+        self.runs_for != Some((self.design, self.request))
+    }
+}
+
+/// A simulation in progress and the design it is for.
+struct Job {
+    design: Design,
+    request: RunRequest,
+    work: SimulationJob,
+    frames: u32,
+}
+
+/// Animation state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Animation {
+    /// Current time, s.
+    pub time: f64,
+    /// Playing.
+    pub playing: bool,
+}
+
+/// A message shown until dismissed or replaced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Notice {
+    /// Text.
+    pub text: String,
+    /// Whether it reports an error.
+    pub error: bool,
+}
+
+/// The application.
+pub struct KickStudio {
+    /// The design being edited.
+    pub design: Design,
+    /// Plan and series of [`KickStudio::design`].
+    pub outcome: Outcome,
+    /// Persisted UI settings.
+    pub ui: UiSettings,
+    /// Animation.
+    pub animation: Animation,
+    /// The designer.
+    pub designer: Designer,
+    /// The last import/export/edit message.
+    pub notice: Option<Notice>,
+    /// Frame costs.
+    pub stats: FrameStats,
+    setup: Result<RobotSetup, String>,
+    view3d: Option<View3d>,
+    pending_open: PendingOpen,
+    /// The design the URL fragment shows (`None` before the first write).
+    fragment_design: Option<Design>,
+    /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
+    drag_costs: Vec<[f64; 3]>,
+    /// The simulation in progress.
+    job: Option<Job>,
+    /// The most engine time per frame ([`SIMULATION_BUDGET`]; less when the rest of the frame
+    /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
+    /// that changed it (tests).
+    pub simulation_budget: Option<Duration>,
+}
+
+impl KickStudio {
+    /// Creates the app: the design from the URL fragment, else from storage, else the default.
+    #[must_use]
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let persisted: Option<Persisted> =
+            cc.storage.and_then(|s| eframe::get_value(s, STORAGE_KEY));
+        let (mut design, ui) = persisted.map_or_else(
+            || (Design::default(), UiSettings::default()),
+            |p| (p.design, p.ui),
+        );
+        if design.validate().is_err() {
+            design = Design::default();
+        }
+        let mut notice = None;
+        if let Some(fragment) = platform::initial_fragment() {
+            match Design::from_fragment(&fragment) {
+                Ok(d) => design = d,
+                Err(e) => {
+                    notice = Some(Notice {
+                        text: format!(
+                            "The link's design was refused ({e}); showing the saved design."
+                        ),
+                        error: true,
+                    });
+                }
+            }
+        }
+        install_fonts(&cc.egui_ctx);
+        let mut app = Self::with_design(design, ui);
+        app.notice = notice;
+        if let (Some(rs), Ok(setup)) = (cc.wgpu_render_state.as_ref(), app.setup.as_ref()) {
+            let mut view = View3d::new(rs, &setup.model);
+            view.camera = app.ui.camera;
+            view.overlays = app.ui.overlays;
+            app.view3d = Some(view);
+        }
+        log::info!("{STARTED_MESSAGE}");
+        app
+    }
+
+    /// The app without a window (no 3D view): for tools and tests.
+    #[must_use]
+    pub fn with_design(design: Design, ui: UiSettings) -> Self {
+        let setup = RobotSetup::nao_v6().map_err(|e| e.to_string());
+        let request = RunRequest {
+            controller: ui.controller,
+            overlay: ui.overlay,
+        };
+        let designer = Designer {
+            view: ui.designer_view,
+            ..Designer::default()
+        };
+        let outcome = Outcome {
+            design,
+            request,
+            plan: plan(&design.request, &design.params),
+            runs: Ok(Vec::new()),
+            runs_for: None,
+        };
+        let mut app = Self {
+            design,
+            outcome,
+            ui,
+            animation: Animation {
+                time: 0.0,
+                playing: true,
+            },
+            designer,
+            notice: None,
+            stats: FrameStats::default(),
+            setup,
+            view3d: None,
+            pending_open: PendingOpen::default(),
+            fragment_design: None,
+            drag_costs: Vec::new(),
+            job: None,
+            simulation_budget: None,
+        };
+        // The first design is simulated to the end, so that the first frame shows it.
+        app.replan();
+        app.run_simulation();
+        app.simulation_budget = Some(SIMULATION_BUDGET);
+        app
+    }
+
+    /// Whether the 3D view has a renderer.
+    #[must_use]
+    pub fn has_3d(&self) -> bool {
+        self.view3d.is_some()
+    }
+
+    fn run_request(&self) -> RunRequest {
+        RunRequest {
+            controller: self.ui.controller,
+            overlay: self.ui.overlay,
+        }
+    }
+
+    /// Re-plans if the design or the controller request changed, and advances the simulation of
+    /// the current design within [`KickStudio::simulation_budget`].
+    pub fn refresh(&mut self) {
+        let request = self.run_request();
+        if self.outcome.design != self.design || self.outcome.request != request {
+            self.replan();
+        }
+        self.run_simulation();
+    }
+
+    /// Plans the current design at once (microseconds); its simulation starts when no other is
+    /// running. An infeasible plan (or no robot) ends any simulation in progress: there is
+    /// nothing to simulate.
+    fn replan(&mut self) {
+        let request = self.run_request();
+        let t0 = Instant::now();
+        let plan = plan(&self.design.request, &self.design.params);
+        self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
+        let feasible = plan.is_ok();
+        self.outcome.design = self.design;
+        self.outcome.request = request;
+        self.outcome.plan = plan;
+        if !feasible || self.setup.is_err() {
+            self.job = None;
+            self.outcome.runs = match &self.setup {
+                Ok(_) => Ok(Vec::new()),
+                Err(e) => Err(e.clone()),
+            };
+            self.outcome.runs_for = Some((self.design, request));
+            let duration = self.duration();
+            self.animation.time = self.animation.time.min(duration);
+        }
+    }
+
+    /// Starts the simulation of the current design if it has none and none is running, and
+    /// advances the running one within the budget. A finished simulation replaces the runs;
+    /// the one of the newest design starts next (so that while dragging, the runs follow the
+    /// pointer a few frames behind).
+    fn run_simulation(&mut self) {
+        let Ok(setup) = &self.setup else {
+            return;
+        };
+        let t0 = Instant::now();
+        if self.job.is_none()
+            && self.outcome.runs_are_stale()
+            && let Ok(plan) = &self.outcome.plan
+        {
+            self.job = Some(Job {
+                design: self.outcome.design,
+                request: self.outcome.request,
+                work: SimulationJob::new(setup, &self.outcome.design, plan, &self.outcome.request),
+                frames: 0,
+            });
+        }
+        let ui_avg_ms = self.stats.ui_avg_ms;
+        let Some(job) = &mut self.job else {
+            return;
+        };
+        job.frames += 1;
+        // What the rest of the frame needs and what building the engines took come off the
+        // budget.
+        let budget = self
+            .simulation_budget
+            .map(|b| simulation_share(ui_avg_ms, b).saturating_sub(t0.elapsed()));
+        let Some(runs) = job.work.advance(setup, budget) else {
+            return;
+        };
+        self.stats
+            .record_simulation(job.work.spent_ms(), job.frames, job.work.cycles());
+        self.outcome.runs = runs.map_err(|e| e.to_string());
+        self.outcome.runs_for = Some((job.design, job.request));
+        self.job = None;
+        let duration = self.duration();
+        self.animation.time = self.animation.time.min(duration);
+    }
+
+    /// Whether a simulation is in progress, and how far (0…1).
+    #[must_use]
+    pub fn simulation_progress(&self) -> Option<f64> {
+        self.job.as_ref().map(|j| j.work.progress())
+    }
+
+    /// Duration of the primary series, s (0 without one).
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.outcome
+            .runs()
+            .first()
+            .map_or(0.0, SimulatedKick::duration)
+    }
+
+    /// Applies `candidate` if the engine accepts its values; otherwise keeps the design and says why.
+    pub fn propose(&mut self, candidate: Design, what: &str) {
+        if candidate == self.design {
+            return;
+        }
+        match candidate.validate_edit(&self.design) {
+            Ok(()) => {
+                self.design = candidate;
+                if self.notice.as_ref().is_some_and(|n| n.error) {
+                    self.notice = None;
+                }
+            }
+            Err(e) => {
+                self.notice = Some(Notice {
+                    text: format!("{what}: value refused — {e}"),
+                    error: true,
+                });
+            }
+        }
+    }
+
+    /// Imports a design from file text; a malformed file is refused and the design kept.
+    pub fn import(&mut self, name: &str, text: &str) {
+        match Design::from_json(text) {
+            Ok(d) => {
+                self.design = d;
+                self.notice = Some(Notice {
+                    text: format!("Imported the design from {name}."),
+                    error: false,
+                });
+            }
+            Err(e) => {
+                self.notice = Some(Notice {
+                    text: format!("{name} was refused, the current design is kept: {e}"),
+                    error: true,
+                });
+            }
+        }
+    }
+
+    fn advance(&mut self, ctx: &egui::Context) {
+        let duration = self.duration();
+        if self.animation.playing && duration > 0.0 {
+            let dt = f64::from(ctx.input(|i| i.stable_dt).min(0.1));
+            self.animation.time += dt * self.ui.playback_speed;
+            if self.animation.time > duration {
+                if self.ui.looping {
+                    self.animation.time %= duration;
+                } else {
+                    self.animation.time = duration;
+                    self.animation.playing = false;
+                }
+            }
+            ctx.request_repaint();
+        }
+    }
+
+    /// One frame of the whole UI (the body of [`eframe::App::ui`], usable from tests).
+    pub fn frame_ui(&mut self, ui: &mut egui::Ui) {
+        self.stats.begin_frame();
+        let ctx = ui.ctx().clone();
+        self.poll_files(&ctx);
+        let engine_start = Instant::now();
+        self.refresh();
+        let mut engine_time = engine_start.elapsed();
+        self.advance(&ctx);
+        egui::Panel::top("menu").show(ui, |ui| self.menu(ui));
+        if self.ui.show_stats {
+            egui::Panel::bottom("stats").show(ui, |ui| {
+                ui.label(RichText::new(self.stats.line()).monospace().small());
+            });
+        }
+        egui::Panel::bottom("timeline")
+            .resizable(true)
+            .default_size(270.0)
+            .show(ui, |ui| {
+                self.timeline(ui);
+                ui.separator();
+                self.plot_panel(ui);
+            });
+        egui::Panel::left("parameters")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.request_panel(ui));
+            });
+        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        // Edits of this frame are planned now, so the next frame draws them.
+        if self.outcome.design != self.design || self.outcome.request != self.run_request() {
+            let replan_start = Instant::now();
+            self.replan();
+            engine_time += replan_start.elapsed();
+        }
+        self.stats
+            .record_engine_time(engine_time.as_secs_f64() * 1e3);
+        if self.outcome.design != self.design || self.job.is_some() || self.outcome.runs_are_stale()
+        {
+            // The next frame simulates on.
+            ctx.request_repaint();
+        }
+        // The URL follows the design once no button is held: writing the fragment costs the
+        // browser several milliseconds (about 8 ms in headless Chromium, more than the rest of
+        // the frame), too much for every frame of a drag.
+        if self.fragment_design != Some(self.design) && !ctx.input(|i| i.pointer.any_down()) {
+            platform::set_fragment(&self.design.to_fragment());
+            self.fragment_design = Some(self.design);
+        }
+        if let Some(view) = &self.view3d {
+            self.ui.camera = view.camera;
+            self.ui.overlays = view.overlays;
+        }
+        self.ui.designer_view = self.designer.view;
+        self.stats.end_frame();
+        self.log_drag_costs();
+        let ball = self
+            .designer
+            .transform()
+            .to_screen(&self.design.request.ball);
+        let handle = self.designer.handle_position(&self.design);
+        let mut values = self.stats.fields().to_vec();
+        values.extend([
+            ("ballX", f64::from(ball.x)),
+            ("ballY", f64::from(ball.y)),
+            ("handleX", f64::from(handle.x)),
+            ("handleY", f64::from(handle.y)),
+            ("designerScale", f64::from(self.designer.view.scale)),
+        ]);
+        platform::publish(&values);
+    }
+}
+
+impl KickStudio {
+    /// Collects the costs of the frames of a designer drag that re-planned and logs a summary
+    /// when the drag ends.
+    fn log_drag_costs(&mut self) {
+        let dragging = self.designer.drag != crate::designer::DragTarget::None;
+        if dragging {
+            if self.stats.last_frame_replanned {
+                self.drag_costs.push([
+                    self.stats.plan_ms,
+                    self.stats.simulate_ms,
+                    self.stats.edit_frame_ms,
+                ]);
+            }
+        } else if !self.drag_costs.is_empty() {
+            let summary = |k: usize| {
+                let mut v: Vec<f64> = self.drag_costs.iter().map(|c| c[k]).collect();
+                v.sort_by(f64::total_cmp);
+                let median = v[v.len() / 2];
+                let max = v[v.len() - 1];
+                format!("median {median:.3} ms, max {max:.3} ms")
+            };
+            log::info!(
+                "kick-studio: drag of {} re-planned frames: re-plan {}; re-simulate {}; whole frame {}",
+                self.drag_costs.len(),
+                summary(0),
+                summary(1),
+                summary(2)
+            );
+            self.drag_costs.clear();
+        }
+    }
+}
+
+/// egui's fonts with its monospace font (Hack) as the last fallback of the proportional family:
+/// the engine's messages use arrows and norms (→, ‖) that Ubuntu-Light lacks.
+fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    if fonts.font_data.contains_key("Hack")
+        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+        && !family.iter().any(|f| f == "Hack")
+    {
+        family.push("Hack".to_owned());
+    }
+    ctx.set_fonts(fonts);
+}
+
+impl eframe::App for KickStudio {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.frame_ui(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(
+            storage,
+            STORAGE_KEY,
+            &Persisted {
+                design: self.design,
+                ui: self.ui,
+            },
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_simulation_gets_what_the_rest_of_the_frame_leaves() {
+        let ms = Duration::from_millis;
+        assert_eq!(FRAME_TARGET, ms(13));
+        // A light UI: the full budget.
+        assert_eq!(simulation_share(2.0, SIMULATION_BUDGET), SIMULATION_BUDGET);
+        // A heavier UI: the rest of the frame target.
+        assert_eq!(simulation_share(7.0, SIMULATION_BUDGET), ms(13 - 7));
+        // A UI that alone overruns the target: the least share, so the simulation still ends.
+        assert_eq!(
+            simulation_share(30.0, SIMULATION_BUDGET),
+            MIN_SIMULATION_BUDGET
+        );
+        // Never more than asked for, and nonsense measurements count as nothing.
+        assert_eq!(simulation_share(0.0, ms(1)), ms(1));
+        assert_eq!(
+            simulation_share(f64::NAN, SIMULATION_BUDGET),
+            SIMULATION_BUDGET
+        );
+        assert_eq!(simulation_share(-3.0, SIMULATION_BUDGET), SIMULATION_BUDGET);
+    }
+}

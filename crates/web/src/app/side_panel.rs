@@ -1,0 +1,224 @@
+//! The left panel: the kick request, the planner parameters, the balance settings and the
+//! plan's figures, each field refused with the engine's reason when out of range.
+
+use super::*;
+
+impl KickStudio {
+    pub(super) fn request_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Kick request");
+        let mut d = self.design;
+        ui.horizontal(|ui| {
+            ui.label("kick foot");
+            ui.selectable_value(&mut d.request.kick_foot, Foot::Right, "right");
+            ui.selectable_value(&mut d.request.kick_foot, Foot::Left, "left");
+        });
+        if d.request.kick_foot != self.design.request.kick_foot {
+            // Keep the ball on the kick side: mirror it with the foot.
+            d.request.ball.y = -d.request.ball.y;
+            d.request.direction = -d.request.direction;
+        }
+        let grid = egui::Grid::new("request").num_columns(2).striped(true);
+        grid.show(ui, |ui| {
+            let mut x = d.request.ball.x * 1e3;
+            let mut y = d.request.ball.y * 1e3;
+            let help_x = "Ball centre, forward of the support ankle (support-foot frame).";
+            let help_y = "Ball centre, left of the support ankle (support-foot frame).";
+            if number_row(ui, "ball x", help_x, &mut x, " mm", 0.5) {
+                d.request.ball.x = x * 1e-3;
+            }
+            if number_row(ui, "ball y", help_y, &mut y, " mm", 0.5) {
+                d.request.ball.y = y * 1e-3;
+            }
+            let mut deg = d.request.direction.to_degrees();
+            let help = "Kick direction d, from forward towards left.";
+            if number_row(ui, "direction", help, &mut deg, "°", 0.5) {
+                d.request.direction = deg.to_radians();
+            }
+            let help = "Duration of the kick-foot motion (Section 2).";
+            number_row(ui, "duration T", help, &mut d.request.duration, " s", 0.01);
+            let help = "Kick-foot speed at the ball; lowered by the planner if the foot would leave its reach (eq. 7).";
+            number_row(ui, "speed v", help, &mut d.request.speed, " m/s", 0.01);
+        });
+        self.propose(d, "kick request");
+
+        ui.add_space(6.0);
+        ui.horizontal(|ui| {
+            ui.heading("Planner parameters");
+            if ui
+                .small_button("reset")
+                .on_hover_text("Reset the planner parameters to the model-derived defaults")
+                .clicked()
+            {
+                let mut d = self.design;
+                d.params = kick_core::PlannerParams::default();
+                self.propose(d, "reset");
+            }
+        });
+        ui.label(
+            RichText::new("for a right-foot kick; mirrored for the left")
+                .weak()
+                .small(),
+        );
+        let mut d = self.design;
+        let mut changed_label = "";
+        egui::Grid::new("params")
+            .num_columns(2)
+            .striped(true)
+            .show(ui, |ui| {
+                for field in PARAM_FIELDS {
+                    let mut v = field.unit.to_ui((field.get)(&d.params));
+                    let speed = if field.unit == Unit::Millimetre {
+                        0.5
+                    } else {
+                        0.01
+                    };
+                    if number_row(
+                        ui,
+                        field.label,
+                        field.help,
+                        &mut v,
+                        field.unit.suffix(),
+                        speed,
+                    ) {
+                        (field.set)(&mut d.params, field.unit.from_ui(v));
+                        changed_label = field.label;
+                    }
+                }
+            });
+        if !changed_label.is_empty() {
+            self.propose(d, changed_label);
+        }
+        ui.add_space(6.0);
+        self.balance_panel(ui);
+        ui.add_space(6.0);
+        self.plan_summary(ui);
+    }
+
+    /// The balance settings: the controller to simulate, the motion cycle and both balancers'
+    /// tuning (refused with the engine's reason when out of range).
+    fn balance_panel(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.heading("Balance");
+            if ui
+                .small_button("reset")
+                .on_hover_text(
+                    "Reset the cycle time and the controller tuning to the engine's defaults",
+                )
+                .clicked()
+            {
+                let mut d = self.design;
+                d.balance = BalanceSettings::default();
+                self.propose(d, "reset");
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("controller")
+                .on_hover_text("The balancer simulated (the plots can overlay the other).");
+            for c in Controller::ALL {
+                ui.selectable_value(&mut self.ui.controller, c, c.label());
+            }
+        });
+        let mut d = self.design;
+        let mut changed_label = "";
+        egui::Grid::new("balance")
+            .num_columns(2)
+            .striped(true)
+            .show(ui, |ui| {
+                for field in BALANCE_FIELDS {
+                    let mut v = field.unit.to_ui((field.get)(&d.balance));
+                    if balance_row(ui, field, &mut v) {
+                        (field.set)(&mut d.balance, field.unit.from_ui(v));
+                        changed_label = field.label;
+                    }
+                }
+            });
+        if !changed_label.is_empty() {
+            self.propose(d, changed_label);
+        }
+    }
+
+    fn plan_summary(&self, ui: &mut egui::Ui) {
+        ui.heading("Plan");
+        match &self.outcome.plan {
+            Ok(p) => {
+                egui::Grid::new("plan").num_columns(2).show(ui, |ui| {
+                    let row = |ui: &mut egui::Ui, k: &str, v: String| {
+                        ui.label(k);
+                        ui.label(v);
+                        ui.end_row();
+                    };
+                    row(
+                        ui,
+                        "speed used",
+                        format!("{:.3} m/s (requested {:.3})", p.speed, p.requested_speed),
+                    );
+                    row(
+                        ui,
+                        "speed at contact",
+                        format!("{:.3} m/s", p.contact_speed),
+                    );
+                    row(ui, "contact at", format!("{:.3} s", p.contact_time));
+                    row(
+                        ui,
+                        "max ankle–hip",
+                        format!(
+                            "{:.1} mm (d_max {:.1})",
+                            p.max_distance * 1e3,
+                            p.reach_radius * 1e3
+                        ),
+                    );
+                    row(ui, "lowest sole", format!("{:.1} mm", p.min_height * 1e3));
+                    let d = p.durations.map(|x| format!("{x:.3}")).join(", ");
+                    row(ui, "Δ0 … Δ4", format!("{d} s"));
+                });
+            }
+            Err(e) => {
+                ui.colored_label(Color32::from_rgb(210, 50, 50), e.to_string());
+            }
+        }
+    }
+}
+
+/// A label and a drag value in a grid row; returns whether the value was edited.
+pub(super) fn number_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    help: &str,
+    value: &mut f64,
+    suffix: &str,
+    speed: f64,
+) -> bool {
+    ui.label(label).on_hover_text(help);
+    let decimals = if speed < 0.1 { 3 } else { 1 };
+    let changed = ui
+        .add(
+            egui::DragValue::new(value)
+                .speed(speed)
+                .suffix(suffix)
+                .max_decimals(decimals),
+        )
+        .on_hover_text(help)
+        .changed();
+    ui.end_row();
+    changed
+}
+
+/// One balance-setting row: milliseconds and plain numbers drag linearly, weights in steps of
+/// their own size (shown as 1.0e-8), horizons in whole cycles. Returns whether it changed.
+pub(super) fn balance_row(ui: &mut egui::Ui, field: &BalanceField, value: &mut f64) -> bool {
+    ui.label(field.label).on_hover_text(field.help);
+    let weight_step = value.abs().max(1e-12) * 0.02;
+    let drag = egui::DragValue::new(value);
+    let drag = match field.unit {
+        BalanceUnit::Millisecond => drag.speed(0.1).suffix(" ms").max_decimals(2),
+        BalanceUnit::Number => drag.speed(0.01).max_decimals(3),
+        BalanceUnit::Weight => drag
+            .speed(weight_step)
+            .custom_formatter(|v, _| format!("{v:.2e}"))
+            .custom_parser(|t| t.trim().parse::<f64>().ok()),
+        BalanceUnit::Cycles => drag.speed(0.2).fixed_decimals(0).suffix(" cycles"),
+    };
+    let changed = ui.add(drag).on_hover_text(field.help).changed();
+    ui.end_row();
+    changed
+}
