@@ -13,6 +13,7 @@ use crate::view3d::palette;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 use kick_core::bspline::KickSpline;
 use kick_core::robot::RobotModel;
+use kick_core::sim::world::BallOutcome;
 use kick_core::trajectory::{breakpoints, segment_durations};
 use kick_core::{Foot, KickPlan, PlannerParams};
 use nalgebra::Vector2;
@@ -153,6 +154,7 @@ impl Designer {
         plan: Option<&KickPlan>,
         model: &RobotModel,
         foot_now: Option<Vector2<f64>>,
+        ball_outcome: Option<&BallOutcome>,
     ) -> egui::Response {
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
@@ -212,6 +214,9 @@ impl Designer {
             arrow
         };
         painter.arrow(ball, handle - ball, arrow);
+        if let Some(outcome) = ball_outcome {
+            launch_marks(&painter, &t, r.ball, outcome, handle.distance(ball));
+        }
         painter.circle(
             handle,
             7.0,
@@ -662,6 +667,47 @@ fn draw(
             palette::TRAJECTORY,
         );
     }
+}
+
+/// The physics plant's ball outcome in the top view: the launch direction as an arrow from the
+/// ball (beside the demanded one, the handle), a dashed line towards where the ball came to
+/// rest, its rest point (when in view) and a label.
+fn launch_marks(
+    painter: &egui::Painter,
+    t: &Transform,
+    ball: Vector2<f64>,
+    outcome: &BallOutcome,
+    length: f32,
+) {
+    let start = t.to_screen(&ball);
+    let angle = outcome.launch_direction.to_radians();
+    // Screen y points down, the support frame's y to the left (up on the screen).
+    #[allow(clippy::cast_possible_truncation)]
+    let direction = Vec2::new(angle.cos() as f32, -(angle.sin() as f32));
+    let stroke = Stroke::new(2.5, palette::LAUNCH);
+    painter.arrow(start, direction * length * 1.4, stroke);
+    let rest = Vector2::new(outcome.rest_position[0], outcome.rest_position[1]);
+    let rest_screen = t.to_screen(&rest);
+    painter.add(Shape::dashed_line(
+        &[start, rest_screen],
+        Stroke::new(1.2, palette::LAUNCH),
+        6.0,
+        4.0,
+    ));
+    painter.circle_stroke(rest_screen, 6.0, Stroke::new(2.0, palette::LAUNCH));
+    painter.text(
+        start + direction * length * 1.45 + Vec2::new(4.0, 0.0),
+        Align2::LEFT_CENTER,
+        format!(
+            "launched {:.1}° ({:+.1}°), {:.2} m/s; rests {:.2} m away",
+            outcome.launch_direction,
+            outcome.direction_error,
+            outcome.launch_speed,
+            outcome.distance
+        ),
+        FontId::proportional(11.0),
+        palette::LAUNCH,
+    );
 }
 
 #[cfg(test)]

@@ -104,6 +104,16 @@ fn support_intervals(run: &SimulatedKick) -> Vec<(f64, f64, bool)> {
     out
 }
 
+/// The largest |ZMP| the ZMP plots draw, mm: a robot that falls (physics plant) sends the
+/// estimate and the centre of pressure metres away, which would squash the rest of the plot;
+/// beyond this the curves have a gap.
+const ZMP_VIEW_MM: f64 = 400.0;
+
+/// `v` (mm) if it is within the ZMP plots' view, otherwise NaN (a gap).
+fn in_view(v: f64) -> f64 {
+    if v.abs() <= ZMP_VIEW_MM { v } else { f64::NAN }
+}
+
 fn extent(polygon: &[Vector2<f64>], axis: usize) -> Option<(f64, f64)> {
     let values = polygon.iter().map(|p| p[axis]);
     let lo = values.clone().fold(f64::INFINITY, f64::min);
@@ -168,7 +178,7 @@ pub fn plots_ui(
         if k == 0 {
             base.to_owned()
         } else {
-            format!("{base} ({})", input.runs[k].source.label())
+            format!("{base} ({})", input.runs[k].label())
         }
     };
     match kind {
@@ -214,9 +224,9 @@ pub fn plots_ui(
                                     ("ZMP reference", |s| s.zmp_ref, Color32::from_gray(170), 1.5),
                                 ];
                                 for (label, get, colour, width) in optional {
-                                    for piece in
-                                        pieces(run, |s| get(s).map_or(f64::NAN, |z| z[axis] * 1e3))
-                                    {
+                                    for piece in pieces(run, |s| {
+                                        get(s).map_or(f64::NAN, |z| in_view(z[axis] * 1e3))
+                                    }) {
                                         p.line(
                                             Line::new(name(k, label), piece)
                                                 .color(colour)
@@ -225,23 +235,43 @@ pub fn plots_ui(
                                         );
                                     }
                                 }
-                                p.line(
-                                    Line::new(
-                                        name(k, "cart-table ZMP"),
-                                        series(run, |s| s.zmp_cart_table[axis] * 1e3),
-                                    )
-                                    .color(palette::ZMP_CART_TABLE)
-                                    .style(style(k)),
-                                );
-                                let zmp_name = if run.source.is_simulation() {
-                                    "ZMP (inverse dynamics)"
-                                } else {
-                                    "ZMP (static: COM projection)"
-                                };
-                                for piece in pieces(run, |s| s.zmp[axis] * 1e3) {
+                                // The ZMP by inverse dynamics of the true joint motion and its
+                                // cart-table model assume a support sole welded to the floor: on
+                                // the physics plant, where the sole may roll, slip or lift, the
+                                // measured centre of pressure takes their place.
+                                if run.physics.is_none() {
                                     p.line(
-                                        Line::new(name(k, zmp_name), piece)
-                                            .color(palette::ZMP)
+                                        Line::new(
+                                            name(k, "cart-table ZMP"),
+                                            series(run, |s| s.zmp_cart_table[axis] * 1e3),
+                                        )
+                                        .color(palette::ZMP_CART_TABLE)
+                                        .style(style(k)),
+                                    );
+                                    let zmp_name = if run.source.is_simulation() {
+                                        "ZMP (inverse dynamics)"
+                                    } else {
+                                        "ZMP (static: COM projection)"
+                                    };
+                                    for piece in pieces(run, |s| s.zmp[axis] * 1e3) {
+                                        p.line(
+                                            Line::new(name(k, zmp_name), piece)
+                                                .color(palette::ZMP)
+                                                .width(2.0)
+                                                .style(style(k)),
+                                        );
+                                    }
+                                }
+                                // The physics plant's measured centre of pressure.
+                                let cop = |s: &RunSample| {
+                                    s.world
+                                        .and_then(|w| w.cop)
+                                        .map_or(f64::NAN, |c| in_view(c[axis] * 1e3))
+                                };
+                                for piece in pieces(run, cop) {
+                                    p.line(
+                                        Line::new(name(k, "CoP (measured, physics)"), piece)
+                                            .color(palette::COP)
                                             .width(2.0)
                                             .style(style(k)),
                                     );

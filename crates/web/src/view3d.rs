@@ -170,6 +170,14 @@ pub mod palette {
     pub const ZMP_CART_TABLE: Color32 = Color32::from_rgb(240, 170, 30);
     /// The COM.
     pub const COM: Color32 = Color32::from_rgb(40, 90, 220);
+    /// The measured centre of pressure (physics plant).
+    pub const COP: Color32 = Color32::from_rgb(20, 150, 140);
+    /// The ball's path and rest (physics plant).
+    pub const BALL_PATH: Color32 = Color32::from_rgb(250, 250, 120);
+    /// Where the kick foot first touched the ball.
+    pub const CONTACT: Color32 = Color32::from_rgb(250, 60, 200);
+    /// The ball's launch direction (physics plant).
+    pub const LAUNCH: Color32 = Color32::from_rgb(30, 160, 150);
 }
 
 impl View3d {
@@ -187,7 +195,8 @@ impl View3d {
         let marker = renderer.add_mesh(device, &MeshData::sphere(Vec3::ZERO, 1.0, 10));
         let ground = renderer.add_mesh(
             device,
-            &MeshData::cuboid(Vec3::new(0.0, 0.0, -0.003), Vec3::new(0.6, 0.6, 0.003)),
+            // Large enough for the ball's roll (a few metres) on the physics plant.
+            &MeshData::cuboid(Vec3::new(1.0, 0.0, -0.003), Vec3::new(3.0, 2.5, 0.003)),
         );
         render_state
             .renderer
@@ -242,7 +251,12 @@ impl View3d {
         }
         if let Some(sample) = input.sample {
             forward_kinematics(input.model, &sample.q, &mut self.data);
-            let support_from_torso = self.data.support_from_torso(input.model, input.support);
+            // On the physics plant the robot stands where the physics has it (the support foot
+            // may have slipped, tilted or fallen); otherwise on its support sole at the origin.
+            let support_from_torso = sample.world.map_or_else(
+                || self.data.support_from_torso(input.model, input.support),
+                |w| w.torso,
+            );
             for (link, kind, mesh) in &self.links {
                 let pose = support_from_torso * self.data.torso_from_link[*link];
                 let kick_side = input.support.other();
@@ -270,8 +284,12 @@ impl View3d {
                 });
             }
         }
-        // The ball.
+        // The ball: where the physics has it, or at rest at the request's position.
         let (ball, radius) = input.ball;
+        let centre = input
+            .sample
+            .and_then(|s| s.world)
+            .map_or(nalgebra::Vector3::new(ball.x, ball.y, radius), |w| w.ball);
         #[allow(clippy::cast_possible_truncation)]
         let r = radius as f32;
         scene.instances.push(Instance {
@@ -279,10 +297,13 @@ impl View3d {
             world_from_mesh: Mat4::from_scale_rotation_translation(
                 Vec3::splat(r),
                 glam::Quat::IDENTITY,
-                vec3(&nalgebra::Vector3::new(ball.x, ball.y, radius)),
+                vec3(&centre),
             ),
             colour: rgba(palette::BALL),
         });
+        if let Some(run) = input.run {
+            self.ball_path(&mut scene, run);
+        }
         if self.overlays.support_polygon && input.support_polygon.len() >= 3 {
             let p: Vec<Vec3> = input
                 .support_polygon
@@ -307,25 +328,44 @@ impl View3d {
         {
             let at = |f: &dyn Fn(&RunSample) -> Vec3| run.samples.iter().map(f).collect::<Vec<_>>();
             let lift = |v: nalgebra::Vector2<f64>| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.002));
-            scene.polyline(&at(&|s| lift(s.zmp)), rgba(palette::ZMP));
-            scene.polyline(
-                &at(&|s| lift(s.zmp_cart_table)),
-                rgba(palette::ZMP_CART_TABLE),
-            );
+            // On the physics plant the measured centre of pressure replaces the ZMP of the
+            // welded-sole model (see the plots).
+            let welded = run.physics.is_none();
+            if welded {
+                scene.polyline(&at(&|s| lift(s.zmp)), rgba(palette::ZMP));
+                scene.polyline(
+                    &at(&|s| lift(s.zmp_cart_table)),
+                    rgba(palette::ZMP_CART_TABLE),
+                );
+            }
             scene.polyline(
                 &at(&|s| vec3(&s.com)),
                 rgba(palette::COM.gamma_multiply(0.7)),
             );
+            let cop: Vec<Vec3> = run
+                .samples
+                .iter()
+                .filter_map(|s| s.world.and_then(|w| w.cop))
+                .map(lift)
+                .collect();
+            if cop.len() >= 2 {
+                scene.polyline(&cop, rgba(palette::COP));
+            }
+            if let Some(c) = input.sample.and_then(|s| s.world).and_then(|w| w.cop) {
+                self.marker_at(&mut scene, lift(c), 0.007, palette::COP);
+            }
             if let Some(s) = input.sample {
-                if s.zmp.iter().all(|v| v.is_finite()) {
+                if welded && s.zmp.iter().all(|v| v.is_finite()) {
                     self.marker_at(&mut scene, lift(s.zmp), 0.007, palette::ZMP);
                 }
-                self.marker_at(
-                    &mut scene,
-                    lift(s.zmp_cart_table),
-                    0.006,
-                    palette::ZMP_CART_TABLE,
-                );
+                if welded {
+                    self.marker_at(
+                        &mut scene,
+                        lift(s.zmp_cart_table),
+                        0.006,
+                        palette::ZMP_CART_TABLE,
+                    );
+                }
                 let com = vec3(&s.com);
                 self.marker_at(&mut scene, com, 0.009, palette::COM);
                 let foot_of_com = Vec3::new(com.x, com.y, 0.002);
@@ -334,6 +374,25 @@ impl View3d {
             }
         }
         scene
+    }
+
+    /// The ball's path on the physics plant (on the ground, to its rest), the ball where the kick
+    /// foot first touched it, and its rest.
+    fn ball_path(&self, scene: &mut Scene, run: &SimulatedKick) {
+        if run.ball_path.len() < 2 {
+            return;
+        }
+        let ground = |v: &nalgebra::Vector3<f64>| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.002));
+        let path: Vec<Vec3> = run.ball_path.iter().map(ground).collect();
+        scene.polyline(&path, rgba(palette::BALL_PATH));
+        if let Some(rest) = run.ball_path.last() {
+            self.marker_at(scene, ground(rest), 0.012, palette::BALL_PATH);
+        }
+        if let Some(contact) = run.physics.and_then(|p| p.ball).map(|b| b.contact_time)
+            && let Some(at) = run.sample_at(contact).and_then(|s| s.world)
+        {
+            self.marker_at(scene, vec3(&at.ball), 0.008, palette::CONTACT);
+        }
     }
 
     fn marker_at(&self, scene: &mut Scene, at: Vec3, radius: f32, colour: Color32) {

@@ -11,6 +11,12 @@ use kick_studio::plots::PlotKind;
 use kick_studio::run::{Controller, RunSource};
 use nalgebra::Vector2;
 
+/// Whether two values are the same, NaN included (the ZMP of a falling robot is NaN where the
+/// vertical ground force vanishes): compared by their debug text, which prints every bit.
+fn same<T: std::fmt::Debug + ?Sized>(a: &T, b: &T) -> bool {
+    format!("{a:?}") == format!("{b:?}")
+}
+
 #[test]
 fn starts_with_the_default_design_and_its_simulation() {
     let harness = support::app(0.0);
@@ -27,9 +33,13 @@ fn starts_with_the_default_design_and_its_simulation() {
     assert!(run.phases.len() >= 8, "{:?}", run.phases);
     assert!(run.samples.iter().all(|s| s.zmp_ref.is_some()));
     // The series are labelled as what they are, in the 3D header and next to the plots.
-    let label = run.source.label();
-    assert_eq!(harness.query_all_by_label(label).count(), 2);
-    harness.get_by_label_contains("cart-table preview: balanced");
+    let label = run.label();
+    assert!(label.contains("physics plant"), "{label}");
+    assert_eq!(harness.query_all_by_label(&label).count(), 2);
+    // The physics verdict is in the notices.
+    harness.get_by_label_contains("cart-table preview, physics: ");
+    assert!(run.physics.is_some() && run.ball_path.len() > 100);
+    assert!(run.samples.iter().all(|s| s.world.is_some()));
     harness.get_by_label("Kick request");
     harness.get_by_label("designer top view");
     harness.get_by_label("3D view");
@@ -177,9 +187,9 @@ fn the_controller_switch_re_simulates_and_overlays() {
     let runs = app.outcome.runs();
     assert_eq!(runs.len(), 1);
     assert_eq!(runs[0].source, RunSource::Simulation(Controller::Lqr));
-    assert_ne!(runs[0].samples, preview.samples);
-    let label = RunSource::Simulation(Controller::Lqr).label();
-    assert_eq!(harness.query_all_by_label(label).count(), 2);
+    assert!(!same(&runs[0].samples, &preview.samples));
+    let label = runs[0].label();
+    assert_eq!(harness.query_all_by_label(&label).count(), 2);
 
     harness.get_by_label("overlay both").click();
     harness.run();
@@ -187,8 +197,8 @@ fn the_controller_switch_re_simulates_and_overlays() {
     assert_eq!(runs.len(), 2);
     assert_eq!(runs[0].source, RunSource::Simulation(Controller::Lqr));
     assert_eq!(runs[1].source, RunSource::Simulation(Controller::Preview));
-    assert_eq!(
-        runs[1].samples, preview.samples,
+    assert!(
+        same(&runs[1].samples, &preview.samples),
         "the simulation is deterministic"
     );
 }
@@ -265,7 +275,7 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
             design.request.ball
         );
         assert!(app.outcome.runs_are_stale());
-        assert_eq!(app.outcome.runs()[0].samples, before.samples);
+        assert!(same(&app.outcome.runs()[0].samples, &before.samples));
         assert!(app.simulation_progress().is_some());
     }
     harness.step();
@@ -296,9 +306,10 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
     let request = kick_studio::run::RunRequest {
         controller: Controller::Preview,
         overlay: true,
+        plant: kick_studio::run::PlantChoice::Physics,
     };
     let expected = kick_studio::run::simulate(&setup, &design, &plan, &request).unwrap();
-    assert_eq!(app.outcome.runs(), expected.as_slice());
+    assert!(same(app.outcome.runs(), expected.as_slice()));
     assert_eq!(
         app.stats.simulate_cycles,
         expected.iter().map(|r| r.samples.len()).sum::<usize>()

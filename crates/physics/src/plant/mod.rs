@@ -384,7 +384,8 @@ impl PhysicsPlant {
     }
 
     /// Reads the joint state from the multibody (welded joints at their angles, at rest);
-    /// accelerations by the difference of the velocities over the substep.
+    /// accelerations by the difference of the velocities over the substep (replaced by their
+    /// mean over the cycle at its end, see [`Plant::advance`]).
     fn read_state(&mut self) {
         let Some(robot) = &self.robot else {
             return;
@@ -672,10 +673,18 @@ impl Plant for PhysicsPlant {
             let kick = foot_index(self.support.other());
             self.verdicts.kick_foot_load_at_lift_off = Some(self.reading.force[kick]);
         }
+        let qd_start = self.state.qd;
         for k in 0..self.substeps {
             #[allow(clippy::cast_precision_loss)]
             let s = k as f64 / self.substeps as f64;
             self.substep(s, Some(phase));
+        }
+        // The joint accelerations reported are the mean over the cycle: a substep's velocity
+        // difference carries every contact impulse of that millisecond, which the inverse
+        // dynamics of the true motion (the simulator's `zmp_true`) would turn into spikes of
+        // metres.
+        for j in JointId::ALL {
+            self.state.qdd[j] = (self.state.qd[j] - qd_start[j]) / self.cycle;
         }
         let v = self.imu_velocity();
         if let Some(robot) = &self.robot {

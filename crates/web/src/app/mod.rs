@@ -7,7 +7,9 @@ use crate::design::{
 use crate::designer::{Designer, DesignerView};
 use crate::platform::{self, PendingOpen};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
-use crate::run::{Controller, RobotSetup, RunRequest, SimulatedKick, SimulationJob, stand_sample};
+use crate::run::{
+    Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick, SimulationJob, stand_sample,
+};
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
 use egui::{Color32, RichText};
@@ -63,6 +65,8 @@ pub struct UiSettings {
     pub plot: PlotKind,
     /// The controller to simulate (when the simulation exists).
     pub controller: Controller,
+    /// The plant the design is simulated on.
+    pub plant: PlantChoice,
     /// Overlay the other controller's run.
     pub overlay: bool,
     /// Show the frame-cost line.
@@ -84,6 +88,7 @@ impl Default for UiSettings {
         Self {
             plot: PlotKind::Zmp,
             controller: Controller::Preview,
+            plant: PlantChoice::Physics,
             overlay: false,
             show_stats: true,
             designer_view: DesignerView::default(),
@@ -248,6 +253,7 @@ impl KickStudio {
         let request = RunRequest {
             controller: ui.controller,
             overlay: ui.overlay,
+            plant: ui.plant,
         };
         let designer = Designer {
             view: ui.designer_view,
@@ -296,6 +302,7 @@ impl KickStudio {
         RunRequest {
             controller: self.ui.controller,
             overlay: self.ui.overlay,
+            plant: self.ui.plant,
         }
     }
 

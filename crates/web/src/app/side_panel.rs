@@ -118,6 +118,15 @@ impl KickStudio {
                 ui.selectable_value(&mut self.ui.controller, c, c.label());
             }
         });
+        ui.horizontal(|ui| {
+            ui.label("plant").on_hover_text(
+                "The simulated robot the kick is judged on: rigid-body physics, or the servo model.",
+            );
+            for p in PlantChoice::ALL {
+                ui.selectable_value(&mut self.ui.plant, p, p.label())
+                    .on_hover_text(p.help());
+            }
+        });
         let mut d = self.design;
         let mut changed_label = "";
         egui::Grid::new("balance")

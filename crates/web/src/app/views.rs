@@ -136,7 +136,7 @@ impl KickStudio {
                 "The balance simulation refused this kick (see the note above the views); the controllers apply to simulations only.",
             );
             if let Some(run) = self.outcome.runs().first() {
-                ui.label(RichText::new(run.source.label()).italics().weak());
+                ui.label(RichText::new(run.label()).italics().weak());
             }
             progress_label(ui, self.progress_text().as_deref());
         });
@@ -203,14 +203,26 @@ impl KickStudio {
         let mut design = self.design;
         ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
             ui.label(RichText::new("Designer").strong());
-            self.designer
-                .ui(ui, &mut design, self.outcome.plan(), &setup.model, foot_now);
+            let ball_outcome = self
+                .outcome
+                .runs()
+                .first()
+                .and_then(|r| r.physics)
+                .and_then(|p| p.ball);
+            self.designer.ui(
+                ui,
+                &mut design,
+                self.outcome.plan(),
+                &setup.model,
+                foot_now,
+                ball_outcome.as_ref(),
+            );
         });
         ui.scope_builder(egui::UiBuilder::new().max_rect(right), |ui| {
             ui.horizontal(|ui| {
                 ui.label(RichText::new("3D").strong());
                 if let Some(run) = self.outcome.runs().first() {
-                    ui.label(RichText::new(run.source.label()).italics().weak());
+                    ui.label(RichText::new(run.label()).italics().weak());
                 }
                 progress_label(ui, progress.as_deref());
             });
