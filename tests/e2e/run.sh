@@ -5,12 +5,13 @@
 # Needs: trunk 0.21.14 and wasm-bindgen-cli of the version in Cargo.lock on PATH, the
 # wasm32-unknown-unknown target, node + npm, /usr/bin/chromium, python3.
 # Environment: E2E_PORT (default 8765), E2E_SKIP_BUILD=1 to test an existing dist/,
-# E2E_MAX_GZIP (bytes, default 3000000) the largest allowed gzip size of the wasm.
+# E2E_MAX_GZIP (bytes, default 3500000) the largest allowed gzip size of the wasm (with the
+# physics engine).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
 port=${E2E_PORT:-8765}
-max_gzip=${E2E_MAX_GZIP:-3000000}
+max_gzip=${E2E_MAX_GZIP:-3500000}
 
 if [ "${E2E_SKIP_BUILD:-0}" != "1" ]; then
   echo "== trunk build --release"
@@ -24,6 +25,11 @@ if [ "$gz" -gt "$max_gzip" ]; then
   echo "FAIL: the wasm is larger than $max_gzip bytes gzipped" >&2
   exit 1
 fi
+
+echo "== the native physics run of the default kick (its digest, compared with the browser's)"
+digest=$(cargo run -q --release -p kick-cli -- simulate --ball 0.17,-0.05 --direction 0 \
+  --duration 1.2 --speed 1 --digest)
+echo "native digest: $digest"
 
 echo "== npm ci"
 (cd tests/e2e && npm ci --no-audit --no-fund --loglevel=error)
@@ -41,4 +47,4 @@ for _ in $(seq 1 50); do
 done
 
 echo "== browser test"
-node tests/e2e/smoke.mjs "http://127.0.0.1:$port/" "$root/tests/e2e/out"
+node tests/e2e/smoke.mjs "http://127.0.0.1:$port/" "$root/tests/e2e/out" "$digest"

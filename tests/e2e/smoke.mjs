@@ -2,9 +2,11 @@
 // through playwright-core. Usage: node smoke.mjs http://127.0.0.1:8765/ [screenshot-dir]
 //
 // Checks: the page loads, the app logs that it started, no console errors, the canvas is not
-// blank, dragging the ball changes the design (seen in the URL fragment), File > Export design
-// downloads it as JSON, a malformed file is refused on import and a valid one applied; prints the
-// per-frame costs measured while dragging. Exits non-zero on any failure.
+// blank, the default kick's physics run in wasm is bit-identical to the native one (its digest
+// equals `kick simulate --digest`, passed as the third argument), dragging the ball changes the
+// design (seen in the URL fragment), File > Export design downloads it as JSON, a malformed file
+// is refused on import and a valid one applied; prints the per-frame costs measured while
+// dragging and the time of the whole physics run in wasm. Exits non-zero on any failure.
 
 import { chromium } from "playwright-core";
 import { inflateSync } from "node:zlib";
@@ -13,6 +15,7 @@ import { join } from "node:path";
 
 const url = process.argv[2] ?? "http://127.0.0.1:8765/";
 const outDir = process.argv[3] ?? new URL("./out/", import.meta.url).pathname;
+const nativeDigest = process.argv[4] ?? "";
 const STARTED = "kick-studio: app started";
 const WIDTH = 1400;
 const HEIGHT = 900;
@@ -133,6 +136,19 @@ try {
   const before = await page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
   check(before.hash.includes("ball=170,-50"), `the URL fragment encodes the default design (${before.hash})`);
   const { ballX, ballY } = before.probe;
+  // The first design is simulated whole before the first frame: in wasm, the default kick on the
+  // physics plant.
+  const hex = (v) => (v >>> 0).toString(16).padStart(8, "0");
+  const wasmDigest =
+    Number.isFinite(before.probe.digestHi) && Number.isFinite(before.probe.digestLo)
+      ? hex(before.probe.digestHi) + hex(before.probe.digestLo)
+      : "none";
+  check(
+    nativeDigest !== "" && wasmDigest === nativeDigest,
+    `the default kick's physics run in wasm is bit-identical to the native one (digest ${wasmDigest}, native ${nativeDigest || "not given"})`,
+  );
+  const wasmPhysicsMs = before.probe.simulateMs;
+  console.log(`     the whole default physics kick in wasm took ${wasmPhysicsMs?.toFixed(0)} ms (construction, settling, every substep, the ball to rest)`);
   check(Number.isFinite(ballX) && Number.isFinite(ballY), `the app publishes the ball's screen position (${ballX}, ${ballY})`);
 
   // Drag the ball 40 px right and 25 px up in 40 moves, recording what the app measured each frame
@@ -273,7 +289,7 @@ try {
   for (const line of dragLogs) console.log(`  app log: ${line}`);
   writeFileSync(
     join(outDir, "drag-costs.json"),
-    JSON.stringify({ planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, editEngineMs, appIntervals, intervals, idle }, null, 1),
+    JSON.stringify({ wasmPhysicsMs, planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, editEngineMs, appIntervals, intervals, idle }, null, 1),
   );
 } finally {
   await browser.close();

@@ -67,6 +67,10 @@ pub struct SimulateArgs {
     /// as MuJoCo's ctrl on the --mjcf model, from its keyframe "start").
     #[arg(long)]
     pub ctrl_csv: Option<PathBuf>,
+    /// Print only the run's digest (16 hex digits): equal digests are bit-identical runs, e.g.
+    /// on two machines, or natively and in the browser app.
+    #[arg(long, conflicts_with_all = ["json", "csv", "compare"])]
+    pub digest: bool,
 }
 
 /// Loads kick parameters from a JSON file (defaults for missing fields).
@@ -578,6 +582,10 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         return write_plot(args, &model, &params, &request);
     }
     let sim = run_one(&model, &params, &request, args.seed, args.plant, exports)?;
+    if args.digest {
+        crate::output::line(&format!("{:016x}", sim.digest()))?;
+        return Ok(());
+    }
     if args.csv {
         crate::output::stdout(&csv(&sim))?;
     } else {

@@ -194,7 +194,7 @@ impl FootContour {
     fn direction_error(&self, d: &Unit<Vector2<f64>>) -> ContourError {
         let (min_deg, max_deg) = self.direction_range_deg();
         ContourError::DirectionOutsideContour {
-            direction_deg: d.y.atan2(d.x).to_degrees(),
+            direction_deg: crate::math::atan2(d.y, d.x).to_degrees(),
             min_deg,
             max_deg,
         }
@@ -211,7 +211,7 @@ impl FootContour {
             if n.dot(&inward) > 0.0 {
                 n = -n;
             }
-            n.y.atan2(n.x).to_degrees()
+            crate::math::atan2(n.y, n.x).to_degrees()
         };
         let mid = c.position(0.5);
         let a = normal_angle(0.0, mid - c.points[0]);

@@ -1,4 +1,12 @@
-//! Elementary functions tuned for the engine's inner loops.
+//! Elementary functions tuned for the engine's inner loops, and platform-independent ones.
+//!
+//! **Same bits everywhere.** `f64::exp`, `atan2` and the like call the platform's C library on
+//! native targets (glibc here) and a port of musl's libm on wasm32; their last bits may differ,
+//! and a simulation then diverges. The functions below ([`exp`], [`ln`], [`atan2`], [`acos`],
+//! [`asin`], [`hypot`], [`rpy`]) use the `libm` crate — that port of musl's libm — on every
+//! target, so that a kick gives the same bits natively and in the browser (within 1 ulp of the
+//! exact values). `sqrt`, the arithmetic operators and `mul_add` are correctly rounded
+//! everywhere and need no wrapper.
 
 use std::f64::consts::FRAC_2_PI;
 
@@ -18,9 +26,80 @@ const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() < 1e5) {
-        return x.sin_cos();
+        return libm::sincos(x);
     }
     sin_cos_reduced(x)
+}
+
+/// eˣ, the same on every target (module documentation).
+#[must_use]
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    libm::exp(x)
+}
+
+/// ln x, the same on every target.
+#[must_use]
+#[inline]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+/// atan2(y, x) in (−π, π], the same on every target.
+#[must_use]
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
+}
+
+/// arccos x in [0, π], the same on every target.
+#[must_use]
+#[inline]
+pub fn acos(x: f64) -> f64 {
+    libm::acos(x)
+}
+
+/// arcsin x in [−π/2, π/2], the same on every target.
+#[must_use]
+#[inline]
+pub fn asin(x: f64) -> f64 {
+    libm::asin(x)
+}
+
+/// √(x² + y²) without overflow, the same on every target.
+#[must_use]
+#[inline]
+pub fn hypot(x: f64, y: f64) -> f64 {
+    libm::hypot(x, y)
+}
+
+/// Roll, pitch, yaw of a rotation R = R_z(yaw)·R_y(pitch)·R_x(roll) (z-y-x Euler angles, the
+/// convention of nalgebra's `euler_angles`), the same on every target: pitch = −asin r₂₀,
+/// roll = atan2(r₂₁, r₂₂), yaw = atan2(r₁₀, r₀₀); at the gimbal lock (|r₂₀| = 1) yaw = 0 and
+/// roll = atan2(∓r₀₁, ∓r₀₂).
+#[must_use]
+pub fn rpy(r: &nalgebra::Rotation3<f64>) -> nalgebra::Vector3<f64> {
+    let m = r.matrix();
+    let s = m[(2, 0)];
+    if s.abs() < 1.0 - 1e-12 {
+        nalgebra::Vector3::new(
+            atan2(m[(2, 1)], m[(2, 2)]),
+            -asin(s),
+            atan2(m[(1, 0)], m[(0, 0)]),
+        )
+    } else if s <= 0.0 {
+        nalgebra::Vector3::new(
+            atan2(m[(0, 1)], m[(0, 2)]),
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+        )
+    } else {
+        nalgebra::Vector3::new(
+            atan2(-m[(0, 1)], -m[(0, 2)]),
+            -std::f64::consts::FRAC_PI_2,
+            0.0,
+        )
+    }
 }
 
 /// (sin xᵢ, cos xᵢ) of every element, into `sin` and `cos`: the branch-free kernel
@@ -33,7 +112,7 @@ pub fn sin_cos_array<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut
     }
     for i in 0..N {
         if !(x[i].abs() < 1e5) {
-            (sin[i], cos[i]) = x[i].sin_cos();
+            (sin[i], cos[i]) = libm::sincos(x[i]);
         }
     }
 }

@@ -236,7 +236,7 @@ impl KickRequest {
         }
         Ok(Self {
             ball,
-            direction: direction.y.atan2(direction.x),
+            direction: crate::math::atan2(direction.y, direction.x),
             duration,
             speed,
             kick_foot,
@@ -246,7 +246,10 @@ impl KickRequest {
     /// The unit kick direction d.
     #[must_use]
     pub fn direction_vector(&self) -> Vector2<f64> {
-        Vector2::new(self.direction.cos(), self.direction.sin())
+        {
+            let (sin, cos) = libm::sincos(self.direction);
+            Vector2::new(cos, sin)
+        }
     }
 
     /// Checks that every field is finite and in range.

@@ -113,7 +113,7 @@ impl BallTrack {
     ) -> Option<BallOutcome> {
         let contact_time = self.touch?;
         let v = self.launch.unwrap_or_else(Vector3::zeros);
-        let direction = v.y.atan2(v.x).to_degrees();
+        let direction = kick_core::math::atan2(v.y, v.x).to_degrees();
         Some(BallOutcome {
             contact_time,
             launch_velocity: [v.x, v.y, v.z],

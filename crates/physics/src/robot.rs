@@ -21,13 +21,13 @@
 //!     touch the ground, whose contact the sole points carry.
 //!   - no other link has a collision shape (other self-collisions off).
 
-use crate::convert::{mat3, pose, vec3};
+use crate::convert::{pose, quat, vec3};
 use kick_core::Foot;
 use kick_core::robot::joint::{JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use kick_core::robot::model::RobotModel;
 use kick_core::sim::world::PhysicsParams;
-use nalgebra::{Matrix3, Vector2};
+use nalgebra::{Matrix3, Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::prelude::{
     CoefficientCombineRule, ColliderBuilder, ColliderHandle, Group, InteractionGroups,
@@ -114,6 +114,64 @@ pub(crate) fn gear_ratio(model: &RobotModel, id: JointId, params: &PhysicsParams
     params.servo.motor_speed / model.joint(id).velocity_limit
 }
 
+/// The mass properties of a body: mass `mass`, COM `com` and inertia `inertia` about the COM
+/// (body frame), given to rapier in principal axes computed here ([`symmetric_eigen3`]) rather than
+/// by rapier, whose eigensolver calls the platform's `acos` and `cos` and so gives other bits in
+/// the browser than natively.
+pub(crate) fn mass_properties(
+    com: &Vector3<f64>,
+    mass: f64,
+    inertia: &Matrix3<f64>,
+) -> MassProperties {
+    let (values, vectors) = symmetric_eigen3(inertia);
+    let rotation = nalgebra::Rotation3::from_matrix_unchecked(vectors);
+    MassProperties::with_principal_inertia_frame(
+        vec3(com),
+        mass,
+        DVec3::new(values.x.max(0.0), values.y.max(0.0), values.z.max(0.0)),
+        quat(&rotation),
+    )
+}
+
+/// Eigenvalues λ and orthonormal eigenvectors V (columns, det V = +1) of a symmetric 3×3 matrix,
+/// A = V diag(λ) Vᵀ, by the cyclic Jacobi method: each rotation zeroes an off-diagonal a_pq with
+/// t = sgn(θ)/(|θ| + √(θ² + 1)), θ = (a_qq − a_pp)/(2 a_pq), c = 1/√(t² + 1), s = t c (Golub &
+/// Van Loan §8.5), until the off-diagonal part is below 1e−30 of the diagonal. Only arithmetic and
+/// square roots, which are correctly rounded everywhere: the same bits on every target.
+#[must_use]
+pub fn symmetric_eigen3(a: &Matrix3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+    let mut m = (a + a.transpose()) * 0.5;
+    let mut v = Matrix3::identity();
+    for _ in 0..50 {
+        let off = m[(0, 1)].powi(2) + m[(0, 2)].powi(2) + m[(1, 2)].powi(2);
+        let diag = m[(0, 0)].powi(2) + m[(1, 1)].powi(2) + m[(2, 2)].powi(2);
+        if !(off > 1e-30 * diag) {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            let apq = m[(p, q)];
+            if apq == 0.0 {
+                continue;
+            }
+            let theta = (m[(q, q)] - m[(p, p)]) / (2.0 * apq);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            let mut g = Matrix3::identity();
+            g[(p, p)] = c;
+            g[(q, q)] = c;
+            g[(p, q)] = s;
+            g[(q, p)] = -s;
+            m = g.transpose() * m * g;
+            v *= g;
+        }
+    }
+    if v.determinant() < 0.0 {
+        v.set_column(2, &(-v.column(2)));
+    }
+    (Vector3::new(m[(0, 0)], m[(1, 1)], m[(2, 2)]), v)
+}
+
 /// Mass properties of the torso with the head and arms welded at `q` (torso frame): total mass,
 /// COM, and the inertia about that COM, Σ (Rᵢ Iᵢ Rᵢᵀ + mᵢ(‖dᵢ‖² 1 − dᵢ dᵢᵀ)) with dᵢ the offset of
 /// link i's COM from the composite COM.
@@ -133,7 +191,7 @@ fn welded_torso(model: &RobotModel, kin: &KinematicsData, upper: &[usize]) -> Ma
         inertia += r * link.inertia * r.transpose()
             + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * link.mass;
     }
-    MassProperties::with_inertia_matrix(vec3(&com), mass, mat3(&inertia))
+    mass_properties(&com, mass, &inertia)
 }
 
 /// The foot solid's vertices (ankle frame): the sole outline and the front contour, at the sole
@@ -183,7 +241,7 @@ pub(crate) fn build(
         let mprops = if l == 0 {
             welded_torso(model, &kin, &upper_links)
         } else {
-            MassProperties::with_inertia_matrix(vec3(&link.com), link.mass, mat3(&link.inertia))
+            mass_properties(&link.com, link.mass, &link.inertia)
         };
         let body = RigidBodyBuilder::dynamic()
             .pose(pose(&(world_from_torso * kin.torso_from_link[l])))
@@ -343,4 +401,39 @@ pub(crate) fn build(
         feet: [left, right],
         welded,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_eigen_decomposition_reconstructs_every_link_inertia() {
+        let model = RobotModel::nao_v6();
+        for link in &model.links {
+            let (values, vectors) = symmetric_eigen3(&link.inertia);
+            let back = vectors * Matrix3::from_diagonal(&values) * vectors.transpose();
+            assert!(
+                (back - link.inertia).norm() < 1e-14 * link.inertia.norm(),
+                "{}",
+                link.name
+            );
+            assert!((vectors.transpose() * vectors - Matrix3::identity()).norm() < 1e-14);
+            assert!((vectors.determinant() - 1.0).abs() < 1e-14);
+            let mut sorted = values.as_slice().to_vec();
+            sorted.sort_by(f64::total_cmp);
+            let expected = link.inertia.symmetric_eigenvalues();
+            let mut e = expected.as_slice().to_vec();
+            e.sort_by(f64::total_cmp);
+            for (a, b) in sorted.iter().zip(&e) {
+                assert!((a - b).abs() < 1e-14 * b.abs().max(1e-12));
+            }
+        }
+        // a diagonal matrix and a degenerate one
+        let (l, v) = symmetric_eigen3(&Matrix3::from_diagonal(&Vector3::new(3.0, 1.0, 2.0)));
+        assert_eq!(l, Vector3::new(3.0, 1.0, 2.0));
+        assert_eq!(v, Matrix3::identity());
+        let (l, _) = symmetric_eigen3(&Matrix3::identity());
+        assert_eq!(l, Vector3::new(1.0, 1.0, 1.0));
+    }
 }

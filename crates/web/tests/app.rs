@@ -477,3 +477,28 @@ fn snapshot_reduced_speed_foot_speed_plot() {
     support::pause(&mut harness, 1.3);
     harness.snapshot_options("app_reduced_speed", &support::snapshot_options());
 }
+
+#[test]
+fn the_app_simulates_the_default_kick_bit_for_bit_as_the_command_line_does() {
+    // The browser test compares the wasm app's digest with `kick simulate --digest` of the
+    // default kick; natively the two must agree already.
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let design = Design::default();
+    let plan = kick_core::plan(&design.request, &design.params).unwrap();
+    let app_runs = kick_studio::run::simulate(
+        &setup,
+        &design,
+        &plan,
+        &kick_studio::run::RunRequest::default(),
+    )
+    .unwrap();
+    let model = kick_core::robot::RobotModel::nao_v6();
+    let params = kick_core::engine::KickParams::default();
+    let request = kick_core::KickRequest::default();
+    let plant = kick_physics::PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+    let cli = kick_core::sim::Simulator::with_plant(&model, &params, &request, plant)
+        .unwrap()
+        .run_to_end()
+        .unwrap();
+    assert_eq!(app_runs[0].digest, Some(cli.digest()));
+}

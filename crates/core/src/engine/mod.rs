@@ -677,7 +677,7 @@ impl KickEngine {
         let p_est = zmp_est.zmp;
         // 2. Phase, judged on the estimated ZMP low-pass filtered with time constant
         //    `settle_filter` (the raw estimate carries the encoder noise twice differentiated).
-        let alpha = 1.0 - (-dt / self.params.settle_filter).exp();
+        let alpha = 1.0 - crate::math::exp(-dt / self.params.settle_filter);
         let smoothed = match (self.smoothed_zmp, p_est) {
             (Some(s), Some(p)) => Some(s + (p - s) * alpha),
             (None, p) => p,

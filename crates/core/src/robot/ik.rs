@@ -162,7 +162,7 @@ fn knee(model: &RobotModel, foot: Foot, d: f64, mode: IkMode) -> Result<(f64, bo
     let c = (d * d - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     let tol = 1e-12;
     if (-1.0 - tol..=1.0 + tol).contains(&c) {
-        return Ok((c.clamp(-1.0, 1.0).acos(), false));
+        return Ok((crate::math::acos(c.clamp(-1.0, 1.0)), false));
     }
     match mode {
         IkMode::Strict => Err(IkError::Unreachable {
@@ -171,7 +171,7 @@ fn knee(model: &RobotModel, foot: Foot, d: f64, mode: IkMode) -> Result<(f64, bo
             min,
             max,
         }),
-        IkMode::Clamp => Ok((c.clamp(-1.0, 1.0).acos(), true)),
+        IkMode::Clamp => Ok((crate::math::acos(c.clamp(-1.0, 1.0)), true)),
     }
 }
 
@@ -238,11 +238,11 @@ pub fn leg_ik(
     // Of the two branches (θ₅, u_z) and (θ₅ + π, −u_z) take the one with |θ₅| < π/2 (the
     // AnkleRoll range is within ±45°): cos θ₅ = v_z/u_z > 0, so u_z has the sign of v_z.
     let sz = if v.z < 0.0 { -1.0 } else { 1.0 };
-    let t5 = (sz * v.y).atan2(sz * v.z);
-    let (ux, uz) = (v.x, sz * v.y.hypot(v.z));
+    let t5 = crate::math::atan2(sz * v.y, sz * v.z);
+    let (ux, uz) = (v.x, sz * crate::math::hypot(v.y, v.z));
     let (st3, ct3) = crate::math::sin_cos(t3);
     let (wx, wz) = (l1 * st3, -l2 - l1 * ct3);
-    let t4 = wrap(wx.atan2(wz) - ux.atan2(uz));
+    let t4 = wrap(crate::math::atan2(wx, wz) - crate::math::atan2(ux, uz));
     // Hip angles: N = Cᵀ R Rₓ(−θ₅) R_y(−θ₃ − θ₄) = R_z(a) Rₓ(b) R_y(c).
     let side = foot.lateral_sign(); // left +1: C = Rₓ(π/4), a = −θ₀, b = θ₁ − π/4
     // Cᵀ = Rₓ(−side·π/4), written out (cos = 1/√2, sin = −side/√2).
@@ -250,9 +250,9 @@ pub fn leg_ik(
     let c_t =
         Rotation3::from_matrix_unchecked(Matrix3::new(1.0, 0.0, 0.0, 0.0, cs, -sn, 0.0, sn, cs));
     let n = (c_t * r * rot_x(-t5) * rot_y(-(t3 + t4))).into_inner();
-    let b = n[(2, 1)].clamp(-1.0, 1.0).asin();
-    let c = (-n[(2, 0)]).atan2(n[(2, 2)]);
-    let a = (-n[(0, 1)]).atan2(n[(1, 1)]);
+    let b = crate::math::asin(n[(2, 1)].clamp(-1.0, 1.0));
+    let c = crate::math::atan2(-n[(2, 0)], n[(2, 2)]);
+    let a = crate::math::atan2(-n[(0, 1)], n[(1, 1)]);
     let t0 = -side * a;
     let t1 = b + side * FRAC_PI_4;
     let mut angles = [t0, t1, c, t3, t4, t5];
@@ -318,16 +318,16 @@ fn solve_with_hip_yaw_pitch(
     // p = Rₓ(θ₁) R_y(θ₂) k, k = (−l₂ sin θ₃, 0, −l₁ − l₂ cos θ₃); the branch with cos θ₁ > 0
     // (HipRoll is within ±46°), so m_z = Rₓ(−θ₁)p · ẑ has the sign of p_z.
     let sz = if p.z < 0.0 { -1.0 } else { 1.0 };
-    let t1 = (-sz * p.y).atan2(sz * p.z);
-    let (mx, mz) = (p.x, sz * p.y.hypot(p.z));
+    let t1 = crate::math::atan2(-sz * p.y, sz * p.z);
+    let (mx, mz) = (p.x, sz * crate::math::hypot(p.y, p.z));
     let (st3, ct3) = crate::math::sin_cos(t3);
     let (kx, kz) = (-l2 * st3, -l1 - l2 * ct3);
-    let t2 = wrap(mx.atan2(mz) - kx.atan2(kz));
+    let t2 = wrap(crate::math::atan2(mx, mz) - crate::math::atan2(kx, kz));
     // Q = (Rₓ(θ₁) R_y(θ₂ + θ₃))ᵀ R = R_y(θ₄) Rₓ(θ₅) R_z(e).
     let q: Matrix3<f64> = ((rot_x(t1) * rot_y(t2 + t3)).inverse() * r).into_inner();
-    let t4 = q[(0, 2)].atan2(q[(2, 2)]);
-    let t5 = (-q[(1, 2)]).clamp(-1.0, 1.0).asin();
-    let yaw_error = q[(1, 0)].atan2(q[(1, 1)]);
+    let t4 = crate::math::atan2(q[(0, 2)], q[(2, 2)]);
+    let t5 = crate::math::asin((-q[(1, 2)]).clamp(-1.0, 1.0));
+    let yaw_error = crate::math::atan2(q[(1, 0)], q[(1, 1)]);
     Ok(([hyp, t1, t2, t3, t4, t5], clamped, yaw_error))
 }
 

@@ -15,7 +15,7 @@ use super::joint::{JointId, Joints};
 use super::kinematics::{KinematicsData, Pose, forward_kinematics};
 use super::model::RobotModel;
 use crate::Foot;
-use nalgebra::{Matrix2, Rotation3, Translation3, Vector2, Vector3};
+use nalgebra::{Matrix2, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Errors of the posture generators.
@@ -201,7 +201,7 @@ pub fn stance_from_torso(
 }
 
 fn torso_pose(model: &RobotModel, hip_height: f64, pitch: f64, offset: Vector2<f64>) -> Pose {
-    let r = Rotation3::from_axis_angle(&Vector3::y_axis(), pitch);
+    let r = crate::robot::kinematics::axis_rotation(&Vector3::y(), pitch);
     let hip_mid = Vector3::new(offset.x, offset.y, hip_height);
     let origin = hip_mid - r * Vector3::new(0.0, 0.0, -model.hip_offset_z);
     Pose::from_parts(Translation3::from(origin), r)

@@ -137,10 +137,48 @@ pub struct Simulation {
     pub ball_path: Vec<BallPathPoint>,
 }
 
-/// Roll, pitch, yaw (z-y-x Euler angles) of a rotation.
+impl Simulation {
+    /// A fingerprint of the run: FNV-1a (64 bit) over the bits of every cycle's time, true joint
+    /// angles and velocities and, on the physics plant, the world (ball, centre of pressure,
+    /// torso pose), then the ball's path. Equal digests mean bit-identical runs, e.g. natively and
+    /// in the browser (`kick simulate --digest`).
+    #[must_use]
+    pub fn digest(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |v: f64| {
+            for b in v.to_bits().to_le_bytes() {
+                h ^= u64::from(b);
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        };
+        for s in &self.samples {
+            eat(s.t);
+            s.q_true
+                .0
+                .iter()
+                .chain(s.qd_true.0.iter())
+                .for_each(|v| eat(*v));
+            if let Some(w) = &s.world {
+                w.ball_position.iter().for_each(|v| eat(*v));
+                let cop = w.cop.unwrap_or(Vector2::new(f64::NAN, f64::NAN));
+                cop.iter().for_each(|v| eat(*v));
+                w.torso_position
+                    .iter()
+                    .chain(w.torso_rotation.iter())
+                    .for_each(|v| eat(*v));
+            }
+        }
+        for p in &self.ball_path {
+            eat(p.t);
+            p.position.iter().for_each(|v| eat(*v));
+        }
+        h
+    }
+}
+
+/// Roll, pitch, yaw (z-y-x Euler angles) of a rotation, the same on every target.
 fn rpy(r: &nalgebra::Rotation3<f64>) -> Vector3<f64> {
-    let (roll, pitch, yaw) = r.euler_angles();
-    Vector3::new(roll, pitch, yaw)
+    crate::math::rpy(r)
 }
 
 /// Simulates `request` with `params` on `model` against the servo plant, noise seeded by `seed`.

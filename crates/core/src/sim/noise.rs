@@ -60,7 +60,7 @@ impl Noise {
         }
         let u = 1.0 - self.uniform(); // (0, 1]
         let v = self.uniform();
-        let r = (-2.0 * u.ln()).sqrt();
+        let r = (-2.0 * crate::math::ln(u)).sqrt();
         let (s, c) = crate::math::sin_cos(std::f64::consts::TAU * v);
         self.spare = Some((r * s).to_bits());
         r * c

@@ -208,7 +208,7 @@ impl Plant for ServoPlant {
         #[allow(clippy::cast_precision_loss)]
         let h = self.dt / p.substeps as f64;
         let tau = p.time_constant;
-        let decay = (-h / tau).exp();
+        let decay = crate::math::exp(-h / tau);
         for joint in &self.model.joints {
             let j = joint.id;
             if j == JointId::RHipYawPitch {

@@ -8,6 +8,7 @@ use crate::robot::foot_index;
 use kick_core::Foot;
 use kick_core::engine::Phase;
 use kick_core::geometry::{convex_hull_into, convex_margin};
+use kick_core::math::{acos, rpy};
 use kick_core::robot::joint::JointId;
 use nalgebra::{Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
@@ -45,7 +46,7 @@ impl PhysicsPlant {
         // Fall: torso tilt or height.
         let torso = self.world.bodies[robot.torso].position();
         let up = torso.rotation * DVec3::Z;
-        let tilt = up.z.clamp(-1.0, 1.0).acos();
+        let tilt = acos(up.z.clamp(-1.0, 1.0));
         if v.fall_time.is_none()
             && (tilt > FALL_TILT || torso.translation.z < 0.5 * self.stand_torso_height)
         {
@@ -53,13 +54,13 @@ impl PhysicsPlant {
         }
         // Support sole: vertex heights and tilt.
         let normal = sole.rotation * Vector3::z();
-        let sole_tilt = normal.z.clamp(-1.0, 1.0).acos();
+        let sole_tilt = acos(normal.z.clamp(-1.0, 1.0));
         v.max_tilt.raise(sole_tilt, t);
         v.max_slip.raise(
             (sole.translation.vector.xy() - self.support_start.xy()).norm(),
             t,
         );
-        v.max_yaw.raise(sole.rotation.euler_angles().2.abs(), t);
+        v.max_yaw.raise(rpy(&sole.rotation).z.abs(), t);
         let highest = robot.feet[foot_index(self.support)]
             .polygon
             .iter()

@@ -22,6 +22,7 @@ use kick_core::Foot;
 use kick_core::dynamics::JointState;
 use kick_core::engine::{ArmMode, KickParams, Phase, PlantParams};
 use kick_core::estimation::SensorReading;
+use kick_core::math::rpy;
 use kick_core::robot::joint::{JointId, Joints};
 use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use kick_core::robot::model::RobotModel;
@@ -520,18 +521,16 @@ impl PhysicsPlant {
         let ball = self.ball?;
         let weight = self.model.total_mass() * GRAVITY;
         let torso = na_pose(self.world.bodies[robot.torso].position());
-        let (roll, pitch, yaw) = torso.rotation.euler_angles();
         let sole = self.sole_pose(robot, self.support);
-        let (sr, sp, sy) = sole.rotation.euler_angles();
         Some(WorldSample {
             ball_position: na_vec3(self.world.bodies[ball].translation()),
             cop: self.reading.cop(0.01 * weight),
             fsr: self.fsr(robot),
             ground_force: self.reading.total(),
             torso_position: torso.translation.vector,
-            torso_rotation: Vector3::new(roll, pitch, yaw),
+            torso_rotation: rpy(&torso.rotation),
             support_sole_position: sole.translation.vector,
-            support_sole_rotation: Vector3::new(sr, sp, sy),
+            support_sole_rotation: rpy(&sole.rotation),
         })
     }
 

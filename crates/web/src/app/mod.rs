@@ -524,6 +524,14 @@ impl KickStudio {
             ("handleY", f64::from(handle.y)),
             ("designerScale", f64::from(self.designer.view.scale)),
         ]);
+        // The primary run's digest in two exact 32-bit halves (a float holds 53 bits), for the
+        // browser test to compare with the native run's.
+        if let Some(digest) = self.outcome.runs().first().and_then(|r| r.digest) {
+            values.extend([
+                ("digestHi", f64::from((digest >> 32) as u32)),
+                ("digestLo", f64::from(digest as u32)),
+            ]);
+        }
         platform::publish(&values);
     }
 }

@@ -357,6 +357,7 @@ pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKic
             PlantChoice::Servo
         }),
         physics: s.physics,
+        digest: Some(sim.digest()),
         ball_path: sim.ball_path.iter().map(|p| p.position).collect(),
         note: Some(note),
         support: s.kick_foot.other(),

@@ -204,6 +204,8 @@ pub struct SimulatedKick {
     pub source: RunSource,
     /// The plant simulated (`None`: the kinematic preview).
     pub plant: Option<PlantChoice>,
+    /// The simulation's digest ([`kick_core::sim::Simulation::digest`]; `None`: the preview).
+    pub digest: Option<u64>,
     /// The physics verdicts (physics plant only).
     pub physics: Option<PhysicsSummary>,
     /// The ball's path until it rests (physics plant only; beyond the last sample while it still

@@ -137,6 +137,7 @@ pub fn kinematic_preview(setup: &RobotSetup, plan: &KickPlan) -> SimulatedKick {
     SimulatedKick {
         source: RunSource::KinematicPreview,
         plant: None,
+        digest: None,
         physics: None,
         ball_path: Vec::new(),
         note: None,
