@@ -27,6 +27,7 @@ pub enum PlantKind {
 }
 
 /// Arguments of `kick simulate`.
+#[allow(clippy::struct_excessive_bools)] // command-line switches
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
     /// The kick request.

@@ -134,70 +134,124 @@ pub fn normalise_degrees(a: f64) -> f64 {
     if r > 180.0 { r - 360.0 } else { r }
 }
 
-/// Follows the ball alone on the ground from `start` (position, velocity, spin) at kick time
-/// `t0` until it stops or `physics.ball_time` has passed, appending its position every `every`
-/// seconds to `path`; returns where it ended and whether it stopped.
-pub(crate) fn follow_ball(
-    start: (Vector3<f64>, Vector3<f64>, Vector3<f64>),
+/// The ball alone on the ground after the robot has finished, followed until it stops or
+/// `physics.ball_time` has passed, a slice of steps at a time ([`BallRoll::roll`]).
+pub(crate) struct BallRoll {
+    world: PhysicsWorld,
+    ball: RigidBodyHandle,
+    ground: ColliderHandle,
+    collider: ColliderHandle,
     r: f64,
-    physics: &PhysicsParams,
+    params: BallParams,
+    h: f64,
     t0: f64,
-    every: f64,
-    path: &mut Vec<BallPathPoint>,
-) -> (Vector3<f64>, bool) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
-    world.integration_parameters.dt = physics.substep;
-    world
-        .integration_parameters
-        .static_contact_softness
-        .natural_frequency = physics.contact.natural_frequency;
-    world
-        .integration_parameters
-        .static_contact_softness
-        .damping_ratio = physics.contact.damping_ratio;
-    let ground_body =
-        world.insert_body(RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)));
-    let ground = world.insert_collider(
-        ColliderBuilder::cuboid(1000.0, 1000.0, 0.5)
-            .friction(physics.foot.friction)
-            .restitution(0.0)
-            .collision_groups(groups(GROUND, BALL)),
-        Some(ground_body),
-    );
-    let ball = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .translation(vec3(&start.0))
-            .linvel(vec3(&start.1))
-            .angvel(vec3(&start.2))
-            .ccd_enabled(true)
-            .can_sleep(false),
-    );
-    let collider = world.insert_collider(ball_collider(r, &physics.ball), Some(ball));
-    let h = physics.substep;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let steps = (physics.ball_time / h).ceil() as usize;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let stride = ((every / h).round() as usize).max(1);
-    let mut stopped = false;
-    for k in 1..=steps {
-        rolling_resistance(&mut world, ball, ground, collider, r, &physics.ball);
-        world.step();
-        let body = &world.bodies[ball];
-        let v = na_vec3(body.linvel());
-        if k % stride == 0 {
-            #[allow(clippy::cast_precision_loss)]
-            path.push(BallPathPoint {
-                t: t0 + k as f64 * h,
-                position: na_vec3(body.translation()),
-            });
-        }
-        if v.norm() < STOPPED && body.translation().z < r + 0.001 {
-            stopped = true;
-            break;
+    stride: usize,
+    steps: usize,
+    k: usize,
+    stopped: bool,
+}
+
+impl BallRoll {
+    /// The roll from `start` (position, velocity, spin) at kick time `t0`, its path sampled every
+    /// `every` seconds.
+    pub(crate) fn new(
+        start: (Vector3<f64>, Vector3<f64>, Vector3<f64>),
+        r: f64,
+        physics: &PhysicsParams,
+        t0: f64,
+        every: f64,
+    ) -> Self {
+        let mut world = PhysicsWorld::new();
+        world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
+        let ip = &mut world.integration_parameters;
+        ip.dt = physics.substep;
+        ip.static_contact_softness.natural_frequency = physics.contact.natural_frequency;
+        ip.static_contact_softness.damping_ratio = physics.contact.damping_ratio;
+        let ground_body =
+            world.insert_body(RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)));
+        let ground = world.insert_collider(
+            ColliderBuilder::cuboid(1000.0, 1000.0, 0.5)
+                .friction(physics.foot.friction)
+                .restitution(0.0)
+                .collision_groups(groups(GROUND, BALL)),
+            Some(ground_body),
+        );
+        let ball = world.insert_body(
+            RigidBodyBuilder::dynamic()
+                .translation(vec3(&start.0))
+                .linvel(vec3(&start.1))
+                .angvel(vec3(&start.2))
+                .ccd_enabled(true)
+                .can_sleep(false),
+        );
+        let collider = world.insert_collider(ball_collider(r, &physics.ball), Some(ball));
+        let h = physics.substep;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let steps = (physics.ball_time / h).ceil() as usize;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let stride = ((every / h).round() as usize).max(1);
+        Self {
+            world,
+            ball,
+            ground,
+            collider,
+            r,
+            params: physics.ball,
+            h,
+            t0,
+            stride,
+            steps,
+            k: 0,
+            stopped: false,
         }
     }
-    (na_vec3(world.bodies[ball].translation()), stopped)
+
+    /// Runs up to `max_steps` steps, appending the ball's position to `path` every sample
+    /// interval; returns whether the roll is over (the ball stopped or the time is up).
+    pub(crate) fn roll(&mut self, max_steps: usize, path: &mut Vec<BallPathPoint>) -> bool {
+        for _ in 0..max_steps {
+            if self.done() {
+                break;
+            }
+            self.k += 1;
+            rolling_resistance(
+                &mut self.world,
+                self.ball,
+                self.ground,
+                self.collider,
+                self.r,
+                &self.params,
+            );
+            self.world.step();
+            let body = &self.world.bodies[self.ball];
+            if self.k.is_multiple_of(self.stride) {
+                #[allow(clippy::cast_precision_loss)]
+                path.push(BallPathPoint {
+                    t: self.t0 + self.k as f64 * self.h,
+                    position: na_vec3(body.translation()),
+                });
+            }
+            if na_vec3(body.linvel()).norm() < STOPPED && body.translation().z < self.r + 0.001 {
+                self.stopped = true;
+            }
+        }
+        self.done()
+    }
+
+    /// Whether the roll is over.
+    pub(crate) const fn done(&self) -> bool {
+        self.stopped || self.k >= self.steps
+    }
+
+    /// Whether the ball stopped (rather than the time ran out).
+    pub(crate) const fn stopped(&self) -> bool {
+        self.stopped
+    }
+
+    /// The ball's position now.
+    pub(crate) fn position(&self) -> Vector3<f64> {
+        na_vec3(self.world.bodies[self.ball].translation())
+    }
 }
 
 #[cfg(test)]
@@ -279,7 +333,7 @@ mod tests {
         let params = PhysicsParams::default();
         let v = 1.0;
         let mut path = Vec::new();
-        let (rest, stopped) = follow_ball(
+        let mut roll = BallRoll::new(
             (
                 Vector3::new(0.0, 0.0, r),
                 Vector3::new(v, 0.0, 0.0),
@@ -289,8 +343,10 @@ mod tests {
             &params,
             0.0,
             0.012,
-            &mut path,
         );
+        // in slices, as the app runs it
+        while !roll.roll(250, &mut path) {}
+        let (rest, stopped) = (roll.position(), roll.stopped());
         let expected = v * v / (2.0 * params.ball.rolling_deceleration);
         assert!(stopped);
         assert!(

@@ -1,8 +1,8 @@
 //! nalgebra (the engine's maths) ↔ glam (rapier's API) at the crate boundary.
 
 use kick_core::robot::kinematics::Pose;
-use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
-use rapier3d_f64::glamx::{DMat3, DPose3, DQuat, DVec3};
+use nalgebra::{Rotation3, Translation3, UnitQuaternion, Vector3};
+use rapier3d_f64::glamx::{DPose3, DQuat, DVec3};
 
 /// A nalgebra vector as a glam vector.
 pub(crate) fn vec3(v: &Vector3<f64>) -> DVec3 {
@@ -12,15 +12,6 @@ pub(crate) fn vec3(v: &Vector3<f64>) -> DVec3 {
 /// A glam vector as a nalgebra vector.
 pub(crate) fn na_vec3(v: DVec3) -> Vector3<f64> {
     Vector3::new(v.x, v.y, v.z)
-}
-
-/// A nalgebra 3×3 matrix as a glam matrix (column-major in both).
-pub(crate) fn mat3(m: &Matrix3<f64>) -> DMat3 {
-    DMat3::from_cols(
-        DVec3::new(m[(0, 0)], m[(1, 0)], m[(2, 0)]),
-        DVec3::new(m[(0, 1)], m[(1, 1)], m[(2, 1)]),
-        DVec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]),
-    )
 }
 
 /// A rotation matrix as a glam quaternion.
@@ -63,10 +54,5 @@ mod tests {
         let v = Vector3::new(1.0, 2.0, 3.0);
         let rotated = pose(&p) * vec3(&v);
         assert!((na_vec3(rotated) - (p * nalgebra::Point3::from(v)).coords).norm() < 1e-14);
-        let m = Matrix3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0);
-        let g = mat3(&m);
-        let x = g * DVec3::new(1.0, -1.0, 2.0);
-        let y = m * Vector3::new(1.0, -1.0, 2.0);
-        assert!((na_vec3(x) - y).norm() < 1e-14);
     }
 }

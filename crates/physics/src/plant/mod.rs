@@ -12,7 +12,7 @@
 mod export;
 mod judge;
 
-use crate::ball::{BallTrack, follow_ball, rolling_resistance};
+use crate::ball::{BallRoll, BallTrack, rolling_resistance};
 use crate::convert::{na_pose, na_rotation, na_vec3};
 use crate::ground::{FSR_LEFT, FSR_RIGHT, GroundReading, fsr_readings};
 use crate::robot::{BALL, GROUND, RobotBodies, SOLE_POINTS, build, foot_index, groups};
@@ -127,6 +127,8 @@ pub struct PhysicsPlant {
     defer_settling: bool,
     /// Settling substeps still to run.
     settle_pending: usize,
+    /// The ball's roll after the robot has finished.
+    roll: Option<BallRoll>,
     controls: Vec<ControlRow>,
 }
 
@@ -205,8 +207,39 @@ impl PhysicsPlant {
             record_controls: false,
             defer_settling: false,
             settle_pending: 0,
+            roll: None,
             controls: Vec::new(),
         })
+    }
+
+    /// Follows the ball to its rest after the robot has finished, up to `max_steps` steps of the
+    /// ball alone; returns whether that is done (what [`Plant::finish`] completes at once, to
+    /// spread over frames).
+    pub fn roll_ball(&mut self, max_steps: usize) -> bool {
+        if self.finished {
+            return true;
+        }
+        if self.roll.is_none() {
+            let (Some(ball), Some(_)) = (self.ball, self.robot.as_ref()) else {
+                return true;
+            };
+            let body = &self.world.bodies[ball];
+            let start = (
+                na_vec3(body.translation()),
+                na_vec3(body.linvel()),
+                na_vec3(body.angvel()),
+            );
+            self.roll = Some(BallRoll::new(
+                start,
+                self.ball_radius,
+                &self.physics,
+                self.time,
+                self.cycle,
+            ));
+        }
+        self.roll
+            .as_mut()
+            .is_none_or(|roll| roll.roll(max_steps, &mut self.ball_path))
     }
 
     /// Leaves the settling before the kick to [`PhysicsPlant::settle`] (to spread it over
@@ -599,6 +632,7 @@ impl Plant for PhysicsPlant {
         self.ball_track = BallTrack::default();
         self.ball_path.clear();
         self.ball_outcome = None;
+        self.roll = None;
         self.finished = false;
         self.substeps_done = 0;
         self.q0 = q;
@@ -749,30 +783,16 @@ impl Plant for PhysicsPlant {
         if self.finished {
             return;
         }
+        self.roll_ball(usize::MAX);
         self.finished = true;
-        let (Some(ball), Some(_)) = (self.ball, self.robot.as_ref()) else {
-            return;
-        };
-        let body = &self.world.bodies[ball];
-        let start = (
-            na_vec3(body.translation()),
-            na_vec3(body.linvel()),
-            na_vec3(body.angvel()),
-        );
-        let (rest, stopped) = follow_ball(
-            start,
-            self.ball_radius,
-            &self.physics,
-            self.time,
-            self.cycle,
-            &mut self.ball_path,
-        );
-        self.ball_outcome = self.ball_track.outcome(
-            &self.ball_start,
-            &rest.xy(),
-            self.demanded_direction,
-            stopped,
-        );
+        if let Some(roll) = &self.roll {
+            self.ball_outcome = self.ball_track.outcome(
+                &self.ball_start,
+                &roll.position().xy(),
+                self.demanded_direction,
+                roll.stopped(),
+            );
+        }
     }
 
     fn ball_path(&self) -> &[BallPathPoint] {

@@ -1,6 +1,11 @@
 //! The menu bar: export and import of designs and joint trajectories, view toggles, reset.
 
-use super::*;
+use super::{KickStudio, Notice};
+use crate::design::Design;
+use crate::designer::DesignerView;
+use crate::platform;
+use crate::view3d::OrbitCamera;
+use egui::RichText;
 
 impl KickStudio {
     fn export(&mut self, name: &str, mime: &str, text: &str) {

@@ -1,19 +1,15 @@
 //! The Kick Studio app: panels, the edit → re-plan → re-simulate loop, animation, persistence,
 //! import and export.
 
-use crate::design::{
-    BALANCE_FIELDS, BalanceField, BalanceSettings, BalanceUnit, Design, PARAM_FIELDS, Unit,
-};
+use crate::design::Design;
 use crate::designer::{Designer, DesignerView};
 use crate::platform::{self, PendingOpen};
-use crate::plots::{PlotInput, PlotKind, plots_ui};
-use crate::run::{
-    Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick, SimulationJob, stand_sample,
-};
+use crate::plots::PlotKind;
+use crate::run::{Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick, SimulationJob};
 use crate::stats::FrameStats;
-use crate::view3d::{OrbitCamera, Overlays, SceneInput, View3d};
-use egui::{Color32, RichText};
-use kick_core::{Foot, KickPlan, PlanError, plan};
+use crate::view3d::{OrbitCamera, Overlays, View3d};
+use egui::RichText;
+use kick_core::{KickPlan, PlanError, plan};
 use web_time::{Duration, Instant};
 
 mod menu;
@@ -528,8 +524,14 @@ impl KickStudio {
         // browser test to compare with the native run's.
         if let Some(digest) = self.outcome.runs().first().and_then(|r| r.digest) {
             values.extend([
-                ("digestHi", f64::from((digest >> 32) as u32)),
-                ("digestLo", f64::from(digest as u32)),
+                (
+                    "digestHi",
+                    f64::from(u32::try_from(digest >> 32).unwrap_or(0)),
+                ),
+                (
+                    "digestLo",
+                    f64::from(u32::try_from(digest & 0xffff_ffff).unwrap_or(0)),
+                ),
             ]);
         }
         platform::publish(&values);

@@ -1,7 +1,13 @@
 //! The left panel: the kick request, the planner parameters, the balance settings and the
 //! plan's figures, each field refused with the engine's reason when out of range.
 
-use super::*;
+use super::KickStudio;
+use crate::design::{
+    BALANCE_FIELDS, BalanceField, BalanceSettings, BalanceUnit, PARAM_FIELDS, Unit,
+};
+use crate::run::{Controller, PlantChoice};
+use egui::{Color32, RichText};
+use kick_core::Foot;
 
 impl KickStudio {
     pub(super) fn request_panel(&mut self, ui: &mut egui::Ui) {

@@ -1,7 +1,11 @@
 //! The central views and the timeline: the notice strip, the designer and the 3D view side by
 //! side, the playback controls and the plots.
 
-use super::*;
+use super::{KickStudio, NOTICE_HEIGHT};
+use crate::plots::{PlotInput, PlotKind, plots_ui};
+use crate::run::{Controller, stand_sample};
+use crate::view3d::SceneInput;
+use egui::{Color32, RichText};
 
 impl KickStudio {
     fn notices(&mut self, ui: &mut egui::Ui) {

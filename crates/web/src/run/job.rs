@@ -18,7 +18,7 @@ use web_time::{Duration, Instant};
 /// A simulation on either plant.
 enum Run {
     /// On the servo model.
-    Servo(Simulator<ServoPlant>),
+    Servo(Box<Simulator<ServoPlant>>),
     /// On the physics plant (settling first, in slices).
     Physics(Box<Simulator<PhysicsPlant>>),
 }
@@ -33,7 +33,11 @@ impl Run {
                 if !sim.plant_mut().settle(SETTLE_SUBSTEPS_PER_CHECK) {
                     return Ok(false);
                 }
-                sim.step(1).map_err(|e| e.to_string())
+                if !sim.step(1).map_err(|e| e.to_string())? {
+                    return Ok(false);
+                }
+                // The robot has finished; the ball rolls on to its rest.
+                Ok(!sim.engine().finished() || sim.plant_mut().roll_ball(ROLL_STEPS_PER_CHECK))
             }
         }
     }
@@ -62,6 +66,10 @@ impl Run {
 
 /// Substeps of the physics plant's settling between two looks at the clock (about 2 ms natively).
 const SETTLE_SUBSTEPS_PER_CHECK: usize = 20;
+
+/// Steps of the ball's roll to rest (the ball alone) between two looks at the clock (about 1 ms
+/// natively).
+const ROLL_STEPS_PER_CHECK: usize = 400;
 
 /// The series for `design` (planned as `plan`): the first entry is the one the animation shows,
 /// further entries are overlays (dashed in the plots). The engine's simulation with
@@ -240,7 +248,7 @@ fn start(
 ) -> Result<Run, String> {
     match plant {
         PlantChoice::Servo => Simulator::new(&setup.model, params, &design.request, NOISE_SEED)
-            .map(Run::Servo)
+            .map(|sim| Run::Servo(Box::new(sim)))
             .map_err(|e| e.to_string()),
         PlantChoice::Physics => {
             let mut physics = PhysicsPlant::new(&setup.model, params, &design.request, NOISE_SEED)
