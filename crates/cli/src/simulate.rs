@@ -385,16 +385,6 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
                 (None, false) => "NO — the true ZMP left the support polygon".to_owned(),
             }
         ),
-        format!(
-            "min ZMP margin: {:.1} mm at t = {:.3} s",
-            s.min_margin * 1e3,
-            s.min_margin_time
-        ),
-        format!(
-            "ZMP tracking error: RMS {:.1} mm, max {:.1} mm",
-            s.rms_tracking_error * 1e3,
-            s.max_tracking_error * 1e3
-        ),
         format!("total time: {:.3} s ({} cycles)", s.total_time, s.cycles),
         format!(
             "foot speed at contact: {:.3} m/s (planned {:.3} m/s){}",
@@ -413,9 +403,31 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
         } else {
             format!("speed: {:.3} m/s (as requested)", s.speed)
         },
-        format!("max |vertical moment|: {:.3} N·m", s.max_vertical_moment),
         format!("clamped cycles (IK or joint limits): {}", s.clamped_cycles),
     ];
+    // The ZMP of inverse dynamics assumes a support sole welded to the floor: the servo plant's
+    // verdict; on the physics plant the measured centre of pressure takes its place (below).
+    if s.physics.is_none() {
+        v.splice(
+            2..2,
+            [
+                format!(
+                    "min ZMP margin: {:.1} mm at t = {:.3} s",
+                    s.min_margin * 1e3,
+                    s.min_margin_time
+                ),
+                format!(
+                    "ZMP tracking error: RMS {:.1} mm, max {:.1} mm",
+                    s.rms_tracking_error * 1e3,
+                    s.max_tracking_error * 1e3
+                ),
+            ],
+        );
+        v.push(format!(
+            "max |vertical moment|: {:.3} N·m",
+            s.max_vertical_moment
+        ));
+    }
     match &s.physics {
         Some(p) => v.extend(physics_lines(p)),
         None => v.push(

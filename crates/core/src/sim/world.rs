@@ -367,7 +367,8 @@ pub struct BallOutcome {
     pub stopped: bool,
 }
 
-/// The physics plant's verdicts, each taken at every substep (world frame, SI units).
+/// The physics plant's verdicts, each taken at every substep (world frame, SI units). After a
+/// fall only the ball is still followed: the other verdicts are those up to the fall.
 #[allow(clippy::struct_excessive_bools)] // independent verdicts, named as the issue names them
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PhysicsSummary {

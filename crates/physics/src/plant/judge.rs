@@ -15,6 +15,19 @@ use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::parry::query;
 
 impl PhysicsPlant {
+    /// The ball's first touch by the kick foot (its solid `kick_solid`) and its launch, at `t`.
+    fn judge_ball(&mut self, kick_solid: rapier3d_f64::prelude::ColliderHandle, t: f64) {
+        if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
+            let touching = self
+                .world
+                .narrow_phase
+                .contact_pair(kick_solid, ball_collider)
+                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
+            let velocity = na_vec3(self.world.bodies[ball].linvel());
+            self.ball_track.update(t, touching, &velocity);
+        }
+    }
+
     /// The support polygon now (world, ground plane): the support sole's, or in double support
     /// the hull of both soles', at their poses. Written into `self.hull`.
     fn support_polygon(&mut self, double_support: bool) {
@@ -51,6 +64,13 @@ impl PhysicsPlant {
             && (tilt > FALL_TILT || torso.translation.z < 0.5 * self.stand_torso_height)
         {
             v.fall_time = Some(t);
+        }
+        if v.fall_time.is_some() {
+            // Once the robot lies on the floor its feet, torques and centre of pressure say
+            // nothing about the kick: the other verdicts are those up to the fall. The ball rolls
+            // on and is still followed.
+            self.judge_ball(robot.feet[foot_index(self.support.other())].solid, t);
+            return;
         }
         // Support sole: vertex heights and tilt.
         let normal = sole.rotation * Vector3::z();
@@ -97,17 +117,7 @@ impl PhysicsPlant {
             v.peak_velocity
                 .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
         }
-        // Ball.
-        if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
-            let kick_solid = robot.feet[kick].solid;
-            let touching = self
-                .world
-                .narrow_phase
-                .contact_pair(kick_solid, ball_collider)
-                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
-            let velocity = na_vec3(self.world.bodies[ball].linvel());
-            self.ball_track.update(t, touching, &velocity);
-        }
+        self.judge_ball(robot.feet[kick].solid, t);
         // Centre of pressure against the support polygon of this phase.
         self.support_polygon(phase.double_support());
         let weight = self.model.total_mass() * GRAVITY;
