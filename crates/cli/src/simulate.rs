@@ -129,6 +129,8 @@ fn world_json(w: &WorldSample) -> Value {
     json!({
         "ball_position": [w.ball_position.x, w.ball_position.y, w.ball_position.z],
         "cop": v2(w.cop),
+        "foot_cop": [v2(w.foot_cop[0]), v2(w.foot_cop[1])],
+        "foot_force": w.foot_force,
         "fsr": w.fsr,
         "ground_force": w.ground_force,
         "torso_position": [w.torso_position.x, w.torso_position.y, w.torso_position.z],

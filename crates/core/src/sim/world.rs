@@ -319,6 +319,10 @@ pub struct WorldSample {
     /// Measured centre of pressure of all ground contacts on the ground plane, m (`None` while
     /// the ground carries less than 1 % of the robot's weight).
     pub cop: Option<Vector2<f64>>,
+    /// Each foot's centre of pressure (left, right), m (`None` while it carries nothing).
+    pub foot_cop: [Option<Vector2<f64>>; 2],
+    /// Each foot's vertical ground force (left, right), N.
+    pub foot_force: [f64; 2],
     /// The eight force-sensitive resistors, N: left foot front-left, front-right, rear-left,
     /// rear-right, then the right foot in the same order (NAO's order and positions,
     /// `nao-model.md` §5).

@@ -558,6 +558,8 @@ impl PhysicsPlant {
         Some(WorldSample {
             ball_position: na_vec3(self.world.bodies[ball].translation()),
             cop: self.reading.cop(0.01 * weight),
+            foot_cop: [self.reading.foot_cop(0), self.reading.foot_cop(1)],
+            foot_force: self.reading.force,
             fsr: self.fsr(robot),
             ground_force: self.reading.total(),
             torso_position: torso.translation.vector,

@@ -112,6 +112,8 @@ pub struct SimulationJob {
     spent_ms: f64,
     /// Cycles simulated so far (all controllers).
     cycles: usize,
+    /// How long the last slice took.
+    last_slice: Duration,
 }
 
 impl SimulationJob {
@@ -153,27 +155,35 @@ impl SimulationJob {
             done: Vec::new(),
             spent_ms: t0.elapsed().as_secs_f64() * 1e3,
             cycles: 0,
+            last_slice: Duration::ZERO,
         }
     }
 
-    /// Runs cycles, a few at a time, while `budget` lasts (`None`: to the end; a budget already
-    /// used up runs none). Returns the runs once all are finished (as [`simulate`] does), `None`
-    /// while some remain.
+    /// Runs slices of work — servo cycles, or the physics plant's settling, cycles and the ball's
+    /// roll — while `budget` lasts (`None`: to the end), stopping before a slice that would
+    /// overrun it but running at least one per call. Returns the runs once all are finished (as
+    /// [`simulate`] does), `None` while some remain.
     pub fn advance(
         &mut self,
         setup: &RobotSetup,
         budget: Option<Duration>,
     ) -> Option<Result<Vec<SimulatedKick>, RunError>> {
         let t0 = Instant::now();
+        let mut sliced = false;
         let out = loop {
             let Some((controller, first)) = self.pending.first_mut() else {
                 break Some(Ok(std::mem::take(&mut self.done)));
             };
-            if budget.is_some_and(|b| t0.elapsed() >= b) {
+            // Stop when the next slice (taken to cost what the last one did) would overrun the
+            // budget — a physics cycle is 1–4 ms, a good part of a frame — but run one slice in
+            // every call, so that the job always progresses.
+            if budget.is_some_and(|b| sliced && t0.elapsed() + self.last_slice >= b) {
                 break None;
             }
+            sliced = true;
             let controller = *controller;
             // Ok(true): this simulation ended; Err: it failed.
+            let slice_start = Instant::now();
             let status = match first {
                 Ok(run) => {
                     let before = run.cycles();
@@ -183,6 +193,7 @@ impl SimulationJob {
                 }
                 Err(e) => Err(e.clone()),
             };
+            self.last_slice = slice_start.elapsed();
             match status {
                 Ok(false) => {}
                 Ok(true) => {
