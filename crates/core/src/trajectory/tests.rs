@@ -1,4 +1,5 @@
 use super::*;
+use crate::bspline::KickSpline;
 use crate::robot::RobotModel;
 
 fn request(x: f64, y: f64, deg: f64, duration: f64, speed: f64, foot: Foot) -> KickRequest {

@@ -1,0 +1,142 @@
+//! Errors of kick planning.
+
+use crate::bspline::SplineError;
+use crate::contour::ContourError;
+
+/// Errors of kick planning. Every variant names the offending value and what would be valid.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// A request field is NaN, infinite or outside its valid range.
+    #[error("invalid kick request: {field} = {value} ({expected})")]
+    InvalidRequest {
+        /// Field name.
+        field: &'static str,
+        /// Offending value (SI units).
+        value: f64,
+        /// What would be valid.
+        expected: &'static str,
+    },
+    /// A planner parameter is NaN, infinite or outside its valid range.
+    #[error("invalid planner parameter: {name} = {value} ({expected})")]
+    InvalidParameter {
+        /// Parameter name.
+        name: &'static str,
+        /// Offending value (SI units).
+        value: f64,
+        /// What would be valid.
+        expected: &'static str,
+    },
+    /// The kick direction vector is zero.
+    #[error(
+        "the kick direction vector ({x}, {y}) is zero: give a non-zero vector in the ground plane"
+    )]
+    ZeroDirection {
+        /// x component.
+        x: f64,
+        /// y component.
+        y: f64,
+    },
+    /// The foot contour cannot kick in the requested direction.
+    #[error(transparent)]
+    Contour(#[from] ContourError),
+    /// T is too short for the ball-contact and lowering segments at the requested speed.
+    #[error(
+        "duration T = {duration} s is too short: at {speed} m/s the ball contact ({contact:.4} s) and \
+         the lowering ({lowering:.4} s) alone take {needed:.4} s; use T > {needed:.4} s or a higher speed"
+    )]
+    DurationTooShort {
+        /// Requested T, s.
+        duration: f64,
+        /// Speed used, m/s.
+        speed: f64,
+        /// Δ₂, s.
+        contact: f64,
+        /// Δ₄, s.
+        lowering: f64,
+        /// Δ₂ + Δ₄, s.
+        needed: f64,
+    },
+    /// The ball-contact segment cannot be reached by the kick foot.
+    #[error(
+        "ball at ({x:.4}, {y:.4}) m is outside the reachable region: the foot would have to be {distance:.4} m \
+         from the kick hip at {which}, beyond the reach radius {reach:.4} m; move the ball towards the kick \
+         hip (or change the kick direction)"
+    )]
+    BallOutOfReach {
+        /// Ball x, m (support-foot frame).
+        x: f64,
+        /// Ball y, m.
+        y: f64,
+        /// Which point: "r2 (before the ball)" or "r3 (after the ball)".
+        which: &'static str,
+        /// Its ankle–hip distance, m.
+        distance: f64,
+        /// Reach radius d_max, m.
+        reach: f64,
+    },
+    /// A strike-out/swing-out/start/end reference point is out of reach.
+    #[error(
+        "reference point r{index} ({name}) is {distance:.4} m from the kick hip, beyond the reach radius \
+         {reach:.4} m; reduce the strike-out circle radius or move the ball"
+    )]
+    ReferencePointOutOfReach {
+        /// Index 0…5.
+        index: usize,
+        /// Its role.
+        name: &'static str,
+        /// Ankle–hip distance, m.
+        distance: f64,
+        /// Reach radius, m.
+        reach: f64,
+    },
+    /// The ball overlaps a foot in the start pose.
+    #[error(
+        "ball at ({x:.4}, {y:.4}) m overlaps the {foot} foot in the start pose (clearance {clearance:.4} m): \
+         place it at least {radius:.3} m (one ball radius) in front of the foot contour"
+    )]
+    BallOverlapsFoot {
+        /// Ball x, m.
+        x: f64,
+        /// Ball y, m.
+        y: f64,
+        /// "kick" or "support".
+        foot: &'static str,
+        /// Signed clearance, m (negative: overlap).
+        clearance: f64,
+        /// Ball radius, m.
+        radius: f64,
+    },
+    /// Two consecutive reference points coincide, which leaves a segment without a duration.
+    #[error(
+        "reference points r{index} and r{next} are only {distance:.2e} m apart (need ≥ 1e-4 m); \
+         change the kick height, start pose or ball position"
+    )]
+    DegenerateGeometry {
+        /// First index.
+        index: usize,
+        /// Second index.
+        next: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
+    /// No speed between the minimum and the requested one keeps the curve inside the reach sphere.
+    #[error(
+        "no feasible kick-foot speed between the minimum {minimum:.3} m/s and the requested {requested:.3} m/s: \
+         the trajectory leaves the reach sphere (radius {reach:.4} m) at every speed (at {minimum:.3} m/s it \
+         reaches {distance:.4} m); lengthen T or move the ball closer"
+    )]
+    NoFeasibleSpeed {
+        /// Requested v, m/s.
+        requested: f64,
+        /// Smallest speed tried, m/s.
+        minimum: f64,
+        /// Largest ankle–hip distance at that speed, m.
+        distance: f64,
+        /// d_max, m.
+        reach: f64,
+    },
+    /// The spline could not be built (not reachable for validated input; reported, not assumed).
+    #[error(transparent)]
+    Spline(#[from] SplineError),
+}

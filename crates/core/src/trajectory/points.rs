@@ -1,0 +1,133 @@
+//! Step 2 (Fig. 1b): strike-out and swing-out points on the strike-out circle, the six reference
+//! points, and the ball's clearance from both feet in the start pose.
+
+use super::{KickRequest, PlanError, PlannerParams, PointConstruction, contour_clearance};
+use crate::bspline::POINTS;
+use crate::foot::Foot;
+use nalgebra::{Unit, Vector2, Vector3};
+
+/// Step 2 (Fig. 1b): strike-out s₁ and swing-out s₂ on the kick line b + τ·d (canonical frame).
+///
+/// Rules, in order:
+/// 1. τ± = (c − b)·d ± √(r² − δ²) where δ is the distance of the circle centre c from the line;
+///    if the line misses the circle (δ > r) both become the closest approach τ₀ = (c − b)·d.
+/// 2. s₁ = b + τ₁d with τ₁ = τ₋ clamped so that the strike-out distance −λ₁ − τ₁ lies in
+///    [strike_out_min, strike_out_max]; s₂ = b + τ₂d with τ₂ = τ₊ clamped so that the
+///    follow-through τ₂ − λ₂ lies in [follow_through_min, follow_through_max].
+/// 3. Support-leg keep-out: the kick foot (canonical: kick side −y) must keep
+///    y ≤ support_leg_y − margin. A point beyond is pulled back along the line towards the contact
+///    segment until it meets the bound, but not closer than the minimum distance of rule 2
+///    (then `within_margin` is reported).
+#[must_use]
+pub fn strike_and_swing_points(
+    b: &Vector2<f64>,
+    d: &Unit<Vector2<f64>>,
+    params: &PlannerParams,
+) -> (
+    Vector2<f64>,
+    PointConstruction,
+    Vector2<f64>,
+    PointConstruction,
+) {
+    let (l1, l2) = (params.lambda_before, params.lambda_after);
+    let rel = params.circle_centre - b;
+    let tau0 = rel.dot(d);
+    let delta2 = rel.norm_squared() - tau0 * tau0;
+    let r2 = params.circle_radius * params.circle_radius;
+    let (tau_minus, tau_plus, missed) = if delta2 <= r2 {
+        let h = (r2 - delta2).max(0.0).sqrt();
+        (tau0 - h, tau0 + h, false)
+    } else {
+        (tau0, tau0, true)
+    };
+    let y_limit = params.support_leg_y - params.support_leg_margin;
+    let construct = |tau: f64, lo: f64, hi: f64, towards_contact: f64| {
+        // Rule 2: the distance limits.
+        let mut c = PointConstruction {
+            line_missed_circle: missed,
+            ..PointConstruction::default()
+        };
+        let mut tau = tau;
+        if tau < lo || tau > hi {
+            tau = tau.clamp(lo, hi);
+            c.clamped = true;
+        }
+        // Rule 3: moving τ towards the contact segment (sign `towards_contact`) lowers y when
+        // d.y·towards_contact < 0; pull back until y = y_limit, but keep the minimum distance.
+        let near = if towards_contact > 0.0 { hi } else { lo };
+        if b.y + tau * d.y > y_limit && d.y * towards_contact < 0.0 {
+            let bound = (y_limit - b.y) / d.y;
+            tau = if towards_contact > 0.0 {
+                tau.max(bound).min(near)
+            } else {
+                tau.min(bound).max(near)
+            };
+            c.pulled_back = true;
+            c.within_margin = b.y + tau * d.y > y_limit + 1e-12;
+        }
+        (tau, c)
+    };
+    // Strike-out: τ₁ ∈ [−λ₁ − max, −λ₁ − min], nearer the segment is larger τ.
+    let (tau1, c1) = construct(
+        tau_minus,
+        -l1 - params.strike_out_max,
+        -l1 - params.strike_out_min,
+        1.0,
+    );
+    // Swing-out: τ₂ ∈ [λ₂ + min, λ₂ + max], nearer the segment is smaller τ.
+    let (tau2, c2) = construct(
+        tau_plus,
+        l2 + params.follow_through_min,
+        l2 + params.follow_through_max,
+        -1.0,
+    );
+    (b + d.into_inner() * tau1, c1, b + d.into_inner() * tau2, c2)
+}
+
+/// Step 2: the six reference points r₀ … r₅ (canonical frame).
+#[must_use]
+pub fn reference_points(
+    b: &Vector2<f64>,
+    d: &Unit<Vector2<f64>>,
+    s1: &Vector2<f64>,
+    s2: &Vector2<f64>,
+    params: &PlannerParams,
+) -> [Vector3<f64>; POINTS] {
+    let h = params.kick_height;
+    let lift = |p: Vector2<f64>| Vector3::new(p.x, p.y, h);
+    [
+        params.start,
+        lift(*s1),
+        lift(b - d.into_inner() * params.lambda_before),
+        lift(b + d.into_inner() * params.lambda_after),
+        lift(*s2),
+        params.start + Vector3::new(0.0, 0.0, params.end_raise),
+    ]
+}
+
+/// Refuses a ball that overlaps the kick foot (at r₀) or the support foot (at the origin) in the
+/// start pose, judged with the foot-front contours (canonical frame: kick foot right, support left).
+pub(super) fn check_ball_clear_of_feet(
+    request: &KickRequest,
+    params: &PlannerParams,
+) -> Result<(), PlanError> {
+    let kick = params.contour.for_foot(Foot::Right);
+    let support = params.contour.for_foot(Foot::Left);
+    let r = params.ball_radius;
+    for (foot, curve, outward, origin) in [
+        ("kick", &kick, 1.0, params.start.xy()),
+        ("support", &support, -1.0, Vector2::zeros()),
+    ] {
+        let clearance = contour_clearance(curve, outward, &origin, &request.ball, r);
+        if clearance < 0.0 {
+            return Err(PlanError::BallOverlapsFoot {
+                x: request.ball.x,
+                y: request.ball.y,
+                foot,
+                clearance,
+                radius: r,
+            });
+        }
+    }
+    Ok(())
+}
