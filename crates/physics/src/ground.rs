@@ -16,25 +16,8 @@
 //! are zeroed and the rest rescaled to sum to F (an FSR cannot pull), so the CoP seen by the FSRs
 //! saturates at their quadrilateral, as on the real robot.
 
+pub use kick_core::robot::fsr::{FSR_LEFT, FSR_RIGHT};
 use nalgebra::{Matrix3, Vector2, Vector3, Vector4};
-
-/// FSR positions of the left foot in its sole frame, m: front-left, front-right, rear-left,
-/// rear-right (B-Human `robotDimensions.cfg`; the URDF agrees; `nao-model.md` §5).
-pub const FSR_LEFT: [[f64; 2]; 4] = [
-    [0.07025, 0.0299],
-    [0.07025, -0.0231],
-    [-0.03025, 0.0299],
-    [-0.02965, -0.0191],
-];
-
-/// FSR positions of the right foot in its sole frame, m: front-left, front-right, rear-left,
-/// rear-right (`nao-model.md` §5).
-pub const FSR_RIGHT: [[f64; 2]; 4] = [
-    [0.07025, 0.0231],
-    [0.07025, -0.0299],
-    [-0.02965, 0.0191],
-    [-0.03025, -0.0299],
-];
 
 /// The four FSR readings of a foot carrying normal force `force` (N) with centre of pressure
 /// `cop` (sole frame, m), for FSRs at `fsr` (module documentation).

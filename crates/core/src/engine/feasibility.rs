@@ -1,7 +1,8 @@
 //! Whether the kick leg can follow the planned foot path within its joint limits, checked before
 //! the kick starts.
 
-use super::{EngineError, KickParams, Phase, smoothstep};
+use super::foot_path::{kick_sole_target, lowering_times};
+use super::{EngineError, KickParams, Phase};
 use crate::Foot;
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
 use crate::robot::joint::JointId;
@@ -30,22 +31,22 @@ pub(super) fn check_kick_leg(
     plan: &KickPlan,
     params: &KickParams,
 ) -> Result<(), EngineError> {
-    let (lower_duration, dt) = (params.lower_duration, params.cycle_time);
+    let dt = params.cycle_time;
     let kick = support.other();
     let torso_from_support = lean.support_from_torso(support).inverse();
     let hyp = lean.q[JointId::leg(support)[0]];
-    let (start, end) = (plan.reference_points[0], plan.reference_points[5]);
-    let total = plan.duration() + lower_duration;
+    // The whole commanded path: the highest unloading lift, the spline, the lowering and the
+    // touchdown down to its deepest press.
+    let (lower, approach, press) = lowering_times(params);
+    let total = plan.duration() + lower + approach + press;
+    let unload = params.handover.unload_max_height;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (total / dt).ceil() as usize;
-    for k in 0..=n {
+    for k in 0..=n + 1 {
         #[allow(clippy::cast_precision_loss)]
-        let s = (k as f64 * dt).min(total);
-        let p = if s <= plan.duration() {
-            plan.evaluate(s).position
-        } else {
-            end + (start - end) * smoothstep((s - plan.duration()) / lower_duration)
-        };
+        let s = k.checked_sub(1).map(|k| (k as f64 * dt).min(total));
+        let p = kick_sole_target(plan, params, s, unload);
+        let s = s.unwrap_or(0.0);
         let sole = Pose::from_parts(Translation3::from(p), Rotation3::identity());
         let target = ankle_from_sole(model, &(torso_from_support * sole));
         let phase = phase_at(plan, s).name();

@@ -4,8 +4,14 @@
 //! Each cycle ([`KickEngine::step`]) takes a sensor reading and
 //! 1. estimates the joint motion ([`crate::estimation`]) and from it the ZMP by inverse dynamics
 //!    ([`crate::dynamics`]);
-//! 2. advances the phase when the current one has ended ([`phase`]);
-//! 3. evaluates the kick-foot pose for the next cycle (the spline, the lowering, or the ground);
+//! 2. advances the phase when the current one has ended ([`phase`]): the weight shift ends when the
+//!    estimated ZMP has settled *and* the kick foot's FSRs (if the plant has them) carry at most
+//!    [`HandoverParams::unload_load`] of the weight, raising the kick foot millimetre by millimetre
+//!    until they do; the lowering ends when the kick foot's FSRs feel the ground
+//!    ([`HandoverParams::touchdown_load`]), or after its nominal duration without FSRs;
+//! 3. evaluates the kick-foot pose for the next cycle (`foot_path`: the unloading lift, the
+//!    spline, the lowering to just above the ground, the slow touchdown; after the touchdown the
+//!    foot stays where it touched down);
 //! 4. runs the balancer:
 //!    - **preview** (Section 3.3): the measured ZMP error enters the integral of the cart-table
 //!      preview controller, whose COM plan for the next cycle is turned into a torso position by
@@ -22,11 +28,15 @@
 
 mod arms;
 mod feasibility;
+mod foot_path;
 pub mod params;
 pub mod phase;
 mod torso;
 
-pub use params::{ArmMode, ArmParams, ControllerKind, InvalidParameter, KickParams, PlantParams};
+pub use params::{
+    ArmMode, ArmParams, ControllerKind, HandoverParams, InvalidParameter, KickParams, PlantParams,
+    ZmpFeedback,
+};
 pub use phase::{Phase, PhaseEnd, PhasePlan, smoothstep};
 
 use crate::Foot;
@@ -49,6 +59,7 @@ use serde::{Deserialize, Serialize};
 
 use arms::{ArmState, move_arms};
 use feasibility::check_kick_leg;
+use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 pub use torso::MultibodyCorrection;
 use torso::{PreviewState, TorsoTrack, com_jacobian_inverse, place_torso, rehearse};
 
@@ -97,6 +108,14 @@ pub enum EngineError {
         /// Upper limit, degrees.
         upper_deg: f64,
     },
+    /// A foot sensor reading is not finite.
+    #[error("sensor reading: {sensor} reads {value}; sensor values must be finite")]
+    NonFiniteSensor {
+        /// The sensor, e.g. "fsr".
+        sensor: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// The kick foot path is out of the leg's reach from the leaning torso.
     #[error(
         "the kick leg cannot reach the planned foot position at t = {time:.3} s ({phase}): {reason}"
@@ -139,6 +158,9 @@ pub struct CycleOutput {
     pub estimate: JointState,
     /// ZMP of the estimated motion (support frame), m; `None` if the foot would lift.
     pub zmp_estimated: Option<Vector2<f64>>,
+    /// The measured ZMP the balancer was given ([`KickParams::zmp_feedback`]), m; `None` if there
+    /// was none (the balancer then ran on its own model).
+    pub zmp_measured: Option<Vector2<f64>>,
     /// Cart-table ZMP of the estimated motion, m.
     pub zmp_cart_table_estimated: Vector2<f64>,
     /// Demanded ZMP, m.
@@ -191,6 +213,14 @@ pub struct KickEngine {
     smoothed_zmp: Option<Vector2<f64>>,
     arms: ArmState,
     ik_clamped_cycles: usize,
+    /// The unloading lift of the kick foot before the strike-out, m.
+    unload_height: f64,
+    /// The kick foot's load of this cycle as a fraction of the weight, if the plant has FSRs.
+    kick_load: Option<f64>,
+    /// Kick-foot load when it lifted (the strike-out began), fraction of the weight.
+    lift_load: Option<f64>,
+    /// The kick sole's commanded position of the last cycle, support frame, m.
+    kick_sole: Vector3<f64>,
 }
 
 /// The plan and postures of a kick, before any cycle runs.
@@ -261,7 +291,7 @@ impl KickEngine {
         let mut durations = [0.0; 9];
         durations[Phase::ShiftToSupport.index()] = params.shift_duration;
         durations[1..6].copy_from_slice(&kick_plan.durations);
-        durations[Phase::LowerFoot.index()] = params.lower_duration;
+        durations[Phase::LowerFoot.index()] = nominal_lowering(params);
         durations[Phase::ShiftBack.index()] = params.shift_duration;
         let phases = PhasePlan {
             durations,
@@ -269,6 +299,7 @@ impl KickEngine {
             target_zmp: target,
         };
         let support_from_torso_stand = stand.support_from_torso(support);
+        let start_sole = kick_plan.reference_points[0];
         let balancer = match params.controller {
             ControllerKind::Preview => {
                 let gains = PreviewGains::design(dt, params.stand.com_height, &params.preview)?;
@@ -334,6 +365,10 @@ impl KickEngine {
             smoothed_zmp: None,
             arms: ArmState::default(),
             ik_clamped_cycles: 0,
+            unload_height: 0.0,
+            kick_load: None,
+            lift_load: None,
+            kick_sole: start_sole,
         })
     }
 
@@ -397,6 +432,19 @@ impl KickEngine {
         self.ik_clamped_cycles
     }
 
+    /// How far the kick foot was raised to unload it before the strike-out, m.
+    #[must_use]
+    pub const fn unload_height(&self) -> f64 {
+        self.unload_height
+    }
+
+    /// The kick foot's FSR load when the strike-out began, as a fraction of the weight (`None`
+    /// on a plant without FSRs, or before the lift).
+    #[must_use]
+    pub const fn lift_load(&self) -> Option<f64> {
+        self.lift_load
+    }
+
     fn end_phase(&mut self, end: PhaseEnd, carry: f64) {
         self.log.push(PhaseRecord {
             phase: self.phase,
@@ -421,13 +469,24 @@ impl KickEngine {
                         break;
                     }
                     let goal = self.phases.reference(self.phase, ramp);
-                    let settled = match (zmp, self.last_zmp) {
+                    let mut settled = match (zmp, self.last_zmp) {
                         (Some(p), Some(q)) => {
                             (p - goal).norm() < self.params.settle_tolerance
                                 && (p - q).norm() / dt < self.params.settle_speed
                         }
                         _ => false,
                     };
+                    if self.phase == Phase::ShiftToSupport
+                        && let Some(load) = self.kick_load
+                        && load > self.params.handover.unload_load
+                    {
+                        // Unload, then lift: raise the kick foot a little more each cycle until the
+                        // support leg carries the robot.
+                        settled = false;
+                        let h = &self.params.handover;
+                        self.unload_height =
+                            (self.unload_height + h.unload_speed * dt).min(h.unload_max_height);
+                    }
                     if settled {
                         self.end_phase(PhaseEnd::Balanced, 0.0);
                     } else if self.phase_time + 1e-9 >= ramp + self.params.settle_timeout {
@@ -437,9 +496,26 @@ impl KickEngine {
                     }
                     if self.phase == Phase::StrikeOut {
                         self.kick_clock = Some(0.0);
+                        self.lift_load = self.kick_load;
                     }
                 }
                 Phase::Done => break,
+                Phase::LowerFoot => {
+                    let (lower, approach, press) = lowering_times(&self.params);
+                    let h = &self.params.handover;
+                    match self.kick_load {
+                        Some(load) if load >= h.touchdown_load => {
+                            self.end_phase(PhaseEnd::Touchdown, 0.0);
+                        }
+                        Some(_) if self.phase_time + 1e-12 >= lower + approach + press => {
+                            self.end_phase(PhaseEnd::Timeout, 0.0);
+                        }
+                        None if self.phase_time + 1e-12 >= lower + approach => {
+                            self.end_phase(PhaseEnd::Duration, 0.0);
+                        }
+                        _ => break,
+                    }
+                }
                 phase => {
                     let duration = self.phases.durations[phase.index()];
                     if self.phase_time + 1e-12 >= duration {
@@ -456,23 +532,6 @@ impl KickEngine {
         }
     }
 
-    /// The kick-sole position at kick clock `s` (time since the foot started moving), support frame.
-    fn kick_foot_at(&self, s: Option<f64>) -> Vector3<f64> {
-        let r = &self.plan.reference_points;
-        let (start, end) = (r[0], r[5]);
-        let Some(s) = s else {
-            return start;
-        };
-        let t = self.plan.duration();
-        if s <= t {
-            self.plan.evaluate(s).position
-        } else if s <= t + self.params.lower_duration {
-            end + (start - end) * smoothstep((s - t) / self.params.lower_duration)
-        } else {
-            start
-        }
-    }
-
     /// One motion cycle (module documentation).
     ///
     /// # Errors
@@ -480,6 +539,23 @@ impl KickEngine {
     /// LQR's R + BᵀPB is singular.
     pub fn step(&mut self, reading: &SensorReading) -> Result<CycleOutput, EngineError> {
         let dt = self.params.cycle_time;
+        let weight = self.model.total_mass() * crate::dynamics::GRAVITY;
+        self.kick_load = match &reading.fsr {
+            Some(f) => {
+                if let Some(bad) = f.iter().find(|v| !v.is_finite()) {
+                    return Err(EngineError::NonFiniteSensor {
+                        sensor: "fsr",
+                        value: *bad,
+                    });
+                }
+                let feet = match self.support.other() {
+                    Foot::Left => &f[..4],
+                    Foot::Right => &f[4..],
+                };
+                Some(feet.iter().sum::<f64>() / weight)
+            }
+            None => None,
+        };
         // 1. Estimation and the estimated ZMP. The gyro Jacobian is taken at the posture of the
         //    previous estimate (the legs move little in one cycle), or at the first cycle at the
         //    commanded posture; only the support leg's link rotations enter it.
@@ -514,6 +590,19 @@ impl KickEngine {
             zmp(&self.model, &mut self.zmp_ws, self.support, &estimate)?
         };
         let p_est = zmp_est.zmp;
+        let p_fsr = reading.fsr.as_ref().and_then(|f| {
+            crate::robot::fsr::centre_of_pressure(
+                f,
+                self.support,
+                &self.kick_sole.xy(),
+                0.2 * weight,
+            )
+            .map(|(p, _)| p)
+        });
+        let p_measured = match self.params.zmp_feedback {
+            ZmpFeedback::Fsr => p_fsr.or(p_est),
+            ZmpFeedback::Estimate => p_est,
+        };
         // 2. Phase, judged on the estimated ZMP low-pass filtered with time constant
         //    `settle_filter` (the raw estimate carries the encoder noise twice differentiated).
         let alpha = 1.0 - crate::math::exp(-dt / self.params.settle_filter);
@@ -527,9 +616,14 @@ impl KickEngine {
         self.smoothed_zmp = smoothed;
         let phase = self.phase;
         let p_ref = self.phases.reference(phase, self.phase_time);
-        // 3. The kick foot for the next cycle.
-        let next_clock = self.kick_clock.map(|s| s + dt);
-        let foot = self.kick_foot_at(next_clock);
+        // 3. The kick foot for the next cycle: it moves along its path from the strike-out to the
+        //    touchdown and stays where it touched down.
+        let next_clock = if matches!(phase, Phase::ShiftBack | Phase::Done) {
+            self.kick_clock
+        } else {
+            self.kick_clock.map(|s| s + dt)
+        };
+        let foot = kick_sole_target(&self.plan, &self.params, next_clock, self.unload_height);
         let support_from_kick_sole =
             Pose::from_parts(Translation3::from(foot), Rotation3::identity());
         // 4. Balancer.
@@ -546,7 +640,7 @@ impl KickEngine {
                     state.window_x[i] = w.x;
                     state.window_y[i] = w.y;
                 }
-                let measured = p_est.unwrap_or_else(|| {
+                let measured = p_measured.unwrap_or_else(|| {
                     Vector2::new(
                         state.axes[0].zmp(&state.gains),
                         state.axes[1].zmp(&state.gains),
@@ -573,7 +667,7 @@ impl KickEngine {
                 )
             }
             Balancer::Lqr(lqr) => {
-                let error = p_est.map_or(Vector2::zeros(), |p| p - p_ref);
+                let error = p_measured.map_or(Vector2::zeros(), |p| p - p_ref);
                 lqr.step(
                     &error,
                     &self.derivatives,
@@ -630,6 +724,7 @@ impl KickEngine {
         }
         self.estimator.push_command(&q);
         self.q_cmd = q;
+        self.kick_sole = foot;
         let out = CycleOutput {
             time: self.time,
             phase,
@@ -637,6 +732,7 @@ impl KickEngine {
             q_cmd: q,
             estimate,
             zmp_estimated: p_est,
+            zmp_measured: p_measured,
             zmp_cart_table_estimated: zmp_est.zmp_cart_table,
             zmp_reference: p_ref,
             com_plan,

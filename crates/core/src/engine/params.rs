@@ -42,6 +42,22 @@ impl std::str::FromStr for ControllerKind {
     }
 }
 
+/// What the balancer is given as the measured ZMP.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ZmpFeedback {
+    /// The centre of pressure of the feet's force-sensitive resistors when the plant has them and
+    /// they carry at least a fifth of the weight; otherwise the inverse-dynamics ZMP of the
+    /// estimated motion. The FSRs measure where the ground pushes; the estimate assumes a support
+    /// sole welded to the floor and, twice differentiated from the encoders, carries every servo
+    /// vibration and ball impact: fed back on the physics plant it runs away once the sole rocks on
+    /// an edge (the default kick falls with it, and stays up with the FSRs).
+    #[default]
+    Fsr,
+    /// Always the inverse-dynamics ZMP of the estimated motion (the paper's measurement, §3.1).
+    Estimate,
+}
+
 /// What the arms do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -119,6 +135,110 @@ impl Default for PlantParams {
     }
 }
 
+/// Handing the weight over between the feet: the kick foot is unloaded before it lifts and set down
+/// slowly before the weight shifts back (issue "Kicks a real NAO can execute", item 2).
+///
+/// Loads are read from the kick foot's force-sensitive resistors (FSRs) when the plant has them
+/// (the physics plant); the servo plant has none, and there the kick foot counts as unloaded when the
+/// shift phase's balance condition holds (the estimated ZMP — which assumes the support foot carries
+/// everything — has settled on the target inside the support sole) and as touched down when its
+/// commanded path reaches the ground.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HandoverParams {
+    /// The kick foot may lift when its FSRs carry at most this fraction of the robot's weight.
+    /// Default 0.05.
+    pub unload_load: f64,
+    /// While the kick foot carries more, after the shift ramp, it is raised at this speed so that
+    /// the support leg takes the load, m/s. Default 0.02 (0.24 mm per 12 ms cycle).
+    pub unload_speed: f64,
+    /// The highest it is raised for unloading, m; the shift phase's timeout ends the wait. Default
+    /// 0.01.
+    pub unload_max_height: f64,
+    /// The lowering brings the kick sole to this height above the ground, m. Default 0.005.
+    pub touchdown_height: f64,
+    /// From there it comes down at this speed until touchdown is sensed, m/s. Default 0.02.
+    pub touchdown_speed: f64,
+    /// Touchdown: the kick foot's FSRs carry at least this fraction of the weight. Default 0.10.
+    pub touchdown_load: f64,
+    /// The commanded sole goes at most this far below the ground while waiting for the touchdown,
+    /// m; there the lowering ends whatever the FSRs say. Default 0.003.
+    pub touchdown_press: f64,
+}
+
+impl Default for HandoverParams {
+    fn default() -> Self {
+        Self {
+            unload_load: 0.05,
+            unload_speed: 0.02,
+            unload_max_height: 0.01,
+            touchdown_height: 0.005,
+            touchdown_speed: 0.02,
+            touchdown_load: 0.10,
+            touchdown_press: 0.003,
+        }
+    }
+}
+
+impl HandoverParams {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// The first bad field: (name, value, what would be valid).
+    pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
+        let checks: [(&'static str, f64, bool, &'static str); 7] = [
+            (
+                "handover.unload_load",
+                self.unload_load,
+                (0.0..=0.5).contains(&self.unload_load),
+                "0 ≤ fraction ≤ 0.5 of the weight",
+            ),
+            (
+                "handover.unload_speed",
+                self.unload_speed,
+                (0.0..=0.5).contains(&self.unload_speed),
+                "0 ≤ v ≤ 0.5 m/s",
+            ),
+            (
+                "handover.unload_max_height",
+                self.unload_max_height,
+                (0.0..=0.03).contains(&self.unload_max_height),
+                "0 ≤ h ≤ 0.03 m",
+            ),
+            (
+                "handover.touchdown_height",
+                self.touchdown_height,
+                (0.0..=0.03).contains(&self.touchdown_height),
+                "0 ≤ h ≤ 0.03 m",
+            ),
+            (
+                "handover.touchdown_speed",
+                self.touchdown_speed,
+                self.touchdown_speed >= 0.001 && self.touchdown_speed <= 0.5,
+                "0.001 ≤ v ≤ 0.5 m/s",
+            ),
+            (
+                "handover.touchdown_load",
+                self.touchdown_load,
+                self.touchdown_load > 0.0 && self.touchdown_load <= 0.9,
+                "0 < fraction ≤ 0.9 of the weight",
+            ),
+            (
+                "handover.touchdown_press",
+                self.touchdown_press,
+                (0.0..=0.02).contains(&self.touchdown_press),
+                "0 ≤ depth ≤ 0.02 m",
+            ),
+        ];
+        for (name, value, ok, expected) in checks {
+            if !(value.is_finite() && ok) {
+                return Err((name, value, expected));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Every parameter of a kick: timing, planner, stand posture, ZMP reference, both balancers,
 /// estimator, arms and the simulated plant. Missing fields take their defaults when deserialised.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -152,8 +272,11 @@ pub struct KickParams {
     /// Time constant of the low-pass filter on the estimated ZMP used for the balance condition,
     /// s. Default 0.05.
     pub settle_filter: f64,
-    /// Duration of lowering the kick foot from r₅ to the ground, s. Default 0.25.
+    /// Duration of lowering the kick foot from r₅ to the touchdown height above the ground
+    /// ([`HandoverParams::touchdown_height`]), s. Default 0.25.
     pub lower_duration: f64,
+    /// Unloading before the lift, the slow touchdown after the lowering.
+    pub handover: HandoverParams,
     /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused,
     /// rad. Within it the joint is held at its limit: at an ankle joint the sole tilts by at most
     /// this much, at a hip joint the foot misses its path by a few millimetres. Default 0.05 (about
@@ -166,6 +289,9 @@ pub struct KickParams {
     /// already tilts the kick leg outwards by about 20°, which puts the NAO's AnkleRoll
     /// (−44° … 22.8°) near its limit before the foot moves. Default 0.35 (20°).
     pub airborne_sole_tilt: f64,
+    /// The measured ZMP fed back to the balancer. Default FSR (falls back to the estimate on a
+    /// plant without FSRs, such as the servo plant).
+    pub zmp_feedback: ZmpFeedback,
     /// Preview controller.
     pub preview: PreviewParams,
     /// Passes of Kajita's multibody correction of the preview reference (Kajita et al. 2003, the
@@ -205,8 +331,10 @@ impl Default for KickParams {
             settle_timeout: 1.0,
             settle_filter: 0.05,
             lower_duration: 0.25,
+            handover: HandoverParams::default(),
             joint_limit_tolerance: 0.05,
             airborne_sole_tilt: 0.35,
+            zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),
             multibody_passes: 1,
             lqr: LqrParams::default(),
@@ -417,6 +545,13 @@ impl KickParams {
                 name: "estimator.encoder_variance",
                 value: self.estimator.encoder_variance,
                 expected: "> 0 (or a positive encoder resolution)",
+            });
+        }
+        if let Err((name, value, expected)) = self.handover.validate() {
+            return Err(InvalidParameter {
+                name,
+                value,
+                expected,
             });
         }
         if let Err((name, value, expected)) = self.physics.validate() {

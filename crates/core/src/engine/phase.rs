@@ -2,16 +2,17 @@
 //!
 //! The kick runs through nine phases: the ZMP moves onto the support foot (both feet down), the
 //! kick foot follows the five spline segments (strike-out r₀→r₁, approach r₁→r₂, ball contact
-//! r₂→r₃, swing-out r₃→r₄, retraction r₄→r₅), is lowered the last `end_raise` to the ground, and the
-//! ZMP moves back between the feet.
+//! r₂→r₃, swing-out r₃→r₄, retraction r₄→r₅), is lowered the last `end_raise` to just above the ground and set
+//! down slowly until touchdown is sensed, and the ZMP moves back between the feet.
 //!
 //! The demanded ZMP moves from the stand ZMP p_s (the COM's ground projection at the start) to the
 //! target p_t on the support sole along a cubic Bézier with flat ends (control points p_s, p_s, p_t,
 //! p_t, i.e. the smoothstep s(u) = 3u² − 2u³) during `shift_duration`, is held while the foot moves
 //! and is lowered, and moves back the same way. The two shift phases end when their balance
 //! condition holds after the ramp (ZMP within `settle_tolerance` of the end value and moving slower
-//! than `settle_speed`) or when `settle_timeout` has passed after the ramp; the spline phases and
-//! the lowering end after their durations.
+//! than `settle_speed`) or when `settle_timeout` has passed after the ramp; the spline phases end
+//! after their durations, the lowering at the sensed touchdown (or its nominal duration on a plant
+//! without foot sensors).
 //!
 //! The preview controller needs the demanded ZMP N cycles ahead. It is computed from this phase
 //! plan at every cycle (never appended cycle by cycle), assuming that the current phase ends at its
@@ -142,8 +143,10 @@ pub enum PhaseEnd {
     Duration,
     /// The balance condition held (ZMP near its target and slow).
     Balanced,
-    /// The balance condition did not hold in time.
+    /// The balance condition (a shift phase) or the touchdown (the lowering) did not come in time.
     Timeout,
+    /// The lowering: the kick foot's sensors felt the ground.
+    Touchdown,
 }
 
 /// The nominal phase plan of one kick.

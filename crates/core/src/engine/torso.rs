@@ -2,7 +2,8 @@
 //! kinematic rehearsal of the kick), and the placement of the torso so that the whole-body COM
 //! follows the controller's COM plan (Newton's method on the COM).
 
-use super::{EngineError, KickParams, Phase, PhasePlan, smoothstep};
+use super::foot_path::{kick_sole_target, nominal_lowering};
+use super::{EngineError, KickParams, Phase, PhasePlan};
 use crate::Foot;
 use crate::control::preview::{PreviewAxis, PreviewGains};
 use crate::dynamics::{JointState, ZmpWorkspace, zmp};
@@ -86,7 +87,7 @@ pub(super) fn rehearse(
     let gains = &state.gains;
     let n = gains.horizon();
     let target = phases.target_zmp;
-    let kick_end = plan.duration() + params.lower_duration;
+    let kick_end = plan.duration() + nominal_lowering(params);
     // The reference at kick clock s, corrected.
     let reference = |s: f64| {
         if s > kick_end {
@@ -96,16 +97,7 @@ pub(super) fn rehearse(
         }
     };
     let foot_at = |s: f64| {
-        let r = &plan.reference_points;
-        let p = if s <= 0.0 {
-            r[0]
-        } else if s <= plan.duration() {
-            plan.evaluate(s).position
-        } else if s <= kick_end {
-            r[5] + (r[0] - r[5]) * smoothstep((s - plan.duration()) / params.lower_duration)
-        } else {
-            r[0]
-        };
+        let p = kick_sole_target(plan, params, (s > 0.0).then(|| s.min(kick_end)), 0.0);
         Pose::from_parts(Translation3::from(p), Rotation3::identity())
     };
     let mut axes = [

@@ -1,5 +1,6 @@
 //! The NAO robot: model data, forward and inverse kinematics, stand postures, URDF export.
 
+pub mod fsr;
 pub mod ik;
 pub mod joint;
 pub mod kinematics;
