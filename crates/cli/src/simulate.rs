@@ -239,7 +239,7 @@ fn csv(sim: &Simulation) -> String {
             format!("{}", s.kick_foot_rotation.x),
             format!("{}", s.kick_foot_rotation.y),
             format!("{}", s.kick_foot_rotation.z),
-            format!("{}", s.support_margin),
+            num(s.support_margin),
             format!("{}", s.vertical_moment),
             u8::from(s.double_support).to_string(),
             u8::from(s.ik_clamped).to_string(),
@@ -384,7 +384,13 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
                 (Some(_), false) => {
                     "NO — the centre of pressure left the support polygon".to_owned()
                 }
-                (None, false) => "NO — the true ZMP left the support polygon".to_owned(),
+                (None, false) => match s.vertical_force_vanished {
+                    Some(t) => format!(
+                        "NO — the vertical ground force vanished at t = {t:.3} s (the motion \
+                         would pull the support foot off the ground)"
+                    ),
+                    None => "NO — the true ZMP left the support polygon".to_owned(),
+                },
             }
         ),
         format!("total time: {:.3} s ({} cycles)", s.total_time, s.cycles),
@@ -414,9 +420,12 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
             2..2,
             [
                 format!(
-                    "min ZMP margin: {:.1} mm at t = {:.3} s",
+                    "min ZMP margin: {:.1} mm at t = {:.3} s (checked every {:.1} ms); min \
+                     vertical ground force {:.1} N",
                     s.min_margin * 1e3,
-                    s.min_margin_time
+                    s.min_margin_time,
+                    s.margin_interval * 1e3,
+                    s.min_vertical_force
                 ),
                 format!(
                     "ZMP tracking error: RMS {:.1} mm, max {:.1} mm",

@@ -110,14 +110,20 @@ pub struct PlantParams {
     pub time_constant: f64,
     /// Joint speeds are limited to this fraction of the model's velocity limits. Default 1.
     pub velocity_scale: f64,
+    /// Joint accelerations are limited to this multiple of v_max/τ (the lag's acceleration when
+    /// it starts from rest towards a target beyond full speed: 427 rad/s² for a 6.4 rad/s joint
+    /// and τ = 15 ms). Default 1.
+    pub acceleration_scale: f64,
     /// Encoder noise σ, rad. Default 5e-4.
     pub encoder_noise: f64,
     /// Encoder quantum, rad. Default 2π/4096.
     pub encoder_resolution: f64,
     /// Gyroscope noise σ per axis, rad/s. Default 0.01.
     pub gyro_noise: f64,
-    /// Integration substeps per cycle. The lag is integrated exactly for the interpolated command;
-    /// substeps only resolve when the velocity limit starts and stops holding. Default 4.
+    /// Integration substeps per cycle; at least ⌈dt / 1 ms⌉ are used, so that the true ZMP is
+    /// checked at least every millisecond. The lag is integrated exactly for the interpolated
+    /// command; substeps resolve when the velocity and acceleration limits start and stop
+    /// holding. Default 4 (12 at 12 ms by the 1 ms rule).
     pub substeps: usize,
 }
 
@@ -127,6 +133,7 @@ impl Default for PlantParams {
             delay_cycles: 2,
             time_constant: 0.015,
             velocity_scale: 1.0,
+            acceleration_scale: 1.0,
             encoder_noise: 5e-4,
             encoder_resolution: std::f64::consts::TAU / 4096.0,
             gyro_noise: 0.01,
@@ -366,7 +373,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 24] = [
+        let checks: [(&'static str, f64, bool, &'static str); 25] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -474,6 +481,12 @@ impl KickParams {
                 self.plant.velocity_scale,
                 self.plant.velocity_scale > 0.0 && self.plant.velocity_scale <= 10.0,
                 "0 < scale ≤ 10",
+            ),
+            (
+                "plant.acceleration_scale",
+                self.plant.acceleration_scale,
+                self.plant.acceleration_scale > 0.0 && self.plant.acceleration_scale <= 100.0,
+                "0 < scale ≤ 100",
             ),
             (
                 "plant.encoder_noise",

@@ -3,8 +3,12 @@
 //! Each cycle at t_k: the plant is sensed, the engine computes its command, the true ZMP of the
 //! plant's true motion (q, q̇, q̈ at t_k) is computed by inverse dynamics and checked against the
 //! support polygon (the convex hull of both soles while both feet are down, the support sole
-//! otherwise), the command is sent and the plant advances to t_{k+1}. The run ends when the engine
-//! reaches [`Phase::Done`] (or after `max_time`).
+//! otherwise), the command is sent and the plant advances to t_{k+1}. The servo plant also hands
+//! over its states at the end of every substep (at most 1 ms apart), and the true ZMP and the
+//! vertical ground force are checked there too: "balanced" holds at every instant, not only at the
+//! cycles. Where the vertical force f_z ≤ 0 no ZMP exists — the motion would pull the support foot
+//! off the ground — and the kick is not balanced, whatever the margins elsewhere. The run ends
+//! when the engine reaches [`Phase::Done`] (or after `max_time`).
 
 pub mod noise;
 pub mod plant;
@@ -56,8 +60,9 @@ pub struct SimSample {
     pub kick_foot_position: Vector3<f64>,
     /// True kick-sole orientation (roll, pitch, yaw), rad.
     pub kick_foot_rotation: Vector3<f64>,
-    /// Signed distance of the true ZMP to the edge of the support polygon (negative: outside), m.
-    pub support_margin: f64,
+    /// Signed distance of the true ZMP to the edge of the support polygon (negative: outside), m;
+    /// `None` where no ZMP exists (the vertical ground force vanished).
+    pub support_margin: Option<f64>,
     /// True vertical moment on the support foot, N·m.
     pub vertical_moment: f64,
     /// Whether both feet are down.
@@ -81,10 +86,20 @@ pub struct SimSummary {
     /// sole stayed flat and the measured centre of pressure inside the support polygon at every
     /// substep ([`PhysicsSummary::stable`]).
     pub balanced: bool,
-    /// Smallest signed distance of the true ZMP to the support-polygon edge, m.
+    /// Smallest signed distance of the true ZMP to the support-polygon edge over every instant
+    /// checked (every cycle, and on the servo plant every substep between them), m. Instants
+    /// without a ZMP (`vertical_force_vanished`) are not in it.
     pub min_margin: f64,
     /// When it occurred, s.
     pub min_margin_time: f64,
+    /// The true ZMP was checked at least this often, s (the servo plant's substep; the cycle
+    /// time on the physics plant, which checks its own centre of pressure at every substep).
+    pub margin_interval: f64,
+    /// Smallest vertical ground force of the welded-sole inverse dynamics, N.
+    pub min_vertical_force: f64,
+    /// When the vertical ground force first vanished (f_z ≤ 0: the motion would lift the robot
+    /// off its support foot), s; `None` if it never did.
+    pub vertical_force_vanished: Option<f64>,
     /// RMS of |ZMP_true − ZMP_ref|, m.
     pub rms_tracking_error: f64,
     /// Largest |ZMP_true − ZMP_ref|, m.
@@ -224,6 +239,36 @@ pub struct Simulator<P: Plant> {
     single: Vec<Vector2<f64>>,
     max_cycles: usize,
     finished: bool,
+    /// The checks between the cycles.
+    instants: InstantChecks,
+}
+
+/// The balance checks at every instant (cycles and substeps).
+#[derive(Clone, Copy, Debug)]
+struct InstantChecks {
+    /// (smallest margin, when), m, s.
+    margin: (f64, f64),
+    /// (smallest vertical force, when), N, s.
+    force: (f64, f64),
+    /// First instant without a ZMP, s.
+    vanished: Option<f64>,
+    /// Longest interval between two checks, s.
+    interval: f64,
+}
+
+impl InstantChecks {
+    fn check(&mut self, t: f64, force: f64, margin: Option<f64>) {
+        if force < self.force.0 {
+            self.force = (force, t);
+        }
+        match margin {
+            Some(m) if m < self.margin.0 => self.margin = (m, t),
+            Some(_) => {}
+            None => {
+                self.vanished.get_or_insert(t);
+            }
+        }
+    }
 }
 
 impl Simulator<ServoPlant> {
@@ -280,6 +325,12 @@ impl<P: Plant> Simulator<P> {
             single,
             max_cycles,
             finished: false,
+            instants: InstantChecks {
+                margin: (f64::INFINITY, 0.0),
+                force: (f64::INFINITY, 0.0),
+                vanished: None,
+                interval: dt,
+            },
         })
     }
 
@@ -321,9 +372,8 @@ impl<P: Plant> Simulator<P> {
         } else {
             &self.single
         };
-        let support_margin = r
-            .zmp
-            .map_or(f64::NEG_INFINITY, |p| convex_margin(polygon, &p));
+        let support_margin = r.zmp.map(|p| convex_margin(polygon, &p));
+        self.instants.check(out.time, r.force.z, support_margin);
         self.samples.push(SimSample {
             t: out.time,
             phase: out.phase,
@@ -350,6 +400,19 @@ impl<P: Plant> Simulator<P> {
         } else {
             self.plant.command(&out.q_cmd);
             self.plant.advance(out.phase);
+            // Between the cycles: the plant's substep states, against the polygon of this phase.
+            let (states, h) = self.plant.substep_states();
+            if !states.is_empty() {
+                self.instants.interval = h;
+            }
+            let model = self.engine.model();
+            for (k, state) in states.iter().enumerate() {
+                let r = zmp(model, &mut self.ws, support, state)?;
+                #[allow(clippy::cast_precision_loss)]
+                let t = out.time + h * (k + 1) as f64;
+                let m = r.zmp.map(|p| convex_margin(polygon, &p));
+                self.instants.check(t, r.force.z, m);
+            }
         }
         Ok(())
     }
@@ -422,7 +485,12 @@ impl<P: Plant> Simulator<P> {
         if self.finished && self.engine.finished() {
             self.plant.finish();
         }
-        let summary = summarise(&self.engine, &self.samples, self.plant.physics_summary());
+        let summary = summarise(
+            &self.engine,
+            &self.samples,
+            &self.instants,
+            self.plant.physics_summary(),
+        );
         let ball_path = self.plant.ball_path().to_vec();
         (
             Simulation {
@@ -442,22 +510,33 @@ impl<P: Plant> Simulator<P> {
 fn summarise(
     engine: &KickEngine,
     samples: &[SimSample],
+    instants: &InstantChecks,
     physics: Option<PhysicsSummary>,
 ) -> SimSummary {
     let plan = engine.plan();
-    let mut min_margin = (f64::INFINITY, 0.0);
-    let (mut sum2, mut max_err, mut max_nz) = (0.0, 0.0f64, 0.0f64);
+    let (mut sum2, mut count, mut max_err, mut max_nz) = (0.0, 0usize, 0.0f64, 0.0f64);
     for s in samples {
-        if s.support_margin < min_margin.0 {
-            min_margin = (s.support_margin, s.t);
+        if let Some(p) = s.zmp_true {
+            let err = (p - s.zmp_ref).norm();
+            sum2 += err * err;
+            count += 1;
+            max_err = max_err.max(err);
         }
-        let err = s.zmp_true.map_or(f64::INFINITY, |p| (p - s.zmp_ref).norm());
-        sum2 += err * err;
-        max_err = max_err.max(err);
         max_nz = max_nz.max(s.vertical_moment.abs());
     }
     #[allow(clippy::cast_precision_loss)]
-    let n = samples.len().max(1) as f64;
+    let n = count.max(1) as f64;
+    // No instant checked (an empty run): nothing was outside.
+    let min_margin = if instants.margin.0.is_finite() {
+        instants.margin
+    } else {
+        (0.0, 0.0)
+    };
+    let min_force = if instants.force.0.is_finite() {
+        instants.force
+    } else {
+        (0.0, 0.0)
+    };
     // The first touch of the true kick-foot contour with the ball (top view, as in the planner),
     // and the true foot speed there (central difference).
     let kick = plan.request.kick_foot;
@@ -495,15 +574,19 @@ fn summarise(
         });
     }
     let balanced = engine.finished()
-        && physics
-            .as_ref()
-            .map_or(min_margin.0 >= 0.0, PhysicsSummary::stable);
+        && physics.as_ref().map_or(
+            min_margin.0 >= 0.0 && instants.vanished.is_none(),
+            PhysicsSummary::stable,
+        );
     SimSummary {
         controller: engine.params().controller,
         kick_foot: plan.request.kick_foot,
         balanced,
         min_margin: min_margin.0,
         min_margin_time: min_margin.1,
+        margin_interval: instants.interval,
+        min_vertical_force: min_force.0,
+        vertical_force_vanished: instants.vanished,
         rms_tracking_error: (sum2 / n).sqrt(),
         max_tracking_error: max_err,
         total_time: samples.last().map_or(0.0, |s| s.t),

@@ -4,9 +4,16 @@
 //! servo model — the command takes effect `delay_cycles` after it was sent and is interpolated
 //! linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T, and the joint lags behind
 //! it as τ θ̇ = u − θ, integrated exactly per substep (θ(h) = u(h) − bτ + (θ₀ − u₀ + bτ)e^(−h/τ)
-//! for u = u₀ + b t), with |θ̇| limited to the joint's velocity limit. The true acceleration is
-//! θ̈ = (b − θ̇)/τ (zero while the velocity limit holds). RHipYawPitch follows LHipYawPitch (one
-//! motor). Sensors: encoders with Gaussian noise, quantised; the torso gyroscope ω = J(θ) θ̇_leg of
+//! for u = u₀ + b t, θ̇ = (u − θ)/τ, θ̈ = (b − θ̇)/τ) as long as |θ̇| stays within the joint's
+//! velocity limit v_max and |θ̈| within the acceleration limit a_max = s_a·v_max/τ (s_a
+//! [`PlantParams::acceleration_scale`]: by default the lag's own acceleration when it starts from
+//! rest towards a target beyond full speed). Where the lag would break either limit, the velocity
+//! moves towards the lag's demand at most a_max·h per substep and stays within ±v_max:
+//! θ̇ₖ₊₁ = clamp(clamp((u − θ)/τ, ±v_max), θ̇ₖ ± a_max h), θₖ₊₁ = θₖ + h(θ̇ₖ + θ̇ₖ₊₁)/2,
+//! θ̈ = (θ̇ₖ₊₁ − θ̇ₖ)/h. So the velocity is continuous and the acceleration bounded: a joint never
+//! jumps to or from its speed limit. Substeps are at most 1 ms long, and the states at the end of
+//! every substep are kept ([`Plant::substep_states`]) so the simulator can check balance between
+//! the cycles. RHipYawPitch follows LHipYawPitch (one motor). Sensors: encoders with Gaussian noise, quantised; the torso gyroscope ω = J(θ) θ̇_leg of
 //! the support leg, with Gaussian noise. All noise is seeded and deterministic.
 
 use super::noise::Noise;
@@ -50,6 +57,12 @@ pub trait Plant {
     fn ball_path(&self) -> &[BallPathPoint] {
         &[]
     }
+    /// The true joint states at the end of each substep of the last [`Plant::advance`], in
+    /// order (the last is [`Plant::state`]), and the substep length, s: for the simulator's
+    /// checks between the cycles. Empty for a plant that judges itself (the physics plant).
+    fn substep_states(&self) -> (&[JointState], f64) {
+        (&[], 0.0)
+    }
 }
 
 /// A borrowed plant is a plant (so [`super::simulate_with`] can drive a `&mut dyn Plant`).
@@ -80,6 +93,9 @@ impl<P: Plant + ?Sized> Plant for &mut P {
     }
     fn ball_path(&self) -> &[BallPathPoint] {
         (**self).ball_path()
+    }
+    fn substep_states(&self) -> (&[JointState], f64) {
+        (**self).substep_states()
     }
 }
 
@@ -112,6 +128,9 @@ impl<P: Plant + ?Sized> Plant for Box<P> {
     fn ball_path(&self) -> &[BallPathPoint] {
         (**self).ball_path()
     }
+    fn substep_states(&self) -> (&[JointState], f64) {
+        (**self).substep_states()
+    }
 }
 
 /// The servo-model plant (module documentation).
@@ -126,7 +145,14 @@ pub struct ServoPlant {
     state: JointState,
     support: Foot,
     kin: KinematicsData,
+    /// Substeps per cycle: `params.substeps`, at least enough for 1 ms substeps.
+    substeps: usize,
+    /// The states at the end of each substep of the last cycle.
+    substep_states: Vec<JointState>,
 }
+
+/// The longest substep of the servo plant, s.
+pub const MAX_SUBSTEP: f64 = 0.001;
 
 impl ServoPlant {
     /// A plant for `model` with cycle `dt` and noise seed `seed`.
@@ -141,7 +167,17 @@ impl ServoPlant {
             state: JointState::default(),
             support: Foot::Left,
             kin: KinematicsData::new(),
+            substeps: Self::substeps_for(params, dt),
+            substep_states: Vec::with_capacity(Self::substeps_for(params, dt)),
         }
+    }
+
+    /// Substeps per cycle of `dt`: `params.substeps`, at least ⌈dt / 1 ms⌉.
+    #[must_use]
+    pub fn substeps_for(params: &PlantParams, dt: f64) -> usize {
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let needed = (dt / MAX_SUBSTEP - 1e-9).ceil().max(1.0) as usize;
+        params.substeps.max(needed)
     }
 }
 
@@ -206,40 +242,54 @@ impl Plant for ServoPlant {
             self.queue[n - 1 - p.delay_cycles],
         );
         #[allow(clippy::cast_precision_loss)]
-        let h = self.dt / p.substeps as f64;
+        let h = self.dt / self.substeps as f64;
         let tau = p.time_constant;
         let decay = crate::math::exp(-h / tau);
-        for joint in &self.model.joints {
-            let j = joint.id;
-            if j == JointId::RHipYawPitch {
-                continue;
-            }
-            let vmax = joint.velocity_limit * p.velocity_scale;
-            let b = (u1[j] - u0[j]) / self.dt;
-            let (mut q, mut qd, mut qdd) = (self.state.q[j], self.state.qd[j], self.state.qdd[j]);
-            for k in 0..p.substeps {
-                #[allow(clippy::cast_precision_loss)]
-                let t0 = h * k as f64;
+        self.substep_states.clear();
+        for k in 0..self.substeps {
+            #[allow(clippy::cast_precision_loss)]
+            let t0 = h * k as f64;
+            for joint in &self.model.joints {
+                let j = joint.id;
+                if j == JointId::RHipYawPitch {
+                    continue;
+                }
+                let vmax = joint.velocity_limit * p.velocity_scale;
+                let amax = p.acceleration_scale * vmax / tau;
+                let b = (u1[j] - u0[j]) / self.dt;
+                let (q, qd) = (self.state.q[j], self.state.qd[j]);
                 let ua = u0[j] + b * t0;
-                let q_next = ua + b * h - b * tau + (q - ua + b * tau) * decay;
-                let avg = (q_next - q) / h;
-                if avg.abs() > vmax {
-                    q += vmax.copysign(avg) * h;
-                    qd = vmax.copysign(avg);
-                    qdd = 0.0;
+                // The exact lag over this substep.
+                let q_lag = ua + b * h - b * tau + (q - ua + b * tau) * decay;
+                let qd_lag = (ua + b * h - q_lag) / tau;
+                let qdd_lag = (b - qd_lag) / tau;
+                let within = qd_lag.abs() <= vmax
+                    && ((q_lag - q) / h).abs() <= vmax
+                    && qdd_lag.abs() <= amax
+                    && (qd_lag - qd).abs() <= amax * h;
+                if within {
+                    self.state.q[j] = q_lag;
+                    self.state.qd[j] = qd_lag;
+                    self.state.qdd[j] = qdd_lag;
                 } else {
-                    q = q_next;
-                    qd = (ua + b * h - q) / tau;
-                    qdd = (b - qd) / tau;
+                    let demand = ((ua + b * h - q) / tau).clamp(-vmax, vmax);
+                    let v = demand.clamp(qd - amax * h, qd + amax * h);
+                    self.state.q[j] = q + 0.5 * (qd + v) * h;
+                    self.state.qd[j] = v;
+                    self.state.qdd[j] = (v - qd) / h;
                 }
             }
-            self.state.q[j] = q;
-            self.state.qd[j] = qd;
-            self.state.qdd[j] = qdd;
+            self.state.q.couple_hip_yaw_pitch();
+            self.state.qd.couple_hip_yaw_pitch();
+            self.state.qdd.couple_hip_yaw_pitch();
+            self.substep_states.push(self.state);
         }
-        self.state.q.couple_hip_yaw_pitch();
-        self.state.qd.couple_hip_yaw_pitch();
-        self.state.qdd.couple_hip_yaw_pitch();
+    }
+
+    fn substep_states(&self) -> (&[JointState], f64) {
+        #[allow(clippy::cast_precision_loss)]
+        let h = self.dt / self.substeps as f64;
+        (&self.substep_states, h)
     }
 }
 
@@ -305,6 +355,52 @@ mod tests {
             assert!(avg.abs() <= limit + 1e-9);
             prev = s;
         }
+    }
+
+    #[test]
+    fn the_velocity_never_jumps_and_the_acceleration_stays_bounded() {
+        // A step far beyond what one cycle can reach, held, then a reversal: the joint runs into
+        // its velocity limit and off it again, in 1 ms substeps.
+        let model = RobotModel::nao_v6();
+        let params = PlantParams {
+            delay_cycles: 0,
+            ..PlantParams::default()
+        };
+        let dt = 0.012;
+        let mut plant = ServoPlant::new(&model, &params, dt, 3);
+        plant.reset(&Joints::ZERO, Foot::Left);
+        let j = JointId::LKneePitch;
+        let vmax = model.joint(j).velocity_limit;
+        let amax = vmax / params.time_constant;
+        let mut cmd = Joints::ZERO;
+        let mut qd = 0.0;
+        let (mut peak_v, mut peak_a) = (0.0f64, 0.0f64);
+        for k in 0..60 {
+            cmd[j] = if k < 30 { 2.0 } else { 0.2 };
+            plant.command(&cmd);
+            plant.advance(Phase::ShiftToSupport);
+            let (states, h) = plant.substep_states();
+            assert_eq!(states.len(), 12);
+            assert!((h - 0.001).abs() < 1e-15);
+            for s in states {
+                let dv = s.qd[j] - qd;
+                assert!(dv.abs() <= amax * h * (1.0 + 1e-9), "Δv {dv} at cycle {k}");
+                assert!(
+                    s.qdd[j].abs() <= amax * (1.0 + 1e-9),
+                    "a {} at cycle {k}",
+                    s.qdd[j]
+                );
+                assert!(s.qd[j].abs() <= vmax * (1.0 + 1e-12));
+                peak_v = peak_v.max(s.qd[j].abs());
+                peak_a = peak_a.max(s.qdd[j].abs());
+                qd = s.qd[j];
+            }
+            assert_eq!(states.last().map(|s| s.q), Some(plant.state().q));
+        }
+        // the limits were reached, not avoided
+        assert!(peak_v > 0.99 * vmax, "{peak_v}");
+        assert!(peak_a > 0.9 * amax, "{peak_a}");
+        assert!((plant.state().q[j] - 0.2).abs() < 1e-3);
     }
 
     #[test]

@@ -352,16 +352,19 @@ pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKic
     let note = match &s.physics {
         Some(p) => physics_note(controller, p, s.clamped_cycles, s.cycles),
         None => format!(
-            "{}, servo model (physics not checked): {} (smallest ZMP margin {:.1} mm at {:.2} s), \
-             ZMP tracking RMS {:.1} mm / max {:.1} mm, {} of {} cycles clamped",
+            "{}, servo model (physics not checked): {} (smallest ZMP margin {:.1} mm at {:.2} s, \
+             checked every {:.0} ms), ZMP tracking RMS {:.1} mm / max {:.1} mm, {} of {} cycles \
+             clamped",
             controller.label(),
-            if s.balanced {
-                "balanced"
-            } else {
-                "NOT balanced: the ZMP left the support polygon"
+            match (s.balanced, s.vertical_force_vanished) {
+                (true, _) => "balanced".to_owned(),
+                (false, Some(t)) =>
+                    format!("NOT balanced: the vertical ground force vanished at {t:.2} s"),
+                (false, None) => "NOT balanced: the ZMP left the support polygon".to_owned(),
             },
             s.min_margin * 1e3,
             s.min_margin_time,
+            s.margin_interval * 1e3,
             s.rms_tracking_error * 1e3,
             s.max_tracking_error * 1e3,
             s.clamped_cycles,
