@@ -33,7 +33,15 @@ enum Command {
     /// Inverse-dynamics ZMP, ground wrench and ZMP derivatives of joint states (JSON in, JSON out).
     Zmp(zmp::ZmpArgs),
     /// Print the default kick parameters as JSON (a starting point for --params).
-    Defaults,
+    Defaults(DefaultsArgs),
+}
+
+/// Arguments of `kick defaults`.
+#[derive(clap::Args, Debug)]
+struct DefaultsArgs {
+    /// Robot version: v6 (default) or v5 (its 10 ms cycle).
+    #[arg(long = "robot", default_value = "v6")]
+    robot: kick_core::robot::NaoVersion,
 }
 
 /// An error already reported to the user (message printed); only the exit code remains.
@@ -54,8 +62,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Model(args) => model::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Zmp(args) => zmp::run(&args),
-        Command::Defaults => {
-            let params = kick_core::engine::KickParams::default();
+        Command::Defaults(args) => {
+            let params = kick_core::engine::KickParams::defaults_for(args.robot);
             output::line(&serde_json::to_string_pretty(&params)?)?;
             Ok(())
         }

@@ -50,7 +50,7 @@ pub fn run(args: &ModelArgs) -> Result<()> {
     let text = if args.urdf {
         to_urdf(&model)
     } else if args.mjcf {
-        let params = crate::simulate::load_params(args.params.as_ref())?;
+        let params = crate::simulate::load_params(args.params.as_ref(), args.version)?;
         params.validate()?;
         let stand = kick_core::robot::posture::stand_posture(&model, &params.stand)?;
         kick_physics::mjcf::mjcf(&kick_physics::mjcf::MjcfScene {

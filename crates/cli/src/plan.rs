@@ -59,6 +59,9 @@ pub struct PlanArgs {
     /// Write one JSON object to stdout instead of the summary.
     #[arg(long)]
     pub json: bool,
+    /// Robot version: v6 (default) or v5 (the planner geometry follows from its stand posture).
+    #[arg(long = "robot", default_value = "v6")]
+    pub robot: kick_core::robot::NaoVersion,
 }
 
 /// Parses "X,Y" into two finite-or-not numbers (validation happens in the planner).
@@ -78,9 +81,12 @@ pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
 
 /// The planner parameters for a kick-parameter file (defaults for missing fields), with the
 /// planner geometry derived from the stand posture exactly as the engine does.
-pub fn load_params(path: Option<&PathBuf>) -> Result<PlannerParams> {
-    let params = crate::simulate::load_params(path)?;
-    let model = kick_core::robot::RobotModel::nao_v6();
+pub fn load_params(
+    path: Option<&PathBuf>,
+    version: kick_core::robot::NaoVersion,
+) -> Result<PlannerParams> {
+    let params = crate::simulate::load_params(path, version)?;
+    let model = kick_core::robot::RobotModel::nao(version);
     kick_core::engine::planner_params(&model, &params).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
@@ -270,7 +276,7 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     if !(args.dt.is_finite() && args.dt > 0.0) {
         bail!("--dt must be a positive number of seconds, got {}", args.dt);
     }
-    let params = load_params(args.params.as_ref())?;
+    let params = load_params(args.params.as_ref(), args.robot)?;
     let request = args.request.request();
     match plan(&request, &params) {
         Ok(p) => {

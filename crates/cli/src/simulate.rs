@@ -6,7 +6,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use kick_core::KickRequest;
 use kick_core::engine::{ControllerKind, KickParams, PhaseRecord};
-use kick_core::robot::{JointId, Joints, RobotModel};
+use kick_core::robot::{JointId, Joints, NaoVersion, RobotModel};
 use kick_core::sim::world::{PhysicsSummary, WorldSample};
 use kick_core::sim::{SimSample, SimSummary, Simulation, Simulator, simulate};
 use kick_physics::PhysicsPlant;
@@ -36,13 +36,18 @@ pub struct SimulateArgs {
     /// The balancer: preview (cart-table preview control) or lqr.
     #[arg(long, default_value = "preview")]
     pub controller: ControllerKind,
-    /// Motion cycle, s (0.012 for the NAO V6, 0.010 for older NAOs).
+    /// Motion cycle, s (default: the robot's, 0.012 for the NAO V6, 0.010 for the V5); the
+    /// servo delay and the balancers' horizons keep their durations.
     #[arg(long)]
     pub dt: Option<f64>,
+    /// Robot version: v6 (default) or v5 (its model, and its 10 ms cycle unless --dt or the
+    /// parameter file sets one).
+    #[arg(long = "robot", default_value = "v6")]
+    pub robot: NaoVersion,
     /// Seed of the simulated sensor noise.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Kick parameters as JSON (missing fields take defaults; see `kick defaults`).
+    /// Kick parameters as JSON (missing fields take the robot's defaults; see `kick defaults`).
     #[arg(long)]
     pub params: Option<PathBuf>,
     /// Write {summary, parameters, series} as one JSON object.
@@ -74,14 +79,39 @@ pub struct SimulateArgs {
     pub digest: bool,
 }
 
-/// Loads kick parameters from a JSON file (defaults for missing fields).
-pub fn load_params(path: Option<&PathBuf>) -> Result<KickParams> {
+/// Loads kick parameters from a JSON file; missing fields take the defaults of the robot
+/// `version` ([`KickParams::defaults_for`]: e.g. the V5's 10 ms cycle).
+pub fn load_params(path: Option<&PathBuf>, version: NaoVersion) -> Result<KickParams> {
+    let defaults = KickParams::defaults_for(version);
     let Some(path) = path else {
-        return Ok(KickParams::default());
+        return Ok(defaults);
     };
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read parameters {}", path.display()))?;
-    serde_json::from_str(&text).with_context(|| format!("invalid parameters in {}", path.display()))
+    let given: Value = serde_json::from_str(&text)
+        .with_context(|| format!("invalid parameters in {}", path.display()))?;
+    let mut merged = serde_json::to_value(defaults)?;
+    overlay(&mut merged, given);
+    serde_json::from_value(merged)
+        .with_context(|| format!("invalid parameters in {}", path.display()))
+}
+
+/// Writes every field of `given` over `base`, recursively for objects (so a file that sets one
+/// field of a group keeps the group's other defaults).
+fn overlay(base: &mut Value, given: Value) {
+    match (base, given) {
+        (Value::Object(b), Value::Object(g)) => {
+            for (k, v) in g {
+                match b.get_mut(&k) {
+                    Some(slot) => overlay(slot, v),
+                    None => {
+                        b.insert(k, v);
+                    }
+                }
+            }
+        }
+        (slot, v) => *slot = v,
+    }
 }
 
 fn joints_map(q: &Joints) -> Value {
@@ -508,12 +538,13 @@ fn run_one(
 
 /// The parameters from `--params`, `--dt` and `--controller`.
 fn prepare_params(args: &SimulateArgs) -> Result<KickParams> {
-    let mut params = load_params(args.params.as_ref())?;
+    let mut params = load_params(args.params.as_ref(), args.robot)?;
     if let Some(dt) = args.dt {
         if !(dt.is_finite() && dt > 0.0) {
             bail!("--dt must be a positive cycle time in seconds, got {dt}");
         }
-        params.cycle_time = dt;
+        // The delays and horizons keep their durations (`KickParams::with_cycle_time`).
+        params = params.with_cycle_time(dt);
     }
     params.controller = args.controller;
     Ok(params)
@@ -534,7 +565,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         Err(e) => return Err(e),
     };
     let request = args.request.request();
-    let model = RobotModel::nao_v6();
+    let model = RobotModel::nao(args.robot);
     if (args.mjcf.is_some() || args.ctrl_csv.is_some()) && args.plant != PlantKind::Physics {
         bail!("--mjcf and --ctrl-csv export the physics world: use them with --plant physics");
     }

@@ -18,6 +18,9 @@ pub struct ZmpArgs {
     /// {"support": "left"|"right", "q": {joint: rad}, "qd": {joint: rad/s}, "qdd": {joint: rad/s²}};
     /// missing joints are 0, RHipYawPitch (if given) must equal LHipYawPitch.
     pub file: Option<PathBuf>,
+    /// Robot version: v6 (default) or v5 (masses, inertias and head differ).
+    #[arg(long = "robot", default_value = "v6")]
+    pub robot: kick_core::robot::NaoVersion,
 }
 
 /// Parses one joint map (`field` names it in messages).
@@ -123,7 +126,7 @@ pub fn run(args: &ZmpArgs) -> Result<()> {
         }
     };
     let value: Value = serde_json::from_str(&text).context("input is not valid JSON")?;
-    let model = RobotModel::nao_v6();
+    let model = RobotModel::nao(args.robot);
     let mut ws = ZmpWorkspace::new(&model);
     let mut d = ZmpDerivatives::default();
     let mut eval = |v: &Value, at: &str| -> Result<Value> {

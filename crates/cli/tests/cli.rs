@@ -336,3 +336,57 @@ fn defaults_round_trip_through_params() {
             .contains("cycle_time")
     );
 }
+
+#[test]
+fn every_command_takes_the_robot_version() {
+    // V5: its own model and its 10 ms cycle, with the 24 ms servo delay kept in time
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    args.extend(["--plant", "servo", "--robot", "v5", "--json"]);
+    let v: Value = serde_json::from_slice(&kick(&args).stdout).unwrap();
+    assert_eq!(v["parameters"]["cycle_time"], 0.01);
+    assert_eq!(v["parameters"]["plant"]["delay_cycles"], 2);
+    assert_eq!(v["summary"]["balanced"], true);
+    // --dt keeps the delays and horizons in time
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    args.extend(["--plant", "servo", "--dt", "0.005", "--json"]);
+    let v: Value = serde_json::from_slice(&kick(&args).stdout).unwrap();
+    assert_eq!(v["parameters"]["plant"]["delay_cycles"], 5);
+    assert_eq!(v["parameters"]["preview"]["horizon"], 120);
+    assert_eq!(v["summary"]["balanced"], true);
+    assert_eq!(v["summary"]["margin_interval"], 0.001);
+    // a parameter file sets only what it names; the rest are the robot's defaults
+    let dir = std::env::temp_dir().join(format!("kick-cli-robot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("params.json");
+    std::fs::write(&path, r#"{"preview": {"q_error": 2.0}}"#).unwrap();
+    let out = kick(&["defaults", "--robot", "v5"]);
+    let v5: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v5["cycle_time"], 0.01);
+    let mut args = vec!["simulate"];
+    args.extend(REQUEST);
+    let p = path.to_str().unwrap().to_owned();
+    args.extend([
+        "--plant", "servo", "--robot", "v5", "--params", &p, "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&kick(&args).stdout).unwrap();
+    assert_eq!(v["parameters"]["cycle_time"], 0.01);
+    assert_eq!(v["parameters"]["preview"]["q_error"], 2.0);
+    assert_eq!(v["parameters"]["preview"]["horizon"], 60);
+    // plan and zmp
+    let mut args = vec!["plan"];
+    args.extend(REQUEST);
+    args.extend(["--robot", "v5", "--json"]);
+    assert!(kick(&args).status.success());
+    let weight = |robot: &str| {
+        let out = kick_stdin(&["zmp", "--robot", robot], r#"{"support": "left"}"#);
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["force"][2].as_f64().unwrap()
+    };
+    let (w5, w6) = (weight("v5"), weight("v6"));
+    assert!(
+        w5 > 40.0 && w6 > 40.0 && (w5 - w6).abs() > 1e-6,
+        "{w5} {w6}"
+    );
+}

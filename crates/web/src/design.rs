@@ -60,12 +60,31 @@ impl BalanceSettings {
     /// The engine parameters for `controller`: these settings, the rest at their defaults.
     #[must_use]
     pub fn kick_params(&self, controller: ControllerKind) -> KickParams {
+        // The servo delay (and the estimator's model of it) keeps its duration at this cycle
+        // time ([`KickParams::with_cycle_time`]); the horizons are the ones set here.
         KickParams {
-            cycle_time: self.cycle_time,
             controller,
             preview: self.preview,
             lqr: self.lqr,
+            ..KickParams::default().with_cycle_time(self.cycle_time)
+        }
+    }
+
+    /// A new cycle time `dt` (s) with both balancers' horizons rescaled to keep their durations
+    /// (what the UI does when ΔT is edited).
+    #[must_use]
+    pub fn with_cycle_time(&self, dt: f64) -> Self {
+        let scaled = KickParams {
+            cycle_time: self.cycle_time,
+            preview: self.preview,
+            lqr: self.lqr,
             ..KickParams::default()
+        }
+        .with_cycle_time(dt);
+        Self {
+            cycle_time: dt,
+            preview: scaled.preview,
+            lqr: scaled.lqr,
         }
     }
 
@@ -626,7 +645,7 @@ pub const BALANCE_FIELDS: &[BalanceField] = &[
     balance!(
         "cycle",
         "cycle time ΔT",
-        "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it.",
+        "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it; editing it rescales both horizons (and the servo delay) to keep their durations.",
         Millisecond,
         cycle_time
     ),

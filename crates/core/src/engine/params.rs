@@ -366,6 +366,54 @@ pub struct InvalidParameter {
 }
 
 impl KickParams {
+    /// The default parameters for a NAO `version`: the V6's motion cycle is 12 ms (83.3 Hz), the
+    /// V5's 10 ms (100 Hz); the rest is the same.
+    #[must_use]
+    pub fn defaults_for(version: crate::robot::NaoVersion) -> Self {
+        let cycle_time = match version {
+            crate::robot::NaoVersion::V5 => 0.010,
+            crate::robot::NaoVersion::V6 => 0.012,
+        };
+        Self::default().with_cycle_time(cycle_time)
+    }
+
+    /// These parameters at motion cycle `dt` (s), with every parameter counted in cycles rescaled
+    /// to keep its duration: the servo delay and the estimator's model of it
+    /// (`plant.delay_cycles`, `estimator.delay_cycles`; by default 2 cycles = 24 ms) and both
+    /// balancers' horizons (`preview.horizon`, `lqr.horizon`; by default 50 cycles = 0.6 s). A count
+    /// n at ΔT becomes round(n·ΔT/dt) (halves round down: a delay of 1.5 cycles becomes 1), horizons
+    /// at least 1. The weights stay: they are per cycle on both sides of each balancer's trade-off.
+    /// So a kick behaves the same in time at every cycle time; with only `cycle_time` changed, the
+    /// default kick loses its balance below 8 ms and above 13 ms (a 2-cycle delay at 14 ms is
+    /// 28 ms; a 50-cycle preview at 5 ms sees 0.25 s ahead).
+    #[must_use]
+    pub fn with_cycle_time(&self, dt: f64) -> Self {
+        let old = self.cycle_time;
+        let rescale = |n: usize, at_least: usize| -> usize {
+            if !(dt.is_finite() && dt > 0.0 && old.is_finite() && old > 0.0) {
+                return n;
+            }
+            #[allow(clippy::cast_precision_loss)]
+            let x = n as f64 * old / dt;
+            let down = x.floor();
+            let k = if x - down <= 0.5 + 1e-9 {
+                down
+            } else {
+                down + 1.0
+            };
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let k = k.clamp(0.0, 1e6) as usize;
+            k.max(at_least)
+        };
+        let mut p = *self;
+        p.cycle_time = dt;
+        p.plant.delay_cycles = rescale(self.plant.delay_cycles, 0);
+        p.estimator.delay_cycles = rescale(self.estimator.delay_cycles, 0);
+        p.preview.horizon = rescale(self.preview.horizon, 1);
+        p.lqr.horizon = rescale(self.lqr.horizon, 1);
+        p
+    }
+
     /// Checks every engine and plant parameter (the planner, stand and preview parameters are
     /// checked where they are used).
     ///

@@ -368,3 +368,47 @@ fn a_kick_whose_ground_force_vanishes_is_not_balanced_and_says_so() {
     }
     assert!((s.margin_interval - 0.001).abs() < 1e-12);
 }
+
+#[test]
+fn the_default_kick_is_balanced_at_every_cycle_time_from_5_to_20_ms() {
+    // Issue "Kicks a real NAO can execute", item 7: the delays and horizons keep their durations
+    // (`KickParams::with_cycle_time`), the balance is checked every millisecond.
+    let model = model();
+    for dt_ms in [5, 6, 8, 10, 12, 14, 15, 16, 18, 20] {
+        let dt = f64::from(dt_ms) * 1e-3;
+        for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
+            let params = KickParams {
+                controller,
+                ..KickParams::default()
+            }
+            .with_cycle_time(dt);
+            let sim = simulate(&model, &params, &KickRequest::default(), 1).unwrap();
+            let s = &sim.summary;
+            assert!(
+                s.balanced && s.min_margin > 0.01,
+                "{dt_ms} ms {controller:?}: margin {:.1} mm at {:.3} s",
+                s.min_margin * 1e3,
+                s.min_margin_time
+            );
+        }
+    }
+}
+
+#[test]
+fn a_new_cycle_time_keeps_delays_and_horizons_in_time() {
+    let p = KickParams::default();
+    let at = |dt: f64| p.with_cycle_time(dt);
+    assert_eq!(at(0.012), p);
+    let q = at(0.005);
+    assert_eq!((q.plant.delay_cycles, q.estimator.delay_cycles), (5, 5));
+    assert_eq!((q.preview.horizon, q.lqr.horizon), (120, 120));
+    // 24 ms at 16 ms is 1.5 cycles: halves round down
+    assert_eq!(at(0.016).plant.delay_cycles, 1);
+    assert_eq!(at(0.010).plant.delay_cycles, 2);
+    assert_eq!(at(0.020).preview.horizon, 30);
+    // the V5 default is this at 10 ms
+    assert_eq!(
+        KickParams::defaults_for(crate::robot::NaoVersion::V5),
+        at(0.010)
+    );
+}

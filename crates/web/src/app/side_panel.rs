@@ -142,7 +142,11 @@ impl KickStudio {
                 for field in BALANCE_FIELDS {
                     let mut v = field.unit.to_ui((field.get)(&d.balance));
                     if balance_row(ui, field, &mut v) {
-                        (field.set)(&mut d.balance, field.unit.from_ui(v));
+                        if field.key == "cycle" {
+                            d.balance = d.balance.with_cycle_time(field.unit.from_ui(v));
+                        } else {
+                            (field.set)(&mut d.balance, field.unit.from_ui(v));
+                        }
                         changed_label = field.label;
                     }
                 }
