@@ -27,7 +27,7 @@ if [ "$gz" -gt "$max_gzip" ]; then
 fi
 
 echo "== the native physics run of the default kick (its digest, compared with the browser's)"
-digest=$(cargo run -q --release -p kick-cli -- simulate --ball 0.17,-0.05 --direction 0 \
+digest=$(cargo run -q --release -p kick-cli -- simulate --ball 0.17,-0.1 --direction 0 \
   --duration 1.2 --speed 1 --digest)
 echo "native digest: $digest"
 

@@ -25,7 +25,7 @@ pub struct ModelArgs {
     pub mjcf: bool,
     /// MJCF: ball position X,Y in the support-foot frame, m.
     #[arg(long, value_parser = crate::plan::parse_pair, allow_hyphen_values = true,
-          default_value = "0.17,-0.05")]
+          default_value = "0.17,-0.1")]
     pub ball: [f64; 2],
     /// MJCF: the kicking foot (the other is the support foot at the origin).
     #[arg(long, default_value = "right")]

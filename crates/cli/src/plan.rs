@@ -12,7 +12,7 @@ use std::path::PathBuf;
 /// The kick request on the command line (shared by `kick plan` and `kick simulate`).
 #[derive(Args, Debug)]
 pub struct RequestArgs {
-    /// Ball position X,Y in the support-foot frame, m (e.g. 0.17,-0.05).
+    /// Ball position X,Y in the support-foot frame, m (e.g. 0.17,-0.1).
     #[arg(long, value_parser = parse_pair, allow_hyphen_values = true)]
     pub ball: [f64; 2],
     /// Kick direction, degrees (0 = +x, positive towards +y).

@@ -31,7 +31,7 @@ fn kick_stdin(args: &[&str], input: &str) -> Output {
 
 const REQUEST: [&str; 8] = [
     "--ball",
-    "0.17,-0.05",
+    "0.17,-0.1",
     "--direction",
     "0",
     "--duration",

@@ -108,6 +108,64 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
     if inside { min_edge } else { -min_dist }
 }
 
+/// Signed distance between two counter-clockwise convex polygons `a` and `b` offset by `shift`
+/// (b's points are b + shift), m: positive when they are apart (the shortest distance between
+/// them), negative when they overlap (minus the penetration depth: the shortest translation that
+/// separates them, by the separating-axis theorem over both polygons' edge normals). Returns +∞
+/// if either polygon is empty.
+#[must_use]
+pub fn convex_distance(a: &[Vector2<f64>], b: &[Vector2<f64>], shift: &Vector2<f64>) -> f64 {
+    if a.is_empty() || b.is_empty() {
+        return f64::INFINITY;
+    }
+    // The largest separation along any edge normal: > 0 means apart (a lower bound on the
+    // distance), ≤ 0 means overlapping along every axis (its magnitude is the penetration depth).
+    let mut separation = f64::NEG_INFINITY;
+    for (poly, other, sign) in [(a, b, 1.0), (b, a, -1.0)] {
+        let n = poly.len();
+        for i in 0..n {
+            let (p, q) = (poly[i], poly[(i + 1) % n]);
+            let e = q - p;
+            let len = e.norm();
+            if len == 0.0 {
+                continue;
+            }
+            // Outward normal of a counter-clockwise polygon.
+            let normal = Vector2::new(e.y, -e.x) / len;
+            // Points of `other` relative to this polygon's frame.
+            let offset = shift * sign;
+            let nearest = other
+                .iter()
+                .map(|v| (v + offset - p).dot(&normal))
+                .fold(f64::INFINITY, f64::min);
+            separation = separation.max(nearest);
+        }
+    }
+    if separation <= 0.0 {
+        return separation;
+    }
+    // Apart: the exact distance is the smallest vertex–edge distance either way.
+    let mut d = f64::INFINITY;
+    for (poly, other, sign) in [(a, b, 1.0), (b, a, -1.0)] {
+        let n = poly.len();
+        for i in 0..n {
+            let (p, q) = (poly[i], poly[(i + 1) % n]);
+            let e = q - p;
+            let len2 = e.norm_squared();
+            for v in other {
+                let w = v + shift * sign - p;
+                let t = if len2 > 0.0 {
+                    (w.dot(&e) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                d = d.min((w - e * t).norm());
+            }
+        }
+    }
+    d
+}
+
 #[cfg(test)]
 #[allow(
     clippy::float_cmp,
@@ -117,6 +175,33 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
 )]
 mod tests {
     use super::*;
+
+    fn square(c: Vector2<f64>, h: f64) -> Vec<Vector2<f64>> {
+        [(-h, -h), (h, -h), (h, h), (-h, h)]
+            .iter()
+            .map(|(x, y)| c + Vector2::new(*x, *y))
+            .collect()
+    }
+
+    #[test]
+    fn convex_distance_of_squares_apart_diagonal_and_overlapping() {
+        let a = square(Vector2::zeros(), 1.0);
+        let b = square(Vector2::zeros(), 1.0);
+        // side by side, 0.5 apart
+        assert!((convex_distance(&a, &b, &Vector2::new(2.5, 0.0)) - 0.5).abs() < 1e-12);
+        // corner to corner: the Euclidean distance, not the axis separation
+        let d = convex_distance(&a, &b, &Vector2::new(3.0, 3.0));
+        assert!((d - 2f64.sqrt()).abs() < 1e-12, "{d}");
+        // overlapping by 0.25 along x (less than along y)
+        let d = convex_distance(&a, &b, &Vector2::new(1.75, 0.5));
+        assert!((d + 0.25).abs() < 1e-12, "{d}");
+        // symmetric in the order
+        let s = Vector2::new(0.7, -2.9);
+        let d1 = convex_distance(&a, &b, &s);
+        let d2 = convex_distance(&b, &a, &(-s));
+        assert!((d1 - d2).abs() < 1e-12, "{d1} {d2}");
+        assert_eq!(convex_distance(&a, &[], &s), f64::INFINITY);
+    }
 
     #[test]
     fn hull_of_square_with_interior_points() {

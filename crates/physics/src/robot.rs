@@ -197,13 +197,9 @@ fn welded_torso(model: &RobotModel, kin: &KinematicsData, upper: &[usize]) -> Ma
 /// The foot solid's vertices (ankle frame): the sole outline and the front contour, at the sole
 /// and at `height` above it.
 fn foot_solid_points(model: &RobotModel, foot: Foot, height: f64) -> Vec<DVec3> {
-    let mut outline: Vec<Vector2<f64>> = model.support_polygon_of(foot);
-    let contour = model.foot_contour.for_foot(foot);
-    for k in 0..=16 {
-        outline.push(contour.position(f64::from(k) / 16.0));
-    }
     let z0 = -model.foot_height;
-    outline
+    model
+        .foot_outline(foot)
         .iter()
         .flat_map(|p| [DVec3::new(p.x, p.y, z0), DVec3::new(p.x, p.y, z0 + height)])
         .collect()

@@ -61,12 +61,12 @@ fn dragging_the_ball_moves_it_and_replans() {
         harness.state().designer.rect.contains(from),
         "the ball is off-screen"
     );
-    // 20 points to the right on screen is 20/scale metres towards −y; 13 up is +x.
-    let to = from + egui::vec2(20.0, -13.0);
+    // 20 points to the left on screen is 20/scale metres towards +y; 13 up is +x.
+    let to = from + egui::vec2(-20.0, -13.0);
     support::drag(&mut harness, from, to, 5);
     let app = harness.state();
     let ball = app.design.request.ball;
-    let expected = before.request.ball + Vector2::new(13.0, -20.0) / f64::from(scale);
+    let expected = before.request.ball + Vector2::new(13.0, 20.0) / f64::from(scale);
     assert!(
         (ball - expected).norm() < 2e-4,
         "ball {ball} expected {expected}"

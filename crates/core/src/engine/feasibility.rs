@@ -1,7 +1,7 @@
 //! Whether the kick leg can follow the planned foot path within its joint limits, checked before
 //! the kick starts.
 
-use super::foot_path::{kick_sole_target, lowering_times};
+use super::foot_path::{FootRaise, kick_sole_target, lowering_times};
 use super::{EngineError, KickParams, Phase};
 use crate::Foot;
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
@@ -29,6 +29,7 @@ pub(super) fn check_kick_leg(
     lean: &Stance,
     support: Foot,
     plan: &KickPlan,
+    raise: &FootRaise,
     params: &KickParams,
 ) -> Result<(), EngineError> {
     let dt = params.cycle_time;
@@ -45,7 +46,7 @@ pub(super) fn check_kick_leg(
     for k in 0..=n + 1 {
         #[allow(clippy::cast_precision_loss)]
         let s = k.checked_sub(1).map(|k| (k as f64 * dt).min(total));
-        let p = kick_sole_target(plan, params, s, unload);
+        let p = kick_sole_target(plan, params, raise, s, unload);
         let s = s.unwrap_or(0.0);
         let sole = Pose::from_parts(Translation3::from(p), Rotation3::identity());
         let target = ankle_from_sole(model, &(torso_from_support * sole));

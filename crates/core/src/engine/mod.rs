@@ -27,6 +27,7 @@
 //! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
 
 mod arms;
+pub mod collision;
 mod feasibility;
 mod foot_path;
 pub mod params;
@@ -59,6 +60,7 @@ use serde::{Deserialize, Serialize};
 
 use arms::{ArmState, move_arms};
 use feasibility::check_kick_leg;
+pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 pub use torso::MultibodyCorrection;
 use torso::{PreviewState, TorsoTrack, com_jacobian_inverse, place_torso, rehearse};
@@ -107,6 +109,30 @@ pub enum EngineError {
         lower_deg: f64,
         /// Upper limit, degrees.
         upper_deg: f64,
+    },
+    /// The kick foot would come too close to the support foot.
+    #[error(
+        "the kick foot would pass {clearance_mm:.1} mm from the support foot (negative: the feet \
+         overlap) at t = {time:.3} s \
+         ({phase}, kick sole at x {x_mm:.0} mm, y {y_mm:.0} mm, {z_mm:.0} mm up; at least \
+         {required_mm:.1} mm are needed): move the ball out towards the kick foot, or kick towards \
+         the kick-foot side"
+    )]
+    FeetCollide {
+        /// Time since the kick foot started moving, s.
+        time: f64,
+        /// Phase name.
+        phase: &'static str,
+        /// The clearance there, mm (negative: the foot solids overlap).
+        clearance_mm: f64,
+        /// The clearance required ([`KickParams::foot_clearance`]), mm.
+        required_mm: f64,
+        /// The kick sole there (support frame), mm.
+        x_mm: f64,
+        /// y, mm.
+        y_mm: f64,
+        /// Height, mm.
+        z_mm: f64,
     },
     /// A foot sensor reading is not finite.
     #[error("sensor reading: {sensor} reads {value}; sensor values must be finite")]
@@ -221,6 +247,8 @@ pub struct KickEngine {
     lift_load: Option<f64>,
     /// The kick sole's commanded position of the last cycle, support frame, m.
     kick_sole: Vector3<f64>,
+    /// The raise of the kick-foot path that keeps it clear of the support foot.
+    raise: FootRaise,
 }
 
 /// The plan and postures of a kick, before any cycle runs.
@@ -228,15 +256,28 @@ fn prepare(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
-) -> Result<(Stance, KickPlan, PlannerParams), EngineError> {
+) -> Result<(Stance, KickPlan, PlannerParams, FootRaise), EngineError> {
     let (stand, planner) = stand_and_planner(model, params)?;
     let kick_plan = plan(request, &planner)?;
     let support = request.kick_foot.other();
     let side = support.lateral_sign();
     let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
     let lean = lean_posture(model, &stand, support, &target)?;
-    check_kick_leg(model, &lean, support, &kick_plan, params)?;
-    Ok((stand, kick_plan, planner))
+    let raise = collision::raise_for_clearance(model, params, &kick_plan, support);
+    check_kick_leg(model, &lean, support, &kick_plan, &raise, params)?;
+    let feet = collision::path_clearance(model, params, &kick_plan, &raise, support);
+    if feet.clearance < params.foot_clearance {
+        return Err(EngineError::FeetCollide {
+            time: feet.time,
+            phase: feet.phase.name(),
+            clearance_mm: feet.clearance * 1e3,
+            required_mm: params.foot_clearance * 1e3,
+            x_mm: feet.kick_sole.x * 1e3,
+            y_mm: feet.kick_sole.y * 1e3,
+            z_mm: feet.kick_sole.z * 1e3,
+        });
+    }
+    Ok((stand, kick_plan, planner, raise))
 }
 
 /// The planner parameters the engine plans with for `params`: `params.planner`, with its start
@@ -283,7 +324,7 @@ impl KickEngine {
         params: &KickParams,
         request: &KickRequest,
     ) -> Result<Self, EngineError> {
-        let (stand, kick_plan, _) = prepare(model, params, request)?;
+        let (stand, kick_plan, _, raise) = prepare(model, params, request)?;
         let support = request.kick_foot.other();
         let dt = params.cycle_time;
         let side = support.lateral_sign();
@@ -324,8 +365,9 @@ impl KickEngine {
                     &kick_plan.reference_points[0],
                 )?;
                 for _ in 0..params.multibody_passes {
-                    state.correction =
-                        rehearse(model, params, &kick_plan, &phases, support, &stand, &state);
+                    state.correction = rehearse(
+                        model, params, &kick_plan, &raise, &phases, support, &stand, &state,
+                    );
                 }
                 Balancer::Preview(Box::new(state))
             }
@@ -369,6 +411,7 @@ impl KickEngine {
             kick_load: None,
             lift_load: None,
             kick_sole: start_sole,
+            raise,
         })
     }
 
@@ -430,6 +473,13 @@ impl KickEngine {
     #[must_use]
     pub const fn ik_clamped_cycles(&self) -> usize {
         self.ik_clamped_cycles
+    }
+
+    /// The raise of the kick-foot path over the spline that keeps it clear of the support foot
+    /// ([`collision::raise_for_clearance`]).
+    #[must_use]
+    pub const fn foot_raise(&self) -> &FootRaise {
+        &self.raise
     }
 
     /// How far the kick foot was raised to unload it before the strike-out, m.
@@ -623,7 +673,13 @@ impl KickEngine {
         } else {
             self.kick_clock.map(|s| s + dt)
         };
-        let foot = kick_sole_target(&self.plan, &self.params, next_clock, self.unload_height);
+        let foot = kick_sole_target(
+            &self.plan,
+            &self.params,
+            &self.raise,
+            next_clock,
+            self.unload_height,
+        );
         let support_from_kick_sole =
             Pose::from_parts(Translation3::from(foot), Rotation3::identity());
         // 4. Balancer.

@@ -284,6 +284,10 @@ pub struct KickParams {
     pub lower_duration: f64,
     /// Unloading before the lift, the slow touchdown after the lowering.
     pub handover: HandoverParams,
+    /// The kick foot's solid keeps at least this distance from the support foot's along its
+    /// whole commanded path ([`crate::engine::collision`]), or the kick is refused, m. Default
+    /// 0.010. The feet of the stand are 22.5 mm apart.
+    pub foot_clearance: f64,
     /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused,
     /// rad. Within it the joint is held at its limit: at an ankle joint the sole tilts by at most
     /// this much, at a hip joint the foot misses its path by a few millimetres. Default 0.05 (about
@@ -339,6 +343,7 @@ impl Default for KickParams {
             settle_filter: 0.05,
             lower_duration: 0.25,
             handover: HandoverParams::default(),
+            foot_clearance: 0.010,
             joint_limit_tolerance: 0.05,
             airborne_sole_tilt: 0.35,
             zmp_feedback: ZmpFeedback::Fsr,
@@ -421,7 +426,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 25] = [
+        let checks: [(&'static str, f64, bool, &'static str); 26] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -475,6 +480,12 @@ impl KickParams {
                 self.lower_duration,
                 (0.01..=5.0).contains(&self.lower_duration),
                 "0.01 s ≤ T ≤ 5 s",
+            ),
+            (
+                "foot_clearance",
+                self.foot_clearance,
+                (0.0..=0.02).contains(&self.foot_clearance),
+                "0 ≤ clearance ≤ 0.02 m (the feet of the stand are 22.5 mm apart)",
             ),
             (
                 "joint_limit_tolerance",

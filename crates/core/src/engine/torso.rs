@@ -2,7 +2,7 @@
 //! kinematic rehearsal of the kick), and the placement of the torso so that the whole-body COM
 //! follows the controller's COM plan (Newton's method on the COM).
 
-use super::foot_path::{kick_sole_target, nominal_lowering};
+use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
 use super::{EngineError, KickParams, Phase, PhasePlan};
 use crate::Foot;
 use crate::control::preview::{PreviewAxis, PreviewGains};
@@ -74,10 +74,15 @@ pub(super) struct PreviewState {
 /// reference corrected by the current `state.correction` (the controller's own model ZMP as the
 /// measurement), its COM plan placed by the torso solver; then Δ = p_ID − p_cart-table of the
 /// rehearsed commanded motion (velocities and accelerations by central differences).
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the rehearsal reads the whole kick: model, parameters, path, phases, stance, gains"
+)]
 pub(super) fn rehearse(
     model: &RobotModel,
     params: &KickParams,
     plan: &KickPlan,
+    raise: &FootRaise,
     phases: &PhasePlan,
     support: Foot,
     stand: &Stance,
@@ -97,7 +102,7 @@ pub(super) fn rehearse(
         }
     };
     let foot_at = |s: f64| {
-        let p = kick_sole_target(plan, params, (s > 0.0).then(|| s.min(kick_end)), 0.0);
+        let p = kick_sole_target(plan, params, raise, (s > 0.0).then(|| s.min(kick_end)), 0.0);
         Pose::from_parts(Translation3::from(p), Rotation3::identity())
     };
     let mut axes = [

@@ -377,6 +377,20 @@ impl RobotModel {
         }
     }
 
+    /// The outline of `foot`'s solid seen from above, in its own sole frame (counter-clockwise,
+    /// m): the convex hull of the support polygon and of the front contour the planner uses
+    /// (17 samples). The physics plant's foot solids and the planner's foot-collision check use
+    /// it.
+    #[must_use]
+    pub fn foot_outline(&self, foot: Foot) -> Vec<Vector2<f64>> {
+        let mut points = self.support_polygon_of(foot);
+        let contour = self.foot_contour.for_foot(foot);
+        for k in 0..=16 {
+            points.push(contour.position(f64::from(k) / 16.0));
+        }
+        convex_hull(&points)
+    }
+
     /// The support polygon of `foot` in its own sole frame (counter-clockwise).
     #[must_use]
     pub fn support_polygon_of(&self, foot: Foot) -> Vec<Vector2<f64>> {

@@ -164,13 +164,13 @@ fn grid_of_kicks_stays_balanced() {
         worst.0 * 1e3,
         worst.1
     );
-    // Checked every millisecond, 24 of these 152 kicks leave the support polygon for a few
-    // milliseconds (by up to 61 mm) right after a kick-leg joint comes off its limit: the command's
-    // velocity jumps there, and the servo's acceleration with it. At the 12 ms cycles all of them
-    // were inside. Until the planner keeps the kick leg off its limits, this bounds how many
-    // may fail.
+    // Checked every millisecond, 18 of these 150 kicks (2 are refused: the feet would collide)
+    // leave the support polygon for a few milliseconds (by up to 61 mm) right after a kick-leg
+    // joint comes off its limit: the command's velocity jumps there, and the servo's acceleration
+    // with it. At the 12 ms cycles all of them were inside. Until the planner keeps the kick leg
+    // off its limits, this bounds how many may fail.
     assert!(
-        unbalanced.len() <= 24,
+        unbalanced.len() <= 18,
         "{} of {feasible} not balanced at every instant",
         unbalanced.len()
     );
@@ -200,9 +200,10 @@ fn grid_at_the_default_duration_with_the_preview_controller() {
         }
     }
     assert!(feasible >= 10, "{feasible}");
-    // At every millisecond the 90° kick at (0.16, 0.03) leaves the polygon by 2.4 mm right after
-    // its kick hip comes off its limit (see the grid above); all others stay inside.
-    assert!(unbalanced.len() <= 1, "{unbalanced:?}");
+    // At every millisecond three of these leave the polygon by 2–6 mm for a few milliseconds,
+    // right after a kick-leg joint comes off its limit (see the grid above); all others stay
+    // inside.
+    assert!(unbalanced.len() <= 3, "{unbalanced:?}");
 }
 
 #[test]
@@ -222,6 +223,7 @@ fn simulation_is_deterministic_per_seed() {
 fn counter_rotating_arms_reduce_the_vertical_moment() {
     let model = model();
     let r = KickRequest {
+        ball: Vector2::new(0.17, -0.05),
         direction: 45f64.to_radians(),
         ..KickRequest::default()
     };
@@ -344,7 +346,7 @@ fn a_partial_simulation_is_not_balanced_yet() {
 }
 
 #[test]
-fn a_kick_whose_ground_force_vanishes_is_not_balanced_and_says_so() {
+fn a_kick_the_leg_cannot_follow_is_not_balanced_and_reports_only_finite_figures() {
     // The request of the issue "Kicks a real NAO can execute" that reported a margin of −inf.
     let model = model();
     let r = KickRequest {
@@ -357,16 +359,32 @@ fn a_kick_whose_ground_force_vanishes_is_not_balanced_and_says_so() {
     let sim = simulate(&model, &KickParams::default(), &r, 1).unwrap();
     let s = &sim.summary;
     assert!(!s.balanced);
-    let t = s
-        .vertical_force_vanished
-        .expect("the vertical force vanishes");
-    assert!(t > 1.0 && t < s.total_time, "{t}");
-    assert!(s.min_vertical_force <= 0.0, "{}", s.min_vertical_force);
-    // every reported figure stays finite
-    for v in [s.min_margin, s.rms_tracking_error, s.max_tracking_error] {
+    for v in [
+        s.min_margin,
+        s.rms_tracking_error,
+        s.max_tracking_error,
+        s.min_vertical_force,
+    ] {
         assert!(v.is_finite(), "{s:?}");
     }
     assert!((s.margin_interval - 0.001).abs() < 1e-12);
+}
+
+#[test]
+fn a_vanished_ground_force_is_named_not_a_margin() {
+    let mut checks = InstantChecks {
+        margin: (f64::INFINITY, 0.0),
+        force: (f64::INFINITY, 0.0),
+        vanished: None,
+        interval: 0.001,
+    };
+    checks.check(0.5, 50.0, Some(0.02));
+    checks.check(0.6, -3.0, None);
+    checks.check(0.7, -1.0, None);
+    checks.check(0.8, 40.0, Some(0.01));
+    assert_eq!(checks.vanished, Some(0.6));
+    assert_eq!(checks.force, (-3.0, 0.6));
+    assert_eq!(checks.margin, (0.01, 0.8));
 }
 
 #[test]

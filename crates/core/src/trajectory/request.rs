@@ -21,13 +21,14 @@ pub struct KickRequest {
 }
 
 impl Default for KickRequest {
-    /// A straight right-foot kick at v = 1 m/s (as in the paper's Section 4) at a ball in front of
-    /// the gap between the feet. T = 1.2 s rather than the paper's 0.9 s: with today's 50 mm ball
+    /// A straight right-foot kick at v = 1 m/s at a ball 0.17 m ahead in front of the kick foot
+    /// (as in the paper's Section 4; a ball in front of the gap between the feet makes the kick
+    /// foot pass over the support foot, 10 mm above its top). T = 1.2 s rather than the paper's 0.9 s: with today's 50 mm ball
     /// the contact (Δ₂) and return (Δ₄ = 4‖r₅ − r₄‖/v) segments take most of 0.9 s and leave about
     /// 0.1 s for the strike-out, whose accelerations then unbalance the robot.
     fn default() -> Self {
         Self {
-            ball: Vector2::new(0.17, -0.05),
+            ball: Vector2::new(0.17, -0.10),
             direction: 0.0,
             duration: 1.2,
             speed: 1.0,

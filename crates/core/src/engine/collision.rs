@@ -1,0 +1,216 @@
+//! The kick foot against the support foot: the clearance between the two foot solids along the
+//! whole commanded kick-foot path (issue "Kicks a real NAO can execute", item 3).
+//!
+//! Each foot solid is a vertical prism: its outline seen from above
+//! ([`RobotModel::foot_outline`]) from the sole up to the solid height h
+//! ([`crate::sim::world::FootParams::solid_height`], 30 mm). The support foot stands at the origin;
+//! the kick foot is flat at the commanded sole position r = (x, y, z) (the engine keeps it level).
+//! With d_xy the signed distance of the two outlines seen from above
+//! ([`crate::geometry::convex_distance`], negative when they overlap) and d_z = z − h the gap
+//! between the support foot's top and the kick sole, the clearance is
+//! - d_xy where the prisms overlap in height (d_z ≤ 0),
+//! - d_z where they overlap seen from above (d_xy ≤ 0, the kick foot passes over the support foot),
+//! - √(d_xy² + d_z²) otherwise (edge over edge).
+//!
+//! The path is sampled every millisecond from the strike-out to the end of the touchdown.
+//!
+//! **Routing: raise.** Where the spline passes within the clearance c of the support foot seen
+//! from above (d_xy < c + 2 mm) lower than h + c + 2 mm, it must go higher: the needed raise is
+//! n(s) = h + c + 2 mm − z(s) there (0 elsewhere), and the raise applied is its smooth envelope
+//! L(s) = max_σ n(σ)·w((s − σ)/W), w(u) = 1 − σ(|u|) for |u| ≤ 1 (σ the smoothstep; W = 80 ms),
+//! faded in over the first 60 ms of the strike-out (the foot leaves the ground at rest) and out
+//! at the end of the spline. The top view, the contact segment (at the kick height, above
+//! h + c for the default 40 mm) and the timing are unchanged; the foot rises earlier and lands
+//! later. The clearance of the raised path is then checked.
+
+use super::KickParams;
+use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
+use super::phase::Phase;
+use super::phase::smoothstep;
+use crate::Foot;
+use crate::geometry::convex_distance;
+use crate::robot::model::RobotModel;
+use crate::trajectory::KickPlan;
+use nalgebra::{Vector2, Vector3};
+
+/// The smallest clearance between the feet along a kick-foot path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootClearance {
+    /// The clearance, m (negative: the solids overlap).
+    pub clearance: f64,
+    /// Kick clock (time since the strike-out began) where it occurs, s.
+    pub time: f64,
+    /// The phase there.
+    pub phase: Phase,
+    /// The kick sole's position there (support frame), m.
+    pub kick_sole: Vector3<f64>,
+}
+
+/// The clearance of the two foot solids with the kick sole at `kick_sole` (module
+/// documentation), m.
+#[must_use]
+pub fn feet_clearance(
+    support_outline: &[Vector2<f64>],
+    kick_outline: &[Vector2<f64>],
+    height: f64,
+    kick_sole: &Vector3<f64>,
+) -> f64 {
+    let d_xy = convex_distance(support_outline, kick_outline, &kick_sole.xy());
+    let d_z = kick_sole.z - height;
+    if d_z <= 0.0 {
+        d_xy
+    } else if d_xy <= 0.0 {
+        d_z
+    } else {
+        d_xy.hypot(d_z)
+    }
+}
+
+/// The raise that keeps the kick foot clear of the support foot (module documentation).
+#[must_use]
+pub fn raise_for_clearance(
+    model: &RobotModel,
+    params: &KickParams,
+    plan: &KickPlan,
+    support: Foot,
+) -> FootRaise {
+    const STEP: f64 = 0.002;
+    const WIDTH: f64 = 0.12;
+    const FADE: f64 = 0.06;
+    let support_outline = model.foot_outline(support);
+    let kick_outline = model.foot_outline(support.other());
+    let target = params.physics.foot.solid_height + params.foot_clearance + 0.002;
+    let total = plan.duration();
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (total / STEP).ceil() as usize;
+    #[allow(clippy::cast_precision_loss)]
+    let at = |k: usize| (k as f64 * STEP).min(total);
+    let needed: Vec<f64> = (0..=n)
+        .map(|k| {
+            let p = plan.evaluate(at(k)).position;
+            let d_xy = convex_distance(&support_outline, &kick_outline, &p.xy());
+            if d_xy < params.foot_clearance + 0.002 {
+                (target - p.z).max(0.0)
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    if needed.iter().all(|v| *v == 0.0) {
+        return FootRaise::none();
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let reach = (WIDTH / STEP).ceil() as usize;
+    let lift = (0..=n)
+        .map(|k| {
+            let lo = k.saturating_sub(reach);
+            let hi = (k + reach).min(n);
+            let envelope = (lo..=hi)
+                .map(|j| {
+                    #[allow(clippy::cast_precision_loss)]
+                    let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
+                    needed[j] * (1.0 - smoothstep(u))
+                })
+                .fold(0.0, f64::max);
+            let s = at(k);
+            envelope * smoothstep(s / FADE) * smoothstep((total - s) / FADE)
+        })
+        .collect();
+    FootRaise { step: STEP, lift }
+}
+
+/// The smallest foot clearance along the commanded path of `plan` raised by `raise` (the
+/// spline, the lowering and the touchdown; no unloading lift, which only adds clearance) with
+/// `support` the support foot.
+#[must_use]
+pub fn path_clearance(
+    model: &RobotModel,
+    params: &KickParams,
+    plan: &KickPlan,
+    raise: &FootRaise,
+    support: Foot,
+) -> FootClearance {
+    let support_outline = model.foot_outline(support);
+    let kick_outline = model.foot_outline(support.other());
+    let height = params.physics.foot.solid_height;
+    let total = plan.duration() + nominal_lowering(params);
+    let step = 0.001;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (total / step).ceil() as usize;
+    let mut worst = FootClearance {
+        clearance: f64::INFINITY,
+        time: 0.0,
+        phase: Phase::StrikeOut,
+        kick_sole: plan.reference_points[0],
+    };
+    for k in 0..=n {
+        #[allow(clippy::cast_precision_loss)]
+        let s = (k as f64 * step).min(total);
+        let r = kick_sole_target(plan, params, raise, Some(s), 0.0);
+        let c = feet_clearance(&support_outline, &kick_outline, height, &r);
+        if c < worst.clearance {
+            worst = FootClearance {
+                clearance: c,
+                time: s,
+                phase: super::feasibility::phase_at(plan, s),
+                kick_sole: r,
+            };
+        }
+    }
+    worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::trajectory::{KickRequest, plan};
+
+    #[test]
+    fn the_feet_at_the_stand_are_22_mm_apart_and_a_foot_above_clears_by_its_height() {
+        let model = RobotModel::nao_v6();
+        let left = model.foot_outline(Foot::Left);
+        let right = model.foot_outline(Foot::Right);
+        // 100 mm apart, inner sole edges at ±38.77 mm
+        let c = feet_clearance(&left, &right, 0.03, &Vector3::new(0.0, -0.1, 0.0));
+        assert!((c - 0.02246).abs() < 2e-4, "{c}");
+        // right above the support foot, 5 mm above its top
+        let c = feet_clearance(&left, &right, 0.03, &Vector3::new(0.0, 0.0, 0.035));
+        assert!((c - 0.005).abs() < 1e-12, "{c}");
+        // overlapping on the ground
+        assert!(feet_clearance(&left, &right, 0.03, &Vector3::new(0.0, -0.05, 0.0)) < -0.02);
+    }
+
+    #[test]
+    fn a_ball_in_front_of_the_kick_foot_keeps_the_feet_apart_and_one_before_the_gap_does_not() {
+        let model = RobotModel::nao_v6();
+        let params = KickParams::default();
+        let planner = crate::engine::planner_params(&model, &params).unwrap();
+        let at = |y: f64| {
+            let request = KickRequest {
+                ball: Vector2::new(0.17, y),
+                duration: 0.9,
+                ..KickRequest::default()
+            };
+            let p = plan(&request, &planner).unwrap();
+            let none = path_clearance(&model, &params, &p, &FootRaise::none(), Foot::Left);
+            let raise = raise_for_clearance(&model, &params, &p, Foot::Left);
+            let raised = path_clearance(&model, &params, &p, &raise, Foot::Left);
+            (none, raise, raised)
+        };
+        // in front of the kick foot: nothing to route around
+        let (front, raise, _) = at(-0.10);
+        assert!(front.clearance > 0.015, "{front:?}");
+        assert_eq!(raise, FootRaise::none());
+        // in front of the gap between the feet: the spline's strike-out rises beside the
+        // support foot; raised, the foot clears it
+        let (gap, raise, raised) = at(-0.05);
+        assert!(gap.clearance < 0.0, "{gap:?}");
+        assert!(raise.max() > 0.005 && raise.max() < 0.03, "{}", raise.max());
+        assert!(raised.clearance >= params.foot_clearance, "{raised:?}");
+        // the raise starts and ends at zero and is continuous
+        assert!(
+            raise.at(0.0).abs() < 1e-12 && raise.lift.last().copied().unwrap_or(1.0).abs() < 1e-12
+        );
+        assert!(raise.lift.windows(2).all(|w| (w[1] - w[0]).abs() < 0.002));
+    }
+}
