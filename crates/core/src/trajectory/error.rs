@@ -140,3 +140,51 @@ pub enum PlanError {
     #[error(transparent)]
     Spline(#[from] SplineError),
 }
+
+impl PlanError {
+    /// The error of a mirrored request (y → −y, directions negated), so that a left-foot kick,
+    /// planned as the mirror image of a right-foot one, names its own ball position and
+    /// directions.
+    #[must_use]
+    pub fn mirrored(self) -> Self {
+        match self {
+            Self::BallOutOfReach {
+                x,
+                y,
+                which,
+                distance,
+                reach,
+            } => Self::BallOutOfReach {
+                x,
+                y: -y,
+                which,
+                distance,
+                reach,
+            },
+            Self::BallOverlapsFoot {
+                x,
+                y,
+                foot,
+                clearance,
+                radius,
+            } => Self::BallOverlapsFoot {
+                x,
+                y: -y,
+                foot,
+                clearance,
+                radius,
+            },
+            Self::ZeroDirection { x, y } => Self::ZeroDirection { x, y: -y },
+            Self::Contour(ContourError::DirectionOutsideContour {
+                direction_deg,
+                min_deg,
+                max_deg,
+            }) => Self::Contour(ContourError::DirectionOutsideContour {
+                direction_deg: -direction_deg,
+                min_deg: -max_deg,
+                max_deg: -min_deg,
+            }),
+            other => other,
+        }
+    }
+}

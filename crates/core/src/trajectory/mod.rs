@@ -77,7 +77,10 @@ pub fn plan(request: &KickRequest, params: &PlannerParams) -> Result<KickPlan, P
         Foot::Right => *request,
         Foot::Left => request.mirrored(),
     };
-    let plan = plan_canonical(&canonical, params)?;
+    let plan = plan_canonical(&canonical, params).map_err(|e| match request.kick_foot {
+        Foot::Right => e,
+        Foot::Left => e.mirrored(),
+    })?;
     Ok(match request.kick_foot {
         Foot::Right => plan,
         Foot::Left => mirror_plan(&plan, request),

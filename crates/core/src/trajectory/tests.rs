@@ -429,3 +429,23 @@ fn defaults_come_from_the_model() {
     assert!(hip.y > -0.08 && hip.y < -0.03, "{hip}");
     assert_ne!(from_model, PlannerParams::from_constants());
 }
+
+#[test]
+fn a_left_kick_refusal_names_the_left_kick_ball_and_direction() {
+    let params = PlannerParams::default();
+    let r = KickRequest {
+        ball: Vector2::new(0.17, 0.1),
+        direction: (-80f64).to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        kick_foot: Foot::Left,
+    };
+    let e = plan(&r, &params).unwrap_err();
+    assert!(e.to_string().contains("(0.1700, 0.1000)"), "{e}");
+    let r = KickRequest {
+        direction: (-120f64).to_radians(),
+        ..r
+    };
+    let e = plan(&r, &params).unwrap_err();
+    assert!(e.to_string().contains("-120.0°"), "{e}");
+}
