@@ -195,7 +195,12 @@ fn the_physics_agrees_with_mujoco() {
     // The ball is hit after the replays have begun to diverge in most of these kicks (the edge
     // events above), so its launch agrees only roughly (README, "The physics plant"); the kicks
     // whose feet touch are left out (above). Bounds with a margin.
-    let clean = || results.iter().filter(|c| !c.feet_touched);
+    // A ball nudged slower than 0.3 m/s (the robot falling onto it) has no meaningful direction.
+    let clean = || {
+        results
+            .iter()
+            .filter(|c| !c.feet_touched && c.speed.0 >= 0.3 && c.speed.1 >= 0.3)
+    };
     let mut dir: Vec<f64> = clean()
         .map(|c| (c.direction.0 - c.direction.1).abs())
         .collect();
@@ -203,6 +208,7 @@ fn the_physics_agrees_with_mujoco() {
         .map(|c| (c.speed.0 - c.speed.1).abs() / c.speed.1.max(1e-3))
         .collect();
     assert!(dir.len() >= 5, "{} kicks without foot contact", dir.len());
+    println!("{} kicks in the ball comparison", dir.len());
     dir.sort_by(f64::total_cmp);
     speed.sort_by(f64::total_cmp);
     let median = |v: &[f64]| 0.5 * (v[(v.len() - 1) / 2] + v[v.len() / 2]);

@@ -653,10 +653,11 @@ impl KickEngine {
             ZmpFeedback::Fsr => p_fsr.or(p_est),
             ZmpFeedback::Estimate => p_est,
         };
-        // 2. Phase, judged on the estimated ZMP low-pass filtered with time constant
-        //    `settle_filter` (the raw estimate carries the encoder noise twice differentiated).
+        // 2. Phase, judged on the measured ZMP (the FSRs' centre of pressure where they are fed
+        //    back, else the estimate) low-pass filtered with time constant `settle_filter` (the
+        //    raw estimate carries the encoder noise twice differentiated).
         let alpha = 1.0 - crate::math::exp(-dt / self.params.settle_filter);
-        let smoothed = match (self.smoothed_zmp, p_est) {
+        let smoothed = match (self.smoothed_zmp, p_measured) {
             (Some(s), Some(p)) => Some(s + (p - s) * alpha),
             (None, p) => p,
             (s, None) => s,
