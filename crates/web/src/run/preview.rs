@@ -188,7 +188,12 @@ mod tests {
 
     #[test]
     fn preview_follows_the_plan_and_leans_over_the_support_foot() {
-        let request = KickRequest::default();
+        // A ball in front of the gap between the feet (the default before the kicks were made
+        // executable): its strike-out folds the kick ankle against its limit.
+        let request = KickRequest {
+            ball: nalgebra::Vector2::new(0.17, -0.05),
+            ..KickRequest::default()
+        };
         let run = preview(&request);
         let setup = RobotSetup::nao_v6().unwrap();
         let plan = plan(&request, &PlannerParams::default()).unwrap();
