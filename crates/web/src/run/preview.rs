@@ -191,7 +191,7 @@ mod tests {
         // A ball in front of the gap between the feet (the default before the kicks were made
         // executable): its strike-out folds the kick ankle against its limit.
         let request = KickRequest {
-            ball: nalgebra::Vector2::new(0.17, -0.05),
+            ball: Vector2::new(0.17, -0.05),
             ..KickRequest::default()
         };
         let run = preview(&request);
