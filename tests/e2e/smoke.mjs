@@ -134,7 +134,7 @@ try {
   check(loadingGone, "the loading message is gone");
 
   const before = await page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
-  check(before.hash.includes("ball=170,-50"), `the URL fragment encodes the default design (${before.hash})`);
+  check(before.hash.includes("ball=170,-100"), `the URL fragment encodes the default design (${before.hash})`);
   const { ballX, ballY } = before.probe;
   // The first design is simulated whole before the first frame: in wasm, the default kick on the
   // physics plant.
@@ -151,7 +151,7 @@ try {
   console.log(`     the whole default physics kick in wasm took ${wasmPhysicsMs?.toFixed(0)} ms (construction, settling, every substep, the ball to rest)`);
   check(Number.isFinite(ballX) && Number.isFinite(ballY), `the app publishes the ball's screen position (${ballX}, ${ballY})`);
 
-  // Drag the ball 40 px right and 25 px up in 40 moves, recording what the app measured each frame
+  // Drag the ball 40 px left (inwards, where the kick stays feasible) and 25 px up in 40 moves, recording what the app measured each frame
   // and the browser's frame intervals.
   await page.evaluate(() => {
     window.__intervals = [];
@@ -168,7 +168,7 @@ try {
   await page.mouse.down();
   const steps = 40;
   for (let k = 1; k <= steps; k++) {
-    await page.mouse.move(ballX + (40 * k) / steps, ballY - (25 * k) / steps);
+    await page.mouse.move(ballX - (40 * k) / steps, ballY - (25 * k) / steps);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const s = await page.evaluate(() => ({ ...window.__kickStudio }));
     frameMs.push(s.frameMs);
@@ -196,11 +196,11 @@ try {
   check(after.hash !== before.hash, `dragging the ball changes the design: ${before.hash} -> ${after.hash}`);
   const m = /ball=(-?[\d.]+),(-?[\d.]+)/.exec(after.hash);
   const bx = m ? Number(m[1]) : NaN, by = m ? Number(m[2]) : NaN;
-  // 25 px up = +x, 40 px right = −y, at the designer's scale (mm per px = 1000 / scale).
+  // 25 px up = +x, 40 px left = +y, at the designer's scale (mm per px = 1000 / scale).
   const mmPerPx = 1000 / after.probe.designerScale;
   check(
-    Math.abs(bx - (170 + 25 * mmPerPx)) < 1.0 && Math.abs(by - (-50 - 40 * mmPerPx)) < 1.0,
-    `the ball moved with the pointer: (${bx}, ${by}) mm, expected (${(170 + 25 * mmPerPx).toFixed(1)}, ${(-50 - 40 * mmPerPx).toFixed(1)})`,
+    Math.abs(bx - (170 + 25 * mmPerPx)) < 1.0 && Math.abs(by - (-100 + 40 * mmPerPx)) < 1.0,
+    `the ball moved with the pointer: (${bx}, ${by}) mm, expected (${(170 + 25 * mmPerPx).toFixed(1)}, ${(-100 + 40 * mmPerPx).toFixed(1)})`,
   );
   check(after.probe.replans > before.probe.replans, `the app re-planned while dragging (${after.probe.replans - before.probe.replans} re-plans)`);
 

@@ -442,6 +442,12 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
             format!("speed: {:.3} m/s (as requested)", s.speed)
         },
         format!("clamped cycles (IK or joint limits): {}", s.clamped_cycles),
+        format!(
+            "peak commanded joint speed: {:.2} × the velocity limit ({} at t = {:.3} s)",
+            s.peak_command_velocity_ratio,
+            s.peak_command_velocity_joint.name(),
+            s.peak_command_velocity_time
+        ),
     ];
     // The ZMP of inverse dynamics assumes a support sole welded to the floor: the servo plant's
     // verdict; on the physics plant the measured centre of pressure takes its place (below).

@@ -20,7 +20,7 @@ use crate::engine::{
     ControllerKind, EngineError, KickEngine, KickParams, Phase, PhaseEnd, PhaseRecord,
 };
 use crate::geometry::{convex_hull, convex_margin};
-use crate::robot::joint::Joints;
+use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use crate::trajectory::{KickPlan, KickRequest};
@@ -124,6 +124,13 @@ pub struct SimSummary {
     pub max_vertical_moment: f64,
     /// Cycles in which inverse kinematics or joint limits clamped the command.
     pub clamped_cycles: usize,
+    /// The largest commanded joint speed |q_cmd(k) − q_cmd(k−1)| / ΔT over the joint's velocity
+    /// limit (≤ 1: the commands are within what the servos can follow).
+    pub peak_command_velocity_ratio: f64,
+    /// The joint of that peak.
+    pub peak_command_velocity_joint: JointId,
+    /// When it was commanded, s.
+    pub peak_command_velocity_time: f64,
     /// Cycles simulated.
     pub cycles: usize,
     /// The physics plant's verdicts, taken at every substep (`None` on the servo plant, which
@@ -532,6 +539,18 @@ fn summarise(
     } else {
         (0.0, 0.0)
     };
+    // The commanded joint speeds against the velocity limits.
+    let mut peak_velocity = (0.0, JointId::HeadYaw, 0.0);
+    let dt = engine.params().cycle_time;
+    for w in samples.windows(2) {
+        for joint in &engine.model().joints {
+            let v = (w[1].q_cmd[joint.id] - w[0].q_cmd[joint.id]).abs() / dt;
+            let ratio = v / joint.velocity_limit;
+            if ratio > peak_velocity.0 {
+                peak_velocity = (ratio, joint.id, w[1].t);
+            }
+        }
+    }
     let min_force = if instants.force.0.is_finite() {
         instants.force
     } else {
@@ -599,6 +618,9 @@ fn summarise(
         contact_speed,
         max_vertical_moment: max_nz,
         clamped_cycles: engine.ik_clamped_cycles(),
+        peak_command_velocity_ratio: peak_velocity.0,
+        peak_command_velocity_joint: peak_velocity.1,
+        peak_command_velocity_time: peak_velocity.2,
         cycles: samples.len(),
         physics,
     }

@@ -276,7 +276,7 @@ fn an_ideal_plant_through_the_trait() {
         }
         fn advance(&mut self, _phase: Phase) {
             let mut s = JointState::at_rest(self.next);
-            for j in crate::robot::JointId::ALL {
+            for j in JointId::ALL {
                 s.qd[j] = (self.next[j] - self.state.q[j]) / self.dt;
                 s.qdd[j] = (s.qd[j] - self.state.qd[j]) / self.dt;
             }
