@@ -3,6 +3,7 @@
 //! Every quantity is in SI units in the support-foot frame (origin on the ground below the support
 //! ankle, x forward, y left, z up); angles on the command line are in degrees.
 
+mod coverage;
 mod model;
 mod output;
 mod plan;
@@ -34,6 +35,9 @@ enum Command {
     Zmp(zmp::ZmpArgs),
     /// Print the default kick parameters as JSON (a starting point for --params).
     Defaults(DefaultsArgs),
+    /// Run a grid of kick requests: the share balanced on both plants with both controllers, and
+    /// why the others are refused or fail (the coverage benchmark).
+    Coverage(coverage::CoverageArgs),
 }
 
 /// Arguments of `kick defaults`.
@@ -62,6 +66,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Model(args) => model::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Zmp(args) => zmp::run(&args),
+        Command::Coverage(args) => coverage::run(&args),
         Command::Defaults(args) => {
             let params = kick_core::engine::KickParams::defaults_for(args.robot);
             output::line(&serde_json::to_string_pretty(&params)?)?;

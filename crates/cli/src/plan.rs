@@ -3,6 +3,7 @@
 use crate::Reported;
 use anyhow::{Result, bail};
 use clap::Args;
+use kick_core::engine::Adaptation;
 use kick_core::trajectory::PointConstruction;
 use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
 use nalgebra::Vector2;
@@ -62,6 +63,11 @@ pub struct PlanArgs {
     /// Robot version: v6 (default) or v5 (the planner geometry follows from its stand posture).
     #[arg(long = "robot", default_value = "v6")]
     pub robot: kick_core::robot::NaoVersion,
+    /// Only the paper's planner (Section 2): no kick-leg joint-limit, reach and foot-clearance
+    /// checks, no adaptation. By default the plan is the one the engine would execute: checked,
+    /// and adapted if the request as given cannot be executed (the changes are listed).
+    #[arg(long)]
+    pub planner_only: bool,
 }
 
 /// Parses "X,Y" into two finite-or-not numbers (validation happens in the planner).
@@ -132,6 +138,8 @@ struct PlanOut {
     circle_centre: [f64; 2],
     circle_radius: f64,
     unreachable_intervals: Vec<[f64; 2]>,
+    /// What the engine changed of the request to make it executable (empty: nothing).
+    adaptations: Vec<Adaptation>,
     samples: Vec<SampleOut>,
 }
 
@@ -139,8 +147,9 @@ fn v3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-fn plan_out(p: &KickPlan, dt: f64) -> PlanOut {
+fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
     PlanOut {
+        adaptations: adaptations.to_vec(),
         kick_foot: p.request.kick_foot,
         support_foot: p.request.kick_foot.other(),
         ball: [p.request.ball.x, p.request.ball.y],
@@ -208,7 +217,7 @@ fn construction(c: PointConstruction) -> String {
     }
 }
 
-fn summary(p: &KickPlan) -> String {
+fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
     use std::fmt::Write;
     let mut s = String::new();
     let r = &p.request;
@@ -222,11 +231,32 @@ fn summary(p: &KickPlan) -> String {
         p.duration(),
         r.kick_foot.other()
     );
+    if adaptations.iter().any(Adaptation::changes_request) {
+        let _ = writeln!(
+            s,
+            "ADAPTED: the request as given cannot be executed; the engine changed:"
+        );
+        for a in adaptations.iter().filter(|a| a.changes_request()) {
+            let _ = writeln!(s, "  {a}");
+        }
+    }
+    for a in adaptations.iter().filter(|a| !a.changes_request()) {
+        let _ = writeln!(s, "{a}");
+    }
+    let lowered = adaptations
+        .iter()
+        .any(|a| matches!(a, Adaptation::SpeedLowered { .. }));
     if p.speed_reduced {
         let _ = writeln!(
             s,
-            "speed: requested {:.3} m/s, REDUCED to {:.4} m/s to keep the foot within reach",
-            p.requested_speed, p.speed
+            "speed: requested {:.3} m/s, REDUCED to {:.4} m/s {}",
+            p.requested_speed,
+            p.speed,
+            if lowered {
+                "(adapted, above)"
+            } else {
+                "to keep the foot within reach"
+            }
         );
     } else {
         let _ = writeln!(s, "speed: {:.3} m/s (as requested)", p.speed);
@@ -276,20 +306,33 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     if !(args.dt.is_finite() && args.dt > 0.0) {
         bail!("--dt must be a positive number of seconds, got {}", args.dt);
     }
-    let params = load_params(args.params.as_ref(), args.robot)?;
     let request = args.request.request();
-    match plan(&request, &params) {
-        Ok(p) => {
+    let planned = if args.planner_only {
+        let params = load_params(args.params.as_ref(), args.robot)?;
+        plan(&request, &params)
+            .map(|p| (p, Vec::new()))
+            .map_err(|e| e.to_string())
+    } else {
+        let params = crate::simulate::load_params(args.params.as_ref(), args.robot)?;
+        let model = kick_core::robot::RobotModel::nao(args.robot);
+        kick_core::engine::plan_kick(&model, &params, &request).map_err(|e| e.to_string())
+    };
+    match planned {
+        Ok((p, adaptations)) => {
             if args.json {
-                crate::output::line(&serde_json::to_string(&plan_out(&p, args.dt))?)?;
+                crate::output::line(&serde_json::to_string(&plan_out(
+                    &p,
+                    &adaptations,
+                    args.dt,
+                ))?)?;
             } else {
-                crate::output::stdout(&summary(&p))?;
+                crate::output::stdout(&summary(&p, &adaptations))?;
             }
             Ok(())
         }
         Err(e) => {
             if args.json {
-                crate::output::line(&serde_json::json!({ "error": e.to_string() }).to_string())?;
+                crate::output::line(&serde_json::json!({ "error": e.clone() }).to_string())?;
             }
             eprintln!("error: {e}");
             Err(Reported.into())

@@ -5,7 +5,7 @@ use crate::plot;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use kick_core::KickRequest;
-use kick_core::engine::{ControllerKind, KickParams, PhaseRecord};
+use kick_core::engine::{Adaptation, ControllerKind, KickParams, PhaseRecord};
 use kick_core::robot::{JointId, Joints, NaoVersion, RobotModel};
 use kick_core::sim::world::{PhysicsSummary, WorldSample};
 use kick_core::sim::{SimSample, SimSummary, Simulation, Simulator, simulate};
@@ -433,6 +433,19 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
                 |t| format!(" at t = {t:.3} s")
             )
         ),
+        if s.adaptations.iter().any(Adaptation::changes_request) {
+            format!(
+                "adapted: {}",
+                s.adaptations
+                    .iter()
+                    .filter(|a| a.changes_request())
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            )
+        } else {
+            "adapted: no (the request as given)".to_owned()
+        },
         if s.speed_reduced {
             format!(
                 "speed: requested {:.3} m/s, reduced to {:.3} m/s",
@@ -441,7 +454,37 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
         } else {
             format!("speed: {:.3} m/s (as requested)", s.speed)
         },
-        format!("clamped cycles (IK or joint limits): {}", s.clamped_cycles),
+        format!(
+            "clamped cycles (IK or joint limits): {}{}",
+            s.clamped_cycles,
+            if s.joints_at_limit.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " — held at a limit: {}",
+                    s.joints_at_limit
+                        .iter()
+                        .map(|a| format!(
+                            "{} {} cycles, t {:.2}–{:.2} s",
+                            a.joint.name(),
+                            a.cycles,
+                            a.first,
+                            a.last
+                        ))
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                )
+            }
+        ),
+        format!(
+            "kick sole in the air (commanded): tilted at most {:.1}° from flat (t = {:.3} s){}",
+            s.max_kick_sole_tilt.to_degrees(),
+            s.max_kick_sole_tilt_time,
+            s.adaptations
+                .iter()
+                .find(|a| !a.changes_request())
+                .map_or(String::new(), |a| format!("; planned: {a}"))
+        ),
         format!(
             "peak commanded joint speed: {:.2} × the velocity limit ({} at t = {:.3} s)",
             s.peak_command_velocity_ratio,

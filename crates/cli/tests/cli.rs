@@ -390,3 +390,73 @@ fn every_command_takes_the_robot_version() {
         "{w5} {w6}"
     );
 }
+
+#[test]
+fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
+    // The paper's 50° kick in front of the kick foot: refused by the bare planner (its strike-out
+    // point is out of reach), adapted by the engine.
+    let request = [
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "50",
+        "--duration",
+        "0.9",
+        "--speed",
+        "1",
+    ];
+    let bare = kick(&[&["plan"], &request[..], &["--planner-only"]].concat());
+    assert!(!bare.status.success());
+    assert!(
+        String::from_utf8_lossy(&bare.stderr).contains("out of reach")
+            || String::from_utf8_lossy(&bare.stderr).contains("beyond the reach")
+    );
+    let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let adaptations = v["adaptations"].as_array().unwrap();
+    assert!(
+        adaptations
+            .iter()
+            .any(|a| a["kind"] != "ankle_held_at_limit"),
+        "{adaptations:?}"
+    );
+    let text = kick(&[&["plan"], &request[..]].concat());
+    assert!(String::from_utf8_lossy(&text.stdout).contains("ADAPTED"));
+
+    // A small grid: three directions at one ball position, planning only.
+    let out = kick(&[
+        "coverage",
+        "--x",
+        "0.17",
+        "--dy",
+        "0",
+        "--directions",
+        "0:50:25",
+        "--durations",
+        "0.9",
+        "--feet",
+        "right",
+        "--plants",
+        "none",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(report.contains("requests: 3"), "{report}");
+    assert!(
+        report.contains("accepted by the engine: 3 (100.0 %)"),
+        "{report}"
+    );
+    // Ranges are validated.
+    let bad = kick(&["coverage", "--x", "0.2:0.1:0.01", "--plants", "none"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("TO ≥ FROM"));
+}

@@ -149,6 +149,18 @@ struct DesignFile {
 }
 
 impl Design {
+    /// The engine parameters of this design with `controller`: its planner parameters as edited
+    /// (their defaults already come from the stand, so the engine does not derive them again),
+    /// its cycle time and balancer tuning, the engine's defaults for the rest.
+    #[must_use]
+    pub fn kick_params(&self, controller: ControllerKind) -> KickParams {
+        KickParams {
+            planner: self.params,
+            derive_planner_geometry: false,
+            ..self.balance.kick_params(controller)
+        }
+    }
+
     /// Checks the request and the parameters with the engine's own validation.
     ///
     /// # Errors

@@ -21,9 +21,21 @@ pub(super) fn phase_at(plan: &KickPlan, s: f64) -> Phase {
     }
 }
 
+/// An ankle joint of the kick leg held at its limit while the foot is in the air: the sole tilts
+/// by up to `excess` there instead of staying flat.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct AnkleHeld {
+    pub(super) joint: JointId,
+    /// How far beyond its limit the flat sole would need the joint, rad.
+    pub(super) excess: f64,
+    /// Where, time since the kick foot started moving, s.
+    pub(super) time: f64,
+}
+
 /// Checks that the kick leg can follow the whole foot path (spline and lowering, sampled every
 /// cycle) within its joint limits, with the torso where the lean over the support foot puts it and
-/// the support leg's HipYawPitch angle.
+/// the support leg's HipYawPitch angle. Returns the largest tolerated excess of an airborne ankle
+/// joint ([`KickParams::airborne_sole_tilt`]), if any.
 pub(super) fn check_kick_leg(
     model: &RobotModel,
     lean: &Stance,
@@ -31,8 +43,9 @@ pub(super) fn check_kick_leg(
     plan: &KickPlan,
     raise: &FootRaise,
     params: &KickParams,
-) -> Result<(), EngineError> {
+) -> Result<Option<AnkleHeld>, EngineError> {
     let dt = params.cycle_time;
+    let mut held: Option<AnkleHeld> = None;
     let kick = support.other();
     let torso_from_support = lean.support_from_torso(support).inverse();
     let hyp = lean.q[JointId::leg(support)[0]];
@@ -52,15 +65,17 @@ pub(super) fn check_kick_leg(
         let target = ankle_from_sole(model, &(torso_from_support * sole));
         let phase = phase_at(plan, s).name();
         let airborne = p.z > 0.01;
-        let tolerance_of = |joint: JointId| {
-            let ankle = matches!(
+        let is_ankle = |joint: JointId| {
+            matches!(
                 joint,
                 JointId::LAnklePitch
                     | JointId::LAnkleRoll
                     | JointId::RAnklePitch
                     | JointId::RAnkleRoll
-            );
-            if airborne && ankle {
+            )
+        };
+        let tolerance_of = |joint: JointId| {
+            if airborne && is_ankle(joint) {
                 params.airborne_sole_tilt
             } else {
                 params.joint_limit_tolerance
@@ -93,6 +108,14 @@ pub(super) fn check_kick_leg(
                     let j = model.joint(*id);
                     let v = clamped_free[k];
                     let tol = tolerance_of(*id);
+                    let excess = (j.lower - v).max(v - j.upper);
+                    if excess > 0.0 && is_ankle(*id) && held.is_none_or(|h| excess > h.excess) {
+                        held = Some(AnkleHeld {
+                            joint: *id,
+                            excess,
+                            time: s,
+                        });
+                    }
                     if v < j.lower - tol || v > j.upper + tol {
                         return Err(EngineError::KickLegLimit {
                             time: s,
@@ -114,5 +137,5 @@ pub(super) fn check_kick_leg(
             }
         }
     }
-    Ok(())
+    Ok(held)
 }

@@ -26,6 +26,7 @@
 //!
 //! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
 
+pub mod adapt;
 mod arms;
 pub mod collision;
 mod feasibility;
@@ -58,6 +59,7 @@ use crate::trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};
 use nalgebra::{Matrix3, Rotation3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
+pub use adapt::Adaptation;
 use arms::{ArmState, move_arms};
 use feasibility::check_kick_leg;
 pub use foot_path::FootRaise;
@@ -156,6 +158,27 @@ pub enum EngineError {
     },
 }
 
+impl EngineError {
+    /// A short name of the kind of refusal, without the numbers: for tallying refusals over many
+    /// requests (`kick coverage`), e.g. "kick-leg joint limit (RAnklePitch)".
+    #[must_use]
+    pub fn reason(&self) -> String {
+        match self {
+            Self::Parameter(p) => format!("invalid parameter ({})", p.name),
+            Self::Plan(e) => e.reason(),
+            Self::Posture(_) => "stand posture unreachable".to_owned(),
+            Self::Preview(_) => "preview controller design".to_owned(),
+            Self::Riccati(_) => "LQR design".to_owned(),
+            Self::Dynamics(_) => "sensor reading".to_owned(),
+            Self::Ik(_) => "leg inverse kinematics".to_owned(),
+            Self::KickLegLimit { joint, .. } => format!("kick-leg joint limit ({})", joint.name()),
+            Self::FeetCollide { .. } => "feet collide".to_owned(),
+            Self::NonFiniteSensor { sensor, .. } => format!("non-finite sensor ({sensor})"),
+            Self::KickLegReach { .. } => "kick leg cannot reach its path".to_owned(),
+        }
+    }
+}
+
 /// One finished phase.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PhaseRecord {
@@ -249,22 +272,31 @@ pub struct KickEngine {
     kick_sole: Vector3<f64>,
     /// The raise of the kick-foot path that keeps it clear of the support foot.
     raise: FootRaise,
+    /// What was changed of the request to make it executable.
+    adaptations: Vec<Adaptation>,
 }
 
 /// The plan and postures of a kick, before any cycle runs.
-fn prepare(
+struct Prepared {
+    stand: Stance,
+    plan: KickPlan,
+    raise: FootRaise,
+    adaptations: Vec<Adaptation>,
+}
+
+/// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
+/// limits, reach, clearance from the support foot).
+fn attempt(
     model: &RobotModel,
     params: &KickParams,
+    lean: &Stance,
+    planner: &PlannerParams,
     request: &KickRequest,
-) -> Result<(Stance, KickPlan, PlannerParams, FootRaise), EngineError> {
-    let (stand, planner) = stand_and_planner(model, params)?;
-    let kick_plan = plan(request, &planner)?;
+) -> Result<(KickPlan, FootRaise, Option<Adaptation>), EngineError> {
+    let kick_plan = plan(request, planner)?;
     let support = request.kick_foot.other();
-    let side = support.lateral_sign();
-    let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
-    let lean = lean_posture(model, &stand, support, &target)?;
     let raise = collision::raise_for_clearance(model, params, &kick_plan, support);
-    check_kick_leg(model, &lean, support, &kick_plan, &raise, params)?;
+    let held = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
     let feet = collision::path_clearance(model, params, &kick_plan, &raise, support);
     if feet.clearance < params.foot_clearance {
         return Err(EngineError::FeetCollide {
@@ -277,7 +309,73 @@ fn prepare(
             z_mm: feet.kick_sole.z * 1e3,
         });
     }
-    Ok((stand, kick_plan, planner, raise))
+    let held = held.map(|h| Adaptation::AnkleHeldAtLimit {
+        joint: h.joint,
+        tilt: h.excess,
+        time: h.time,
+    });
+    Ok((kick_plan, raise, held))
+}
+
+/// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
+/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]).
+fn prepare(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<Prepared, EngineError> {
+    let (stand, planner) = stand_and_planner(model, params)?;
+    let support = request.kick_foot.other();
+    let side = support.lateral_sign();
+    let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
+    let lean = lean_posture(model, &stand, support, &target)?;
+    let refusal = match attempt(model, params, &lean, &planner, request) {
+        Ok((plan, raise, held)) => {
+            return Ok(Prepared {
+                stand,
+                plan,
+                raise,
+                adaptations: held.into_iter().collect(),
+            });
+        }
+        Err(e) if params.adapt && adapt::adaptable(&e) => e,
+        Err(e) => return Err(e),
+    };
+    for candidate in adapt::candidates(&planner, request) {
+        if let Ok((mut plan, raise, held)) =
+            attempt(model, params, &lean, &candidate.planner, &candidate.request)
+        {
+            let mut adaptations = candidate.changes;
+            adaptations.extend(held);
+            // The plan answers the user's request: a lowered speed shows as a reduction.
+            plan.request.speed = request.speed;
+            plan.requested_speed = request.speed;
+            plan.speed_reduced = plan.speed < request.speed;
+            return Ok(Prepared {
+                stand,
+                plan,
+                raise,
+                adaptations,
+            });
+        }
+    }
+    Err(refusal)
+}
+
+/// The kick-foot plan the engine executes for `request`, and the adaptations it took to make the
+/// kick executable (empty if the request was planned as it is): what [`KickEngine::new`] plans,
+/// without designing the balancer.
+///
+/// # Errors
+/// Invalid parameters, an unreachable stand posture, or a request that cannot be executed even
+/// adapted (the refusal of the requested kick).
+pub fn plan_kick(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<(KickPlan, Vec<Adaptation>), EngineError> {
+    let p = prepare(model, params, request)?;
+    Ok((p.plan, p.adaptations))
 }
 
 /// The planner parameters the engine plans with for `params`: `params.planner`, with its start
@@ -324,7 +422,12 @@ impl KickEngine {
         params: &KickParams,
         request: &KickRequest,
     ) -> Result<Self, EngineError> {
-        let (stand, kick_plan, _, raise) = prepare(model, params, request)?;
+        let Prepared {
+            stand,
+            plan: kick_plan,
+            raise,
+            adaptations,
+        } = prepare(model, params, request)?;
         let support = request.kick_foot.other();
         let dt = params.cycle_time;
         let side = support.lateral_sign();
@@ -412,6 +515,7 @@ impl KickEngine {
             lift_load: None,
             kick_sole: start_sole,
             raise,
+            adaptations,
         })
     }
 
@@ -425,6 +529,13 @@ impl KickEngine {
     #[must_use]
     pub const fn plan(&self) -> &KickPlan {
         &self.plan
+    }
+
+    /// What the engine changed of the request to make the kick executable ([`adapt`]); empty
+    /// if it executes the request as it is.
+    #[must_use]
+    pub fn adaptations(&self) -> &[Adaptation] {
+        &self.adaptations
     }
 
     /// The phase plan (nominal durations, stand and target ZMP).

@@ -261,6 +261,11 @@ pub struct KickParams {
     /// posture below (and its lean over the support foot), so the plan matches the executed kick.
     /// Default true.
     pub derive_planner_geometry: bool,
+    /// When the requested kick cannot be executed (out of reach, a kick-leg joint beyond its
+    /// limit, the feet too close), build the nearest one that can — strike-out or
+    /// follow-through shortened, kick plane raised, speed lowered — and report each change
+    /// ([`crate::engine::adapt`]). Default true; false refuses instead.
+    pub adapt: bool,
     /// Stand posture at the start and end; its COM height is the cart-table c_z.
     pub stand: StandParams,
     /// Target ZMP on the support sole: forward of the ankle, m. Default 0.025.
@@ -288,17 +293,22 @@ pub struct KickParams {
     /// whole commanded path ([`crate::engine::collision`]), or the kick is refused, m. Default
     /// 0.010. The feet of the stand are 22.5 mm apart.
     pub foot_clearance: f64,
-    /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused,
-    /// rad. Within it the joint is held at its limit: at an ankle joint the sole tilts by at most
-    /// this much, at a hip joint the foot misses its path by a few millimetres. Default 0.05 (about
-    /// 3°); the planner's flat-foot spline asks the NAO's ankles and hips for up to about 1.5° more
-    /// than they have in many angled kicks.
+    /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused (or
+    /// adapted), rad, except for the airborne ankles (below). Within it the joint is held at its
+    /// limit: a hip or knee joint then moves the foot off its path, an ankle on the ground tilts
+    /// the sole. Default 0: a kick the engine accepts keeps these joints within their limits along
+    /// the whole planned path (the coverage benchmark: 52.5 % of its requests accepted, against
+    /// 52.7 % with the former 0.05).
     pub joint_limit_tolerance: f64,
     /// While the kick foot is more than 10 mm above the ground its ankle joints may stay at their
     /// limits and let the sole tilt by up to this much instead of refusing the kick, rad. The
     /// ankles only orient the foot, so the foot's path is unaffected; leaning over the support foot
     /// already tilts the kick leg outwards by about 20°, which puts the NAO's AnkleRoll
-    /// (−44° … 22.8°) near its limit before the foot moves. Default 0.35 (20°).
+    /// (−44° … 22.8°) near its limit before the foot moves. Default 0.35 (20°). Never silent: the
+    /// plan reports the largest tilt ([`crate::engine::Adaptation::AnkleHeldAtLimit`]). A flat
+    /// sole within 2° (0.035) accepts 22.5 % of the coverage benchmark's requests, 5° 27.3 %,
+    /// 10° 36.2 %, 20° 52.5 %: the NAO's outward AnkleRoll range is what limits where a
+    /// flat-footed kick can reach.
     pub airborne_sole_tilt: f64,
     /// The measured ZMP fed back to the balancer. Default FSR (falls back to the estimate on a
     /// plant without FSRs, such as the servo plant).
@@ -333,6 +343,7 @@ impl Default for KickParams {
             controller: ControllerKind::Preview,
             planner: PlannerParams::default(),
             derive_planner_geometry: true,
+            adapt: true,
             stand: StandParams::default(),
             zmp_target_forward: 0.025,
             zmp_target_inward: 0.008,
@@ -344,7 +355,7 @@ impl Default for KickParams {
             lower_duration: 0.25,
             handover: HandoverParams::default(),
             foot_clearance: 0.010,
-            joint_limit_tolerance: 0.05,
+            joint_limit_tolerance: 0.0,
             airborne_sole_tilt: 0.35,
             zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),

@@ -106,3 +106,52 @@ fn multibody_correction_is_zero_outside_the_kick() {
     assert_eq!(c.at(Some(0.02)), Vector2::new(0.03, 0.0));
     assert_eq!(c.at(Some(0.5)), Vector2::zeros());
 }
+
+#[test]
+fn a_refused_kick_is_adapted_and_says_what_changed() {
+    // The paper's 50° kick with the ball in front of the kick foot: its strike-out point lies
+    // beyond the reach of the leg, so the kick as requested is refused.
+    let model = RobotModel::nao_v6();
+    let r = KickRequest {
+        ball: Vector2::new(0.17, -0.1),
+        direction: 50f64.to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        kick_foot: Foot::Right,
+    };
+    let strict = KickParams {
+        adapt: false,
+        ..KickParams::default()
+    };
+    let e = KickEngine::new(&model, &strict, &r).unwrap_err();
+    assert!(adapt::adaptable(&e), "{e}");
+    let (plan, adaptations) = plan_kick(&model, &KickParams::default(), &r).unwrap();
+    let changes: Vec<_> = adaptations.iter().filter(|a| a.changes_request()).collect();
+    assert!(!changes.is_empty(), "{adaptations:?}");
+    // The adapted plan is the one the engine executes, for the same ball and direction, and it
+    // keeps the foot within the reach sphere.
+    let engine = KickEngine::new(&model, &KickParams::default(), &r).unwrap();
+    assert_eq!(engine.adaptations(), adaptations.as_slice());
+    assert_eq!(engine.plan().spline, plan.spline);
+    assert_eq!(plan.request.ball, r.ball);
+    assert_eq!(plan.request.direction, r.direction);
+    assert!(plan.max_distance <= plan.reach_radius + 1e-9);
+    // Every change is a real one, and each is named in words.
+    for a in &changes {
+        let text = a.to_string();
+        assert!(text.contains("instead of"), "{text}");
+    }
+    // A kick that needs no adaptation has none that changes the request.
+    let (_, none) = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    assert!(none.iter().all(|a| !a.changes_request()), "{none:?}");
+    // Refusals no change can cure stay refusals: a ball overlapping the kick foot.
+    let overlap = KickRequest {
+        ball: Vector2::new(0.05, -0.1),
+        ..KickRequest::default()
+    };
+    let e = plan_kick(&model, &KickParams::default(), &overlap).unwrap_err();
+    assert!(
+        matches!(e, EngineError::Plan(PlanError::BallOverlapsFoot { .. })),
+        "{e}"
+    );
+}

@@ -74,6 +74,19 @@ pub struct SimSample {
     pub world: Option<WorldSample>,
 }
 
+/// A joint the engine held at one of its limits during a kick.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointAtLimit {
+    /// The joint.
+    pub joint: JointId,
+    /// Cycles in which its command was at the limit.
+    pub cycles: usize,
+    /// First such cycle, s.
+    pub first: f64,
+    /// Last such cycle, s.
+    pub last: f64,
+}
+
 /// The outcome of a simulated kick.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimSummary {
@@ -114,6 +127,10 @@ pub struct SimSummary {
     pub speed: f64,
     /// Whether the planner reduced the speed.
     pub speed_reduced: bool,
+    /// What the engine changed of the request to make it executable
+    /// ([`crate::engine::adapt`]); empty if it ran the request as given.
+    #[serde(default)]
+    pub adaptations: Vec<crate::engine::Adaptation>,
     /// Planned foot speed at ball contact, m/s.
     pub planned_contact_speed: f64,
     /// When the true foot contour first touched the ball, s (`None`: it never did).
@@ -124,6 +141,17 @@ pub struct SimSummary {
     pub max_vertical_moment: f64,
     /// Cycles in which inverse kinematics or joint limits clamped the command.
     pub clamped_cycles: usize,
+    /// The joints the engine held at a limit (the commands clamped), in the order they were
+    /// first held: which, how many cycles, first and last time.
+    #[serde(default)]
+    pub joints_at_limit: Vec<JointAtLimit>,
+    /// Largest tilt of the commanded kick sole from the horizontal while the kick foot is off
+    /// the ground, rad (0: flat), and when, s.
+    #[serde(default)]
+    pub max_kick_sole_tilt: f64,
+    /// When the largest tilt was commanded, s.
+    #[serde(default)]
+    pub max_kick_sole_tilt_time: f64,
     /// The largest commanded joint speed |q_cmd(k) − q_cmd(k−1)| / ΔT over the joint's velocity
     /// limit (≤ 1: the commands are within what the servos can follow).
     pub peak_command_velocity_ratio: f64,
@@ -261,6 +289,9 @@ struct InstantChecks {
     vanished: Option<f64>,
     /// Longest interval between two checks, s.
     interval: f64,
+    /// (largest tilt of the commanded kick sole while the kick foot is off the ground, when),
+    /// rad, s.
+    tilt: (f64, f64),
 }
 
 impl InstantChecks {
@@ -337,6 +368,7 @@ impl<P: Plant> Simulator<P> {
                 force: (f64::INFINITY, 0.0),
                 vanished: None,
                 interval: dt,
+                tilt: (0.0, 0.0),
             },
         })
     }
@@ -374,6 +406,18 @@ impl<P: Plant> Simulator<P> {
         let support_from_torso = kin.support_from_torso(model_ref, support);
         let kick_sole = support_from_torso * kin.torso_from_sole(model_ref, support.other());
         let double_support = out.phase.double_support();
+        if !double_support {
+            // The commanded kick sole's tilt: the angle of its normal from the vertical.
+            leg_forward_kinematics(model_ref, &out.q_cmd, support, kin);
+            leg_forward_kinematics(model_ref, &out.q_cmd, support.other(), kin);
+            let cmd_sole = kin.support_from_torso(model_ref, support)
+                * kin.torso_from_sole(model_ref, support.other());
+            let normal_z = cmd_sole.rotation.matrix()[(2, 2)].clamp(-1.0, 1.0);
+            let tilt = normal_z.acos();
+            if tilt > self.instants.tilt.0 {
+                self.instants.tilt = (tilt, out.time);
+            }
+        }
         let polygon = if double_support {
             &self.double
         } else {
@@ -514,6 +558,32 @@ impl<P: Plant> Simulator<P> {
     }
 }
 
+/// The joints whose command sits at a limit in cycles where the IK clamped (module
+/// documentation of [`SimSummary::joints_at_limit`]).
+fn joints_at_limit(model: &RobotModel, samples: &[SimSample]) -> Vec<JointAtLimit> {
+    let mut out: Vec<JointAtLimit> = Vec::new();
+    for s in samples.iter().filter(|s| s.ik_clamped) {
+        for joint in &model.joints {
+            let q = s.q_cmd[joint.id];
+            let tol = 1e-9;
+            if q <= joint.lower + tol || q >= joint.upper - tol {
+                if let Some(a) = out.iter_mut().find(|a| a.joint == joint.id) {
+                    a.cycles += 1;
+                    a.last = s.t;
+                } else {
+                    out.push(JointAtLimit {
+                        joint: joint.id,
+                        cycles: 1,
+                        first: s.t,
+                        last: s.t,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
 fn summarise(
     engine: &KickEngine,
     samples: &[SimSample],
@@ -613,11 +683,15 @@ fn summarise(
         requested_speed: plan.requested_speed,
         speed: plan.speed,
         speed_reduced: plan.speed_reduced,
+        adaptations: engine.adaptations().to_vec(),
         planned_contact_speed: plan.contact_speed,
         contact_time,
         contact_speed,
         max_vertical_moment: max_nz,
         clamped_cycles: engine.ik_clamped_cycles(),
+        joints_at_limit: joints_at_limit(engine.model(), samples),
+        max_kick_sole_tilt: instants.tilt.0,
+        max_kick_sole_tilt_time: instants.tilt.1,
         peak_command_velocity_ratio: peak_velocity.0,
         peak_command_velocity_joint: peak_velocity.1,
         peak_command_velocity_time: peak_velocity.2,

@@ -142,6 +142,30 @@ pub enum PlanError {
 }
 
 impl PlanError {
+    /// A short name of the kind of refusal, without the numbers: for tallying refusals over many
+    /// requests (`kick coverage`), e.g. "reference point r1 (strike-out) out of reach".
+    #[must_use]
+    pub fn reason(&self) -> String {
+        match self {
+            Self::InvalidRequest { field, .. } => format!("invalid request ({field})"),
+            Self::InvalidParameter { name, .. } => format!("invalid planner parameter ({name})"),
+            Self::ZeroDirection { .. } => "zero kick direction".to_owned(),
+            Self::Contour(ContourError::DirectionOutsideContour { .. }) => {
+                "direction outside the foot contour".to_owned()
+            }
+            Self::Contour(_) => "invalid foot contour".to_owned(),
+            Self::DurationTooShort { .. } => "duration too short".to_owned(),
+            Self::BallOutOfReach { .. } => "ball out of reach".to_owned(),
+            Self::ReferencePointOutOfReach { index, name, .. } => {
+                format!("reference point r{index} ({name}) out of reach")
+            }
+            Self::BallOverlapsFoot { foot, .. } => format!("ball overlaps the {foot} foot"),
+            Self::DegenerateGeometry { .. } => "degenerate geometry".to_owned(),
+            Self::NoFeasibleSpeed { .. } => "no feasible speed".to_owned(),
+            Self::Spline(_) => "spline construction".to_owned(),
+        }
+    }
+
     /// The error of a mirrored request (y → −y, directions negated), so that a left-foot kick,
     /// planned as the mirror image of a right-foot one, names its own ball position and
     /// directions.

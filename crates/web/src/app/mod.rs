@@ -9,7 +9,8 @@ use crate::run::{Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick,
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, View3d};
 use egui::RichText;
-use kick_core::{KickPlan, PlanError, plan};
+use kick_core::engine::{Adaptation, ControllerKind, EngineError, plan_kick};
+use kick_core::{KickPlan, plan};
 use web_time::{Duration, Instant};
 
 mod menu;
@@ -109,8 +110,12 @@ pub struct Outcome {
     pub design: Design,
     /// The controller request of the current design.
     pub request: RunRequest,
-    /// The planner's result.
-    pub plan: Result<KickPlan, PlanError>,
+    /// The plan the engine executes for the design (checked against the kick leg's joint
+    /// limits and the support foot, and adapted if the request as given cannot be executed), or
+    /// why there is none.
+    pub plan: Result<KickPlan, EngineError>,
+    /// What the engine changed of the request to make it executable (empty: nothing).
+    pub adaptations: Vec<Adaptation>,
     /// The series (empty when the plan failed), or why they could not be made. While a new
     /// simulation runs these are the previous design's (see [`Outcome::runs_for`]).
     pub runs: Result<Vec<SimulatedKick>, String>,
@@ -258,7 +263,8 @@ impl KickStudio {
         let outcome = Outcome {
             design,
             request,
-            plan: plan(&design.request, &design.params),
+            plan: plan(&design.request, &design.params).map_err(EngineError::from),
+            adaptations: Vec::new(),
             runs: Ok(Vec::new()),
             runs_for: None,
         };
@@ -318,12 +324,13 @@ impl KickStudio {
     fn replan(&mut self) {
         let request = self.run_request();
         let t0 = Instant::now();
-        let plan = plan(&self.design.request, &self.design.params);
+        let (plan, adaptations) = plan_design(&self.setup, &self.design);
         self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
         let feasible = plan.is_ok();
         self.outcome.design = self.design;
         self.outcome.request = request;
         self.outcome.plan = plan;
+        self.outcome.adaptations = adaptations;
         if !feasible || self.setup.is_err() {
             self.job = None;
             self.outcome.runs = match &self.setup {
@@ -598,6 +605,37 @@ impl eframe::App for KickStudio {
                 ui: self.ui,
             },
         );
+    }
+}
+
+/// The plan the engine executes for `design` and its adaptations ([`plan_kick`]): the paper's
+/// planner, the kick-leg and clearance checks, and the search for a nearby executable kick.
+/// Without a robot (setup failed) only the paper's planner runs.
+fn plan_design(
+    setup: &Result<RobotSetup, String>,
+    design: &Design,
+) -> (Result<KickPlan, EngineError>, Vec<Adaptation>) {
+    match setup {
+        Ok(setup) => match plan_kick(
+            &setup.model,
+            &design.kick_params(ControllerKind::Preview),
+            &design.request,
+        ) {
+            Ok((p, a)) => (Ok(p), a),
+            // The planner's own refusal (reach, contour, timing): nothing to show.
+            Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new()),
+            // The engine refuses what the planner accepts (the kick leg cannot follow it, the
+            // feet would collide): the designer shows the planner's curve, the simulation the
+            // kinematic preview with the engine's reason.
+            Err(e) => (
+                plan(&design.request, &design.params).map_err(|_| e),
+                Vec::new(),
+            ),
+        },
+        Err(_) => (
+            plan(&design.request, &design.params).map_err(EngineError::from),
+            Vec::new(),
+        ),
     }
 }
 

@@ -16,7 +16,36 @@ impl KickStudio {
                 ui.colored_label(red, format!("Infeasible request: {e}"));
             }
             Ok(p) => {
-                if p.speed_reduced {
+                let changes: Vec<String> = self
+                    .outcome
+                    .adaptations
+                    .iter()
+                    .filter(|a| a.changes_request())
+                    .map(ToString::to_string)
+                    .collect();
+                if !changes.is_empty() {
+                    ui.colored_label(
+                        orange,
+                        format!(
+                            "Adapted: the request as given cannot be executed; the engine changed: {}.",
+                            changes.join("; ")
+                        ),
+                    );
+                }
+                for a in self
+                    .outcome
+                    .adaptations
+                    .iter()
+                    .filter(|a| !a.changes_request())
+                {
+                    ui.colored_label(orange, format!("Kick sole: {a}."));
+                }
+                let lowered = self
+                    .outcome
+                    .adaptations
+                    .iter()
+                    .any(|a| matches!(a, kick_core::engine::Adaptation::SpeedLowered { .. }));
+                if p.speed_reduced && !lowered {
                     ui.colored_label(
                         orange,
                         format!(
@@ -42,11 +71,29 @@ impl KickStudio {
         if let Some(run) = self.outcome.runs().first()
             && let Some((first, last)) = run.clamped_span()
         {
+            let held: Vec<String> = run
+                .joints_at_limit
+                .iter()
+                .map(|a| {
+                    format!(
+                        "{} for {} cycles (t {:.2}–{:.2} s)",
+                        a.joint.name(),
+                        a.cycles,
+                        a.first,
+                        a.last
+                    )
+                })
+                .collect();
             ui.colored_label(
                 orange,
                 format!(
-                    "Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s; there the kick foot is not flat on the planned trajectory.",
-                    run.clamped_samples()
+                    "Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s{}; there the kick foot is not flat on the planned trajectory.",
+                    run.clamped_samples(),
+                    if held.is_empty() {
+                        String::new()
+                    } else {
+                        format!(", holding {}", held.join(", "))
+                    }
                 ),
             );
         }

@@ -138,14 +138,7 @@ impl SimulationJob {
                     Controller::Preview => ControllerKind::Preview,
                     Controller::Lqr => ControllerKind::Lqr,
                 };
-                let params = KickParams {
-                    planner: design.params,
-                    // The user's planner geometry as edited (its defaults already come from the
-                    // stand).
-                    derive_planner_geometry: false,
-                    // The design's cycle time and controller tuning.
-                    ..design.balance.kick_params(kind)
-                };
+                let params = design.kick_params(kind);
                 (controller, start(setup, &params, design, request.plant))
             })
             .collect();
@@ -388,6 +381,7 @@ pub fn from_simulation(sim: &Simulation, controller: Controller) -> SimulatedKic
         kick_start,
         single_support_polygon: sim.single_support_polygon.clone(),
         double_support_polygon: sim.double_support_polygon.clone(),
+        joints_at_limit: s.joints_at_limit.clone(),
     }
 }
 

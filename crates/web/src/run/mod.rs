@@ -226,6 +226,8 @@ pub struct SimulatedKick {
     pub single_support_polygon: Vec<Vector2<f64>>,
     /// The support polygon while both feet are down: the convex hull of both soles.
     pub double_support_polygon: Vec<Vector2<f64>>,
+    /// The joints the engine held at a limit (simulation only; empty for the preview).
+    pub joints_at_limit: Vec<kick_core::sim::JointAtLimit>,
 }
 
 impl SimulatedKick {

@@ -147,6 +147,7 @@ pub fn kinematic_preview(setup: &RobotSetup, plan: &KickPlan) -> SimulatedKick {
         kick_start,
         single_support_polygon: single,
         double_support_polygon: kick_core::geometry::convex_hull(&both),
+        joints_at_limit: Vec::new(),
     }
 }
 

@@ -1,0 +1,310 @@
+//! Adapt instead of refuse: when the requested kick cannot be executed — a reference point or
+//! the curve out of the leg's reach, a kick-leg joint beyond its limit, the feet too close — the
+//! engine looks for the nearest kick that can, and says what it changed.
+//!
+//! The knobs, in the order they are preferred (each has a few levels; a candidate is one level
+//! of each, and candidates are tried in the order of their total cost Σ cost(knob)·level, the
+//! nominal kick first):
+//! 1. **strike-out shortened** (cost 1 per level): the largest strike-out distance ‖r₂ − s₁‖
+//!    scaled by 0.6, 0.3 — pulls r₁ along the kick line towards the ball, into the reach
+//!    sphere and away from the AnklePitch limit of the swing-back;
+//! 2. **follow-through shortened** (cost 1): the largest ‖s₂ − r₃‖ scaled by 0.6, 0.3 — pulls
+//!    r₄ in;
+//! 3. **contact segment shortened** (cost 1.5): λ₁ and λ₂ scaled by 0.7, 0.45 — pulls r₂ and r₃
+//!    towards the ball contact b, into the reach sphere (the foot still meets the ball at b, at
+//!    the planned speed, over a shorter straight run);
+//! 4. **kick plane raised** (cost 1.5): r₁ … r₄ 5 or 10 mm higher (the toe bumpers then meet the
+//!    ball up to 10 mm above its equator) — brings the contact segment nearer the hip;
+//! 5. **speed lowered** (cost 2): v scaled by 0.85, 0.7 — a gentler curve with less overshoot
+//!    (the reach-driven reduction of eq. 7 happens inside the planner and is reported by the
+//!    plan itself).
+//!
+//! Only refusals a change of these can cure are adapted (reach, kick-leg limits and reach, feet
+//! too close, no feasible speed); a ball overlapping a foot, a direction the contour cannot kick
+//! in or invalid input are refused as they are. When no candidate works the refusal of the
+//! nominal kick is returned.
+
+use super::EngineError;
+use crate::robot::joint::JointId;
+use crate::trajectory::{KickRequest, PlanError, PlannerParams};
+use serde::{Deserialize, Serialize};
+
+/// One change the engine made to a request so that the kick can be executed.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Adaptation {
+    /// The largest strike-out distance ‖r₂ − s₁‖ was lowered, m.
+    StrikeOutShortened {
+        /// The planner's value, m.
+        from: f64,
+        /// The value used, m.
+        to: f64,
+    },
+    /// The largest follow-through ‖s₂ − r₃‖ was lowered, m.
+    FollowThroughShortened {
+        /// The planner's value, m.
+        from: f64,
+        /// The value used, m.
+        to: f64,
+    },
+    /// The contact segment was shortened: λ₁ and λ₂ (before and after the ball contact b) scaled
+    /// alike.
+    ContactSegmentShortened {
+        /// λ₁ + λ₂ of the planner, m.
+        from: f64,
+        /// λ₁ + λ₂ used, m.
+        to: f64,
+    },
+    /// The kick plane (sole height at r₁ … r₄) was raised, m.
+    KickPlaneRaised {
+        /// The planner's value, m.
+        from: f64,
+        /// The value used, m.
+        to: f64,
+    },
+    /// The kick-foot speed at the ball was lowered, m/s.
+    SpeedLowered {
+        /// The requested speed, m/s.
+        from: f64,
+        /// The speed planned with, m/s.
+        to: f64,
+    },
+    /// Not a change of the request but of its execution: an ankle joint of the kick leg is held
+    /// at its limit while the foot is in the air, so the sole tilts instead of staying flat
+    /// (allowed up to [`super::KickParams::airborne_sole_tilt`]; the foot's path is unaffected).
+    AnkleHeldAtLimit {
+        /// The joint.
+        joint: JointId,
+        /// The largest tilt of the sole, rad (how far beyond its limit the flat sole needs the
+        /// joint), with the torso in the lean over the support foot.
+        tilt: f64,
+        /// Where, time since the kick foot started moving, s.
+        time: f64,
+    },
+}
+
+impl Adaptation {
+    /// Whether this changes the request (strike-out, follow-through, contact segment, kick plane,
+    /// speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`]).
+    #[must_use]
+    pub const fn changes_request(&self) -> bool {
+        !matches!(self, Self::AnkleHeldAtLimit { .. })
+    }
+}
+
+impl std::fmt::Display for Adaptation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Self::StrikeOutShortened { from, to } => write!(
+                f,
+                "strike-out shortened: at most {:.0} mm instead of {:.0} mm",
+                to * 1e3,
+                from * 1e3
+            ),
+            Self::FollowThroughShortened { from, to } => write!(
+                f,
+                "follow-through shortened: at most {:.0} mm instead of {:.0} mm",
+                to * 1e3,
+                from * 1e3
+            ),
+            Self::ContactSegmentShortened { from, to } => write!(
+                f,
+                "contact segment shortened: λ₁ + λ₂ = {:.0} mm instead of {:.0} mm",
+                to * 1e3,
+                from * 1e3
+            ),
+            Self::KickPlaneRaised { from, to } => write!(
+                f,
+                "kick plane raised: {:.1} mm instead of {:.1} mm above the ground",
+                to * 1e3,
+                from * 1e3
+            ),
+            Self::SpeedLowered { from, to } => {
+                write!(f, "speed lowered: {to:.2} m/s instead of {from:.2} m/s")
+            }
+            Self::AnkleHeldAtLimit { joint, tilt, time } => write!(
+                f,
+                "sole tilted: {} held at its limit, the kick sole tilts up to {:.1}° in the air \
+                 (at t = {time:.2} s of the kick-foot motion)",
+                joint.name(),
+                tilt.to_degrees()
+            ),
+        }
+    }
+}
+
+/// Scale factors of the strike-out levels (level 0 = unchanged).
+const STRIKE_OUT: [f64; 3] = [1.0, 0.6, 0.3];
+/// Scale factors of the follow-through levels.
+const FOLLOW_THROUGH: [f64; 3] = [1.0, 0.6, 0.3];
+/// Scale factors of λ₁ and λ₂.
+const CONTACT: [f64; 3] = [1.0, 0.7, 0.45];
+/// Raises of the kick plane, m.
+const RAISE: [f64; 3] = [0.0, 0.005, 0.010];
+/// Scale factors of the speed.
+const SPEED: [f64; 3] = [1.0, 0.85, 0.7];
+
+/// Whether a change of the knobs may cure `error`.
+#[must_use]
+pub fn adaptable(error: &EngineError) -> bool {
+    match error {
+        EngineError::Plan(p) => matches!(
+            p,
+            PlanError::BallOutOfReach { .. }
+                | PlanError::ReferencePointOutOfReach { .. }
+                | PlanError::NoFeasibleSpeed { .. }
+        ),
+        EngineError::KickLegLimit { .. }
+        | EngineError::KickLegReach { .. }
+        | EngineError::FeetCollide { .. } => true,
+        _ => false,
+    }
+}
+
+/// One candidate: the planner parameters and request to try, and what they change.
+#[derive(Clone, Debug)]
+pub(super) struct Candidate {
+    pub(super) planner: PlannerParams,
+    pub(super) request: KickRequest,
+    pub(super) changes: Vec<Adaptation>,
+}
+
+/// Every candidate but the nominal one, cheapest first (module documentation).
+pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<Candidate> {
+    let mut levels = Vec::new();
+    for a in 0..STRIKE_OUT.len() {
+        for b in 0..FOLLOW_THROUGH.len() {
+            for l in 0..CONTACT.len() {
+                for c in 0..RAISE.len() {
+                    for d in 0..SPEED.len() {
+                        if a + b + l + c + d > 0 {
+                            #[allow(clippy::cast_precision_loss)]
+                            let cost = (a + b) as f64 + 1.5 * (l + c) as f64 + 2.0 * d as f64;
+                            levels.push((cost, [a, b, l, c, d]));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Stable: equal costs keep the knob order of the loops (strike-out varied last).
+    levels.sort_by(|x, y| x.0.total_cmp(&y.0));
+    levels
+        .into_iter()
+        .map(|(_, [a, b, l, c, d])| {
+            let mut p = *planner;
+            let mut q = *request;
+            let mut changes = Vec::new();
+            if a > 0 {
+                let to = planner.strike_out_max * STRIKE_OUT[a];
+                p.strike_out_max = to;
+                p.strike_out_min = p.strike_out_min.min(to);
+                changes.push(Adaptation::StrikeOutShortened {
+                    from: planner.strike_out_max,
+                    to,
+                });
+            }
+            if b > 0 {
+                let to = planner.follow_through_max * FOLLOW_THROUGH[b];
+                p.follow_through_max = to;
+                p.follow_through_min = p.follow_through_min.min(to);
+                changes.push(Adaptation::FollowThroughShortened {
+                    from: planner.follow_through_max,
+                    to,
+                });
+            }
+            if l > 0 {
+                p.lambda_before = planner.lambda_before * CONTACT[l];
+                p.lambda_after = planner.lambda_after * CONTACT[l];
+                changes.push(Adaptation::ContactSegmentShortened {
+                    from: planner.lambda_before + planner.lambda_after,
+                    to: p.lambda_before + p.lambda_after,
+                });
+            }
+            if c > 0 {
+                let to = planner.kick_height + RAISE[c];
+                p.kick_height = to;
+                changes.push(Adaptation::KickPlaneRaised {
+                    from: planner.kick_height,
+                    to,
+                });
+            }
+            if d > 0 {
+                let to = request.speed * SPEED[d];
+                q.speed = to;
+                changes.push(Adaptation::SpeedLowered {
+                    from: request.speed,
+                    to,
+                });
+            }
+            Candidate {
+                planner: p,
+                request: q,
+                changes,
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn candidates_are_ordered_by_cost_and_change_what_they_say() {
+        let planner = PlannerParams::default();
+        let request = KickRequest::default();
+        let c = candidates(&planner, &request);
+        assert_eq!(c.len(), 3 * 3 * 3 * 3 * 3 - 1);
+        // The cheapest change is one level of one geometric knob, never the speed.
+        assert_eq!(c[0].changes.len(), 1);
+        assert!(!matches!(c[0].changes[0], Adaptation::SpeedLowered { .. }));
+        for cand in &c {
+            assert!(!cand.changes.is_empty());
+            for ch in &cand.changes {
+                match *ch {
+                    Adaptation::StrikeOutShortened { to, .. } => {
+                        assert!((cand.planner.strike_out_max - to).abs() < 1e-15);
+                        assert!(cand.planner.strike_out_min <= to);
+                    }
+                    Adaptation::FollowThroughShortened { to, .. } => {
+                        assert!((cand.planner.follow_through_max - to).abs() < 1e-15);
+                    }
+                    Adaptation::ContactSegmentShortened { from, to } => {
+                        let sum = cand.planner.lambda_before + cand.planner.lambda_after;
+                        assert!(to < from && (sum - to).abs() < 1e-15);
+                    }
+                    Adaptation::KickPlaneRaised { from, to } => {
+                        assert!(to > from && (cand.planner.kick_height - to).abs() < 1e-15);
+                    }
+                    Adaptation::SpeedLowered { from, to } => {
+                        assert!(to < from && (cand.request.speed - to).abs() < 1e-15);
+                    }
+                    Adaptation::AnkleHeldAtLimit { .. } => {
+                        panic!("a candidate changes the request, not its execution");
+                    }
+                }
+            }
+            assert!(cand.planner.validate().is_ok());
+        }
+    }
+
+    #[test]
+    fn only_curable_refusals_are_adapted() {
+        let overlap = EngineError::Plan(PlanError::BallOverlapsFoot {
+            x: 0.1,
+            y: -0.1,
+            foot: "kick",
+            clearance: -0.01,
+            radius: 0.05,
+        });
+        assert!(!adaptable(&overlap));
+        let reach = EngineError::Plan(PlanError::ReferencePointOutOfReach {
+            index: 1,
+            name: "strike-out",
+            distance: 0.2,
+            reach: 0.19,
+        });
+        assert!(adaptable(&reach));
+    }
+}
