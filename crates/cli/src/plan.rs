@@ -8,6 +8,7 @@ use kick_core::trajectory::PointConstruction;
 use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
 use nalgebra::Vector2;
 use serde::Serialize;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The kick request on the command line (shared by `kick plan` and `kick simulate`).
@@ -140,6 +141,9 @@ struct PlanOut {
     unreachable_intervals: Vec<[f64; 2]>,
     /// What the engine changed of the request to make it executable (empty: nothing).
     adaptations: Vec<Adaptation>,
+    /// The fastest kick-leg joint along the path (absent with `--planner-only`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    peak_joint_speed: Option<kick_core::engine::PeakJointSpeed>,
     samples: Vec<SampleOut>,
 }
 
@@ -150,6 +154,7 @@ fn v3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
 fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
     PlanOut {
         adaptations: adaptations.to_vec(),
+        peak_joint_speed: None,
         kick_foot: p.request.kick_foot,
         support_foot: p.request.kick_foot.other(),
         ball: [p.request.ball.x, p.request.ball.y],
@@ -310,23 +315,34 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     let planned = if args.planner_only {
         let params = load_params(args.params.as_ref(), args.robot)?;
         plan(&request, &params)
-            .map(|p| (p, Vec::new()))
+            .map(|p| (p, Vec::new(), None))
             .map_err(|e| e.to_string())
     } else {
         let params = crate::simulate::load_params(args.params.as_ref(), args.robot)?;
         let model = kick_core::robot::RobotModel::nao(args.robot);
-        kick_core::engine::plan_kick(&model, &params, &request).map_err(|e| e.to_string())
+        kick_core::engine::plan_kick(&model, &params, &request)
+            .map(|x| (x.plan, x.adaptations, Some(x.peak_joint_speed)))
+            .map_err(|e| e.to_string())
     };
     match planned {
-        Ok((p, adaptations)) => {
+        Ok((p, adaptations, peak)) => {
             if args.json {
-                crate::output::line(&serde_json::to_string(&plan_out(
-                    &p,
-                    &adaptations,
-                    args.dt,
-                ))?)?;
+                let mut out = plan_out(&p, &adaptations, args.dt);
+                out.peak_joint_speed = peak;
+                crate::output::line(&serde_json::to_string(&out)?)?;
             } else {
-                crate::output::stdout(&summary(&p, &adaptations))?;
+                let mut text = summary(&p, &adaptations);
+                if let Some(peak) = peak {
+                    let _ = writeln!(
+                        text,
+                        "fastest kick-leg joint: {} at {:.2} × its velocity limit (t = {:.3} s; \
+                         the torso held in the lean)",
+                        peak.joint.name(),
+                        peak.ratio,
+                        peak.time
+                    );
+                }
+                crate::output::stdout(&text)?;
             }
             Ok(())
         }

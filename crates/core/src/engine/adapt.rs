@@ -155,6 +155,7 @@ pub fn adaptable(error: &EngineError) -> bool {
                 | PlanError::NoFeasibleSpeed { .. }
         ),
         EngineError::KickLegLimit { .. }
+        | EngineError::KickLegTooFast { .. }
         | EngineError::KickLegReach { .. }
         | EngineError::FeetCollide { .. } => true,
         _ => false,

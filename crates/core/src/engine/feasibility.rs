@@ -32,6 +32,26 @@ pub(super) struct AnkleHeld {
     pub(super) time: f64,
 }
 
+/// The fastest kick-leg joint along the planned path, relative to its velocity limit.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PeakJointSpeed {
+    /// The joint.
+    pub joint: JointId,
+    /// Its largest speed over its velocity limit (1: at the limit).
+    pub ratio: f64,
+    /// Where, time since the kick foot started moving, s.
+    pub time: f64,
+}
+
+/// What the check of the kick leg found, besides a refusal.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct LegCheck {
+    /// The airborne ankle held furthest beyond its limit, if any.
+    pub(super) held: Option<AnkleHeld>,
+    /// The fastest joint of the kick leg (with the torso held in the lean).
+    pub(super) peak_speed: PeakJointSpeed,
+}
+
 /// Checks that the kick leg can follow the whole foot path (spline and lowering, sampled every
 /// cycle) within its joint limits, with the torso where the lean over the support foot puts it and
 /// the support leg's HipYawPitch angle. Returns the largest tolerated excess of an airborne ankle
@@ -43,9 +63,16 @@ pub(super) fn check_kick_leg(
     plan: &KickPlan,
     raise: &FootRaise,
     params: &KickParams,
-) -> Result<Option<AnkleHeld>, EngineError> {
+) -> Result<LegCheck, EngineError> {
     let dt = params.cycle_time;
     let mut held: Option<AnkleHeld> = None;
+    let leg = JointId::leg(support.other());
+    let mut previous: Option<[f64; 6]> = None;
+    let mut peak = PeakJointSpeed {
+        joint: leg[0],
+        ratio: 0.0,
+        time: 0.0,
+    };
     let kick = support.other();
     let torso_from_support = lean.support_from_torso(support).inverse();
     let hyp = lean.q[JointId::leg(support)[0]];
@@ -136,6 +163,43 @@ pub(super) fn check_kick_leg(
                 });
             }
         }
+        // The commanded angles (held at the limits) and their speed since the last cycle; from
+        // the first spline cycle on (the unloading lift before it is slow and short).
+        let mut angles =
+            crate::robot::ik::leg_ik_with_hip_yaw_pitch_unlimited(model, kick, &target, hyp);
+        for (a, id) in angles.iter_mut().zip(leg) {
+            let j = model.joint(id);
+            *a = a.clamp(j.lower, j.upper);
+        }
+        if k >= 2
+            && let Some(prev) = previous
+        {
+            for (i, id) in leg.iter().enumerate() {
+                let ratio = (angles[i] - prev[i]).abs() / dt / model.joint(*id).velocity_limit;
+                if ratio > peak.ratio {
+                    peak = PeakJointSpeed {
+                        joint: *id,
+                        ratio,
+                        time: s,
+                    };
+                }
+            }
+        }
+        previous = Some(angles);
     }
-    Ok(held)
+    if let Some(limit) = params.max_joint_speed_ratio
+        && peak.ratio > limit
+    {
+        return Err(EngineError::KickLegTooFast {
+            time: peak.time,
+            phase: phase_at(plan, peak.time).name(),
+            joint: peak.joint,
+            ratio: peak.ratio,
+            limit,
+        });
+    }
+    Ok(LegCheck {
+        held,
+        peak_speed: peak,
+    })
 }

@@ -61,7 +61,8 @@ use serde::{Deserialize, Serialize};
 
 pub use adapt::Adaptation;
 use arms::{ArmState, move_arms};
-use feasibility::check_kick_leg;
+pub use feasibility::PeakJointSpeed;
+use feasibility::{LegCheck, check_kick_leg};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 pub use torso::MultibodyCorrection;
@@ -144,6 +145,23 @@ pub enum EngineError {
         /// Its value.
         value: f64,
     },
+    /// The kick leg would have to move faster than [`KickParams::max_joint_speed_ratio`] allows.
+    #[error(
+        "the kick leg would be too fast: at t = {time:.3} s ({phase}) {joint} would need {ratio:.2} × \
+         its velocity limit, more than the {limit:.2} × allowed; lower the speed or lengthen T"
+    )]
+    KickLegTooFast {
+        /// Time since the kick foot started moving, s.
+        time: f64,
+        /// Phase name.
+        phase: &'static str,
+        /// The joint.
+        joint: JointId,
+        /// Its speed over its velocity limit.
+        ratio: f64,
+        /// The largest ratio allowed.
+        limit: f64,
+    },
     /// The kick foot path is out of the leg's reach from the leaning torso.
     #[error(
         "the kick leg cannot reach the planned foot position at t = {time:.3} s ({phase}): {reason}"
@@ -175,6 +193,9 @@ impl EngineError {
             Self::FeetCollide { .. } => "feet collide".to_owned(),
             Self::NonFiniteSensor { sensor, .. } => format!("non-finite sensor ({sensor})"),
             Self::KickLegReach { .. } => "kick leg cannot reach its path".to_owned(),
+            Self::KickLegTooFast { joint, .. } => {
+                format!("kick-leg joint too fast ({})", joint.name())
+            }
         }
     }
 }
@@ -282,6 +303,7 @@ struct Prepared {
     plan: KickPlan,
     raise: FootRaise,
     adaptations: Vec<Adaptation>,
+    peak_speed: PeakJointSpeed,
 }
 
 /// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
@@ -292,11 +314,11 @@ fn attempt(
     lean: &Stance,
     planner: &PlannerParams,
     request: &KickRequest,
-) -> Result<(KickPlan, FootRaise, Option<Adaptation>), EngineError> {
+) -> Result<(KickPlan, FootRaise, LegCheck), EngineError> {
     let kick_plan = plan(request, planner)?;
     let support = request.kick_foot.other();
     let raise = collision::raise_for_clearance(model, params, &kick_plan, support);
-    let held = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
+    let check = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
     let feet = collision::path_clearance(model, params, &kick_plan, &raise, support);
     if feet.clearance < params.foot_clearance {
         return Err(EngineError::FeetCollide {
@@ -309,12 +331,16 @@ fn attempt(
             z_mm: feet.kick_sole.z * 1e3,
         });
     }
-    let held = held.map(|h| Adaptation::AnkleHeldAtLimit {
+    Ok((kick_plan, raise, check))
+}
+
+/// The adaptation that names an airborne ankle held at its limit, if the check found one.
+fn held_ankle(check: &LegCheck) -> Option<Adaptation> {
+    check.held.map(|h| Adaptation::AnkleHeldAtLimit {
         joint: h.joint,
         tilt: h.excess,
         time: h.time,
-    });
-    Ok((kick_plan, raise, held))
+    })
 }
 
 /// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
@@ -330,23 +356,24 @@ fn prepare(
     let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
     let lean = lean_posture(model, &stand, support, &target)?;
     let refusal = match attempt(model, params, &lean, &planner, request) {
-        Ok((plan, raise, held)) => {
+        Ok((plan, raise, check)) => {
             return Ok(Prepared {
                 stand,
                 plan,
                 raise,
-                adaptations: held.into_iter().collect(),
+                adaptations: held_ankle(&check).into_iter().collect(),
+                peak_speed: check.peak_speed,
             });
         }
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
     for candidate in adapt::candidates(&planner, request) {
-        if let Ok((mut plan, raise, held)) =
+        if let Ok((mut plan, raise, check)) =
             attempt(model, params, &lean, &candidate.planner, &candidate.request)
         {
             let mut adaptations = candidate.changes;
-            adaptations.extend(held);
+            adaptations.extend(held_ankle(&check));
             // The plan answers the user's request: a lowered speed shows as a reduction.
             plan.request.speed = request.speed;
             plan.requested_speed = request.speed;
@@ -356,15 +383,28 @@ fn prepare(
                 plan,
                 raise,
                 adaptations,
+                peak_speed: check.peak_speed,
             });
         }
     }
     Err(refusal)
 }
 
-/// The kick-foot plan the engine executes for `request`, and the adaptations it took to make the
-/// kick executable (empty if the request was planned as it is): what [`KickEngine::new`] plans,
-/// without designing the balancer.
+/// The kick the engine executes for a request, before any cycle runs ([`plan_kick`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExecutablePlan {
+    /// The kick-foot plan.
+    pub plan: KickPlan,
+    /// What the engine changed of the request to make it executable, and how it executes it
+    /// (empty: the request as given, the sole flat).
+    pub adaptations: Vec<Adaptation>,
+    /// The fastest kick-leg joint along the planned path relative to its velocity limit (with
+    /// the torso held in the lean over the support foot; the balancer's torso motion adds to it).
+    pub peak_joint_speed: PeakJointSpeed,
+}
+
+/// The kick-foot plan the engine executes for `request`, its adaptations and its fastest
+/// kick-leg joint: what [`KickEngine::new`] plans and checks, without designing the balancer.
 ///
 /// # Errors
 /// Invalid parameters, an unreachable stand posture, or a request that cannot be executed even
@@ -373,9 +413,13 @@ pub fn plan_kick(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
-) -> Result<(KickPlan, Vec<Adaptation>), EngineError> {
+) -> Result<ExecutablePlan, EngineError> {
     let p = prepare(model, params, request)?;
-    Ok((p.plan, p.adaptations))
+    Ok(ExecutablePlan {
+        plan: p.plan,
+        adaptations: p.adaptations,
+        peak_joint_speed: p.peak_speed,
+    })
 }
 
 /// The planner parameters the engine plans with for `params`: `params.planner`, with its start
@@ -427,6 +471,7 @@ impl KickEngine {
             plan: kick_plan,
             raise,
             adaptations,
+            ..
         } = prepare(model, params, request)?;
         let support = request.kick_foot.other();
         let dt = params.cycle_time;

@@ -310,6 +310,12 @@ pub struct KickParams {
     /// 10° 36.2 %, 20° 52.5 %: the NAO's outward AnkleRoll range is what limits where a
     /// flat-footed kick can reach.
     pub airborne_sole_tilt: f64,
+    /// The largest speed of a kick-leg joint along the planned path, as a multiple of its
+    /// velocity limit (with the torso held in the lean), before the kick is refused or adapted
+    /// (lower speed, shorter strike-out …). Default `None`: not enforced, only reported — the
+    /// paper's kick speeds ask the NAO's ankles for up to 1.4 × their URDF velocity limits
+    /// (no-load speeds), which the servos' velocity and torque limits then cut.
+    pub max_joint_speed_ratio: Option<f64>,
     /// The measured ZMP fed back to the balancer. Default FSR (falls back to the estimate on a
     /// plant without FSRs, such as the servo plant).
     pub zmp_feedback: ZmpFeedback,
@@ -357,6 +363,7 @@ impl Default for KickParams {
             foot_clearance: 0.010,
             joint_limit_tolerance: 0.0,
             airborne_sole_tilt: 0.35,
+            max_joint_speed_ratio: None,
             zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),
             multibody_passes: 1,
@@ -437,7 +444,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 26] = [
+        let checks: [(&'static str, f64, bool, &'static str); 27] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -509,6 +516,13 @@ impl KickParams {
                 self.airborne_sole_tilt,
                 (0.0..=0.8).contains(&self.airborne_sole_tilt),
                 "0 ≤ tilt ≤ 0.8 rad",
+            ),
+            (
+                "max_joint_speed_ratio",
+                self.max_joint_speed_ratio.unwrap_or(1.0),
+                self.max_joint_speed_ratio
+                    .is_none_or(|r| r.is_finite() && (0.1..=10.0).contains(&r)),
+                "0.1 ≤ ratio ≤ 10, or null (not enforced)",
             ),
             (
                 "multibody_passes",

@@ -125,7 +125,12 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
     };
     let e = KickEngine::new(&model, &strict, &r).unwrap_err();
     assert!(adapt::adaptable(&e), "{e}");
-    let (plan, adaptations) = plan_kick(&model, &KickParams::default(), &r).unwrap();
+    let ExecutablePlan {
+        plan,
+        adaptations,
+        peak_joint_speed,
+    } = plan_kick(&model, &KickParams::default(), &r).unwrap();
+    assert!(peak_joint_speed.ratio > 0.0 && peak_joint_speed.ratio.is_finite());
     let changes: Vec<_> = adaptations.iter().filter(|a| a.changes_request()).collect();
     assert!(!changes.is_empty(), "{adaptations:?}");
     // The adapted plan is the one the engine executes, for the same ball and direction, and it
@@ -142,7 +147,9 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         assert!(text.contains("instead of"), "{text}");
     }
     // A kick that needs no adaptation has none that changes the request.
-    let (_, none) = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    let none = plan_kick(&model, &KickParams::default(), &KickRequest::default())
+        .unwrap()
+        .adaptations;
     assert!(none.iter().all(|a| !a.changes_request()), "{none:?}");
     // Refusals no change can cure stay refusals: a ball overlapping the kick foot.
     let overlap = KickRequest {
@@ -154,4 +161,40 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         matches!(e, EngineError::Plan(PlanError::BallOverlapsFoot { .. })),
         "{e}"
     );
+}
+
+#[test]
+fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
+    let model = RobotModel::nao_v6();
+    let free = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    let peak = free.peak_joint_speed.ratio;
+    assert!(peak > 0.5 && peak < 3.0, "{peak}");
+    // A limit just below the planned peak: the engine lowers the speed (or shortens the swing)
+    // until the fastest joint is within it, and says so.
+    let limit = 0.9 * peak;
+    let params = KickParams {
+        max_joint_speed_ratio: Some(limit),
+        ..KickParams::default()
+    };
+    let limited = plan_kick(&model, &params, &KickRequest::default()).unwrap();
+    assert!(limited.peak_joint_speed.ratio <= limit, "{limited:?}");
+    assert!(
+        limited.adaptations.iter().any(Adaptation::changes_request),
+        "{:?}",
+        limited.adaptations
+    );
+    // Without adaptation the same limit refuses the kick, naming the joint and its ratio.
+    let strict = KickParams {
+        adapt: false,
+        ..params
+    };
+    let e = plan_kick(&model, &strict, &KickRequest::default()).unwrap_err();
+    assert!(matches!(e, EngineError::KickLegTooFast { .. }), "{e}");
+    assert!(e.to_string().contains("velocity limit"), "{e}");
+    // Out-of-range limits are refused.
+    let bad = KickParams {
+        max_joint_speed_ratio: Some(f64::NAN),
+        ..KickParams::default()
+    };
+    assert!(plan_kick(&model, &bad, &KickRequest::default()).is_err());
 }

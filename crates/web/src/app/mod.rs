@@ -621,7 +621,7 @@ fn plan_design(
             &design.kick_params(ControllerKind::Preview),
             &design.request,
         ) {
-            Ok((p, a)) => (Ok(p), a),
+            Ok(x) => (Ok(x.plan), x.adaptations),
             // The planner's own refusal (reach, contour, timing): nothing to show.
             Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new()),
             // The engine refuses what the planner accepts (the kick leg cannot follow it, the
