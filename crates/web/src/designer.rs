@@ -12,6 +12,7 @@ use crate::design::{Design, start_for};
 use crate::view3d::palette;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 use kick_core::bspline::KickSpline;
+use kick_core::engine::EngineError;
 use kick_core::robot::RobotModel;
 use kick_core::sim::world::BallOutcome;
 use kick_core::trajectory::{breakpoints, segment_durations};
@@ -117,6 +118,17 @@ impl Transform {
     }
 }
 
+/// What the designer marks on the plan besides the design itself.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Marks<'a> {
+    /// The kick sole now (playback), support-foot frame, m.
+    pub foot_now: Option<Vector2<f64>>,
+    /// The physics plant's ball outcome.
+    pub ball_outcome: Option<&'a BallOutcome>,
+    /// Why the engine refuses the planned kick (drawn where it happens).
+    pub refusal: Option<&'a EngineError>,
+}
+
 /// The sole outline of `foot` in its sole frame (from the model's left outline).
 #[must_use]
 pub fn sole_outline(model: &RobotModel, foot: Foot) -> Vec<Vector2<f64>> {
@@ -153,9 +165,13 @@ impl Designer {
         design: &mut Design,
         plan: Option<&KickPlan>,
         model: &RobotModel,
-        foot_now: Option<Vector2<f64>>,
-        ball_outcome: Option<&BallOutcome>,
+        marks: &Marks<'_>,
     ) -> egui::Response {
+        let Marks {
+            foot_now,
+            ball_outcome,
+            refusal,
+        } = *marks;
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
         response.widget_info(|| {
@@ -177,6 +193,9 @@ impl Designer {
         );
         self.grid(&painter, &t, dark);
         draw(&painter, &t, design, plan, model, dark);
+        if let (Some(plan), Some(refusal)) = (plan, refusal) {
+            draw_violation(&painter, &t, plan, model, refusal);
+        }
         if let Some(p) = foot_now {
             let s = t.to_screen(&p);
             painter.circle_stroke(s, 5.0, Stroke::new(2.0, palette::KICK));
@@ -667,6 +686,84 @@ fn draw(
             palette::TRAJECTORY,
         );
     }
+}
+
+/// Where the kick the engine refuses breaks a rule, drawn on the planner's curve like the reach
+/// violation: the kick foot's solid where it comes too close to the support foot (with the
+/// clearance), or the point of the path where a kick-leg joint would leave its limits (with the
+/// joint, the angle it would need and its range).
+fn draw_violation(
+    painter: &egui::Painter,
+    t: &Transform,
+    plan: &KickPlan,
+    model: &RobotModel,
+    refusal: &EngineError,
+) {
+    let red = palette::UNREACHABLE;
+    let font = FontId::proportional(11.0);
+    let (at, label) = match *refusal {
+        EngineError::FeetCollide {
+            clearance_mm,
+            required_mm,
+            x_mm,
+            y_mm,
+            z_mm,
+            time,
+            ..
+        } => {
+            let sole = Vector2::new(x_mm, y_mm) * 1e-3;
+            let outline = sole_outline(model, plan.request.kick_foot);
+            painter.add(Shape::closed_line(
+                polygon(t, &outline, &sole),
+                Stroke::new(2.0, red),
+            ));
+            (
+                sole,
+                format!(
+                    " feet {clearance_mm:.1} mm apart at t = {time:.2} s, {z_mm:.0} mm up (need \
+                     {required_mm:.0} mm)"
+                ),
+            )
+        }
+        EngineError::KickLegLimit {
+            time,
+            joint,
+            angle_deg,
+            lower_deg,
+            upper_deg,
+            ..
+        } => (
+            plan.evaluate(time.min(plan.duration())).position.xy(),
+            format!(
+                " {} would need {angle_deg:.1}° (range {lower_deg:.1}° … {upper_deg:.1}°) at t = \
+                 {time:.2} s",
+                joint.name()
+            ),
+        ),
+        EngineError::KickLegTooFast {
+            time, joint, ratio, ..
+        } => (
+            plan.evaluate(time.min(plan.duration())).position.xy(),
+            format!(
+                " {} would need {ratio:.2} × its velocity limit at t = {time:.2} s",
+                joint.name()
+            ),
+        ),
+        EngineError::KickLegReach { time, .. } => (
+            plan.evaluate(time.min(plan.duration())).position.xy(),
+            format!(" the kick leg cannot reach here (t = {time:.2} s)"),
+        ),
+        _ => return,
+    };
+    let p = t.to_screen(&at);
+    painter.circle(p, 6.0, red.gamma_multiply(0.5), Stroke::new(2.0, red));
+    painter.text(
+        p + Vec2::new(8.0, 0.0),
+        Align2::LEFT_CENTER,
+        label,
+        font,
+        red,
+    );
 }
 
 /// The physics plant's ball outcome in the top view: the launch direction as an arrow from the

@@ -255,6 +255,24 @@ fn the_kinematic_preview_stands_in_when_the_engine_refuses() {
     );
     harness
         .get_by_label_contains("the balance simulation (cart-table preview) refused this kick: ");
+    // The designer draws the violation on the planner's curve, and says what it is.
+    let refusal = harness
+        .state()
+        .outcome
+        .refusal
+        .clone()
+        .expect("the engine's refusal is kept for the designer");
+    assert!(
+        matches!(
+            refusal,
+            kick_core::engine::EngineError::KickLegLimit { .. }
+                | kick_core::engine::EngineError::FeetCollide { .. }
+                | kick_core::engine::EngineError::KickLegReach { .. }
+        ),
+        "{refusal}"
+    );
+    support::pause(&mut harness, 0.0);
+    harness.snapshot_options("app_refused", &support::snapshot_options());
 }
 
 #[test]

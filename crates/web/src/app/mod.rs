@@ -116,6 +116,9 @@ pub struct Outcome {
     pub plan: Result<KickPlan, EngineError>,
     /// What the engine changed of the request to make it executable (empty: nothing).
     pub adaptations: Vec<Adaptation>,
+    /// Why the engine refuses a kick the planner accepts (the plan is then the planner's, shown
+    /// with the violation drawn on it).
+    pub refusal: Option<EngineError>,
     /// The series (empty when the plan failed), or why they could not be made. While a new
     /// simulation runs these are the previous design's (see [`Outcome::runs_for`]).
     pub runs: Result<Vec<SimulatedKick>, String>,
@@ -265,6 +268,7 @@ impl KickStudio {
             request,
             plan: plan(&design.request, &design.params).map_err(EngineError::from),
             adaptations: Vec::new(),
+            refusal: None,
             runs: Ok(Vec::new()),
             runs_for: None,
         };
@@ -324,13 +328,14 @@ impl KickStudio {
     fn replan(&mut self) {
         let request = self.run_request();
         let t0 = Instant::now();
-        let (plan, adaptations) = plan_design(&self.setup, &self.design);
+        let (plan, adaptations, refusal) = plan_design(&self.setup, &self.design);
         self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
         let feasible = plan.is_ok();
         self.outcome.design = self.design;
         self.outcome.request = request;
         self.outcome.plan = plan;
         self.outcome.adaptations = adaptations;
+        self.outcome.refusal = refusal;
         if !feasible || self.setup.is_err() {
             self.job = None;
             self.outcome.runs = match &self.setup {
@@ -609,32 +614,38 @@ impl eframe::App for KickStudio {
 }
 
 /// The plan the engine executes for `design` and its adaptations ([`plan_kick`]): the paper's
-/// planner, the kick-leg and clearance checks, and the search for a nearby executable kick.
+/// planner, the kick-leg and clearance checks, and the search for a nearby executable kick. When
+/// the engine refuses what the planner accepts, the planner's plan and the engine's refusal.
 /// Without a robot (setup failed) only the paper's planner runs.
 fn plan_design(
     setup: &Result<RobotSetup, String>,
     design: &Design,
-) -> (Result<KickPlan, EngineError>, Vec<Adaptation>) {
+) -> (
+    Result<KickPlan, EngineError>,
+    Vec<Adaptation>,
+    Option<EngineError>,
+) {
     match setup {
         Ok(setup) => match plan_kick(
             &setup.model,
             &design.kick_params(ControllerKind::Preview),
             &design.request,
         ) {
-            Ok(x) => (Ok(x.plan), x.adaptations),
+            Ok(x) => (Ok(x.plan), x.adaptations, None),
             // The planner's own refusal (reach, contour, timing): nothing to show.
-            Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new()),
+            Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new(), None),
             // The engine refuses what the planner accepts (the kick leg cannot follow it, the
-            // feet would collide): the designer shows the planner's curve, the simulation the
-            // kinematic preview with the engine's reason.
-            Err(e) => (
-                plan(&design.request, &design.params).map_err(|_| e),
-                Vec::new(),
-            ),
+            // feet would collide): the designer shows the planner's curve with the violation,
+            // the simulation the kinematic preview with the engine's reason.
+            Err(e) => match plan(&design.request, &design.params) {
+                Ok(p) => (Ok(p), Vec::new(), Some(e)),
+                Err(_) => (Err(e), Vec::new(), None),
+            },
         },
         Err(_) => (
             plan(&design.request, &design.params).map_err(EngineError::from),
             Vec::new(),
+            None,
         ),
     }
 }

@@ -265,8 +265,11 @@ impl KickStudio {
                 &mut design,
                 self.outcome.plan(),
                 &setup.model,
-                foot_now,
-                ball_outcome.as_ref(),
+                &crate::designer::Marks {
+                    foot_now,
+                    ball_outcome: ball_outcome.as_ref(),
+                    refusal: self.outcome.refusal.as_ref(),
+                },
             );
         });
         ui.scope_builder(egui::UiBuilder::new().max_rect(right), |ui| {
