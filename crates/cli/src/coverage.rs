@@ -188,6 +188,8 @@ enum Outcome {
         adapted: Vec<String>,
         servo_margin_mm: Option<f64>,
         cop_margin_mm: Option<f64>,
+        /// The largest |launch direction − demanded direction| over the physics runs, degrees.
+        ball_error_deg: Option<f64>,
     },
 }
 
@@ -236,6 +238,9 @@ fn grid(args: &CoverageArgs, params: &KickParams, model: &RobotModel) -> Result<
     Ok(out)
 }
 
+/// The verdict of an accepted kick whose foot meets the ball before its contact segment.
+const EARLY_CONTACT: &str = "early contact (the foot meets the ball before its contact segment)";
+
 /// The runs of an accepted kick, in order: (label, plant is physics, controller).
 const RUNS: [(&str, bool, ControllerKind); 4] = [
     ("servo/preview", false, ControllerKind::Preview),
@@ -256,6 +261,16 @@ fn evaluate(
         Err(EngineError::Plan(PlanError::BallOverlapsFoot { .. })) => return Outcome::Excluded,
         Err(e) => return Outcome::Refused(e.reason()),
     };
+    if engine.plan().early_contact {
+        // Accepted with a warning, but it would not kick where it was asked to.
+        return Outcome::Ran {
+            failed: Some(EARLY_CONTACT),
+            adapted: Vec::new(),
+            servo_margin_mm: None,
+            cop_margin_mm: None,
+            ball_error_deg: None,
+        };
+    }
     let adapted = engine
         .adaptations()
         .iter()
@@ -263,6 +278,7 @@ fn evaluate(
         .collect();
     let mut servo_margin_mm: Option<f64> = None;
     let mut cop_margin_mm: Option<f64> = None;
+    let mut ball_error_deg: Option<f64> = None;
     let runs = match plants {
         Plants::None => 0,
         Plants::Servo => 2,
@@ -287,12 +303,15 @@ fn evaluate(
                 adapted,
                 servo_margin_mm,
                 cop_margin_mm,
+                ball_error_deg,
             };
         };
         let s = &sim.summary;
         if let Some(ph) = &s.physics {
             let m = ph.min_cop_margin * 1e3;
             cop_margin_mm = Some(cop_margin_mm.map_or(m, |c| c.min(m)));
+            let e = ph.ball.map_or(180.0, |b| b.direction_error.abs());
+            ball_error_deg = Some(ball_error_deg.map_or(e, |c| c.max(e)));
         } else {
             let m = s.min_margin * 1e3;
             servo_margin_mm = Some(servo_margin_mm.map_or(m, |c| c.min(m)));
@@ -303,6 +322,7 @@ fn evaluate(
                 adapted,
                 servo_margin_mm,
                 cop_margin_mm,
+                ball_error_deg,
             };
         }
     }
@@ -311,6 +331,7 @@ fn evaluate(
         adapted,
         servo_margin_mm,
         cop_margin_mm,
+        ball_error_deg,
     }
 }
 
@@ -333,6 +354,7 @@ fn report(rows: &[Row], plants: Plants) -> String {
     let mut failed: BTreeMap<&str, usize> = BTreeMap::new();
     let mut adaptations: BTreeMap<String, usize> = BTreeMap::new();
     let (mut accepted, mut good, mut adapted) = (0, 0, 0);
+    let mut ball_errors: Vec<f64> = Vec::new();
     for r in &counted {
         match &r.outcome {
             Outcome::Excluded => {}
@@ -349,6 +371,14 @@ fn report(rows: &[Row], plants: Plants) -> String {
                 for kind in a {
                     let key = kind.split(':').next().unwrap_or(kind).to_owned();
                     *adaptations.entry(key).or_default() += 1;
+                }
+                if f.is_none()
+                    && let Outcome::Ran {
+                        ball_error_deg: Some(e),
+                        ..
+                    } = &r.outcome
+                {
+                    ball_errors.push(*e);
                 }
                 match f {
                     None => good += 1,
@@ -391,6 +421,17 @@ fn report(rows: &[Row], plants: Plants) -> String {
             n
         )
     );
+    if !ball_errors.is_empty() {
+        ball_errors.sort_by(f64::total_cmp);
+        let within = ball_errors.iter().filter(|e| **e <= 5.0).count();
+        let _ = writeln!(
+            out,
+            "  their ball on the physics plant: direction error median {:.1}°, within 5° in {within} \
+             ({:.1} % of them)",
+            ball_errors[ball_errors.len() / 2],
+            percent(within, ball_errors.len())
+        );
+    }
     if !refused.is_empty() {
         let _ = writeln!(out, "refused:");
         let mut v: Vec<_> = refused.into_iter().collect();
@@ -404,6 +445,9 @@ fn report(rows: &[Row], plants: Plants) -> String {
             out,
             "accepted but not balanced (the first run that failed):"
         );
+        if let Some(k) = failed.get(EARLY_CONTACT) {
+            let _ = writeln!(out, "  {k:>5} ({:>5.1} %)  {EARLY_CONTACT}", percent(*k, n));
+        }
         for (label, _, _) in RUNS {
             if let Some(k) = failed.get(label) {
                 let _ = writeln!(out, "  {k:>5} ({:>5.1} %)  {label}", percent(*k, n));
@@ -422,18 +466,19 @@ fn report(rows: &[Row], plants: Plants) -> String {
 fn csv(rows: &[Row]) -> String {
     let mut out = String::from(
         "foot,duration_s,speed_mps,ball_x_m,ball_y_m,direction_deg,outcome,reason,adaptations,\
-         servo_min_margin_mm,physics_min_cop_margin_mm\n",
+         servo_min_margin_mm,physics_min_cop_margin_mm,physics_ball_direction_error_deg\n",
     );
     for r in rows {
         let q = &r.request;
-        let (outcome, reason, adapted, sm, cm) = match &r.outcome {
-            Outcome::Excluded => ("excluded", String::new(), String::new(), None, None),
-            Outcome::Refused(why) => ("refused", why.clone(), String::new(), None, None),
+        let (outcome, reason, adapted, sm, cm, be) = match &r.outcome {
+            Outcome::Excluded => ("excluded", String::new(), String::new(), None, None, None),
+            Outcome::Refused(why) => ("refused", why.clone(), String::new(), None, None, None),
             Outcome::Ran {
                 failed,
                 adapted,
                 servo_margin_mm,
                 cop_margin_mm,
+                ball_error_deg,
             } => (
                 if failed.is_some() {
                     "unbalanced"
@@ -444,12 +489,13 @@ fn csv(rows: &[Row]) -> String {
                 adapted.join("; "),
                 *servo_margin_mm,
                 *cop_margin_mm,
+                *ball_error_deg,
             ),
         };
         let opt = |v: Option<f64>| v.map(|m| format!("{m:.2}")).unwrap_or_default();
         let _ = writeln!(
             out,
-            "{},{},{},{:.4},{:.4},{:.1},{outcome},\"{reason}\",\"{adapted}\",{},{}",
+            "{},{},{},{:.4},{:.4},{:.1},{outcome},\"{reason}\",\"{adapted}\",{},{},{}",
             q.kick_foot.name(),
             q.duration,
             q.speed,
@@ -458,6 +504,7 @@ fn csv(rows: &[Row]) -> String {
             q.direction.to_degrees(),
             opt(sm),
             opt(cm),
+            opt(be),
         );
     }
     out

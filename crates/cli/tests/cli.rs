@@ -393,24 +393,36 @@ fn every_command_takes_the_robot_version() {
 
 #[test]
 fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
-    // The paper's 50° kick in front of the kick foot: refused by the bare planner (its strike-out
-    // point is out of reach), adapted by the engine.
+    // A kick 30° outwards whose strike-out would pass too close to the support foot: the
+    // paper's planner alone plans it, the engine without adaptation refuses it, the engine
+    // adapts it by default.
     let request = [
         "--ball",
-        "0.17,-0.1",
+        "0.17,-0.08",
         "--direction",
-        "50",
+        "-30",
         "--duration",
         "0.9",
         "--speed",
         "1",
     ];
     let bare = kick(&[&["plan"], &request[..], &["--planner-only"]].concat());
-    assert!(!bare.status.success());
-    assert!(
-        String::from_utf8_lossy(&bare.stderr).contains("out of reach")
-            || String::from_utf8_lossy(&bare.stderr).contains("beyond the reach")
+    assert!(bare.status.success());
+    assert!(!String::from_utf8_lossy(&bare.stdout).contains("ADAPTED"));
+    let dir = std::env::temp_dir().join(format!("kick-cli-adapt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let strict = dir.join("strict.json");
+    std::fs::write(&strict, r#"{"adapt": false}"#).unwrap();
+    let refused = kick(
+        &[
+            &["plan"],
+            &request[..],
+            &["--params", strict.to_str().unwrap()],
+        ]
+        .concat(),
     );
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("support foot"));
     let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
     assert!(
         out.status.success(),
@@ -452,7 +464,11 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
     let report = String::from_utf8_lossy(&out.stdout);
     assert!(report.contains("requests: 3"), "{report}");
     assert!(
-        report.contains("accepted by the engine: 3 (100.0 %)"),
+        report.contains("accepted by the engine: 2 (66.7 %)"),
+        "{report}"
+    );
+    assert!(
+        report.contains("1 ( 33.3 %)  reference point r1 (strike-out) out of reach"),
         "{report}"
     );
     // Ranges are validated.

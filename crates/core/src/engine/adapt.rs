@@ -19,6 +19,10 @@
 //!    (the reach-driven reduction of eq. 7 happens inside the planner and is reported by the
 //!    plan itself).
 //!
+//! A candidate counts only if it passes every check of the requested kick and its foot meets the
+//! ball on the contact segment (no early contact: otherwise it would not kick where it was
+//! asked to).
+//!
 //! Only refusals a change of these can cure are adapted (reach, kick-leg limits and reach, feet
 //! too close, no feasible speed); a ball overlapping a foot, a direction the contour cannot kick
 //! in or invalid input are refused as they are. When no candidate works the refusal of the

@@ -371,6 +371,9 @@ fn prepare(
     for candidate in adapt::candidates(&planner, request) {
         if let Ok((mut plan, raise, check)) =
             attempt(model, params, &lean, &candidate.planner, &candidate.request)
+            // A kick whose foot meets the ball before its contact segment (on the way back, or
+            // from the side) would not kick where it was asked to: not a nearby kick.
+            && !plan.early_contact
         {
             let mut adaptations = candidate.changes;
             adaptations.extend(held_ankle(&check));

@@ -109,12 +109,13 @@ fn multibody_correction_is_zero_outside_the_kick() {
 
 #[test]
 fn a_refused_kick_is_adapted_and_says_what_changed() {
-    // The paper's 50° kick with the ball in front of the kick foot: its strike-out point lies
-    // beyond the reach of the leg, so the kick as requested is refused.
+    // A kick 30° outwards with the ball a little inside the kick foot: its strike-out swings the
+    // kick foot back beside the support foot, closer than the 10 mm clearance, so the kick as
+    // requested is refused; with the strike-out shortened it is not.
     let model = RobotModel::nao_v6();
     let r = KickRequest {
-        ball: Vector2::new(0.17, -0.1),
-        direction: 50f64.to_radians(),
+        ball: Vector2::new(0.17, -0.08),
+        direction: (-30f64).to_radians(),
         duration: 0.9,
         speed: 1.0,
         kick_foot: Foot::Right,
@@ -124,6 +125,7 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         ..KickParams::default()
     };
     let e = KickEngine::new(&model, &strict, &r).unwrap_err();
+    assert!(matches!(e, EngineError::FeetCollide { .. }), "{e}");
     assert!(adapt::adaptable(&e), "{e}");
     let ExecutablePlan {
         plan,
@@ -141,6 +143,14 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
     assert_eq!(plan.request.ball, r.ball);
     assert_eq!(plan.request.direction, r.direction);
     assert!(plan.max_distance <= plan.reach_radius + 1e-9);
+    // It still meets the ball on its contact segment.
+    assert!(!plan.early_contact);
+    assert!(
+        changes
+            .iter()
+            .any(|a| matches!(a, Adaptation::StrikeOutShortened { .. })),
+        "{changes:?}"
+    );
     // Every change is a real one, and each is named in words.
     for a in &changes {
         let text = a.to_string();

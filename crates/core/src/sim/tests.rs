@@ -73,8 +73,9 @@ fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
 
 #[test]
 fn grid_of_kicks_stays_balanced() {
-    const TOO_CLOSE: usize = 1000;
-    const OFF_SPEED: usize = 1000;
+    // Measured on this grid (224 accepted kicks): RATCHETS, lower them as the engine improves.
+    const TOO_CLOSE: usize = 24;
+    const OFF_SPEED: usize = 80;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
@@ -141,7 +142,11 @@ fn grid_of_kicks_stays_balanced() {
     for (case, result) in &results {
         let Ok(sim) = result else { continue };
         *feasible_per_direction.entry(case.4 as i32).or_insert(0) += 1;
-        let is_adapted = !sim.summary.adaptations.is_empty();
+        let is_adapted = sim
+            .summary
+            .adaptations
+            .iter()
+            .any(crate::engine::Adaptation::changes_request);
         adapted += usize::from(is_adapted);
         if !sim.summary.balanced {
             unbalanced.push((*case, sim.summary.min_margin, sim.summary.min_margin_time));
@@ -222,19 +227,19 @@ fn grid_of_kicks_stays_balanced() {
         off_speed <= OFF_SPEED,
         "{off_speed} kicks off the planned contact speed"
     );
-    // Checked every millisecond, 18 of the 150 kicks accepted as requested leave the support
-    // polygon for a few milliseconds (by up to 61 mm) right after a kick-leg joint comes off its
-    // limit: the command's velocity jumps there, and the servo's acceleration with it. At the
-    // 12 ms cycles all of them were inside. Of the 208 the engine adapts (without them refused),
-    // 42 do. Until the planner keeps the kick leg off its limits, this bounds how many may fail.
+    // Checked every millisecond, 12 of the 124 kicks accepted as requested leave the support
+    // polygon for a few milliseconds (by up to 61 mm), most right after a kick-leg joint runs
+    // into or comes off its limit or as the kick foot lifts; at the 12 ms cycles all of them were
+    // inside. Of the 100 the engine adapts (without adaptation refused), 20 do. Until the engine
+    // keeps the kick leg off its limits, this bounds how many may fail.
     assert!(
-        unbalanced.len() - adapted_unbalanced <= 18,
+        unbalanced.len() - adapted_unbalanced <= 12,
         "{} of {} kicks as requested not balanced at every instant",
         unbalanced.len() - adapted_unbalanced,
         feasible
     );
     assert!(
-        adapted_unbalanced <= 42,
+        adapted_unbalanced <= 20,
         "{adapted_unbalanced} of {adapted} adapted kicks not balanced at every instant"
     );
     // Every kick is clamped somewhere: the balancer's torso motion pushes the kick leg beyond the
