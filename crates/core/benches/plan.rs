@@ -2,7 +2,10 @@
 #![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use kick_core::engine::{KickParams, plan_kick};
+use kick_core::robot::RobotModel;
 use kick_core::{KickRequest, PlannerParams, plan};
+use nalgebra::Vector2;
 
 fn bench_plan(c: &mut Criterion) {
     let params = PlannerParams::default();
@@ -21,5 +24,42 @@ fn bench_plan(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_plan);
+/// The plan the engine executes (`plan_kick`): the planner, the kick-leg and foot-clearance
+/// checks and, when the request cannot be executed as given, the search for the nearest kick
+/// that can (what the app runs for every edit).
+fn bench_plan_kick(c: &mut Criterion) {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let feasible = KickRequest::default();
+    c.bench_function("plan_kick/as_requested", |b| {
+        b.iter(|| plan_kick(&model, black_box(&params), black_box(&feasible)));
+    });
+    let adapted = KickRequest {
+        ball: Vector2::new(0.17, -0.08),
+        direction: (-30f64).to_radians(),
+        duration: 0.9,
+        ..feasible
+    };
+    assert!(
+        plan_kick(&model, &params, &adapted)
+            .unwrap()
+            .adaptations
+            .iter()
+            .any(kick_core::engine::Adaptation::changes_request)
+    );
+    c.bench_function("plan_kick/adapted", |b| {
+        b.iter(|| plan_kick(&model, black_box(&params), black_box(&adapted)));
+    });
+    let refused = KickRequest {
+        direction: 50f64.to_radians(),
+        duration: 0.9,
+        ..feasible
+    };
+    assert!(plan_kick(&model, &params, &refused).is_err());
+    c.bench_function("plan_kick/refused_after_search", |b| {
+        b.iter(|| plan_kick(&model, black_box(&params), black_box(&refused)));
+    });
+}
+
+criterion_group!(benches, bench_plan, bench_plan_kick);
 criterion_main!(benches);
