@@ -66,6 +66,35 @@ pub fn feet_clearance(
     }
 }
 
+/// The axis-aligned bounding box of an outline: (min, max) corners, m.
+fn bounding_box(outline: &[Vector2<f64>]) -> (Vector2<f64>, Vector2<f64>) {
+    outline.iter().fold(
+        (
+            Vector2::repeat(f64::INFINITY),
+            Vector2::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+    )
+}
+
+/// A lower bound on the distance seen from above between an outline with bounding box `a` and
+/// one with bounding box `b` shifted by `shift`: the gap between the boxes, m (0 where they
+/// overlap). Where it is at least the clearance that matters, the exact distance
+/// ([`convex_distance`], O(n·m) in the outlines' vertices) need not be computed.
+fn box_gap(
+    a: &(Vector2<f64>, Vector2<f64>),
+    b: &(Vector2<f64>, Vector2<f64>),
+    shift: &Vector2<f64>,
+) -> f64 {
+    let gx = (b.0.x + shift.x - a.1.x)
+        .max(a.0.x - (b.1.x + shift.x))
+        .max(0.0);
+    let gy = (b.0.y + shift.y - a.1.y)
+        .max(a.0.y - (b.1.y + shift.y))
+        .max(0.0);
+    gx.hypot(gy)
+}
+
 /// The raise that keeps the kick foot clear of the support foot (module documentation).
 #[must_use]
 pub fn raise_for_clearance(
@@ -80,6 +109,7 @@ pub fn raise_for_clearance(
     let support_outline = model.foot_outline(support);
     let kick_outline = model.foot_outline(support.other());
     let target = params.physics.foot.solid_height + params.foot_clearance + 0.002;
+    let (support_box, kick_box) = (bounding_box(&support_outline), bounding_box(&kick_outline));
     let total = plan.duration();
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (total / STEP).ceil() as usize;
@@ -88,8 +118,12 @@ pub fn raise_for_clearance(
     let needed: Vec<f64> = (0..=n)
         .map(|k| {
             let p = plan.evaluate(at(k)).position;
+            let near = params.foot_clearance + 0.002;
+            if box_gap(&support_box, &kick_box, &p.xy()) >= near {
+                return 0.0;
+            }
             let d_xy = convex_distance(&support_outline, &kick_outline, &p.xy());
-            if d_xy < params.foot_clearance + 0.002 {
+            if d_xy < near {
                 (target - p.z).max(0.0)
             } else {
                 0.0
@@ -133,6 +167,7 @@ pub fn path_clearance(
     let support_outline = model.foot_outline(support);
     let kick_outline = model.foot_outline(support.other());
     let height = params.physics.foot.solid_height;
+    let (support_box, kick_box) = (bounding_box(&support_outline), bounding_box(&kick_outline));
     let total = plan.duration() + nominal_lowering(params);
     let step = 0.001;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
@@ -147,6 +182,12 @@ pub fn path_clearance(
         #[allow(clippy::cast_precision_loss)]
         let s = (k as f64 * step).min(total);
         let r = kick_sole_target(plan, params, raise, Some(s), 0.0);
+        // The boxes' gap (with the height gap) bounds the clearance from below: a sample that
+        // cannot be the new smallest is skipped.
+        let bound = box_gap(&support_box, &kick_box, &r.xy()).hypot((r.z - height).max(0.0));
+        if bound >= worst.clearance {
+            continue;
+        }
         let c = feet_clearance(&support_outline, &kick_outline, height, &r);
         if c < worst.clearance {
             worst = FootClearance {
@@ -178,6 +219,49 @@ mod tests {
         assert!((c - 0.005).abs() < 1e-12, "{c}");
         // overlapping on the ground
         assert!(feet_clearance(&left, &right, 0.03, &Vector3::new(0.0, -0.05, 0.0)) < -0.02);
+    }
+
+    #[test]
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    fn the_bounding_box_shortcut_finds_the_same_smallest_clearance_as_every_sample() {
+        let model = RobotModel::nao_v6();
+        let params = KickParams::default();
+        let planner = crate::engine::planner_params(&model, &params).unwrap();
+        let (support, kick) = (
+            model.foot_outline(Foot::Left),
+            model.foot_outline(Foot::Right),
+        );
+        let height = params.physics.foot.solid_height;
+        for (y, deg) in [(-0.10, 0.0), (-0.05, 0.0), (-0.08, -30.0), (-0.12, 30.0)] {
+            let request = KickRequest {
+                ball: Vector2::new(0.17, y),
+                direction: f64::to_radians(deg),
+                duration: 0.9,
+                ..KickRequest::default()
+            };
+            let p = plan(&request, &planner).unwrap();
+            let raise = raise_for_clearance(&model, &params, &p, Foot::Left);
+            let fast = path_clearance(&model, &params, &p, &raise, Foot::Left);
+            let total = p.duration() + nominal_lowering(&params);
+            let brute = (0..=(total / 0.001).ceil() as usize)
+                .map(|k| {
+                    let s = (k as f64 * 0.001).min(total);
+                    let r = kick_sole_target(&p, &params, &raise, Some(s), 0.0);
+                    feet_clearance(&support, &kick, height, &r)
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                (fast.clearance - brute).abs() < 1e-12,
+                "{y} {deg}: {fast:?} vs {brute}"
+            );
+            // The box gap never exceeds the exact distance.
+            for k in 0..200 {
+                let r = p.evaluate(p.duration() * f64::from(k) / 200.0).position;
+                let exact = convex_distance(&support, &kick, &r.xy());
+                let gap = box_gap(&bounding_box(&support), &bounding_box(&kick), &r.xy());
+                assert!(gap <= exact.max(0.0) + 1e-12, "{gap} > {exact}");
+            }
+        }
     }
 
     #[test]

@@ -369,10 +369,14 @@ fn prepare(
         Err(e) => return Err(e),
     };
     for candidate in adapt::candidates(&planner, request) {
+        // A kick whose foot meets the ball before its contact segment (on the way back, or from
+        // the side) would not kick where it was asked to: not a nearby kick (checked first, it is
+        // the cheapest).
+        if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
+            continue;
+        }
         if let Ok((mut plan, raise, check)) =
             attempt(model, params, &lean, &candidate.planner, &candidate.request)
-            // A kick whose foot meets the ball before its contact segment (on the way back, or
-            // from the side) would not kick where it was asked to: not a nearby kick.
             && !plan.early_contact
         {
             let mut adaptations = candidate.changes;
