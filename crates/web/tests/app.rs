@@ -520,3 +520,30 @@ fn the_app_simulates_the_default_kick_bit_for_bit_as_the_command_line_does() {
         .unwrap();
     assert_eq!(app_runs[0].digest, Some(cli.digest()));
 }
+
+#[test]
+fn an_adapted_kick_says_what_the_engine_changed() {
+    // A kick 30° outwards whose strike-out would swing the kick foot back too close to the
+    // support foot: the engine shortens the strike-out, and the notice line says so.
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.17, -0.08);
+    d.request.direction = (-30f64).to_radians();
+    d.request.duration = 0.9;
+    harness.state_mut().propose(d, "test");
+    support::pause(&mut harness, 0.0);
+    let app = harness.state();
+    assert!(
+        app.outcome
+            .adaptations
+            .iter()
+            .any(|a| matches!(a, kick_core::engine::Adaptation::StrikeOutShortened { .. })),
+        "{:?}",
+        app.outcome.adaptations
+    );
+    assert!(app.outcome.refusal.is_none());
+    // The simulated kick is the adapted one: its series exist, from the engine.
+    assert!(app.outcome.runs()[0].source.is_simulation());
+    harness.get_by_label_contains("Adapted: the request as given cannot be executed");
+    harness.get_by_label_contains("strike-out shortened");
+}
