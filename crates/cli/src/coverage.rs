@@ -284,6 +284,7 @@ fn evaluate(
         Plants::Servo => 2,
         Plants::Both => 4,
     };
+    let mut failed = None;
     for &(label, physics, controller) in &RUNS[..runs] {
         let p = KickParams {
             controller,
@@ -298,13 +299,8 @@ fn evaluate(
             simulate(model, &p, request, seed).ok()
         };
         let Some(sim) = sim else {
-            return Outcome::Ran {
-                failed: Some(label),
-                adapted,
-                servo_margin_mm,
-                cop_margin_mm,
-                ball_error_deg,
-            };
+            failed = Some(label);
+            break;
         };
         let s = &sim.summary;
         if let Some(ph) = &s.physics {
@@ -317,17 +313,12 @@ fn evaluate(
             servo_margin_mm = Some(servo_margin_mm.map_or(m, |c| c.min(m)));
         }
         if !s.balanced {
-            return Outcome::Ran {
-                failed: Some(label),
-                adapted,
-                servo_margin_mm,
-                cop_margin_mm,
-                ball_error_deg,
-            };
+            failed = Some(label);
+            break;
         }
     }
     Outcome::Ran {
-        failed: None,
+        failed,
         adapted,
         servo_margin_mm,
         cop_margin_mm,
