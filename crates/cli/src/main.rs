@@ -2,6 +2,11 @@
 //!
 //! Every quantity is in SI units in the support-foot frame (origin on the ground below the support
 //! ankle, x forward, y left, z up); angles on the command line are in degrees.
+//!
+//! Exit status: 0 done; 1 the input was refused (out of range, infeasible, an unreadable or
+//! invalid file) or an output could not be written; 2 the command line cannot be parsed. Errors go
+//! to standard error as `error: …`; with `--json` (and always for `zmp` and `defaults`) also to
+//! standard output as `{"error": "…", "kind": "refused" | "usage"}`.
 
 mod coverage;
 mod model;
@@ -48,17 +53,14 @@ struct DefaultsArgs {
     robot: kick_core::robot::NaoVersion,
 }
 
-/// An error already reported to the user (message printed); only the exit code remains.
-#[derive(Debug)]
-pub struct Reported;
-
-impl std::fmt::Display for Reported {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("reported")
-    }
-}
-
-impl std::error::Error for Reported {}
+/// Exit status of a refused input (a value out of range, an infeasible kick, an unreadable or
+/// invalid file) or an output that could not be written.
+const EXIT_REFUSED: u8 = 1;
+/// Exit status of a command line that cannot be parsed (unknown flag, missing argument, a value
+/// of the wrong type).
+const EXIT_USAGE: u8 = 2;
+/// The longest error message echoed, in characters (a 10 MB argument is not echoed back whole).
+const MAX_MESSAGE_CHARS: usize = 300;
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
@@ -75,14 +77,64 @@ fn run(cli: Cli) -> Result<()> {
     }
 }
 
+/// Whether errors go to standard output as JSON as well: with `--json`, and for the commands
+/// whose output is always JSON (`zmp`, `defaults`).
+fn wants_json_errors(args: &[std::ffi::OsString]) -> bool {
+    args.iter().skip(1).any(|a| a == "--json")
+        || args
+            .iter()
+            .skip(1)
+            .find(|a| !a.to_string_lossy().starts_with('-'))
+            .is_some_and(|a| a == "zmp" || a == "defaults")
+}
+
+/// Reports an error: `error: …` on standard error and, for JSON output,
+/// `{"error": message, "kind": "usage"|"refused"}` on standard output.
+fn report(message: &str, kind: &str, json: bool) {
+    let message = kick_core::display::clip(message.trim(), MAX_MESSAGE_CHARS);
+    eprintln!("error: {message}");
+    if json {
+        let doc = serde_json::json!({ "error": message, "kind": kind });
+        // Nothing more can be reported if standard output is gone.
+        let _ = output::line(&doc.to_string());
+    }
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let json = wants_json_errors(&args);
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                let _ = e.print();
+                return ExitCode::from(EXIT_USAGE);
+            }
+            // clap's first line is the reason; its usage lines follow on standard error.
+            let rendered = e.render().to_string();
+            let reason = rendered
+                .lines()
+                .next()
+                .unwrap_or("invalid command line")
+                .trim_start_matches("error: ");
+            let usage = rendered
+                .lines()
+                .find(|l| l.starts_with("Usage:"))
+                .unwrap_or("");
+            report(&format!("{reason}\n{usage}"), "usage", json);
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) if e.is::<Reported>() => ExitCode::FAILURE,
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            report(&format!("{e:#}"), "refused", json);
+            ExitCode::from(EXIT_REFUSED)
         }
     }
 }

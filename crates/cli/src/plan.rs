@@ -1,8 +1,8 @@
 //! `kick plan`: the kick-foot trajectory planner.
 
-use crate::Reported;
 use anyhow::{Result, bail};
 use clap::Args;
+use kick_core::display::Num;
 use kick_core::engine::Adaptation;
 use kick_core::trajectory::PointConstruction;
 use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
@@ -14,36 +14,70 @@ use std::path::PathBuf;
 /// The kick request on the command line (shared by `kick plan` and `kick simulate`).
 #[derive(Args, Debug)]
 pub struct RequestArgs {
-    /// Ball position X,Y in the support-foot frame, m (e.g. 0.17,-0.1).
+    /// Ball centre X,Y in the support-foot frame, m, each within ±1 m (e.g. 0.17,-0.1).
     #[arg(long, value_parser = parse_pair, allow_hyphen_values = true)]
     pub ball: [f64; 2],
-    /// Kick direction, degrees (0 = +x, positive towards +y).
-    #[arg(long, allow_negative_numbers = true)]
+    /// Kick direction, degrees, −180 … 180 (0 = +x, positive towards +y).
+    #[arg(long, allow_hyphen_values = true)]
     pub direction: f64,
-    /// Duration T of the kick-foot motion, s.
-    #[arg(long)]
+    /// Duration T of the kick-foot motion (strike-out to lowered foot), s, 0 < T ≤ 10.
+    #[arg(long, allow_hyphen_values = true)]
     pub duration: f64,
-    /// Kick-foot speed v at the ball, m/s.
-    #[arg(long, allow_negative_numbers = true)]
+    /// Requested kick-foot speed v along the kick direction while it meets the ball (the contact
+    /// segment r2 → r3), m/s, 0 < v ≤ 10. The foot's speed at first touch differs (`plan` reports
+    /// it as the contact speed).
+    #[arg(long, allow_hyphen_values = true)]
     pub speed: f64,
-    /// The kicking foot.
+    /// The kicking foot: right or left (the other foot supports).
     #[arg(long, default_value = "right")]
     pub foot: Foot,
 }
 
 impl RequestArgs {
-    /// The request in SI units (the direction converted from degrees).
-    #[must_use]
-    pub fn request(&self) -> KickRequest {
-        KickRequest {
-            ball: Vector2::new(self.ball[0], self.ball[1]),
+    /// The request in SI units (the direction converted from degrees), after checking every
+    /// value in the units it was typed in.
+    ///
+    /// # Errors
+    /// A value outside its range, named by its flag with the valid range.
+    pub fn request(&self) -> Result<KickRequest> {
+        let [x, y] = self.ball;
+        for (name, v) in [("x", x), ("y", y)] {
+            if !(v.is_finite() && v.abs() <= 1.0) {
+                bail!(
+                    "--ball {name} = {} m: expected a finite position within ±1 m of the support foot",
+                    Num(v)
+                );
+            }
+        }
+        if !(self.direction.is_finite() && self.direction.abs() <= 180.0) {
+            bail!(
+                "--direction = {}°: expected −180° … 180°",
+                Num(self.direction)
+            );
+        }
+        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= 10.0) {
+            bail!(
+                "--duration = {} s: expected 0 < T ≤ 10 s",
+                Num(self.duration)
+            );
+        }
+        if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 10.0) {
+            bail!("--speed = {} m/s: expected 0 < v ≤ 10 m/s", Num(self.speed));
+        }
+        Ok(KickRequest {
+            ball: Vector2::new(x, y),
             direction: self.direction.to_radians(),
             duration: self.duration,
             speed: self.speed,
             kick_foot: self.foot,
-        }
+        })
     }
 }
+
+/// Smallest sample interval of `kick plan`, s.
+pub const MIN_PLAN_DT: f64 = 1e-4;
+/// Largest sample interval of `kick plan`, s.
+pub const MAX_PLAN_DT: f64 = 0.1;
 
 /// Arguments of `kick plan`.
 #[derive(Args, Debug)]
@@ -51,16 +85,24 @@ pub struct PlanArgs {
     /// The kick request.
     #[command(flatten)]
     pub request: RequestArgs,
-    /// Sample interval of the trajectory, s.
-    #[arg(long, default_value_t = 0.01)]
+    /// Sample interval of the trajectory in the JSON/CSV output, s, 0.0001 … 0.1 (at most
+    /// 100 001 samples for T ≤ 10 s).
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub dt: f64,
     /// Kick parameters as JSON (missing fields take defaults; see `kick defaults`); the planner
     /// uses its `planner` part.
     #[arg(long)]
     pub params: Option<PathBuf>,
-    /// Write one JSON object to stdout instead of the summary.
-    #[arg(long)]
+    /// Write one JSON object instead of the summary (SI units: m, s, rad; see `kick schema`).
+    #[arg(long, conflicts_with = "csv")]
     pub json: bool,
+    /// Write the sampled trajectory as CSV instead of the summary: t (s), position, velocity and
+    /// acceleration of the kick ankle (m, m/s, m/s²), and whether the sample is within reach.
+    #[arg(long)]
+    pub csv: bool,
+    /// Write the output to this file instead of standard output.
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
     /// Robot version: v6 (default) or v5 (the planner geometry follows from its stand posture).
     #[arg(long = "robot", default_value = "v6")]
     pub robot: kick_core::robot::NaoVersion,
@@ -308,50 +350,69 @@ fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
 /// Invalid arguments or parameters, or a request the planner refuses (reported on stderr, and as
 /// `{"error": …}` on stdout with `--json`).
 pub fn run(args: &PlanArgs) -> Result<()> {
-    if !(args.dt.is_finite() && args.dt > 0.0) {
-        bail!("--dt must be a positive number of seconds, got {}", args.dt);
+    if !(args.dt.is_finite() && (MIN_PLAN_DT..=MAX_PLAN_DT).contains(&args.dt)) {
+        bail!(
+            "--dt = {} s: expected a sample interval of 0.0001 … 0.1 s",
+            Num(args.dt)
+        );
     }
-    let request = args.request.request();
-    let planned = if args.planner_only {
+    let request = args.request.request()?;
+    if let Some(path) = &args.output {
+        crate::output::to_file(path)?;
+    }
+    let (p, adaptations, peak) = if args.planner_only {
         let params = load_params(args.params.as_ref(), args.robot)?;
-        plan(&request, &params)
-            .map(|p| (p, Vec::new(), None))
-            .map_err(|e| e.to_string())
+        (plan(&request, &params)?, Vec::new(), None)
     } else {
         let params = crate::simulate::load_params(args.params.as_ref(), args.robot)?;
         let model = kick_core::robot::RobotModel::nao(args.robot);
-        kick_core::engine::plan_kick(&model, &params, &request)
-            .map(|x| (x.plan, x.adaptations, Some(x.peak_joint_speed)))
-            .map_err(|e| e.to_string())
+        let x = kick_core::engine::plan_kick(&model, &params, &request)?;
+        (x.plan, x.adaptations, Some(x.peak_joint_speed))
     };
-    match planned {
-        Ok((p, adaptations, peak)) => {
-            if args.json {
-                let mut out = plan_out(&p, &adaptations, args.dt);
-                out.peak_joint_speed = peak;
-                crate::output::line(&serde_json::to_string(&out)?)?;
-            } else {
-                let mut text = summary(&p, &adaptations);
-                if let Some(peak) = peak {
-                    let _ = writeln!(
-                        text,
-                        "fastest kick-leg joint: {} at {:.2} × its velocity limit (t = {:.3} s; \
-                         the torso held in the lean)",
-                        peak.joint.name(),
-                        peak.ratio,
-                        peak.time
-                    );
-                }
-                crate::output::stdout(&text)?;
-            }
-            Ok(())
+    if args.json {
+        let mut out = plan_out(&p, &adaptations, args.dt);
+        out.peak_joint_speed = peak;
+        crate::output::line(&crate::output::json_line(&out)?)?;
+    } else if args.csv {
+        crate::output::stdout(&csv(&p, args.dt))?;
+    } else {
+        let mut text = summary(&p, &adaptations);
+        if let Some(peak) = peak {
+            let _ = writeln!(
+                text,
+                "fastest kick-leg joint: {} at {:.2} × its velocity limit (t = {:.3} s; \
+                 the torso held in the lean)",
+                peak.joint.name(),
+                peak.ratio,
+                peak.time
+            );
         }
-        Err(e) => {
-            if args.json {
-                crate::output::line(&serde_json::json!({ "error": e.clone() }).to_string())?;
-            }
-            eprintln!("error: {e}");
-            Err(Reported.into())
-        }
+        crate::output::stdout(&text)?;
     }
+    Ok(())
+}
+
+/// The sampled trajectory as CSV (header + one row per sample).
+fn csv(p: &KickPlan, dt: f64) -> String {
+    use crate::output::csv_number as n;
+    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az,reachable\n");
+    for s in p.samples(dt) {
+        let (r, v, a) = (s.point.position, s.point.velocity, s.point.acceleration);
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{}",
+            n(s.t),
+            n(r.x),
+            n(r.y),
+            n(r.z),
+            n(v.x),
+            n(v.y),
+            n(v.z),
+            n(a.x),
+            n(a.y),
+            n(a.z),
+            u8::from(s.reachable)
+        );
+    }
+    out
 }

@@ -1,11 +1,10 @@
 //! `kick simulate`: the whole balanced kick against the simulated robot.
 
-use crate::Reported;
 use crate::plot;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use kick_core::KickRequest;
-use kick_core::engine::{Adaptation, ControllerKind, KickParams, PhaseRecord};
+use kick_core::engine::{Adaptation, ControllerKind, KickParams, Phase, PhaseEnd, PhaseRecord};
 use kick_core::robot::{JointId, Joints, NaoVersion, RobotModel};
 use kick_core::sim::world::{PhysicsSummary, WorldSample};
 use kick_core::sim::{SimSample, SimSummary, Simulation, Simulator, simulate};
@@ -36,23 +35,26 @@ pub struct SimulateArgs {
     /// The balancer: preview (cart-table preview control) or lqr.
     #[arg(long, default_value = "preview")]
     pub controller: ControllerKind,
-    /// Motion cycle, s (default: the robot's, 0.012 for the NAO V6, 0.010 for the V5); the
-    /// servo delay and the balancers' horizons keep their durations.
-    #[arg(long)]
+    /// Motion cycle, s, 0.001 … 0.05 (default: the robot's, 0.012 for the NAO V6, 0.010 for the
+    /// V5); the servo delay and the balancers' horizons keep their durations.
+    #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Robot version: v6 (default) or v5 (its model, and its 10 ms cycle unless --dt or the
     /// parameter file sets one).
     #[arg(long = "robot", default_value = "v6")]
     pub robot: NaoVersion,
-    /// Seed of the simulated sensor noise.
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the simulated sensor noise, 0 … 18446744073709551615.
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Kick parameters as JSON (missing fields take the robot's defaults; see `kick defaults`).
     #[arg(long)]
     pub params: Option<PathBuf>,
-    /// Write {summary, parameters, series} as one JSON object.
+    /// Write {summary, parameters, series} as one JSON object (SI units; see `kick schema`).
     #[arg(long, conflicts_with_all = ["csv", "compare"])]
     pub json: bool,
+    /// Write the output to this file instead of standard output.
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
     /// Write the series as CSV.
     #[arg(long, conflicts_with = "compare")]
     pub csv: bool,
@@ -86,14 +88,91 @@ pub fn load_params(path: Option<&PathBuf>, version: NaoVersion) -> Result<KickPa
     let Some(path) = path else {
         return Ok(defaults);
     };
+    let size = std::fs::metadata(path)
+        .with_context(|| format!("cannot read parameters {}", path.display()))?
+        .len();
+    if size > MAX_PARAMS_BYTES {
+        bail!(
+            "parameters {}: {size} bytes, more than the {MAX_PARAMS_BYTES} a parameter file may have",
+            path.display()
+        );
+    }
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read parameters {}", path.display()))?;
-    let given: Value = serde_json::from_str(&text)
-        .with_context(|| format!("invalid parameters in {}", path.display()))?;
-    let mut merged = serde_json::to_value(defaults)?;
+    parse_params(&text, version).with_context(|| format!("parameters {}", path.display()))
+}
+
+/// The largest parameter file read, bytes (the defaults take about 4 kB).
+pub const MAX_PARAMS_BYTES: u64 = 1 << 20;
+
+/// Kick parameters from JSON text over the defaults of `version`, every field checked: a field
+/// of the wrong type or unknown is named by its path (`plant.delay_cycles`), a value out of range
+/// with its valid range ([`check_params`]).
+///
+/// # Errors
+/// Not JSON, not an object, a field unknown, of the wrong type or out of range.
+pub fn parse_params(text: &str, version: NaoVersion) -> Result<KickParams> {
+    let given: Value =
+        serde_json::from_str(text).map_err(|e| anyhow::anyhow!("not valid JSON: {e}"))?;
+    if !given.is_object() {
+        bail!(
+            "expected a JSON object of parameters (see `kick defaults`), got {}",
+            json_kind(&given)
+        );
+    }
+    let mut merged = serde_json::to_value(KickParams::defaults_for(version))?;
     overlay(&mut merged, given);
-    serde_json::from_value(merged)
-        .with_context(|| format!("invalid parameters in {}", path.display()))
+    let params: KickParams = serde_path_to_error::deserialize(merged).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        // serde_json's own position refers to the merged document, not to the file: drop it.
+        let inner = inner.to_string();
+        let inner = inner.split(" at line ").next().unwrap_or(&inner).to_owned();
+        anyhow::anyhow!("{path}: {inner}")
+    })?;
+    check_params(&params, version)?;
+    Ok(params)
+}
+
+/// Every check a parameter set must pass before a kick is planned: the engine's ranges
+/// ([`KickParams::validate`]), the planner's, the stand posture's (head and arm angles within
+/// their limits, a reachable COM height) and the preview controller's.
+///
+/// # Errors
+/// The first parameter out of range, named by its path with the valid range.
+pub fn check_params(params: &KickParams, version: NaoVersion) -> Result<()> {
+    params.validate()?;
+    params.planner.validate().map_err(|e| match e {
+        kick_core::PlanError::InvalidParameter {
+            name,
+            value,
+            expected,
+        } => anyhow::anyhow!(
+            "invalid kick parameter planner.{name} = {}: {expected}",
+            kick_core::display::Num(value)
+        ),
+        e => e.into(),
+    })?;
+    let model = RobotModel::nao(version);
+    kick_core::robot::posture::stand_posture(&model, &params.stand)?;
+    kick_core::control::preview::PreviewGains::design(
+        params.cycle_time,
+        params.stand.com_height,
+        &params.preview,
+    )?;
+    Ok(())
+}
+
+/// The JSON type of `v`, for messages.
+fn json_kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
 }
 
 /// Writes every field of `given` over `base`, recursively for objects (so a file that sets one
@@ -247,49 +326,49 @@ fn csv(sim: &Simulation) -> String {
         }
     }
     let _ = writeln!(out, "{}", header.join(","));
-    let num = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
+    let num = |v: Option<f64>| v.map_or(String::new(), crate::output::csv_number);
     for s in &sim.samples {
         let mut row = vec![
-            format!("{}", s.t),
+            crate::output::csv_number(s.t),
             s.phase.name().to_owned(),
             num(s.zmp_true.map(|p| p.x)),
             num(s.zmp_true.map(|p| p.y)),
             num(s.zmp_est.map(|p| p.x)),
             num(s.zmp_est.map(|p| p.y)),
-            format!("{}", s.zmp_ref.x),
-            format!("{}", s.zmp_ref.y),
-            format!("{}", s.zmp_cart_table.x),
-            format!("{}", s.zmp_cart_table.y),
-            format!("{}", s.com.x),
-            format!("{}", s.com.y),
-            format!("{}", s.com.z),
-            format!("{}", s.kick_foot_position.x),
-            format!("{}", s.kick_foot_position.y),
-            format!("{}", s.kick_foot_position.z),
-            format!("{}", s.kick_foot_rotation.x),
-            format!("{}", s.kick_foot_rotation.y),
-            format!("{}", s.kick_foot_rotation.z),
+            crate::output::csv_number(s.zmp_ref.x),
+            crate::output::csv_number(s.zmp_ref.y),
+            crate::output::csv_number(s.zmp_cart_table.x),
+            crate::output::csv_number(s.zmp_cart_table.y),
+            crate::output::csv_number(s.com.x),
+            crate::output::csv_number(s.com.y),
+            crate::output::csv_number(s.com.z),
+            crate::output::csv_number(s.kick_foot_position.x),
+            crate::output::csv_number(s.kick_foot_position.y),
+            crate::output::csv_number(s.kick_foot_position.z),
+            crate::output::csv_number(s.kick_foot_rotation.x),
+            crate::output::csv_number(s.kick_foot_rotation.y),
+            crate::output::csv_number(s.kick_foot_rotation.z),
             num(s.support_margin),
-            format!("{}", s.vertical_moment),
+            crate::output::csv_number(s.vertical_moment),
             u8::from(s.double_support).to_string(),
             u8::from(s.ik_clamped).to_string(),
         ];
         for q in [&s.q_cmd, &s.q_true, &s.qd_true, &s.qdd_true, &s.q_est] {
             for (_, v) in q.iter() {
-                row.push(format!("{v}"));
+                row.push(crate::output::csv_number(v));
             }
         }
         if let Some(w) = &s.world {
             let b = &w.ball_position;
-            row.extend([b.x, b.y, b.z].map(|v| format!("{v}")));
+            row.extend([b.x, b.y, b.z].map(crate::output::csv_number));
             row.push(num(w.cop.map(|p| p.x)));
             row.push(num(w.cop.map(|p| p.y)));
-            row.extend(w.fsr.iter().map(|v| format!("{v}")));
-            row.push(format!("{}", w.ground_force));
+            row.extend(w.fsr.iter().copied().map(crate::output::csv_number));
+            row.push(crate::output::csv_number(w.ground_force));
             let (p, r) = (&w.torso_position, &w.torso_rotation);
-            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(|v| format!("{v}")));
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(crate::output::csv_number));
             let (p, r) = (&w.support_sole_position, &w.support_sole_rotation);
-            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(|v| format!("{v}")));
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(crate::output::csv_number));
         }
         let _ = writeln!(out, "{}", row.join(","));
     }
@@ -300,11 +379,19 @@ fn phases_text(phases: &[PhaseRecord]) -> Vec<String> {
     phases
         .iter()
         .map(|p| {
+            let end = match p.end {
+                PhaseEnd::Duration => "duration: its planned length",
+                PhaseEnd::Balanced => "balanced: the ZMP settled at its target",
+                PhaseEnd::Timeout if p.phase == Phase::LowerFoot => {
+                    "timeout: no touchdown felt in time"
+                }
+                PhaseEnd::Timeout => "timeout: the ZMP did not settle within settle_timeout",
+                PhaseEnd::Touchdown => "touchdown: the kick foot's sensors felt the ground",
+            };
             format!(
-                "{:<17} {:>6.3} s  ({:?})",
+                "{:<17} {:>6.3} s  (ended by {end})",
                 p.phase.name(),
-                p.duration,
-                p.end
+                p.duration
             )
         })
         .collect()
@@ -423,9 +510,12 @@ fn summary_lines(s: &SimSummary) -> Vec<String> {
                 },
             }
         ),
-        format!("total time: {:.3} s ({} cycles)", s.total_time, s.cycles),
         format!(
-            "foot speed at contact: {:.3} m/s (planned {:.3} m/s){}",
+            "motion cycles: {} at t = 0 … {:.3} s",
+            s.cycles, s.total_time
+        ),
+        format!(
+            "kick-foot speed at first touch of the ball: {:.3} m/s (planned {:.3} m/s){}",
             s.contact_speed,
             s.planned_contact_speed,
             s.contact_time.map_or(
@@ -568,29 +658,15 @@ fn simulate_on(
     }
 }
 
-fn run_one(
-    model: &RobotModel,
-    params: &KickParams,
-    request: &KickRequest,
-    seed: u64,
-    plant: PlantKind,
-    exports: Exports<'_>,
-) -> Result<Simulation> {
-    match simulate_on(model, params, request, seed, plant, exports) {
-        Ok(s) => Ok(s),
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            Err(Reported.into())
-        }
-    }
-}
-
 /// The parameters from `--params`, `--dt` and `--controller`.
 fn prepare_params(args: &SimulateArgs) -> Result<KickParams> {
     let mut params = load_params(args.params.as_ref(), args.robot)?;
     if let Some(dt) = args.dt {
-        if !(dt.is_finite() && dt > 0.0) {
-            bail!("--dt must be a positive cycle time in seconds, got {dt}");
+        if !(dt.is_finite() && (0.001..=0.05).contains(&dt)) {
+            bail!(
+                "--dt = {} s: expected a motion cycle of 0.001 … 0.05 s",
+                kick_core::display::Num(dt)
+            );
         }
         // The delays and horizons keep their durations (`KickParams::with_cycle_time`).
         params = params.with_cycle_time(dt);
@@ -605,51 +681,46 @@ fn prepare_params(args: &SimulateArgs) -> Result<KickParams> {
 /// Invalid arguments or parameters, an infeasible request (reported on stderr, and as
 /// `{"error": …}` with `--json`), or an unwritable plot file.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let params = match prepare_params(args) {
-        Ok(p) => p,
-        Err(e) if args.json => {
-            crate::output::line(&json!({ "error": format!("{e:#}") }).to_string())?;
-            return Err(e);
-        }
-        Err(e) => return Err(e),
-    };
-    let request = args.request.request();
+    let params = prepare_params(args)?;
+    let request = args.request.request()?;
     let model = RobotModel::nao(args.robot);
     if (args.mjcf.is_some() || args.ctrl_csv.is_some()) && args.plant != PlantKind::Physics {
         bail!("--mjcf and --ctrl-csv export the physics world: use them with --plant physics");
+    }
+    // Every file is created before the work, so an unwritable path is refused up front.
+    for path in [&args.plot, &args.mjcf, &args.ctrl_csv]
+        .into_iter()
+        .flatten()
+    {
+        crate::output::check_writable(path)?;
+    }
+    if let Some(path) = &args.output {
+        crate::output::to_file(path)?;
     }
     let exports = Exports {
         mjcf: args.mjcf.as_ref(),
         ctrl_csv: args.ctrl_csv.as_ref(),
     };
     if args.json {
-        return match simulate_on(&model, &params, &request, args.seed, args.plant, exports) {
-            Ok(sim) => {
-                let mut doc = json!({
-                    "summary": sim.summary,
-                    "parameters": sim.params,
-                    "series": sim.samples.iter().map(sample_json).collect::<Vec<_>>(),
-                });
-                if let Value::Object(map) = &mut doc
-                    && !sim.ball_path.is_empty()
-                {
-                    map.insert(
-                        "ball_path".to_owned(),
-                        sim.ball_path
-                            .iter()
-                            .map(|p| json!([p.t, p.position.x, p.position.y, p.position.z]))
-                            .collect(),
-                    );
-                }
-                crate::output::line(&doc.to_string())?;
-                write_plot(args, &model, &params, &request)
-            }
-            Err(e) => {
-                crate::output::line(&json!({ "error": format!("{e:#}") }).to_string())?;
-                eprintln!("error: {e:#}");
-                Err(Reported.into())
-            }
-        };
+        let sim = simulate_on(&model, &params, &request, args.seed, args.plant, exports)?;
+        let mut doc = json!({
+            "summary": sim.summary,
+            "parameters": sim.params,
+            "series": sim.samples.iter().map(sample_json).collect::<Vec<_>>(),
+        });
+        if let Value::Object(map) = &mut doc
+            && !sim.ball_path.is_empty()
+        {
+            map.insert(
+                "ball_path".to_owned(),
+                sim.ball_path
+                    .iter()
+                    .map(|p| json!([p.t, p.position.x, p.position.y, p.position.z]))
+                    .collect(),
+            );
+        }
+        write_plot(args, &model, &params, &request)?;
+        return Ok(crate::output::line(&crate::output::json_line(&doc)?)?);
     }
     if args.compare {
         let mut columns = Vec::new();
@@ -659,7 +730,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 ..params
             };
             columns.push(summary_lines(
-                &run_one(
+                &simulate_on(
                     &model,
                     &p,
                     &request,
@@ -685,7 +756,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
         return write_plot(args, &model, &params, &request);
     }
-    let sim = run_one(&model, &params, &request, args.seed, args.plant, exports)?;
+    let sim = simulate_on(&model, &params, &request, args.seed, args.plant, exports)?;
     if args.digest {
         crate::output::line(&format!("{:016x}", sim.digest()))?;
         return Ok(());
@@ -715,7 +786,7 @@ fn write_plot(
             controller,
             ..*params
         };
-        runs.push(run_one(
+        runs.push(simulate_on(
             model,
             &p,
             request,

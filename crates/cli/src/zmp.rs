@@ -3,6 +3,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 use clap::Args;
 use kick_core::Foot;
+use kick_core::display::{Num, clip};
 use kick_core::dynamics::{
     DOF_JOINTS, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, zmp_with_derivatives,
 };
@@ -16,36 +17,61 @@ use std::path::PathBuf;
 pub struct ZmpArgs {
     /// JSON file with one state or a list of states (`-` or nothing: standard input). A state is
     /// {"support": "left"|"right", "q": {joint: rad}, "qd": {joint: rad/s}, "qdd": {joint: rad/s²}};
-    /// missing joints are 0, RHipYawPitch (if given) must equal LHipYawPitch.
+    /// missing joints are 0, RHipYawPitch (if given) must equal LHipYawPitch; |q| ≤ 10 rad,
+    /// |qd| ≤ 1000 rad/s, |qdd| ≤ 1e5 rad/s²; at most 100 000 states and 64 MiB. Without a
+    /// positive vertical ground force there is no ZMP: `zmp` and its derivatives are null and
+    /// `zmp_absent` says why.
     pub file: Option<PathBuf>,
     /// Robot version: v6 (default) or v5 (masses, inertias and head differ).
     #[arg(long = "robot", default_value = "v6")]
     pub robot: kick_core::robot::NaoVersion,
 }
 
-/// Parses one joint map (`field` names it in messages).
-fn joints(value: Option<&Value>, field: &str) -> Result<Joints> {
+/// The largest input read, bytes (a state takes about 1 kB).
+pub const MAX_INPUT_BYTES: u64 = 64 << 20;
+/// The most states in one input.
+pub const MAX_STATES: usize = 100_000;
+/// Largest |angle| accepted, rad.
+pub const MAX_ANGLE: f64 = 10.0;
+/// Largest |velocity| accepted, rad/s (the NAO's joints reach about 8 rad/s).
+pub const MAX_VELOCITY: f64 = 1e3;
+/// Largest |acceleration| accepted, rad/s².
+pub const MAX_ACCELERATION: f64 = 1e5;
+
+/// Parses one joint map (`field` names it in messages; `limit` bounds |value|).
+fn joints(value: Option<&Value>, field: &str, limit: f64, unit: &str) -> Result<Joints> {
     let mut out = Joints::ZERO;
     let Some(value) = value else {
         return Ok(out);
     };
-    let map = value
-        .as_object()
-        .ok_or_else(|| anyhow!("{field} must be an object {{joint name: number}}, got {value}"))?;
+    let map = value.as_object().ok_or_else(|| {
+        anyhow!(
+            "{field} must be an object {{joint name: number}}, got {}",
+            clip(&value.to_string(), 40)
+        )
+    })?;
     let mut has_right = None;
     for (name, v) in map {
         let joint = JointId::from_name(name).ok_or_else(|| {
             let names: Vec<&str> = JointId::ALL.iter().map(|j| j.name()).collect();
             anyhow!(
-                "{field}.{name}: unknown joint {name:?}; known joints: {}",
+                "{field}: unknown joint {:?}; known joints: {}",
+                clip(name, 40),
                 names.join(", ")
             )
         })?;
-        let x = v
-            .as_f64()
-            .ok_or_else(|| anyhow!("{field}.{name} must be a number, got {v}"))?;
-        if !x.is_finite() {
-            bail!("{field}.{name} = {x} must be finite");
+        let x = v.as_f64().ok_or_else(|| {
+            anyhow!(
+                "{field}.{name} must be a number, got {}",
+                clip(&v.to_string(), 40)
+            )
+        })?;
+        if !(x.is_finite() && x.abs() <= limit) {
+            bail!(
+                "{field}.{name} = {} {unit}: expected |value| ≤ {} {unit}",
+                Num(x),
+                Num(limit)
+            );
         }
         out[joint] = x;
         if joint == JointId::RHipYawPitch {
@@ -69,7 +95,10 @@ fn state(value: &Value, at: &str) -> Result<(Foot, JointState)> {
         .ok_or_else(|| anyhow!("{at} must be an object with support, q, qd, qdd"))?;
     for key in obj.keys() {
         if !matches!(key.as_str(), "support" | "q" | "qd" | "qdd") {
-            bail!("{at}.{key}: unknown field (expected support, q, qd, qdd)");
+            bail!(
+                "{at}: unknown field {:?} (expected support, q, qd, qdd)",
+                clip(key, 40)
+            );
         }
     }
     let support = obj
@@ -81,9 +110,14 @@ fn state(value: &Value, at: &str) -> Result<(Foot, JointState)> {
     Ok((
         support,
         JointState {
-            q: joints(obj.get("q"), &format!("{at}.q"))?,
-            qd: joints(obj.get("qd"), &format!("{at}.qd"))?,
-            qdd: joints(obj.get("qdd"), &format!("{at}.qdd"))?,
+            q: joints(obj.get("q"), &format!("{at}.q"), MAX_ANGLE, "rad")?,
+            qd: joints(obj.get("qd"), &format!("{at}.qd"), MAX_VELOCITY, "rad/s")?,
+            qdd: joints(
+                obj.get("qdd"),
+                &format!("{at}.qdd"),
+                MAX_ACCELERATION,
+                "rad/s²",
+            )?,
         },
     ))
 }
@@ -97,17 +131,35 @@ fn per_dof(d: &[nalgebra::Vector2<f64>]) -> Value {
 }
 
 fn output(support: Foot, r: &ZmpResult, d: &ZmpDerivatives) -> Value {
-    json!({
+    let mut out = json!({
         "support": support,
         "zmp": r.zmp.map(|p| [p.x, p.y]),
         "force": [r.force.x, r.force.y, r.force.z],
         "moment": [r.moment.x, r.moment.y, r.moment.z],
         "com": [r.com.x, r.com.y, r.com.z],
         "zmp_cart_table": [r.zmp_cart_table.x, r.zmp_cart_table.y],
-        "d_zmp_d_q": per_dof(&d.d_q),
-        "d_zmp_d_qd": per_dof(&d.d_qd),
-        "d_zmp_d_qdd": per_dof(&d.d_qdd),
-    })
+    });
+    if let Value::Object(map) = &mut out {
+        if r.zmp.is_some() {
+            map.insert("d_zmp_d_q".to_owned(), per_dof(&d.d_q));
+            map.insert("d_zmp_d_qd".to_owned(), per_dof(&d.d_qd));
+            map.insert("d_zmp_d_qdd".to_owned(), per_dof(&d.d_qdd));
+        } else {
+            // No ZMP, hence no derivatives: say why instead of writing zeros.
+            for key in ["d_zmp_d_q", "d_zmp_d_qd", "d_zmp_d_qdd"] {
+                map.insert(key.to_owned(), Value::Null);
+            }
+            map.insert(
+                "zmp_absent".to_owned(),
+                json!(format!(
+                    "the vertical ground force f_z = {} N is not positive: the feet would leave \
+                     the ground, so no ZMP (and no derivative of it) exists",
+                    Num(r.force.z)
+                )),
+            );
+        }
+    }
+    out
 }
 
 /// Runs `kick zmp`.
@@ -115,16 +167,20 @@ fn output(support: Foot, r: &ZmpResult, d: &ZmpDerivatives) -> Value {
 /// # Errors
 /// Unreadable input, bad JSON, unknown joint names, non-finite values (each naming the field).
 pub fn run(args: &ZmpArgs) -> Result<()> {
-    let text = match &args.file {
-        Some(p) if p.as_os_str() != "-" => {
-            std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?
-        }
-        _ => {
-            let mut s = String::new();
-            std::io::stdin().read_to_string(&mut s)?;
-            s
-        }
+    let mut text = String::new();
+    let limit = MAX_INPUT_BYTES + 1;
+    match &args.file {
+        Some(p) if p.as_os_str() != "-" => std::fs::File::open(p)
+            .and_then(|f| f.take(limit).read_to_string(&mut text))
+            .with_context(|| format!("cannot read {}", p.display()))?,
+        _ => std::io::stdin()
+            .take(limit)
+            .read_to_string(&mut text)
+            .context("cannot read standard input")?,
     };
+    if text.len() as u64 > MAX_INPUT_BYTES {
+        bail!("the input is larger than {MAX_INPUT_BYTES} bytes");
+    }
     let value: Value = serde_json::from_str(&text).context("input is not valid JSON")?;
     let model = RobotModel::nao(args.robot);
     let mut ws = ZmpWorkspace::new(&model);
@@ -136,6 +192,9 @@ pub fn run(args: &ZmpArgs) -> Result<()> {
         Ok(output(support, &r, &d))
     };
     let result = match &value {
+        Value::Array(items) if items.len() > MAX_STATES => {
+            bail!("{} states: at most {MAX_STATES} in one input", items.len())
+        }
         Value::Array(items) => {
             let mut out = Vec::with_capacity(items.len());
             for (i, v) in items.iter().enumerate() {
@@ -145,6 +204,6 @@ pub fn run(args: &ZmpArgs) -> Result<()> {
         }
         v => eval(v, "state")?,
     };
-    crate::output::line(&result.to_string())?;
+    crate::output::line(&crate::output::json_line(&result)?)?;
     Ok(())
 }

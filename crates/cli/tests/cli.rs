@@ -308,7 +308,7 @@ fn model_and_zmp_commands() {
     assert!(
         String::from_utf8(out.stderr)
             .unwrap()
-            .contains("state.q.Knee")
+            .contains(r#"state.q: unknown joint "Knee""#)
     );
 }
 

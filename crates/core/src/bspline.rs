@@ -39,8 +39,8 @@ pub const DEGREE: usize = 3;
 pub enum SplineError {
     /// The breakpoints are not finite and strictly increasing.
     #[error(
-        "spline breakpoints must be finite and strictly increasing: u[{index}] = {value} s \
-         does not exceed u[{previous_index}] = {previous} s"
+        "spline breakpoints must be finite and strictly increasing: u[{index}] = {} s \
+         does not exceed u[{previous_index}] = {} s", crate::display::Num(*.value), crate::display::Num(*.previous)
     )]
     NotIncreasing {
         /// Index of the offending breakpoint.
@@ -62,7 +62,7 @@ pub enum SplineError {
     },
     /// The tridiagonal system has a (numerically) zero pivot — only possible for degenerate knots.
     #[error(
-        "spline system is singular at row {row} (pivot {pivot}); knot intervals are too uneven"
+        "spline system is singular at row {row} (pivot {}); knot intervals are too uneven", crate::display::Num(*.pivot)
     )]
     Singular {
         /// Row of the zero pivot.

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 #[non_exhaustive]
 pub enum ContourError {
     /// A control point has a NaN or infinite coordinate.
-    #[error("foot contour control point p{index} = ({x}, {y}) must be finite")]
+    #[error("foot contour control point p{index} = ({}, {}) must be finite", crate::display::Num(*.x), crate::display::Num(*.y))]
     NonFinite {
         /// Index of the control point (0..=3).
         index: usize,
@@ -36,7 +36,7 @@ pub enum ContourError {
     },
     /// The control points span no curve (all within 1 mm of each other).
     #[error(
-        "foot contour is degenerate: its control points span only {extent} m (need at least 0.001 m)"
+        "foot contour is degenerate: its control points span only {} m (need at least 0.001 m)", crate::display::Num(*.extent)
     )]
     Degenerate {
         /// Largest distance between control points, m.

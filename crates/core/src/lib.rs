@@ -20,12 +20,14 @@
 //! - [`estimation`]: Kalman filters of the joint motion (§3.1);
 //! - [`engine`]: the kick engine — phases, demanded ZMP, one motion cycle at a time (§3);
 //! - [`sim`]: the simulated plant (servos, sensors) and whole-kick simulation;
-//! - [`geometry`]: convex hulls and support-polygon margins; [`math`]: a fast `sin_cos`.
+//! - [`geometry`]: convex hulls and support-polygon margins; [`math`]: a fast `sin_cos`;
+//! - [`display`]: numbers in messages (a few significant digits at any magnitude).
 
 pub mod bezier;
 pub mod bspline;
 pub mod contour;
 pub mod control;
+pub mod display;
 pub mod dynamics;
 pub mod engine;
 pub mod estimation;

@@ -53,7 +53,7 @@ impl Default for PreviewParams {
 #[non_exhaustive]
 pub enum PreviewError {
     /// A parameter is out of range.
-    #[error("invalid preview parameter {name} = {value}: {expected}")]
+    #[error("invalid preview parameter {name} = {}: {expected}", crate::display::Num(*.value))]
     Invalid {
         /// Parameter.
         name: &'static str,
@@ -63,7 +63,7 @@ pub enum PreviewError {
         expected: &'static str,
     },
     /// The Riccati equation could not be solved.
-    #[error(transparent)]
+    #[error("preview controller (preview.q_error, preview.r_jerk): {0}")]
     Riccati(#[from] RiccatiError),
 }
 
@@ -126,19 +126,29 @@ impl PreviewGains {
                 })
             }
         };
-        check("dt", dt, dt > 0.0 && dt <= 0.1, "0 < dt ≤ 0.1 s")?;
+        check("cycle_time", dt, dt > 0.0 && dt <= 0.1, "0 < dt ≤ 0.1 s")?;
         check(
-            "com_height",
+            "stand.com_height",
             com_height,
             com_height > 0.0 && com_height <= 2.0,
             "0 < c_z ≤ 2 m",
         )?;
-        check("q_error", params.q_error, params.q_error > 0.0, "Q_e > 0")?;
-        check("r_jerk", params.r_jerk, params.r_jerk > 0.0, "R > 0")?;
+        check(
+            "preview.q_error",
+            params.q_error,
+            (1e-6..=1e6).contains(&params.q_error),
+            "1e-6 ≤ Q_e ≤ 1e6",
+        )?;
+        check(
+            "preview.r_jerk",
+            params.r_jerk,
+            (1e-16..=1e2).contains(&params.r_jerk),
+            "1e-16 ≤ R ≤ 100 s⁶/m²",
+        )?;
         #[allow(clippy::cast_precision_loss)]
         let n = params.horizon as f64;
         check(
-            "horizon",
+            "preview.horizon",
             n,
             (1..=2000).contains(&params.horizon),
             "1 ≤ N ≤ 2000 cycles",
@@ -360,7 +370,10 @@ mod tests {
         };
         assert!(matches!(
             PreviewGains::design(0.012, 0.245, &p),
-            Err(PreviewError::Invalid { name: "r_jerk", .. })
+            Err(PreviewError::Invalid {
+                name: "preview.r_jerk",
+                ..
+            })
         ));
         assert!(PreviewGains::design(f64::NAN, 0.245, &PreviewParams::default()).is_err());
     }

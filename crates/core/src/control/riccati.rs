@@ -30,7 +30,7 @@ pub enum RiccatiError {
     /// The doubling iteration did not converge (the pair (A, B) is not stabilisable or (A, Q)
     /// not detectable).
     #[error(
-        "the DARE did not converge in {iterations} doubling steps (relative change {change:e})"
+        "the DARE did not converge in {iterations} doubling steps (relative change {})", crate::display::Num(*.change)
     )]
     NoConvergence {
         /// Steps taken.

@@ -48,6 +48,7 @@
 
 use super::spatial::{Force, Inertia, Motion, VelocityProduct};
 use crate::Foot;
+use crate::display::Num;
 use crate::robot::joint::{DOF_COUNT, JOINT_COUNT, JointId, Joints, LINK_COUNT};
 use crate::robot::model::{AxisKind, Joint, RobotModel};
 use nalgebra::{Matrix3, Vector2, Vector3};
@@ -92,7 +93,7 @@ pub const fn dof_index(joint: JointId) -> usize {
 #[non_exhaustive]
 pub enum DynamicsError {
     /// A joint value is NaN or infinite.
-    #[error("{quantity} of {joint} is {value}: joint states must be finite")]
+    #[error("{quantity} of {joint} is {}: joint states must be finite", Num(*.value))]
     NonFinite {
         /// "angle", "velocity" or "acceleration".
         quantity: &'static str,
@@ -103,7 +104,7 @@ pub enum DynamicsError {
     },
     /// RHipYawPitch differs from LHipYawPitch (they are one motor).
     #[error(
-        "{quantity} of RHipYawPitch ({right}) differs from LHipYawPitch ({left}): the two joints share one motor, give equal values"
+        "{quantity} of RHipYawPitch ({}) differs from LHipYawPitch ({}): the two joints share one motor, give equal values", Num(*.right), Num(*.left)
     )]
     Decoupled {
         /// "angle", "velocity" or "acceleration".

@@ -378,7 +378,7 @@ impl Default for KickParams {
 
 /// A parameter that is out of range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("invalid kick parameter {name} = {value}: {expected}")]
+#[error("invalid kick parameter {name} = {}: {expected}", crate::display::Num(*.value))]
 pub struct InvalidParameter {
     /// Parameter path, e.g. `"plant.time_constant"`.
     pub name: &'static str,

@@ -21,6 +21,7 @@ use super::joint::{JointId, Joints};
 use super::kinematics::{Pose, axis_rotation};
 use super::model::RobotModel;
 use crate::Foot;
+use crate::display::Num;
 use nalgebra::{Matrix3, Rotation3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_4};
@@ -47,7 +48,7 @@ pub enum IkError {
     },
     /// The ankle is farther from (or closer to) the hip than the leg can stretch (or fold).
     #[error(
-        "{foot} ankle target is {distance:.5} m from the hip joint; the leg reaches {min:.5} m to {max:.5} m"
+        "{foot} ankle target is {} m from the hip joint; the leg reaches {min:.5} m to {max:.5} m", Num(*.distance)
     )]
     Unreachable {
         /// Which leg.
@@ -61,7 +62,7 @@ pub enum IkError {
     },
     /// A joint angle of the solution violates its limits.
     #[error(
-        "{joint} would have to be {value:.4} rad, outside its limits {lower:.4} … {upper:.4} rad"
+        "{joint} would have to be {} rad, outside its limits {lower:.4} … {upper:.4} rad", Num(*.value)
     )]
     JointLimit {
         /// The joint.

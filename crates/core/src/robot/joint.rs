@@ -140,6 +140,13 @@ impl JointId {
         Self::ALL.into_iter().find(|j| j.name() == name)
     }
 
+    /// Whether this is a leg joint (hip, knee or ankle of either leg).
+    #[must_use]
+    pub const fn is_leg(self) -> bool {
+        let i = self as usize;
+        i >= Self::LHipYawPitch as usize && i <= Self::RAnkleRoll as usize
+    }
+
     /// The leg joints of `foot`, hip to ankle.
     #[must_use]
     pub const fn leg(foot: crate::Foot) -> [Self; 6] {

@@ -15,6 +15,7 @@ use super::joint::{JointId, Joints};
 use super::kinematics::{KinematicsData, Pose, forward_kinematics};
 use super::model::RobotModel;
 use crate::Foot;
+use crate::display::Num;
 use nalgebra::{Matrix2, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -23,7 +24,7 @@ use serde::{Deserialize, Serialize};
 #[non_exhaustive]
 pub enum PostureError {
     /// A parameter is NaN or infinite or out of range.
-    #[error("invalid stand parameter {name} = {value}: {expected}")]
+    #[error("invalid stand parameter stand.{name} = {}: {expected}", Num(*.value))]
     Invalid {
         /// Parameter.
         name: &'static str,
@@ -32,12 +33,27 @@ pub enum PostureError {
         /// What would be valid.
         expected: String,
     },
+    /// A head or arm angle of the stand posture lies outside its joint's limits.
+    #[error(
+        "invalid stand parameter stand.upper_body.{joint} = {} rad: outside the joint's limits \
+         {lower:.3} … {upper:.3} rad", Num(*.value)
+    )]
+    UpperBodyLimit {
+        /// The joint.
+        joint: JointId,
+        /// Angle given, rad.
+        value: f64,
+        /// Lower limit, rad.
+        lower: f64,
+        /// Upper limit, rad.
+        upper: f64,
+    },
     /// The legs cannot realise the stance.
     #[error("the stance is not reachable: {0}")]
     Ik(#[from] IkError),
     /// The lean iteration did not converge (the COM target lies too far out).
     #[error(
-        "cannot move the COM to ({x:.4}, {y:.4}) m over the {support} foot: closest reached is {error:.4} m away"
+        "cannot move the COM to ({}, {}) m over the {support} foot: closest reached is {} m away", Num(*.x), Num(*.y), Num(*.error)
     )]
     LeanFailed {
         /// Target x, m.
@@ -219,12 +235,18 @@ pub fn stand_posture(model: &RobotModel, params: &StandParams) -> Result<Stance,
             expected: "a finite angle within ±0.6 rad".to_owned(),
         });
     }
-    if !params.upper_body.is_finite() {
-        return Err(PostureError::Invalid {
-            name: "upper_body",
-            value: f64::NAN,
-            expected: "finite joint angles".to_owned(),
-        });
+    // Head and arms within their limits (the leg entries are ignored: the IK sets them).
+    for joint in &model.joints {
+        let value = params.upper_body[joint.id];
+        if !(joint.id.is_leg() || value.is_finite() && value >= joint.lower && value <= joint.upper)
+        {
+            return Err(PostureError::UpperBodyLimit {
+                joint: joint.id,
+                value,
+                lower: joint.lower,
+                upper: joint.upper,
+            });
+        }
     }
     let mut data = KinematicsData::new();
     let y = model.hip_offset_y;

@@ -159,7 +159,7 @@ pub struct SimSummary {
     pub peak_command_velocity_joint: JointId,
     /// When it was commanded, s.
     pub peak_command_velocity_time: f64,
-    /// Cycles simulated.
+    /// Motion cycles simulated (one sample each).
     pub cycles: usize,
     /// The physics plant's verdicts, taken at every substep (`None` on the servo plant, which
     /// does not check them).

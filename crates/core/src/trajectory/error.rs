@@ -2,13 +2,14 @@
 
 use crate::bspline::SplineError;
 use crate::contour::ContourError;
+use crate::display::Num;
 
 /// Errors of kick planning. Every variant names the offending value and what would be valid.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlanError {
     /// A request field is NaN, infinite or outside its valid range.
-    #[error("invalid kick request: {field} = {value} ({expected})")]
+    #[error("invalid kick request: {field} = {} ({expected})", Num(*.value))]
     InvalidRequest {
         /// Field name.
         field: &'static str,
@@ -18,7 +19,7 @@ pub enum PlanError {
         expected: &'static str,
     },
     /// A planner parameter is NaN, infinite or outside its valid range.
-    #[error("invalid planner parameter: {name} = {value} ({expected})")]
+    #[error("invalid planner parameter: {name} = {} ({expected})", Num(*.value))]
     InvalidParameter {
         /// Parameter name.
         name: &'static str,
@@ -29,7 +30,7 @@ pub enum PlanError {
     },
     /// The kick direction vector is zero.
     #[error(
-        "the kick direction vector ({x}, {y}) is zero: give a non-zero vector in the ground plane"
+        "the kick direction vector ({}, {}) is zero: give a non-zero vector in the ground plane", Num(*.x), Num(*.y)
     )]
     ZeroDirection {
         /// x component.
@@ -42,8 +43,9 @@ pub enum PlanError {
     Contour(#[from] ContourError),
     /// T is too short for the ball-contact and lowering segments at the requested speed.
     #[error(
-        "duration T = {duration} s is too short: at {speed} m/s the ball contact ({contact:.4} s) and \
-         the lowering ({lowering:.4} s) alone take {needed:.4} s; use T > {needed:.4} s or a higher speed"
+        "duration T = {} s is too short: at {} m/s the ball contact ({} s) and \
+         the lowering ({} s) alone take {} s; use T > {} s or a higher speed",
+        Num(*.duration), Num(*.speed), Num(*.contact), Num(*.lowering), Num(*.needed), Num(*.needed)
     )]
     DurationTooShort {
         /// Requested T, s.
@@ -59,9 +61,9 @@ pub enum PlanError {
     },
     /// The ball-contact segment cannot be reached by the kick foot.
     #[error(
-        "ball at ({x:.4}, {y:.4}) m is outside the reachable region: the foot would have to be {distance:.4} m \
+        "ball at ({}, {}) m is outside the reachable region: the foot would have to be {distance:.4} m \
          from the kick hip at {which}, beyond the reach radius {reach:.4} m; move the ball towards the kick \
-         hip (or change the kick direction)"
+         hip (or change the kick direction)", Num(*.x), Num(*.y)
     )]
     BallOutOfReach {
         /// Ball x, m (support-foot frame).
@@ -92,8 +94,8 @@ pub enum PlanError {
     },
     /// The ball overlaps a foot in the start pose.
     #[error(
-        "ball at ({x:.4}, {y:.4}) m overlaps the {foot} foot in the start pose (clearance {clearance:.4} m): \
-         place it at least {radius:.3} m (one ball radius) in front of the foot contour"
+        "ball at ({}, {}) m overlaps the {foot} foot in the start pose (clearance {clearance:.4} m): \
+         place it at least {radius:.3} m (one ball radius) in front of the foot contour", Num(*.x), Num(*.y)
     )]
     BallOverlapsFoot {
         /// Ball x, m.

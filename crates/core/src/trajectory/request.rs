@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 pub struct KickRequest {
     /// Ball centre on the ground plane p_ball, m.
     pub ball: Vector2<f64>,
-    /// Kick direction, rad, from +x towards +y.
+    /// Kick direction, rad, from +x towards +y; −π … π.
     pub direction: f64,
     /// Duration T of the kick-foot motion, s.
     pub duration: f64,
@@ -117,9 +117,10 @@ impl KickRequest {
         check(
             "direction",
             self.direction,
-            -1e3,
-            1e3,
-            "a finite angle in radians",
+            // −π itself is allowed (the bound of `check` is exclusive below).
+            -std::f64::consts::PI - 1e-12,
+            std::f64::consts::PI,
+            "−π ≤ direction ≤ π rad, i.e. −180° … 180°",
         )?;
         check("duration", self.duration, 0.0, 10.0, "0 < T ≤ 10 s")?;
         check("speed", self.speed, 0.0, 10.0, "0 < v ≤ 10 m/s")?;

@@ -441,7 +441,7 @@ fn a_left_kick_refusal_names_the_left_kick_ball_and_direction() {
         kick_foot: Foot::Left,
     };
     let e = plan(&r, &params).unwrap_err();
-    assert!(e.to_string().contains("(0.1700, 0.1000)"), "{e}");
+    assert!(e.to_string().contains("(0.17, 0.1)"), "{e}");
     let r = KickRequest {
         direction: (-120f64).to_radians(),
         ..r

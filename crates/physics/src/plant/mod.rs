@@ -58,7 +58,7 @@ const TOUCH_FORCE: f64 = 0.05;
 #[non_exhaustive]
 pub enum PhysicsError {
     /// A parameter is out of range.
-    #[error("invalid physics parameter {name} = {value}: {expected}")]
+    #[error("invalid physics parameter {name} = {}: {expected}", kick_core::display::Num(*.value))]
     Parameter {
         /// Its path, e.g. `physics.servo.stiffness`.
         name: &'static str,

@@ -1,0 +1,527 @@
+//! Every input is refused cleanly (issue "Every input refused cleanly"): each reproducer of the
+//! fuzzing report, run as the user ran it. Exit 1 for a refused input, 2 for a command line that
+//! cannot be parsed, `{"error": …}` on stdout with `--json`, short messages that name the field
+//! and its range in the units typed, and no non-finite number in any output.
+#![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+fn kick(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn kick_stdin(args: &[&str], input: &str) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_owned();
+    // Written from a thread: a large input must not dead-lock against a full stdout pipe.
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(input.as_bytes());
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
+/// A file in the test's own temporary directory.
+fn temp_file(name: &str, contents: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kick-inputs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// A refusal: exit 1, one short `error: …` line naming `needle`; with `json`, the same message as
+/// `{"error": …, "kind": "refused"}` on stdout.
+fn assert_refused(out: &Output, needle: &str, json: bool) -> String {
+    let err = stderr(out);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    let message = err
+        .strip_prefix("error: ")
+        .unwrap_or_else(|| panic!("{err}"))
+        .trim_end();
+    assert!(message.contains(needle), "{message:?} lacks {needle:?}");
+    assert!(
+        message.chars().count() <= 300,
+        "{} characters: {message}",
+        message.chars().count()
+    );
+    if json {
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["error"], message);
+        assert_eq!(v["kind"], "refused");
+    }
+    message.to_owned()
+}
+
+const PLAN: [&str; 9] = [
+    "plan",
+    "--ball",
+    "0.17,-0.05",
+    "--direction",
+    "0",
+    "--duration",
+    "0.9",
+    "--speed",
+    "1",
+];
+
+fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+    base.iter().chain(extra).copied().collect()
+}
+
+#[test]
+fn a_huge_delay_is_refused_before_anything_is_allocated() {
+    for cycles in ["9223372036854775808", "4294967296", "1000000", "21"] {
+        let p = temp_file(
+            &format!("delay{cycles}.json"),
+            &format!(r#"{{"plant":{{"delay_cycles":{cycles}}}}}"#),
+        );
+        let p = p.to_str().unwrap();
+        let started = Instant::now();
+        let out = kick(&[
+            "simulate",
+            "--ball",
+            "0.17,-0.05",
+            "--direction",
+            "0",
+            "--duration",
+            "1.2",
+            "--speed",
+            "1",
+            "--params",
+            p,
+            "--json",
+        ]);
+        let message = assert_refused(&out, "plant.delay_cycles", true);
+        assert!(message.contains("0 … 20 cycles"), "{message}");
+        assert!(started.elapsed() < Duration::from_secs(10));
+    }
+}
+
+#[test]
+fn the_plan_sample_interval_is_bounded() {
+    for dt in ["1e-9", "1e-7", "0", "-1", "0.5", "NaN"] {
+        let started = Instant::now();
+        let out = kick(&with(&PLAN, &["--dt", dt, "--json"]));
+        let message = assert_refused(&out, "--dt", true);
+        assert!(message.contains("0.0001 … 0.1 s"), "{message}");
+        assert!(started.elapsed() < Duration::from_secs(10));
+    }
+    // The finest accepted interval is bounded work: 9 001 samples for T = 0.9 s.
+    let out = kick(&with(&PLAN, &["--dt", "1e-4", "--json"]));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["samples"].as_array().unwrap().len(), 9001);
+}
+
+/// The paths of every null in `v` (`a.b[3].c`).
+fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
+    match v {
+        Value::Null => out.push(at.to_owned()),
+        Value::Array(items) => {
+            for (i, x) in items.iter().enumerate() {
+                nulls(x, &format!("{at}[]"), out);
+                let _ = i;
+            }
+        }
+        Value::Object(map) => {
+            for (k, x) in map {
+                nulls(x, &format!("{at}.{k}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[test]
+fn a_coarse_cycle_gives_finite_numbers_in_every_output() {
+    for plant in ["servo", "physics"] {
+        let args = [
+            "simulate",
+            "--ball",
+            "0.17,-0.05",
+            "--direction",
+            "0",
+            "--duration",
+            "1.2",
+            "--speed",
+            "1",
+            "--dt",
+            "0.02",
+            "--plant",
+            plant,
+        ];
+        let text = kick(&args);
+        assert!(text.status.success(), "{}", stderr(&text));
+        let text = String::from_utf8(text.stdout).unwrap();
+        for bad in ["inf", "NaN"] {
+            assert!(!text.contains(bad), "{plant}: {text}");
+        }
+        let csv = kick(&with(&args, &["--csv"]));
+        let csv = String::from_utf8(csv.stdout).unwrap();
+        for bad in ["inf", "NaN", "-0,", "0.0000000"] {
+            assert!(!csv.contains(bad), "{plant}: CSV contains {bad}");
+        }
+        let json = kick(&with(&args, &["--json"]));
+        let v: Value = serde_json::from_slice(&json.stdout).unwrap();
+        let mut found = Vec::new();
+        nulls(&v, "", &mut found);
+        found.sort();
+        found.dedup();
+        // The documented absences (`kick schema`): no ZMP without a vertical force, no estimate
+        // before the estimator's first cycle, no limit set.
+        for path in &found {
+            assert!(
+                [
+                    ".parameters.max_joint_speed_ratio",
+                    ".summary.vertical_force_vanished",
+                    ".series[].zmp_true",
+                    ".series[].zmp_est",
+                    ".series[].support_margin",
+                    ".series[].world.cop",
+                    ".series[].world.foot_cop[]",
+                ]
+                .contains(&path.as_str())
+                    || path.starts_with(".summary.physics."),
+                "{plant}: undocumented null at {path}"
+            );
+        }
+    }
+}
+
+#[test]
+fn zmp_refuses_unbounded_velocities_and_says_why_a_zmp_is_absent() {
+    for (state, field) in [
+        (
+            r#"{"support":"left","qd":{"LKneePitch":1e200}}"#,
+            "state.qd.LKneePitch",
+        ),
+        (
+            r#"{"support":"left","qd":{"HeadYaw":1e100}}"#,
+            "state.qd.HeadYaw",
+        ),
+        (
+            r#"{"support":"left","q":{"HeadYaw":1e3}}"#,
+            "state.q.HeadYaw",
+        ),
+        (
+            r#"{"support":"left","qdd":{"HeadYaw":-1e9}}"#,
+            "state.qdd.HeadYaw",
+        ),
+    ] {
+        let out = kick_stdin(&["zmp"], state);
+        // zmp always writes JSON, so its errors are JSON too.
+        assert_refused(&out, field, true);
+    }
+    // The largest accepted values give finite numbers everywhere.
+    let out = kick_stdin(
+        &["zmp"],
+        r#"{"support":"left","q":{"LKneePitch":10},"qd":{"LKneePitch":1000,"HeadYaw":-1000},"qdd":{"LHipPitch":1e5}}"#,
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut found = Vec::new();
+    nulls(&v, "", &mut found);
+    if v["zmp"].is_null() {
+        assert!(v["zmp_absent"].is_string());
+    } else {
+        assert!(found.is_empty(), "{found:?}");
+    }
+    // Without a vertical force there is no ZMP: null with the reason, and no made-up zeros.
+    let out = kick_stdin(&["zmp"], r#"{"support":"left","qdd":{"LKneePitch":-1000}}"#);
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["zmp"].is_null());
+    assert!(v["d_zmp_d_q"].is_null());
+    let why = v["zmp_absent"].as_str().unwrap();
+    assert!(why.contains("vertical ground force"), "{why}");
+    // A 10 MB unknown joint name is not echoed back whole.
+    let name = "x".repeat(10_000_000);
+    let out = kick_stdin(
+        &["zmp"],
+        &format!(r#"{{"support":"left","q":{{"{name}":1}}}}"#),
+    );
+    assert_refused(&out, "unknown joint", true);
+}
+
+#[test]
+fn one_error_contract_for_every_command() {
+    // Refused input: exit 1, JSON error on stdout with --json.
+    assert_refused(&kick(&with(&PLAN, &["--dt", "0", "--json"])), "--dt", true);
+    let bad = temp_file("bad.json", "{not json");
+    let bad = bad.to_str().unwrap();
+    assert_refused(
+        &kick(&with(&PLAN, &["--params", bad, "--json"])),
+        "not valid JSON",
+        true,
+    );
+    let missing = "/nonexistent/params.json";
+    assert_refused(
+        &kick(&with(&PLAN, &["--params", missing, "--json"])),
+        "cannot read parameters",
+        true,
+    );
+    // Usage errors: exit 2, and with --json still the JSON error.
+    for args in [
+        with(&PLAN, &["--bogus", "--json"]),
+        vec!["plan", "--ball", "0.17", "--json"],
+        vec![
+            "simulate",
+            "--ball",
+            "0.17,-0.05",
+            "--direction",
+            "0",
+            "--duration",
+            "1.2",
+            "--speed",
+            "1",
+            "--seed",
+            "-1",
+            "--json",
+        ],
+    ] {
+        let out = kick(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["kind"], "usage");
+        assert!(v["error"].as_str().unwrap().len() <= 300);
+    }
+    // Without --json a usage error writes nothing to stdout.
+    let out = kick(&with(&PLAN, &["--bogus"]));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    // Help is not an error.
+    assert!(kick(&["plan", "--help"]).status.success());
+}
+
+#[test]
+fn messages_are_short_and_speak_in_the_units_typed() {
+    for (flag, value, needle) in [
+        (
+            "--speed",
+            "1e308",
+            "--speed = 1e308 m/s: expected 0 < v ≤ 10 m/s",
+        ),
+        ("--speed", "-3", "--speed = -3 m/s"),
+        (
+            "--direction",
+            "1e6",
+            "--direction = 1e6°: expected −180° … 180°",
+        ),
+        ("--direction", "720", "--direction = 720°"),
+        (
+            "--duration",
+            "-1",
+            "--duration = -1 s: expected 0 < T ≤ 10 s",
+        ),
+    ] {
+        let args: Vec<&str> = PLAN
+            .iter()
+            .copied()
+            .map(|a| {
+                if a == "1" && flag == "--speed" {
+                    value
+                } else {
+                    a
+                }
+            })
+            .map(|a| {
+                if a == "0" && flag == "--direction" {
+                    value
+                } else {
+                    a
+                }
+            })
+            .map(|a| {
+                if a == "0.9" && flag == "--duration" {
+                    value
+                } else {
+                    a
+                }
+            })
+            .collect();
+        assert_refused(&kick(&args), needle, false);
+    }
+    // A tiny speed makes T far too short: the message stays short, its numbers few-digit.
+    let args: Vec<&str> = PLAN
+        .iter()
+        .map(|a| if *a == "1" { "1e-308" } else { a })
+        .collect();
+    let message = assert_refused(&kick(&args), "too short", false);
+    assert!(message.len() < 200, "{message}");
+    assert!(message.contains("1e-308 m/s"), "{message}");
+    // A negative cycle time or seed is read as a value, not as a flag.
+    let sim = [
+        "simulate",
+        "--ball",
+        "0.17,-0.05",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+    ];
+    assert_refused(
+        &kick(&with(&sim, &["--dt", "-1"])),
+        "--dt = -1 s: expected a motion cycle of 0.001 … 0.05 s",
+        false,
+    );
+    let out = kick(&with(&sim, &["--seed", "-1"]));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("'-1' for '--seed"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn parameter_files_name_the_field_and_its_range() {
+    let defaults: Value = serde_json::from_slice(&kick(&["defaults"]).stdout).unwrap();
+    let mut upper = defaults["stand"]["upper_body"].clone();
+    upper[0] = Value::from(3.0);
+    let mut huge = upper.clone();
+    huge[0] = Value::from(1e308);
+    for (name, contents, needle) in [
+        (
+            "type.json",
+            r#"{"plant":{"delay_cycles":[1,2,3]}}"#.to_owned(),
+            "plant.delay_cycles: invalid type: sequence",
+        ),
+        (
+            "unknown.json",
+            r#"{"plant":{"dealy_cycles":3}}"#.to_owned(),
+            "plant.dealy_cycles: unknown field `dealy_cycles`",
+        ),
+        (
+            "head.json",
+            serde_json::json!({"stand": {"upper_body": upper}}).to_string(),
+            "stand.upper_body.HeadYaw = 3 rad: outside the joint's limits -2.086 … 2.086 rad",
+        ),
+        (
+            "head_huge.json",
+            serde_json::json!({"stand": {"upper_body": huge}}).to_string(),
+            "stand.upper_body.HeadYaw = 1e308 rad",
+        ),
+        (
+            "jerk.json",
+            r#"{"preview":{"r_jerk":1e308}}"#.to_owned(),
+            "preview.r_jerk = 1e308: 1e-16 ≤ R ≤ 100",
+        ),
+        (
+            "planner.json",
+            r#"{"planner":{"kick_height":-1}}"#.to_owned(),
+            "planner.kick_height = -1",
+        ),
+        ("array.json", "[1, 2]".to_owned(), "expected a JSON object"),
+    ] {
+        let p = temp_file(name, &contents);
+        let out = kick(&with(&PLAN, &["--params", p.to_str().unwrap()]));
+        let message = assert_refused(&out, needle, false);
+        assert!(!message.contains("line 1 column"), "{message}");
+    }
+    // A file larger than 1 MiB is not read.
+    let p = temp_file("big.json", &" ".repeat(2 << 20));
+    assert_refused(
+        &kick(&with(&PLAN, &["--params", p.to_str().unwrap()])),
+        "more than the 1048576",
+        false,
+    );
+}
+
+#[test]
+fn left_foot_errors_speak_in_the_coordinates_typed() {
+    let out = kick(&[
+        "plan",
+        "--ball",
+        "0.15,0.02",
+        "--direction",
+        "0",
+        "--duration",
+        "0.9",
+        "--speed",
+        "1",
+        "--foot",
+        "left",
+    ]);
+    assert_refused(
+        &out,
+        "ball at (0.15, 0.02) m overlaps the support foot",
+        false,
+    );
+    let out = kick(&[
+        "plan",
+        "--ball",
+        "0.17,0.08",
+        "--direction",
+        "-80",
+        "--duration",
+        "0.9",
+        "--speed",
+        "1",
+        "--foot",
+        "left",
+        "--planner-only",
+    ]);
+    assert_refused(
+        &out,
+        "ball at (0.17, 0.08) m is outside the reachable region",
+        false,
+    );
+}
+
+#[test]
+fn outputs_are_checked_before_the_work_and_go_where_asked() {
+    // An unwritable plot path: refused before the simulation, no JSON document written.
+    let out = kick(&[
+        "simulate",
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+        "--json",
+        "--plot",
+        "/nonexistent/dir/fig4.svg",
+    ]);
+    assert_refused(&out, "cannot write /nonexistent/dir/fig4.svg", true);
+    // -o writes the output to a file; plan has CSV.
+    let dir = temp_file("dummy", "").with_file_name("");
+    let path = dir.join("plan.csv");
+    let out = kick(&with(
+        &PLAN,
+        &["--csv", "--dt", "0.05", "-o", path.to_str().unwrap()],
+    ));
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out.stdout.is_empty());
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("t,x,y,z,vx,vy,vz,ax,ay,az,reachable"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 19, "T = 0.9 s at 50 ms");
+    assert!(rows.iter().all(|r| r.split(',').count() == 11));
+    assert!(!csv.contains("-0,") && !csv.contains("inf") && !csv.contains("NaN"));
+}
