@@ -13,6 +13,7 @@ mod model;
 mod output;
 mod plan;
 mod plot;
+mod schema;
 mod simulate;
 mod zmp;
 
@@ -43,6 +44,8 @@ enum Command {
     /// Run a grid of kick requests: the share balanced on both plants with both controllers, and
     /// why the others are refused or fail (the coverage benchmark).
     Coverage(coverage::CoverageArgs),
+    /// Every field of every JSON output: unit, meaning, and when it may be null.
+    Schema(schema::SchemaArgs),
 }
 
 /// Arguments of `kick defaults`.
@@ -69,6 +72,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Zmp(args) => zmp::run(&args),
         Command::Coverage(args) => coverage::run(&args),
+        Command::Schema(args) => schema::run(&args),
         Command::Defaults(args) => {
             let params = kick_core::engine::KickParams::defaults_for(args.robot);
             output::line(&serde_json::to_string_pretty(&params)?)?;

@@ -525,3 +525,207 @@ fn outputs_are_checked_before_the_work_and_go_where_asked() {
     assert!(rows.iter().all(|r| r.split(',').count() == 11));
     assert!(!csv.contains("-0,") && !csv.contains("inf") && !csv.contains("NaN"));
 }
+
+/// The field paths of a JSON output in `kick schema`'s notation: leaves (numbers, lists of
+/// numbers, strings, booleans, nulls) and, in `nodes`, the objects on the way.
+fn field_paths(
+    v: &Value,
+    at: &str,
+    leaves: &mut std::collections::BTreeSet<String>,
+    nodes: &mut std::collections::BTreeSet<String>,
+) {
+    const JOINTS: [&str; 24] = [
+        "HeadYaw",
+        "HeadPitch",
+        "LShoulderPitch",
+        "LShoulderRoll",
+        "LElbowYaw",
+        "LElbowRoll",
+        "LWristYaw",
+        "LHipYawPitch",
+        "LHipRoll",
+        "LHipPitch",
+        "LKneePitch",
+        "LAnklePitch",
+        "LAnkleRoll",
+        "RHipYawPitch",
+        "RHipRoll",
+        "RHipPitch",
+        "RKneePitch",
+        "RAnklePitch",
+        "RAnkleRoll",
+        "RShoulderPitch",
+        "RShoulderRoll",
+        "RElbowYaw",
+        "RElbowRoll",
+        "RWristYaw",
+    ];
+    let join = |key: &str| {
+        if at.is_empty() {
+            key.to_owned()
+        } else {
+            format!("{at}.{key}")
+        }
+    };
+    match v {
+        Value::Object(map) if at != "parameters" => {
+            if !at.is_empty() {
+                nodes.insert(at.to_owned());
+            }
+            for (k, x) in map {
+                let key = if JOINTS.contains(&k.as_str()) {
+                    "<joint>"
+                } else {
+                    k.as_str()
+                };
+                field_paths(x, &join(key), leaves, nodes);
+            }
+        }
+        // An empty list shows that the field exists, not what its elements hold.
+        Value::Array(items) if items.is_empty() => {
+            nodes.insert(format!("{at}[]"));
+        }
+        Value::Array(items) if items.iter().any(|x| x.is_array() || x.is_object()) => {
+            for x in items {
+                field_paths(x, &format!("{at}[]"), leaves, nodes);
+            }
+        }
+        _ => {
+            leaves.insert(at.to_owned());
+        }
+    }
+}
+
+#[test]
+fn the_schema_lists_every_field_written_and_nothing_else() {
+    let schema: Value = serde_json::from_slice(&kick(&["schema", "--json"]).stdout).unwrap();
+    let mut runs: Vec<(&str, Vec<&str>, Option<&str>)> = vec![
+        // As requested (an ankle held at its limit), adapted (the request changed), refused.
+        (
+            "plan",
+            vec![
+                "plan",
+                "--ball",
+                "0.17,-0.1",
+                "--direction",
+                "0",
+                "--duration",
+                "1.2",
+                "--speed",
+                "1",
+                "--json",
+            ],
+            None,
+        ),
+        (
+            "plan",
+            vec![
+                "plan",
+                "--ball",
+                "0.17,-0.08",
+                "--direction",
+                "-30",
+                "--duration",
+                "0.9",
+                "--speed",
+                "1",
+                "--json",
+                "--dt",
+                "0.05",
+            ],
+            None,
+        ),
+        ("error", with(&PLAN, &["--dt", "-1", "--json"]), None),
+        (
+            "zmp",
+            vec!["zmp"],
+            Some(r#"[{"support":"left"},{"support":"left","qdd":{"LKneePitch":-1000}}]"#),
+        ),
+    ];
+    let sim = [
+        "simulate",
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+        "--json",
+    ];
+    runs.push(("simulate", sim.to_vec(), None));
+    // The adapted kick on the servo plant: no physics, and a changed request.
+    runs.push((
+        "simulate",
+        vec![
+            "simulate",
+            "--ball",
+            "0.17,-0.08",
+            "--direction",
+            "-30",
+            "--duration",
+            "0.9",
+            "--speed",
+            "1",
+            "--json",
+            "--plant",
+            "servo",
+        ],
+        None,
+    ));
+    let mut leaves = std::collections::BTreeMap::<&str, std::collections::BTreeSet<String>>::new();
+    let mut nodes = leaves.clone();
+    for (output, args, stdin) in &runs {
+        let out = match stdin {
+            Some(input) => kick_stdin(args, input),
+            None => kick(args),
+        };
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        for doc in v.as_array().cloned().unwrap_or_else(|| vec![v.clone()]) {
+            field_paths(
+                &doc,
+                "",
+                leaves.entry(output).or_default(),
+                nodes.entry(output).or_default(),
+            );
+        }
+    }
+    let listed: std::collections::BTreeSet<(String, String)> = schema
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            (
+                f["output"].as_str().unwrap().to_owned(),
+                f["path"].as_str().unwrap().to_owned(),
+            )
+        })
+        .collect();
+    for (output, paths) in &leaves {
+        for path in paths {
+            assert!(
+                listed.contains(&((*output).to_owned(), path.clone())),
+                "{output}: {path} is written but not in `kick schema`"
+            );
+        }
+    }
+    for (output, path) in &listed {
+        let written = leaves
+            .get(output.as_str())
+            .is_some_and(|p| p.contains(path))
+            || nodes.get(output.as_str()).is_some_and(|p| p.contains(path));
+        assert!(
+            written,
+            "{output}: {path} is in `kick schema` but not written"
+        );
+    }
+    // Every unit is named.
+    for f in schema.as_array().unwrap() {
+        let path = f["path"].as_str().unwrap();
+        assert!(
+            !f["meaning"].as_str().unwrap().is_empty(),
+            "{path} has no meaning"
+        );
+    }
+}
