@@ -63,7 +63,7 @@ impl FromStr for Foot {
         match s.to_ascii_lowercase().as_str() {
             "left" | "l" => Ok(Self::Left),
             "right" | "r" => Ok(Self::Right),
-            _ => Err(ParseFootError(s.to_owned())),
+            _ => Err(ParseFootError(crate::display::clip(s, 40))),
         }
     }
 }

@@ -6,6 +6,7 @@
 
 use kick_core::control::lqr::LqrParams;
 use kick_core::control::preview::{PreviewGains, PreviewParams};
+use kick_core::display::{Num, clip};
 use kick_core::engine::{ControllerKind, KickParams};
 use kick_core::{Foot, KickRequest, PlanError, PlannerParams};
 use nalgebra::{Vector2, Vector3};
@@ -204,6 +205,12 @@ impl Design {
     /// # Errors
     /// [`DesignError`] saying what is wrong.
     pub fn from_json(text: &str) -> Result<Self, DesignError> {
+        if text.len() > MAX_DESIGN_BYTES {
+            return Err(DesignError::Json(format!(
+                "{} bytes, more than the {MAX_DESIGN_BYTES} a design file may have (one takes about 2 kB)",
+                text.len()
+            )));
+        }
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|e| DesignError::Json(e.to_string()))?;
         if let Some(found) = value.get("format").and_then(serde_json::Value::as_str)
@@ -267,11 +274,28 @@ impl Design {
     /// [`DesignError::Fragment`] naming the entry, or [`DesignError::Invalid`].
     pub fn from_fragment(fragment: &str) -> Result<Self, DesignError> {
         let fragment = fragment.trim_start_matches('#');
+        if fragment.len() > MAX_FRAGMENT_CHARS {
+            return Err(DesignError::Fragment {
+                entry: clip(fragment, 40),
+                reason: format!(
+                    "the link is {} characters long, more than the {MAX_FRAGMENT_CHARS} a design link may have",
+                    fragment.len()
+                ),
+            });
+        }
         let mut design = Self::default();
         for entry in fragment.split('&').filter(|e| !e.is_empty()) {
             let bad = |reason: &str| DesignError::Fragment {
-                entry: entry.to_owned(),
+                entry: clip(entry, 60),
                 reason: reason.to_owned(),
+            };
+            // A value in the units of the UI, within [lo, hi] (`open_lo`: lo itself excluded).
+            let ranged = |v: f64, lo: f64, open_lo: bool, hi: f64, what: &str| {
+                if (v > lo || (!open_lo && v >= lo)) && v <= hi {
+                    Ok(v)
+                } else {
+                    Err(bad(&format!("{} is out of range: expected {what}", Num(v))))
+                }
             };
             let (key, value) = entry
                 .split_once('=')
@@ -296,11 +320,20 @@ impl Design {
                     let (x, y) = value
                         .split_once(',')
                         .ok_or_else(|| bad("expected x,y in mm"))?;
-                    r.ball = Vector2::new(number(x)? * 1e-3, number(y)? * 1e-3);
+                    let mm = "−1000 … 1000 mm from the support foot";
+                    r.ball = Vector2::new(
+                        ranged(number(x)?, -1000.0, false, 1000.0, mm)? * 1e-3,
+                        ranged(number(y)?, -1000.0, false, 1000.0, mm)? * 1e-3,
+                    );
                 }
-                "dir" => r.direction = number(value)?.to_radians(),
-                "T" => r.duration = number(value)?,
-                "speed" => r.speed = number(value)?,
+                "dir" => {
+                    r.direction =
+                        ranged(number(value)?, -180.0, false, 180.0, "−180° … 180°")?.to_radians();
+                }
+                "T" => r.duration = ranged(number(value)?, 0.0, true, 10.0, "0 < T ≤ 10 s")?,
+                "speed" => {
+                    r.speed = ranged(number(value)?, 0.0, true, 10.0, "0 < v ≤ 10 m/s")?;
+                }
                 _ if key.starts_with("b.") => {
                     let field = BALANCE_FIELDS
                         .iter()
@@ -325,6 +358,11 @@ impl Design {
         Ok(design)
     }
 }
+
+/// The longest design file read, bytes.
+pub const MAX_DESIGN_BYTES: usize = 1 << 20;
+/// The longest URL fragment read, characters (every parameter changed takes about 700).
+pub const MAX_FRAGMENT_CHARS: usize = 8192;
 
 /// Shortest decimal text of a number that reads back to within 1e-9 relative (no `-0`).
 fn fmt_num(x: f64) -> String {

@@ -99,10 +99,11 @@ pub fn read_dropped(file: &Dropped, pending: &PendingOpen) {
     });
 }
 
-/// The URL fragment the page was opened with (web only).
+/// The page's URL fragment now, without `#` (web only; polled every frame, so a link pasted
+/// into an open tab opens its design).
 #[cfg(not(target_arch = "wasm32"))]
 #[must_use]
-pub fn initial_fragment() -> Option<String> {
+pub fn current_fragment() -> Option<String> {
     None
 }
 
@@ -193,7 +194,7 @@ mod web {
 
     /// See the native version.
     #[must_use]
-    pub fn initial_fragment() -> Option<String> {
+    pub fn current_fragment() -> Option<String> {
         let hash = web_sys::window()?.location().hash().ok()?;
         let hash = hash.trim_start_matches('#');
         (!hash.is_empty()).then(|| hash.to_owned())

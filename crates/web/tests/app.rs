@@ -547,3 +547,66 @@ fn an_adapted_kick_says_what_the_engine_changed() {
     harness.get_by_label_contains("Adapted: the request as given cannot be executed");
     harness.get_by_label_contains("strike-out shortened");
 }
+
+#[test]
+fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept() {
+    let mut harness = support::app(0.0);
+    let design = harness.state().design;
+    for (fragment, says) in [
+        (
+            "v=1&ball=1e9,-50",
+            "1e9 is out of range: expected −1000 … 1000 mm",
+        ),
+        (
+            "v=1&dir=1000",
+            "1000 is out of range: expected −180° … 180°",
+        ),
+        ("v=1&T=-1", "-1 is out of range: expected 0 < T ≤ 10 s"),
+        (
+            "v=1&speed=1e6",
+            "1e6 is out of range: expected 0 < v ≤ 10 m/s",
+        ),
+        ("v=1&foot=middle", "unknown foot \"middle\""),
+        ("v=1&p.kick_height=abc", "not a finite number"),
+        ("v=1&bogus=1", "unknown key"),
+        ("v=2", "unsupported version"),
+    ] {
+        harness.state_mut().open_link(fragment);
+        harness.run();
+        assert_eq!(harness.state().design, design, "{fragment}");
+        harness.get_by_label_contains("The link's design was refused, the current design is kept");
+        harness.get_by_label_contains(says);
+    }
+    // A 10 MB link is refused without being echoed whole.
+    harness
+        .state_mut()
+        .open_link(&format!("v=1&foot={}", "x".repeat(10_000_000)));
+    harness.run();
+    assert_eq!(harness.state().design, design);
+    harness.get_by_label_contains("more than the 8192 a design link may have");
+    // A valid link opens its design.
+    harness
+        .state_mut()
+        .open_link("v=1&foot=right&ball=180,-60&dir=10&T=1.2&speed=1");
+    harness.run();
+    let opened = harness.state().design;
+    assert!((opened.request.ball - Vector2::new(0.18, -0.06)).norm() < 1e-12);
+    assert!((opened.request.direction - 10f64.to_radians()).abs() < 1e-12);
+    harness.get_by_label_contains("Opened the design of the link.");
+
+    // Design files: radians beyond ±π (a file written with degrees) and an oversized file.
+    let mut file: serde_json::Value = serde_json::from_str(&opened.to_json()).unwrap();
+    file["design"]["request"]["direction"] = serde_json::json!(15.0);
+    harness
+        .state_mut()
+        .import("degrees.json", &file.to_string());
+    harness.run();
+    assert_eq!(harness.state().design, opened);
+    harness.get_by_label_contains("direction = 15 rad: expected −π … π rad (−180° … 180°)");
+    harness
+        .state_mut()
+        .import("huge.json", &" ".repeat(2 << 20));
+    harness.run();
+    assert_eq!(harness.state().design, opened);
+    harness.get_by_label_contains("more than the 1048576 a design file may have");
+}

@@ -9,7 +9,7 @@ use crate::display::Num;
 #[non_exhaustive]
 pub enum PlanError {
     /// A request field is NaN, infinite or outside its valid range.
-    #[error("invalid kick request: {field} = {} ({expected})", Num(*.value))]
+    #[error("invalid kick request: {field} = {} {}: expected {expected}", Num(*.value), request_unit(field))]
     InvalidRequest {
         /// Field name.
         field: &'static str,
@@ -141,6 +141,16 @@ pub enum PlanError {
     /// The spline could not be built (not reachable for validated input; reported, not assumed).
     #[error(transparent)]
     Spline(#[from] SplineError),
+}
+
+/// The SI unit of a request field, for messages.
+fn request_unit(field: &str) -> &'static str {
+    match field {
+        "direction" => "rad",
+        "duration" => "s",
+        "speed" => "m/s",
+        _ => "m",
+    }
 }
 
 impl PlanError {

@@ -105,14 +105,14 @@ impl KickRequest {
             self.ball.x,
             -1.0,
             1.0,
-            "a finite position within 1 m of the support foot",
+            "within ±1 m of the support foot",
         )?;
         check(
             "ball.y",
             self.ball.y,
             -1.0,
             1.0,
-            "a finite position within 1 m of the support foot",
+            "within ±1 m of the support foot",
         )?;
         check(
             "direction",
@@ -120,7 +120,7 @@ impl KickRequest {
             // −π itself is allowed (the bound of `check` is exclusive below).
             -std::f64::consts::PI - 1e-12,
             std::f64::consts::PI,
-            "−π ≤ direction ≤ π rad, i.e. −180° … 180°",
+            "−π … π rad (−180° … 180°)",
         )?;
         check("duration", self.duration, 0.0, 10.0, "0 < T ≤ 10 s")?;
         check("speed", self.speed, 0.0, 10.0, "0 < v ≤ 10 m/s")?;

@@ -200,6 +200,8 @@ pub struct KickStudio {
     pending_open: PendingOpen,
     /// The design the URL fragment shows (`None` before the first write).
     fragment_design: Option<Design>,
+    /// The URL fragment last written or opened (a different one was pasted into the tab).
+    seen_fragment: Option<String>,
     /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
@@ -223,23 +225,11 @@ impl KickStudio {
         if design.validate().is_err() {
             design = Design::default();
         }
-        let mut notice = None;
-        if let Some(fragment) = platform::initial_fragment() {
-            match Design::from_fragment(&fragment) {
-                Ok(d) => design = d,
-                Err(e) => {
-                    notice = Some(Notice {
-                        text: format!(
-                            "The link's design was refused ({e}); showing the saved design."
-                        ),
-                        error: true,
-                    });
-                }
-            }
-        }
         install_fonts(&cc.egui_ctx);
         let mut app = Self::with_design(design, ui);
-        app.notice = notice;
+        if let Some(fragment) = platform::current_fragment() {
+            app.open_link(&fragment);
+        }
         if let (Some(rs), Ok(setup)) = (cc.wgpu_render_state.as_ref(), app.setup.as_ref()) {
             let mut view = View3d::new(rs, &setup.model);
             view.camera = app.ui.camera;
@@ -287,6 +277,7 @@ impl KickStudio {
             view3d: None,
             pending_open: PendingOpen::default(),
             fragment_design: None,
+            seen_fragment: None,
             drag_costs: Vec::new(),
             job: None,
             simulation_budget: None,
@@ -426,6 +417,32 @@ impl KickStudio {
         }
     }
 
+    /// Opens the design of a link's URL fragment (at start, and whenever the fragment is changed
+    /// in an open tab); a malformed or out-of-range one is refused with a notice naming the
+    /// entry and its valid range, and the current design is kept.
+    pub fn open_link(&mut self, fragment: &str) {
+        self.seen_fragment = Some(fragment.to_owned());
+        if fragment.trim_start_matches('#') == self.design.to_fragment() {
+            return;
+        }
+        match Design::from_fragment(fragment) {
+            Ok(d) => {
+                self.design = d;
+                self.fragment_design = Some(d);
+                self.notice = Some(Notice {
+                    text: "Opened the design of the link.".to_owned(),
+                    error: false,
+                });
+            }
+            Err(e) => {
+                self.notice = Some(Notice {
+                    text: format!("The link's design was refused, the current design is kept: {e}"),
+                    error: true,
+                });
+            }
+        }
+    }
+
     /// Imports a design from file text; a malformed file is refused and the design kept.
     pub fn import(&mut self, name: &str, text: &str) {
         match Design::from_json(text) {
@@ -508,8 +525,16 @@ impl KickStudio {
         // The URL follows the design once no button is held: writing the fragment costs the
         // browser several milliseconds (about 8 ms in headless Chromium, more than the rest of
         // the frame), too much for every frame of a drag.
+        // A fragment pasted into the open tab (not the one written here) opens its design.
+        if let Some(fragment) = platform::current_fragment()
+            && self.seen_fragment.as_deref() != Some(fragment.as_str())
+        {
+            self.open_link(&fragment);
+        }
         if self.fragment_design != Some(self.design) && !ctx.input(|i| i.pointer.any_down()) {
-            platform::set_fragment(&self.design.to_fragment());
+            let fragment = self.design.to_fragment();
+            platform::set_fragment(&fragment);
+            self.seen_fragment = Some(fragment);
             self.fragment_design = Some(self.design);
         }
         if let Some(view) = &self.view3d {
