@@ -8,14 +8,7 @@
 //! to standard error as `error: …`; with `--json` (and always for `zmp` and `defaults`) also to
 //! standard output as `{"error": "…", "kind": "refused" | "usage"}`.
 
-mod coverage;
-mod model;
-mod output;
-mod plan;
-mod plot;
-mod schema;
-mod simulate;
-mod zmp;
+use kick_cli::{coverage, model, output, plan, schema, simulate, zmp};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};

@@ -2,7 +2,7 @@
 
 use anyhow::{Result, bail};
 use clap::Args;
-use kick_core::display::Num;
+use kick_core::display::{Num, clip};
 use kick_core::engine::Adaptation;
 use kick_core::trajectory::PointConstruction;
 use kick_core::{Foot, KickPlan, KickRequest, PlannerParams, plan};
@@ -113,23 +113,32 @@ pub struct PlanArgs {
     pub planner_only: bool,
 }
 
-/// Parses "X,Y" into two finite-or-not numbers (validation happens in the planner).
+/// Parses "X,Y" into two finite-or-not numbers (the ranges are checked by
+/// [`RequestArgs::request`]); a long argument is not echoed whole.
+///
+/// # Errors
+/// Not two comma-separated numbers.
 pub fn parse_pair(s: &str) -> Result<[f64; 2], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     let [x, y] = parts.as_slice() else {
         return Err(format!(
-            "expected X,Y (two numbers separated by a comma), got {s:?}"
+            "expected X,Y (two numbers separated by a comma), got {:?}",
+            clip(s, 40)
         ));
     };
     let num = |t: &str| {
         t.parse::<f64>()
-            .map_err(|e| format!("{t:?} is not a number: {e}"))
+            .map_err(|e| format!("{:?} is not a number: {e}", clip(t, 40)))
     };
     Ok([num(x)?, num(y)?])
 }
 
 /// The planner parameters for a kick-parameter file (defaults for missing fields), with the
 /// planner geometry derived from the stand posture exactly as the engine does.
+///
+/// # Errors
+/// As [`crate::simulate::load_params`], or a stand posture the planner geometry cannot be
+/// derived from.
 pub fn load_params(
     path: Option<&PathBuf>,
     version: kick_core::robot::NaoVersion,
@@ -191,6 +200,15 @@ struct PlanOut {
 
 fn v3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
+}
+
+/// The JSON document of `kick plan --json` for plan `p` with its `adaptations`, sampled every
+/// `dt` (s), before the numbers are cleaned.
+///
+/// # Errors
+/// Not reachable for a plan (plain numbers and strings); reported rather than assumed.
+pub fn plan_json(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> Result<serde_json::Value> {
+    Ok(serde_json::to_value(plan_out(p, adaptations, dt))?)
 }
 
 fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
@@ -344,18 +362,27 @@ fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
     s
 }
 
+/// Checks a sample interval of `kick plan --dt` (s).
+///
+/// # Errors
+/// Outside [`MIN_PLAN_DT`] … [`MAX_PLAN_DT`], or not a number.
+pub fn check_dt(dt: f64) -> Result<()> {
+    if !(dt.is_finite() && (MIN_PLAN_DT..=MAX_PLAN_DT).contains(&dt)) {
+        bail!(
+            "--dt = {} s: expected a sample interval of 0.0001 … 0.1 s",
+            Num(dt)
+        );
+    }
+    Ok(())
+}
+
 /// Runs `kick plan`.
 ///
 /// # Errors
 /// Invalid arguments or parameters, or a request the planner refuses (reported on stderr, and as
 /// `{"error": …}` on stdout with `--json`).
 pub fn run(args: &PlanArgs) -> Result<()> {
-    if !(args.dt.is_finite() && (MIN_PLAN_DT..=MAX_PLAN_DT).contains(&args.dt)) {
-        bail!(
-            "--dt = {} s: expected a sample interval of 0.0001 … 0.1 s",
-            Num(args.dt)
-        );
-    }
+    check_dt(args.dt)?;
     let request = args.request.request()?;
     if let Some(path) = &args.output {
         crate::output::to_file(path)?;

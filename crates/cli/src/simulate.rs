@@ -83,6 +83,9 @@ pub struct SimulateArgs {
 
 /// Loads kick parameters from a JSON file; missing fields take the defaults of the robot
 /// `version` ([`KickParams::defaults_for`]: e.g. the V5's 10 ms cycle).
+///
+/// # Errors
+/// The file cannot be read, is larger than [`MAX_PARAMS_BYTES`], or [`parse_params`] refuses it.
 pub fn load_params(path: Option<&PathBuf>, version: NaoVersion) -> Result<KickParams> {
     let defaults = KickParams::defaults_for(version);
     let Some(path) = path else {
@@ -128,7 +131,11 @@ pub fn parse_params(text: &str, version: NaoVersion) -> Result<KickParams> {
         // serde_json's own position refers to the merged document, not to the file: drop it.
         let inner = inner.to_string();
         let inner = inner.split(" at line ").next().unwrap_or(&inner).to_owned();
-        anyhow::anyhow!("{path}: {inner}")
+        anyhow::anyhow!(
+            "{}: {}",
+            kick_core::display::clip(&path, 80),
+            kick_core::display::clip_quoted(&shorter_unknown_field(&inner), 40)
+        )
     })?;
     check_params(&params, version)?;
     Ok(params)
@@ -161,6 +168,24 @@ pub fn check_params(params: &KickParams, version: NaoVersion) -> Result<()> {
         &params.preview,
     )?;
     Ok(())
+}
+
+/// serde's "unknown field `x`, expected one of `a`, `b`, … (27 names)" as "unknown field `x`
+/// (did you mean `a`? every field: `kick defaults`)"; other messages unchanged.
+fn shorter_unknown_field(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("unknown field `") else {
+        return message.to_owned();
+    };
+    let Some((name, expected)) = rest.split_once('`') else {
+        return message.to_owned();
+    };
+    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    let hint = kick_core::display::closest(name, &candidates)
+        .map_or(String::new(), |c| format!("did you mean `{c}`? "));
+    format!(
+        "unknown field `{}` ({hint}every field: `kick defaults`)",
+        kick_core::display::clip(name, 40)
+    )
 }
 
 /// The JSON type of `v`, for messages.

@@ -3,7 +3,7 @@
 use anyhow::{Context, Result, anyhow, bail};
 use clap::Args;
 use kick_core::Foot;
-use kick_core::display::{Num, clip};
+use kick_core::display::{Num, clip, closest};
 use kick_core::dynamics::{
     DOF_JOINTS, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, zmp_with_derivatives,
 };
@@ -54,10 +54,12 @@ fn joints(value: Option<&Value>, field: &str, limit: f64, unit: &str) -> Result<
     for (name, v) in map {
         let joint = JointId::from_name(name).ok_or_else(|| {
             let names: Vec<&str> = JointId::ALL.iter().map(|j| j.name()).collect();
+            let hint =
+                closest(name, &names).map_or(String::new(), |c| format!("did you mean {c}? "));
             anyhow!(
-                "{field}: unknown joint {:?}; known joints: {}",
-                clip(name, 40),
-                names.join(", ")
+                "{field}: unknown joint {:?}; {hint}(Aldebaran's names, e.g. LKneePitch; all 24: \
+                 `kick model --json`)",
+                clip(name, 40)
             )
         })?;
         let x = v.as_f64().ok_or_else(|| {
@@ -162,27 +164,14 @@ fn output(support: Foot, r: &ZmpResult, d: &ZmpDerivatives) -> Value {
     out
 }
 
-/// Runs `kick zmp`.
+/// The output of `kick zmp` for input `text` (one state or a list of states) on robot
+/// `version`: what the command writes, before the numbers are cleaned.
 ///
 /// # Errors
-/// Unreadable input, bad JSON, unknown joint names, non-finite values (each naming the field).
-pub fn run(args: &ZmpArgs) -> Result<()> {
-    let mut text = String::new();
-    let limit = MAX_INPUT_BYTES + 1;
-    match &args.file {
-        Some(p) if p.as_os_str() != "-" => std::fs::File::open(p)
-            .and_then(|f| f.take(limit).read_to_string(&mut text))
-            .with_context(|| format!("cannot read {}", p.display()))?,
-        _ => std::io::stdin()
-            .take(limit)
-            .read_to_string(&mut text)
-            .context("cannot read standard input")?,
-    };
-    if text.len() as u64 > MAX_INPUT_BYTES {
-        bail!("the input is larger than {MAX_INPUT_BYTES} bytes");
-    }
-    let value: Value = serde_json::from_str(&text).context("input is not valid JSON")?;
-    let model = RobotModel::nao(args.robot);
+/// Not JSON, too many states, a state malformed, unknown or out of range (naming the field).
+pub fn evaluate(text: &str, version: kick_core::robot::NaoVersion) -> Result<Value> {
+    let value: Value = serde_json::from_str(text).context("input is not valid JSON")?;
+    let model = RobotModel::nao(version);
     let mut ws = ZmpWorkspace::new(&model);
     let mut d = ZmpDerivatives::default();
     let mut eval = |v: &Value, at: &str| -> Result<Value> {
@@ -204,6 +193,29 @@ pub fn run(args: &ZmpArgs) -> Result<()> {
         }
         v => eval(v, "state")?,
     };
+    Ok(result)
+}
+
+/// Runs `kick zmp`.
+///
+/// # Errors
+/// Unreadable input, bad JSON, unknown joint names, non-finite values (each naming the field).
+pub fn run(args: &ZmpArgs) -> Result<()> {
+    let mut text = String::new();
+    let limit = MAX_INPUT_BYTES + 1;
+    match &args.file {
+        Some(p) if p.as_os_str() != "-" => std::fs::File::open(p)
+            .and_then(|f| f.take(limit).read_to_string(&mut text))
+            .with_context(|| format!("cannot read {}", p.display()))?,
+        _ => std::io::stdin()
+            .take(limit)
+            .read_to_string(&mut text)
+            .context("cannot read standard input")?,
+    };
+    if text.len() as u64 > MAX_INPUT_BYTES {
+        bail!("the input is larger than {MAX_INPUT_BYTES} bytes");
+    }
+    let result = evaluate(&text, args.robot)?;
     crate::output::line(&crate::output::json_line(&result)?)?;
     Ok(())
 }

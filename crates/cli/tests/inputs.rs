@@ -411,7 +411,7 @@ fn parameter_files_name_the_field_and_its_range() {
         (
             "unknown.json",
             r#"{"plant":{"dealy_cycles":3}}"#.to_owned(),
-            "plant.dealy_cycles: unknown field `dealy_cycles`",
+            "plant.dealy_cycles: unknown field `dealy_cycles` (did you mean `delay_cycles`? every field: `kick defaults`)",
         ),
         (
             "head.json",

@@ -65,6 +65,62 @@ pub fn clip(text: &str, max_chars: usize) -> String {
     }
 }
 
+/// `text` with every quoted part ("…" or `…`) longer than `max_chars` clipped ([`clip`]): for
+/// messages of other libraries that echo a value (serde's "invalid type: string "xxxx…"").
+#[must_use]
+pub fn clip_quoted(text: &str, max_chars: usize) -> String {
+    let mut out = String::with_capacity(text.len().min(4096));
+    let mut rest = text;
+    while let Some(start) = rest.find(['"', '`']) {
+        let quote = &rest[start..=start];
+        out.push_str(&rest[..=start]);
+        rest = &rest[start + 1..];
+        if let Some(end) = rest.find(quote) {
+            out.push_str(&clip(&rest[..end], max_chars));
+            out.push_str(quote);
+            rest = &rest[end + 1..];
+        } else {
+            out.push_str(&clip(rest, max_chars));
+            rest = "";
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The candidate closest to `name` by edit distance (case-insensitive), if it is close enough
+/// to be a typo (at most a third of the name's length changed): for "did you mean …?" hints.
+#[must_use]
+pub fn closest<'a>(name: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    // Long names are no typos of short ones; and this keeps the distance cheap.
+    if name.chars().count() > 64 {
+        return None;
+    }
+    let a: Vec<char> = name.to_lowercase().chars().collect();
+    let distance = |b: &str| {
+        let b: Vec<char> = b.to_lowercase().chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.iter().enumerate() {
+            let mut diagonal = row[0];
+            row[0] = i + 1;
+            for (j, cb) in b.iter().enumerate() {
+                let above = row[j + 1];
+                row[j + 1] = (diagonal + usize::from(ca != cb))
+                    .min(row[j] + 1)
+                    .min(above + 1);
+                diagonal = above;
+            }
+        }
+        row[b.len()]
+    };
+    candidates
+        .iter()
+        .map(|c| (distance(c), *c))
+        .min()
+        .filter(|(d, _)| *d <= a.len().div_ceil(3))
+        .map(|(_, c)| c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,6 +159,33 @@ mod tests {
                 assert!(Num(x).to_string().len() <= 11, "{x:e} → {}", Num(x));
             }
         }
+    }
+
+    #[test]
+    fn quoted_parts_are_clipped() {
+        let long = format!(
+            "invalid type: string \"{}\", expected a boolean",
+            "x".repeat(500)
+        );
+        let short = clip_quoted(&long, 10);
+        assert_eq!(
+            short,
+            "invalid type: string \"xxxxxxxxx…\", expected a boolean"
+        );
+        assert_eq!(
+            clip_quoted("unknown variant `ab`, expected `c`", 10),
+            "unknown variant `ab`, expected `c`"
+        );
+        assert_eq!(clip_quoted("open \"abc", 2), "open \"a…");
+    }
+
+    #[test]
+    fn typos_find_their_name() {
+        let names = ["delay_cycles", "time_constant", "substeps"];
+        assert_eq!(closest("dealy_cycles", &names), Some("delay_cycles"));
+        assert_eq!(closest("SUBSTEPS", &names), Some("substeps"));
+        assert_eq!(closest("A", &names), None);
+        assert_eq!(closest(&"x".repeat(1000), &names), None);
     }
 
     #[test]

@@ -32,6 +32,8 @@ pub mod dynamics;
 pub mod engine;
 pub mod estimation;
 pub mod foot;
+#[cfg(feature = "fuzz")]
+pub mod fuzz;
 pub mod geometry;
 pub mod math;
 pub mod robot;
