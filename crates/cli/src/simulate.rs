@@ -129,12 +129,10 @@ pub fn parse_params(text: &str, version: NaoVersion) -> Result<KickParams> {
         let path = e.path().to_string();
         let inner = e.into_inner();
         // serde_json's own position refers to the merged document, not to the file: drop it.
-        let inner = inner.to_string();
-        let inner = inner.split(" at line ").next().unwrap_or(&inner).to_owned();
         anyhow::anyhow!(
             "{}: {}",
             kick_core::display::clip(&path, 80),
-            kick_core::display::clip_quoted(&shorter_unknown_field(&inner), 40)
+            kick_core::display::short_serde_message(&inner.to_string(), "`kick defaults`")
         )
     })?;
     check_params(&params, version)?;
@@ -168,24 +166,6 @@ pub fn check_params(params: &KickParams, version: NaoVersion) -> Result<()> {
         &params.preview,
     )?;
     Ok(())
-}
-
-/// serde's "unknown field `x`, expected one of `a`, `b`, … (27 names)" as "unknown field `x`
-/// (did you mean `a`? every field: `kick defaults`)"; other messages unchanged.
-fn shorter_unknown_field(message: &str) -> String {
-    let Some(rest) = message.strip_prefix("unknown field `") else {
-        return message.to_owned();
-    };
-    let Some((name, expected)) = rest.split_once('`') else {
-        return message.to_owned();
-    };
-    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-    let hint = kick_core::display::closest(name, &candidates)
-        .map_or(String::new(), |c| format!("did you mean `{c}`? "));
-    format!(
-        "unknown field `{}` ({hint}every field: `kick defaults`)",
-        kick_core::display::clip(name, 40)
-    )
 }
 
 /// The JSON type of `v`, for messages.

@@ -88,6 +88,28 @@ pub fn clip_quoted(text: &str, max_chars: usize) -> String {
     out
 }
 
+/// A message of serde (as serde_json words it) made short: without its position (which refers
+/// to a document the user may not have written: a merged one), with "unknown field `x`,
+/// expected one of `a`, `b`, … (27 names)" as "unknown field `x` (did you mean `a`? every field:
+/// `where_listed`)", and with echoed values clipped ([`clip_quoted`]).
+#[must_use]
+pub fn short_serde_message(message: &str, where_listed: &str) -> String {
+    let message = message.split(" at line ").next().unwrap_or(message);
+    let shortened = message
+        .strip_prefix("unknown field `")
+        .and_then(|rest| rest.split_once('`'))
+        .map(|(name, expected)| {
+            let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+            let hint = closest(name, &candidates)
+                .map_or(String::new(), |c| format!("did you mean `{c}`? "));
+            format!(
+                "unknown field `{}` ({hint}every field: {where_listed})",
+                clip(name, 40)
+            )
+        });
+    clip_quoted(shortened.as_deref().unwrap_or(message), 40)
+}
+
 /// The candidate closest to `name` by edit distance (case-insensitive), if it is close enough
 /// to be a typo (at most a third of the name's length changed): for "did you mean …?" hints.
 #[must_use]
@@ -177,6 +199,17 @@ mod tests {
             "unknown variant `ab`, expected `c`"
         );
         assert_eq!(clip_quoted("open \"abc", 2), "open \"a…");
+    }
+
+    #[test]
+    fn serde_messages_are_short() {
+        let m = "unknown field `dealy_cycles`, expected one of `delay_cycles`, `substeps` at line 1 column 20";
+        assert_eq!(
+            short_serde_message(m, "`kick defaults`"),
+            "unknown field `dealy_cycles` (did you mean `delay_cycles`? every field: `kick defaults`)"
+        );
+        let m = format!("invalid type: string \"{}\", expected f64", "x".repeat(300));
+        assert!(short_serde_message(&m, "").chars().count() < 80);
     }
 
     #[test]

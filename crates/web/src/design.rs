@@ -6,7 +6,7 @@
 
 use kick_core::control::lqr::LqrParams;
 use kick_core::control::preview::{PreviewGains, PreviewParams};
-use kick_core::display::{Num, clip};
+use kick_core::display::{Num, clip, clip_quoted, short_serde_message};
 use kick_core::engine::{ControllerKind, KickParams};
 use kick_core::{Foot, KickRequest, PlanError, PlannerParams};
 use nalgebra::{Vector2, Vector3};
@@ -211,13 +211,13 @@ impl Design {
                 text.len()
             )));
         }
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| DesignError::Json(e.to_string()))?;
+        let value: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| DesignError::Json(clip_quoted(&e.to_string(), 40)))?;
         if let Some(found) = value.get("format").and_then(serde_json::Value::as_str)
             && found != DESIGN_FORMAT
         {
             return Err(DesignError::Format {
-                found: found.to_owned(),
+                found: clip(found, 40),
             });
         }
         if let Some(found) = value.get("version").and_then(serde_json::Value::as_u64)
@@ -227,8 +227,11 @@ impl Design {
                 found: u32::try_from(found).unwrap_or(u32::MAX),
             });
         }
-        let file: DesignFile =
-            serde_json::from_value(value).map_err(|e| DesignError::Json(e.to_string()))?;
+        let file: DesignFile = serde_path_to_error::deserialize(value).map_err(|e| {
+            let path = clip(&e.path().to_string(), 80);
+            let why = short_serde_message(&e.into_inner().to_string(), "a file the app saved");
+            DesignError::Json(format!("{path}: {why}"))
+        })?;
         file.design.validate()?;
         Ok(file.design)
     }
@@ -367,6 +370,10 @@ pub const MAX_FRAGMENT_CHARS: usize = 8192;
 /// Shortest decimal text of a number that reads back to within 1e-9 relative (no `-0`).
 fn fmt_num(x: f64) -> String {
     let x = if x == 0.0 { 0.0 } else { x };
+    // Tiny and huge numbers in scientific notation (Rust's shortest round-trip form).
+    if x != 0.0 && !(1e-4..1e15).contains(&x.abs()) {
+        return format!("{x:e}");
+    }
     for digits in 0..=12 {
         let s = format!("{x:.digits$}");
         if s.parse::<f64>()

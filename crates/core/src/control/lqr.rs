@@ -78,15 +78,32 @@ impl LqrParams {
                 self.beta_roll.abs() <= 5.0,
                 "|β| ≤ 5",
             ),
-            ("lqr.q_error", self.q_error, self.q_error > 0.0, "> 0"),
-            ("lqr.q_rate", self.q_rate, self.q_rate >= 0.0, "≥ 0"),
+            // The weights' envelope: twelve orders of magnitude around the defaults, where the
+            // Riccati recursion stays well conditioned (as the preview controller's).
+            (
+                "lqr.q_error",
+                self.q_error,
+                (1e-6..=1e6).contains(&self.q_error),
+                "1e-6 … 1e6",
+            ),
+            (
+                "lqr.q_rate",
+                self.q_rate,
+                (0.0..=1e6).contains(&self.q_rate),
+                "0 … 1e6",
+            ),
             (
                 "lqr.q_acceleration",
                 self.q_acceleration,
-                self.q_acceleration >= 0.0,
-                "≥ 0",
+                (0.0..=1e6).contains(&self.q_acceleration),
+                "0 … 1e6",
             ),
-            ("lqr.r_jerk", self.r_jerk, self.r_jerk > 0.0, "> 0"),
+            (
+                "lqr.r_jerk",
+                self.r_jerk,
+                (1e-16..=1e2).contains(&self.r_jerk),
+                "1e-16 … 100",
+            ),
         ] {
             if !(v.is_finite() && ok) {
                 return Err((name, v, expected));
