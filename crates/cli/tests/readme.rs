@@ -71,7 +71,7 @@ fn commands(text: &str) -> Vec<String> {
             pending.push('\n');
         }
         pending.push_str(code);
-        if pending.matches('\'').count() % 2 == 0 {
+        if pending.matches('\'').count().is_multiple_of(2) {
             out.push(std::mem::take(&mut pending));
         }
     }
@@ -464,7 +464,7 @@ const CLAIMS: &[Claim] = &[
 
 #[test]
 fn the_numbers_the_readme_quotes_are_the_binarys() {
-    let text = readme().replace("\n", " ");
+    let text = readme().replace('\n', " ");
     let mut stale = Vec::new();
     for claim in CLAIMS {
         let quoted = claim.quoted.replace('\n', " ");
