@@ -37,6 +37,15 @@ pub struct Steps {
 }
 
 impl Steps {
+    /// How many values [`Steps::values`] gives.
+    fn count(self) -> usize {
+        let n = ((self.to - self.from) / self.step + 1e-9).floor();
+        // parse_steps bounds n by 10 000.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let n = n.clamp(0.0, 1e6) as usize;
+        n + 1
+    }
+
     /// The values from, from + step, … up to `to` (within 1e-9 of a step).
     fn values(self) -> Vec<f64> {
         let mut v = Vec::new();
@@ -58,7 +67,7 @@ fn parse_steps(s: &str) -> Result<Steps, String> {
     let num = |t: &str| {
         t.trim()
             .parse::<f64>()
-            .map_err(|e| format!("{t:?} is not a number: {e}"))
+            .map_err(|e| format!("{:?} is not a number: {e}", kick_core::display::clip(t, 40)))
     };
     let parts: Vec<&str> = s.split(':').collect();
     let steps = match parts.as_slice() {
@@ -75,7 +84,12 @@ fn parse_steps(s: &str) -> Result<Steps, String> {
             to: num(b)?,
             step: num(c)?,
         },
-        _ => return Err(format!("expected FROM:TO:STEP or one number, got {s:?}")),
+        _ => {
+            return Err(format!(
+                "expected FROM:TO:STEP or one number, got {:?}",
+                kick_core::display::clip(s, 40)
+            ));
+        }
     };
     if !(steps.from.is_finite() && steps.to.is_finite() && steps.step.is_finite()) {
         return Err(format!("{s:?}: the numbers must be finite"));
@@ -88,6 +102,9 @@ fn parse_steps(s: &str) -> Result<Steps, String> {
     }
     Ok(steps)
 }
+
+/// The most requests one coverage run may have (the default grid has 6 760).
+pub const MAX_REQUESTS: usize = 1_000_000;
 
 /// A comma-separated list of durations, s.
 #[derive(Clone, Debug)]
@@ -107,8 +124,15 @@ fn parse_list(s: &str) -> Result<Durations, String> {
                 Err(format!("{t:?} is not finite"))
             }
         })
+        .take(1001)
         .collect::<Result<Vec<f64>, String>>()
-        .map(Durations)
+        .and_then(|v| {
+            if v.len() > 1000 {
+                Err("more than 1000 durations".to_owned())
+            } else {
+                Ok(Durations(v))
+            }
+        })
 }
 
 /// Which plants the accepted kicks are run on.
@@ -139,7 +163,7 @@ pub struct CoverageArgs {
     #[arg(long, value_parser = parse_list, default_value = "0.9,1.2")]
     pub durations: Durations,
     /// Kick-foot speed v, m/s.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// The kicking feet: right, left or both.
     #[arg(long, default_value = "both")]
@@ -209,7 +233,19 @@ fn grid(args: &CoverageArgs, params: &KickParams, model: &RobotModel) -> Result<
         FeetArg::Left => &[Foot::Left],
         FeetArg::Both => &[Foot::Right, Foot::Left],
     };
-    let mut out = Vec::new();
+    // Bounded work: the grid's size before it is built.
+    let size = feet.len()
+        * args.durations.0.len()
+        * args.x.count()
+        * args.dy.count()
+        * args.directions.count();
+    if size > MAX_REQUESTS {
+        bail!(
+            "the grid has {size} requests, more than the {MAX_REQUESTS} one run may have: use \
+             coarser steps"
+        );
+    }
+    let mut out = Vec::with_capacity(size);
     for &foot in feet {
         let side = match foot {
             Foot::Right => 1.0,
@@ -509,6 +545,9 @@ pub fn run(args: &CoverageArgs) -> Result<()> {
     let params = crate::simulate::load_params(args.params.as_ref(), args.robot)?;
     let model = RobotModel::nao(args.robot);
     let requests = grid(args, &params, &model)?;
+    if let Some(path) = &args.csv {
+        crate::output::check_writable(path)?;
+    }
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from))

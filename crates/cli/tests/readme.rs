@@ -408,6 +408,17 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
+        quoted: "on the servo plant the default kick commands RAnklePitch at 1.42× its\nlimit",
+        actual: || {
+            let s = &servo("preview")["summary"];
+            format!(
+                "on the servo plant the default kick commands {} at {:.2}× its\nlimit",
+                s["peak_command_velocity_joint"].as_str().unwrap(),
+                s["peak_command_velocity_ratio"].as_f64().unwrap()
+            )
+        },
+    },
+    Claim {
         quoted: "1.0 lowers the default kick to 0.70 m/s",
         actual: || {
             let dir = std::env::temp_dir().join(format!("kick-claims-{}", std::process::id()));

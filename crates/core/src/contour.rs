@@ -24,8 +24,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ContourError {
-    /// A control point has a NaN or infinite coordinate.
-    #[error("foot contour control point p{index} = ({}, {}) must be finite", crate::display::Num(*.x), crate::display::Num(*.y))]
+    /// A control point has a NaN or infinite coordinate, or lies farther than 0.5 m from the
+    /// sole origin (a foot is about 0.16 m long).
+    #[error("foot contour control point p{index} = ({}, {}) m: expected finite coordinates within ±0.5 m of the sole origin", crate::display::Num(*.x), crate::display::Num(*.y))]
     NonFinite {
         /// Index of the control point (0..=3).
         index: usize,
@@ -132,11 +133,12 @@ impl FootContour {
     /// A contour from four control points of the **right** foot (sole frame, m).
     ///
     /// # Errors
-    /// [`ContourError::NonFinite`] for a NaN/infinite coordinate, [`ContourError::Degenerate`] if the
+    /// [`ContourError::NonFinite`] for a NaN/infinite coordinate or one beyond ±0.5 m,
+    /// [`ContourError::Degenerate`] if the
     /// points lie within 1 mm of each other.
     pub fn new(points: [Vector2<f64>; 4]) -> Result<Self, ContourError> {
         for (index, p) in points.iter().enumerate() {
-            if !(p.x.is_finite() && p.y.is_finite()) {
+            if !(p.x.is_finite() && p.y.is_finite() && p.x.abs() <= 0.5 && p.y.abs() <= 0.5) {
                 return Err(ContourError::NonFinite {
                     index,
                     x: p.x,

@@ -184,9 +184,12 @@ fn url_fragment_reader() {
                 let again = Design::from_fragment(&d.to_fragment());
                 prop_assert!(again.is_ok(), "{:?} from {}", again, d.to_fragment());
                 let again = again.unwrap();
+                // Links write numbers to 1e-9 relative in the UI's units (mm, degrees).
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.abs().max(1e-3);
                 prop_assert!(
-                    (again.request.ball - d.request.ball).norm() < 1e-9
-                        && (again.request.direction - d.request.direction).abs() < 1e-9
+                    close(again.request.ball.x, d.request.ball.x)
+                        && close(again.request.ball.y, d.request.ball.y)
+                        && close(again.request.direction, d.request.direction)
                         && again.request.kick_foot == d.request.kick_foot,
                     "{fragment} → {}",
                     d.to_fragment()

@@ -61,9 +61,9 @@ pub enum PlanError {
     },
     /// The ball-contact segment cannot be reached by the kick foot.
     #[error(
-        "ball at ({}, {}) m is outside the reachable region: the foot would have to be {distance:.4} m \
-         from the kick hip at {which}, beyond the reach radius {reach:.4} m; move the ball towards the kick \
-         hip (or change the kick direction)", Num(*.x), Num(*.y)
+        "ball at ({}, {}) m is outside the reachable region: the foot would have to be {} m \
+         from the kick hip at {which}, beyond the reach radius {} m; move the ball towards the kick \
+         hip (or change the kick direction)", Num(*.x), Num(*.y), Num(*.distance), Num(*.reach)
     )]
     BallOutOfReach {
         /// Ball x, m (support-foot frame).
@@ -79,8 +79,8 @@ pub enum PlanError {
     },
     /// A strike-out/swing-out/start/end reference point is out of reach.
     #[error(
-        "reference point r{index} ({name}) is {distance:.4} m from the kick hip, beyond the reach radius \
-         {reach:.4} m; reduce the strike-out circle radius or move the ball"
+        "reference point r{index} ({name}) is {} m from the kick hip, beyond the reach radius \
+         {} m; reduce the strike-out circle radius or move the ball", Num(*.distance), Num(*.reach)
     )]
     ReferencePointOutOfReach {
         /// Index 0…5.
@@ -94,8 +94,8 @@ pub enum PlanError {
     },
     /// The ball overlaps a foot in the start pose.
     #[error(
-        "ball at ({}, {}) m overlaps the {foot} foot in the start pose (clearance {clearance:.4} m): \
-         place it at least {radius:.3} m (one ball radius) in front of the foot contour", Num(*.x), Num(*.y)
+        "ball at ({}, {}) m overlaps the {foot} foot in the start pose (clearance {} m): \
+         place it at least {} m (one ball radius) in front of the foot contour", Num(*.x), Num(*.y), Num(*.clearance), Num(*.radius)
     )]
     BallOverlapsFoot {
         /// Ball x, m.
@@ -111,8 +111,8 @@ pub enum PlanError {
     },
     /// Two consecutive reference points coincide, which leaves a segment without a duration.
     #[error(
-        "reference points r{index} and r{next} are only {distance:.2e} m apart (need ≥ 1e-4 m); \
-         change the kick height, start pose or ball position"
+        "reference points r{index} and r{next} are only {} m apart (need ≥ 1e-4 m); \
+         change the kick height, start pose or ball position", Num(*.distance)
     )]
     DegenerateGeometry {
         /// First index.
@@ -124,9 +124,9 @@ pub enum PlanError {
     },
     /// No speed between the minimum and the requested one keeps the curve inside the reach sphere.
     #[error(
-        "no feasible kick-foot speed between the minimum {minimum:.3} m/s and the requested {requested:.3} m/s: \
-         the trajectory leaves the reach sphere (radius {reach:.4} m) at every speed (at {minimum:.3} m/s it \
-         reaches {distance:.4} m); lengthen T or move the ball closer"
+        "no feasible kick-foot speed between the minimum {} m/s and the requested {} m/s: \
+         the trajectory leaves the reach sphere (radius {} m) at every speed (at {} m/s it \
+         reaches {} m); lengthen T or move the ball closer", Num(*.minimum), Num(*.requested), Num(*.reach), Num(*.minimum), Num(*.distance)
     )]
     NoFeasibleSpeed {
         /// Requested v, m/s.

@@ -103,14 +103,15 @@ impl KickRequest {
         check(
             "ball.x",
             self.ball.x,
-            -1.0,
+            // −1 m itself is allowed (the bound of `check` is exclusive below).
+            -1.0 - 1e-12,
             1.0,
             "within ±1 m of the support foot",
         )?;
         check(
             "ball.y",
             self.ball.y,
-            -1.0,
+            -1.0 - 1e-12,
             1.0,
             "within ±1 m of the support foot",
         )?;

@@ -403,7 +403,7 @@ fn no_feasible_speed_is_reported() {
     let r = request(0.17, -0.05, 0.0, 1.2, 2.5, Foot::Right);
     let e = plan(&r, &params).unwrap_err();
     assert!(matches!(e, PlanError::NoFeasibleSpeed { .. }), "{e}");
-    assert!(e.to_string().contains("minimum 2.300"), "{e}");
+    assert!(e.to_string().contains("minimum 2.3 m/s"), "{e}");
 }
 
 #[test]
