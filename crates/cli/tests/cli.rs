@@ -96,7 +96,7 @@ fn invalid_requests_fail_with_a_reason() {
     ]);
     assert!(!out.status.success());
     let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(stderr.contains("outside the reachable region"), "{stderr}");
+    assert!(stderr.contains("is out of reach"), "{stderr}");
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["error"].as_str().unwrap().contains("reach"));
     let out = kick(&[
@@ -422,7 +422,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
         .concat(),
     );
     assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("support foot"));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("the feet would come"));
     let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
     assert!(
         out.status.success(),

@@ -15,7 +15,7 @@ use kick_core::fuzz::{mutated_text, null_paths, number};
 use kick_core::robot::{NaoVersion, RobotModel};
 use kick_core::{Foot, KickRequest, plan};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::time::{Duration, Instant};
 
 /// Cases per reader: `KICK_FUZZ_CASES`, 300 by default.
@@ -71,9 +71,15 @@ fn run<S: Strategy>(
 ) where
     S::Value: std::fmt::Debug,
 {
+    // A fixed seed (`KICK_FUZZ_SEED`, 1 by default): a run's tallies can be reproduced.
+    let seed = std::env::var("KICK_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
     let mut runner = TestRunner::new(Config {
         cases: cases(),
         failure_persistence: None,
+        rng_seed: RngSeed::Fixed(seed),
         ..Config::default()
     });
     let tally = std::cell::RefCell::new(Tally::default());

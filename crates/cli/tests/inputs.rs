@@ -483,11 +483,7 @@ fn left_foot_errors_speak_in_the_coordinates_typed() {
         "left",
         "--planner-only",
     ]);
-    assert_refused(
-        &out,
-        "ball at (0.17, 0.08) m is outside the reachable region",
-        false,
-    );
+    assert_refused(&out, "ball at (0.17, 0.08) m is out of reach", false);
 }
 
 #[test]

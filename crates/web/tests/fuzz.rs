@@ -12,7 +12,7 @@ use kick_core::fuzz::{Damage, damaged, mutated_text, number};
 use kick_core::plan;
 use kick_studio::design::{BALANCE_FIELDS, Design, PARAM_FIELDS};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::time::{Duration, Instant};
 
 fn cases() -> u32 {
@@ -92,9 +92,15 @@ fn run<S: Strategy>(
 ) where
     S::Value: std::fmt::Debug,
 {
+    // A fixed seed (`KICK_FUZZ_SEED`, 1 by default): a run's tallies can be reproduced.
+    let seed = std::env::var("KICK_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
     let mut runner = TestRunner::new(Config {
         cases: cases(),
         failure_persistence: None,
+        rng_seed: RngSeed::Fixed(seed),
         ..Config::default()
     });
     let tally = std::cell::RefCell::new(Tally::default());

@@ -95,9 +95,9 @@ pub enum EngineError {
     Ik(#[from] IkError),
     /// The kick leg cannot follow the planned foot path within its joint limits.
     #[error(
-        "the kick leg cannot follow the planned foot path: at t = {time:.3} s ({phase}) {joint} would \
-         need {angle_deg:.1}° but its limits are {lower_deg:.1}° … {upper_deg:.1}°; move the ball, \
-         change the kick direction, or shorten the strike-out/follow-through"
+        "the kick leg cannot follow the foot path: at t = {time:.3} s ({phase}) {joint} would \
+         need {angle_deg:.1}°, beyond its {lower_deg:.1}° … {upper_deg:.1}°; move the ball, \
+         change the direction, or shorten the strike-out/follow-through"
     )]
     KickLegLimit {
         /// Time since the kick foot started moving, s.
@@ -115,11 +115,9 @@ pub enum EngineError {
     },
     /// The kick foot would come too close to the support foot.
     #[error(
-        "the kick foot would pass {clearance_mm:.1} mm from the support foot (negative: the feet \
-         overlap) at t = {time:.3} s \
-         ({phase}, kick sole at x {x_mm:.0} mm, y {y_mm:.0} mm, {z_mm:.0} mm up; at least \
-         {required_mm:.1} mm are needed): move the ball out towards the kick foot, or kick towards \
-         the kick-foot side"
+        "the feet would come {clearance_mm:.1} mm close (negative: overlap; {required_mm:.1} mm \
+         needed) at t = {time:.3} s ({phase}, kick sole at ({x_mm:.0}, {y_mm:.0}, {z_mm:.0}) mm): \
+         move the ball towards the kick foot, or kick towards its side"
     )]
     FeetCollide {
         /// Time since the kick foot started moving, s.
@@ -138,7 +136,7 @@ pub enum EngineError {
         z_mm: f64,
     },
     /// A foot sensor reading is not finite.
-    #[error("sensor reading: {sensor} reads {value}; sensor values must be finite")]
+    #[error("sensor reading: {sensor} reads {}; sensor values must be finite", crate::display::Num(*.value))]
     NonFiniteSensor {
         /// The sensor, e.g. "fsr".
         sensor: &'static str,

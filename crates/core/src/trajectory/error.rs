@@ -61,9 +61,8 @@ pub enum PlanError {
     },
     /// The ball-contact segment cannot be reached by the kick foot.
     #[error(
-        "ball at ({}, {}) m is outside the reachable region: the foot would have to be {} m \
-         from the kick hip at {which}, beyond the reach radius {} m; move the ball towards the kick \
-         hip (or change the kick direction)", Num(*.x), Num(*.y), Num(*.distance), Num(*.reach)
+        "ball at ({}, {}) m is out of reach: at {which} the foot would be {} m from the kick hip, \
+         beyond the reach radius {} m; move the ball towards the kick hip or change the direction", Num(*.x), Num(*.y), Num(*.distance), Num(*.reach)
     )]
     BallOutOfReach {
         /// Ball x, m (support-foot frame).
