@@ -1,44 +1,10 @@
 //! The `kick` binary as a user runs it: outputs, exit codes and error messages.
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
+mod support;
+use support::{REQUEST, kick, kick_stdin};
+
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn kick(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kick"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn kick_stdin(args: &[&str], input: &str) -> Output {
-    use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kick"))
-        .args(args)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
-
-const REQUEST: [&str; 8] = [
-    "--ball",
-    "0.17,-0.1",
-    "--direction",
-    "0",
-    "--duration",
-    "1.2",
-    "--speed",
-    "1",
-];
 
 #[test]
 fn plan_json_has_the_documented_fields() {

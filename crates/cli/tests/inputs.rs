@@ -4,37 +4,13 @@
 //! and its range in the units typed, and no non-finite number in any output.
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
+mod support;
+use support::{kick, kick_stdin};
+
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 use std::time::{Duration, Instant};
-
-fn kick(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kick"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn kick_stdin(args: &[&str], input: &str) -> Output {
-    use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kick"))
-        .args(args)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    let input = input.to_owned();
-    // Written from a thread: a large input must not dead-lock against a full stdout pipe.
-    let writer = std::thread::spawn(move || {
-        let _ = stdin.write_all(input.as_bytes());
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    out
-}
 
 /// A file in the test's own temporary directory.
 fn temp_file(name: &str, contents: &str) -> PathBuf {

@@ -5,10 +5,13 @@
 //! `UPDATE_README=1 cargo test -p kick-cli --test readme` rewrites the generated parts.
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
+mod support;
+use support::{json, kick};
+
 use serde_json::Value;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 fn readme_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")
@@ -20,19 +23,6 @@ fn readme() -> String {
 
 fn updating() -> bool {
     std::env::var("UPDATE_README").is_ok_and(|v| v == "1")
-}
-
-fn kick(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kick"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = kick(args);
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", String::from_utf8_lossy(&out.stderr)))
 }
 
 /// The text of `section` (from its `## ` heading to the next one).

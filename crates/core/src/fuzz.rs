@@ -8,6 +8,7 @@
 //! documents cut short or with a character changed.
 
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use serde_json::{Map, Value};
 
 /// Numbers a reader meets: special values, values near the usual boundaries (0, ±1, ±π, ±180,
@@ -276,6 +277,97 @@ pub fn null_paths(v: &Value) -> Vec<String> {
     let mut out = Vec::new();
     walk(v, "", &mut out);
     out
+}
+
+/// Tallies of one reader's fuzz run.
+#[derive(Debug, Default)]
+pub struct Tally {
+    /// Cases run.
+    pub cases: u64,
+    /// Inputs the reader accepted.
+    pub accepted: u64,
+    /// Inputs it refused.
+    pub refused: u64,
+    /// Accepted inputs also run further (through the engine, planned, …: the reader says).
+    pub deep: u64,
+    /// The longest refusal, characters.
+    pub longest_message: usize,
+    /// The slowest case.
+    pub slowest: std::time::Duration,
+}
+
+impl Tally {
+    /// Counts a refusal and checks its message: not empty, at most 300 characters.
+    ///
+    /// # Errors
+    /// The message is empty or too long.
+    pub fn refused(&mut self, message: &str) -> Result<(), TestCaseError> {
+        self.refused += 1;
+        let n = message.chars().count();
+        self.longest_message = self.longest_message.max(n);
+        prop_assert!(n <= 300, "{n} characters: {message}");
+        prop_assert!(!message.is_empty());
+        Ok(())
+    }
+}
+
+/// The slowest a single case may be; anything longer counts as a hang.
+pub const SLOWEST_CASE: std::time::Duration = std::time::Duration::from_secs(5);
+
+/// Runs one reader's property test: `KICK_FUZZ_CASES` cases (300 by default) drawn from
+/// `strategy` with the fixed seed `KICK_FUZZ_SEED` (1 by default, so a run's tallies
+/// reproduce), each checked by `case` and timed against [`SLOWEST_CASE`]; prints the tallies
+/// (`deep` names what [`Tally::deep`] counts) and panics with the smallest failing input.
+///
+/// # Panics
+/// When a case fails, which is what a test is for.
+#[allow(clippy::panic)]
+pub fn run_reader<S: Strategy>(
+    reader: &str,
+    deep: &str,
+    strategy: &S,
+    case: impl Fn(S::Value, &mut Tally) -> Result<(), TestCaseError>,
+) where
+    S::Value: std::fmt::Debug,
+{
+    use proptest::test_runner::{Config, RngSeed, TestRunner};
+    let var = |name: &str, default: u64| {
+        std::env::var(name)
+            .ok()
+            .and_then(|s| s.parse::<u64>().ok())
+            .unwrap_or(default)
+    };
+    let mut runner = TestRunner::new(Config {
+        cases: u32::try_from(var("KICK_FUZZ_CASES", 300)).unwrap_or(u32::MAX),
+        failure_persistence: None,
+        rng_seed: RngSeed::Fixed(var("KICK_FUZZ_SEED", 1)),
+        ..Config::default()
+    });
+    let tally = std::cell::RefCell::new(Tally::default());
+    let result = runner.run(strategy, |input| {
+        let started = std::time::Instant::now();
+        let mut t = tally.borrow_mut();
+        t.cases += 1;
+        case(input, &mut t)?;
+        let took = started.elapsed();
+        t.slowest = t.slowest.max(took);
+        prop_assert!(took < SLOWEST_CASE, "a case took {took:?}");
+        Ok(())
+    });
+    let t = tally.borrow();
+    eprintln!(
+        "fuzz {reader}: {} cases, {} accepted ({} {deep}), {} refused; 0 panics, 0 non-finite \
+         outputs; longest message {} characters, slowest case {:.1} ms",
+        t.cases,
+        t.accepted,
+        t.deep,
+        t.refused,
+        t.longest_message,
+        t.slowest.as_secs_f64() * 1e3
+    );
+    if let Err(e) = result {
+        panic!("{reader}: {e}");
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,52 @@
+//! Running the `kick` binary as a user does, for the CLI's tests.
+#![allow(dead_code)] // each test file uses some of these
+
+use std::process::{Command, Output};
+
+/// `kick ARGS`: its exit status and both streams.
+pub fn kick(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `kick ARGS` with `input` on standard input (written from a thread, so that a large input
+/// cannot dead-lock against a full stdout pipe).
+pub fn kick_stdin(args: &[&str], input: &str) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kick"))
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_owned();
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(input.as_bytes());
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
+/// The JSON document `kick ARGS` writes.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let out = kick(args);
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", String::from_utf8_lossy(&out.stderr)))
+}
+
+/// The default kick's request flags.
+pub const REQUEST: [&str; 8] = [
+    "--ball",
+    "0.17,-0.1",
+    "--direction",
+    "0",
+    "--duration",
+    "1.2",
+    "--speed",
+    "1",
+];
