@@ -701,3 +701,52 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
         );
     }
 }
+
+#[test]
+fn summaries_say_what_they_count_and_why_phases_ended() {
+    let out = kick(&[
+        "simulate",
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+        "--plant",
+        "servo",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    // Cycles, not samples: "motion cycles: 338 at t = 0 … 4.044 s" (one sample per cycle).
+    let cycles = text
+        .lines()
+        .find(|l| l.starts_with("motion cycles: "))
+        .unwrap_or_else(|| panic!("{text}"));
+    let n: f64 = cycles["motion cycles: ".len()..]
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let last: f64 = cycles
+        .rsplit("… ")
+        .next()
+        .unwrap()
+        .trim_end_matches(" s")
+        .parse()
+        .unwrap();
+    assert!((last - (n - 1.0) * 0.012).abs() < 1e-6, "{cycles}");
+    // Each phase says how it ended, in the JSON's words.
+    for reason in [
+        "(ended by duration: its planned length)",
+        "(ended by balanced: the ZMP settled at its target)",
+    ] {
+        assert!(text.contains(reason), "{text}");
+    }
+    assert!(text.contains("kick-foot speed at first touch of the ball"));
+    // The help lists the feet and says which speed --speed is.
+    let help = String::from_utf8(kick(&["plan", "--help"]).stdout).unwrap();
+    assert!(help.contains("right or left"), "{help}");
+    assert!(help.contains("contact segment"), "{help}");
+}
