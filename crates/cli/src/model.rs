@@ -23,7 +23,7 @@ pub struct ModelArgs {
     /// posture with the support sole at the origin.
     #[arg(long)]
     pub mjcf: bool,
-    /// MJCF: ball position X,Y in the support-foot frame, m.
+    /// MJCF: ball position X,Y in the support-foot frame, m, each within ±1 m.
     #[arg(long, value_parser = crate::plan::parse_pair, allow_hyphen_values = true,
           default_value = "0.17,-0.1")]
     pub ball: [f64; 2],
@@ -44,14 +44,25 @@ pub struct ModelArgs {
 /// Runs `kick model`.
 ///
 /// # Errors
-/// If the output cannot be written.
+/// A ball beyond ±1 m, a parameter file refused, or an output that cannot be written.
 pub fn run(args: &ModelArgs) -> Result<()> {
+    for (name, v) in [("x", args.ball[0]), ("y", args.ball[1])] {
+        if !(v.is_finite() && v.abs() <= 1.0) {
+            anyhow::bail!(
+                "--ball {name} = {} m: expected a finite position within ±1 m of the support foot",
+                kick_core::display::Num(v)
+            );
+        }
+    }
+    // The parameters are checked whatever the format, so that a bad file is never ignored.
+    let params = crate::simulate::load_params(args.params.as_ref(), args.version)?;
+    if let Some(path) = &args.output {
+        crate::output::check_writable(path)?;
+    }
     let model = RobotModel::nao(args.version);
     let text = if args.urdf {
         to_urdf(&model)
     } else if args.mjcf {
-        let params = crate::simulate::load_params(args.params.as_ref(), args.version)?;
-        params.validate()?;
         let stand = kick_core::robot::posture::stand_posture(&model, &params.stand)?;
         kick_physics::mjcf::mjcf(&kick_physics::mjcf::MjcfScene {
             model: &model,

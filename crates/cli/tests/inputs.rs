@@ -750,3 +750,21 @@ fn summaries_say_what_they_count_and_why_phases_ended() {
     assert!(help.contains("right or left"), "{help}");
     assert!(help.contains("contact segment"), "{help}");
 }
+
+#[test]
+fn the_model_export_checks_its_ball_and_parameters() {
+    assert_refused(
+        &kick(&["model", "--mjcf", "--ball", "1e308,0"]),
+        "--ball x = 1e308 m",
+        false,
+    );
+    let p = temp_file(
+        "model_delay.json",
+        r#"{"plant":{"delay_cycles":4294967296}}"#,
+    );
+    assert_refused(
+        &kick(&["model", "--json", "--params", p.to_str().unwrap()]),
+        "plant.delay_cycles",
+        true,
+    );
+}
