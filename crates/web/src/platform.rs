@@ -225,4 +225,4 @@ mod web {
 }
 
 #[cfg(target_arch = "wasm32")]
-pub use web::{initial_fragment, open_text, publish, save_text, set_fragment};
+pub use web::{current_fragment, open_text, publish, save_text, set_fragment};
