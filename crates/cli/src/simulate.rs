@@ -331,49 +331,50 @@ fn csv(sim: &Simulation) -> String {
         }
     }
     let _ = writeln!(out, "{}", header.join(","));
-    let num = |v: Option<f64>| v.map_or(String::new(), crate::output::csv_number);
+    let n = crate::output::csv_number;
+    let num = |v: Option<f64>| v.map_or(String::new(), n);
     for s in &sim.samples {
         let mut row = vec![
-            crate::output::csv_number(s.t),
+            n(s.t),
             s.phase.name().to_owned(),
             num(s.zmp_true.map(|p| p.x)),
             num(s.zmp_true.map(|p| p.y)),
             num(s.zmp_est.map(|p| p.x)),
             num(s.zmp_est.map(|p| p.y)),
-            crate::output::csv_number(s.zmp_ref.x),
-            crate::output::csv_number(s.zmp_ref.y),
-            crate::output::csv_number(s.zmp_cart_table.x),
-            crate::output::csv_number(s.zmp_cart_table.y),
-            crate::output::csv_number(s.com.x),
-            crate::output::csv_number(s.com.y),
-            crate::output::csv_number(s.com.z),
-            crate::output::csv_number(s.kick_foot_position.x),
-            crate::output::csv_number(s.kick_foot_position.y),
-            crate::output::csv_number(s.kick_foot_position.z),
-            crate::output::csv_number(s.kick_foot_rotation.x),
-            crate::output::csv_number(s.kick_foot_rotation.y),
-            crate::output::csv_number(s.kick_foot_rotation.z),
+            n(s.zmp_ref.x),
+            n(s.zmp_ref.y),
+            n(s.zmp_cart_table.x),
+            n(s.zmp_cart_table.y),
+            n(s.com.x),
+            n(s.com.y),
+            n(s.com.z),
+            n(s.kick_foot_position.x),
+            n(s.kick_foot_position.y),
+            n(s.kick_foot_position.z),
+            n(s.kick_foot_rotation.x),
+            n(s.kick_foot_rotation.y),
+            n(s.kick_foot_rotation.z),
             num(s.support_margin),
-            crate::output::csv_number(s.vertical_moment),
+            n(s.vertical_moment),
             u8::from(s.double_support).to_string(),
             u8::from(s.ik_clamped).to_string(),
         ];
         for q in [&s.q_cmd, &s.q_true, &s.qd_true, &s.qdd_true, &s.q_est] {
             for (_, v) in q.iter() {
-                row.push(crate::output::csv_number(v));
+                row.push(n(v));
             }
         }
         if let Some(w) = &s.world {
             let b = &w.ball_position;
-            row.extend([b.x, b.y, b.z].map(crate::output::csv_number));
+            row.extend([b.x, b.y, b.z].map(n));
             row.push(num(w.cop.map(|p| p.x)));
             row.push(num(w.cop.map(|p| p.y)));
-            row.extend(w.fsr.iter().copied().map(crate::output::csv_number));
-            row.push(crate::output::csv_number(w.ground_force));
+            row.extend(w.fsr.iter().copied().map(n));
+            row.push(n(w.ground_force));
             let (p, r) = (&w.torso_position, &w.torso_rotation);
-            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(crate::output::csv_number));
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(n));
             let (p, r) = (&w.support_sole_position, &w.support_sole_rotation);
-            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(crate::output::csv_number));
+            row.extend([p.x, p.y, p.z, r.x, r.y, r.z].map(n));
         }
         let _ = writeln!(out, "{}", row.join(","));
     }

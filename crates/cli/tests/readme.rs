@@ -6,7 +6,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{json, kick};
+use support::{REQUEST, json, kick};
 
 use serde_json::Value;
 use std::fmt::Write as _;
@@ -334,34 +334,27 @@ struct Claim {
     actual: fn() -> String,
 }
 
-const DEFAULT_KICK: [&str; 9] = [
-    "--ball",
-    "0.17,-0.1",
-    "--direction",
-    "0",
-    "--duration",
-    "1.2",
-    "--speed",
-    "1",
-    "--json",
-];
+/// `command` on the default kick, as JSON.
+fn default_kick(command: &'static str) -> Vec<&'static str> {
+    let mut args = vec![command];
+    args.extend(REQUEST);
+    args.push("--json");
+    args
+}
 
 fn plan_default() -> Value {
-    let mut args = vec!["plan"];
-    args.extend(DEFAULT_KICK);
+    let args = default_kick("plan");
     json(&args)
 }
 
 fn servo(controller: &str) -> Value {
-    let mut args = vec!["simulate"];
-    args.extend(DEFAULT_KICK);
+    let mut args = default_kick("simulate");
     args.extend(["--plant", "servo", "--controller", controller]);
     json(&args)
 }
 
 fn physics_preview() -> Value {
-    let mut args = vec!["simulate"];
-    args.extend(DEFAULT_KICK);
+    let args = default_kick("simulate");
     json(&args)
 }
 
@@ -415,8 +408,7 @@ const CLAIMS: &[Claim] = &[
             std::fs::create_dir_all(&dir).unwrap();
             let path = dir.join("ratio.json");
             std::fs::write(&path, r#"{"max_joint_speed_ratio": 1.0}"#).unwrap();
-            let mut args = vec!["plan"];
-            args.extend(DEFAULT_KICK);
+            let mut args = default_kick("plan");
             let p = path.to_str().unwrap();
             args.extend(["--params", p]);
             format!(
@@ -452,8 +444,7 @@ const CLAIMS: &[Claim] = &[
     Claim {
         quoted: "physics plant is 1.7–2.6 mm",
         actual: || {
-            let mut args = vec!["simulate"];
-            args.extend(DEFAULT_KICK);
+            let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);
             let margin =
                 |d: &Value| d["summary"]["physics"]["min_cop_margin"].as_f64().unwrap() * 1e3;
