@@ -12,4 +12,6 @@ pub mod plan;
 pub mod plot;
 pub mod schema;
 pub mod simulate;
+pub mod study;
+pub mod study_svg;
 pub mod zmp;

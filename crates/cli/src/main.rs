@@ -8,7 +8,7 @@
 //! to standard error as `error: …`; with `--json` (and always for `zmp` and `defaults`) also to
 //! standard output as `{"error": "…", "kind": "refused" | "usage"}`.
 
-use kick_cli::{coverage, model, output, plan, schema, simulate, zmp};
+use kick_cli::{coverage, model, output, plan, schema, simulate, study, zmp};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -39,6 +39,10 @@ enum Command {
     Coverage(coverage::CoverageArgs),
     /// Every field of every JSON output: unit, meaning, and when it may be null.
     Schema(schema::SchemaArgs),
+    /// Monte Carlo kick studies on the physics plant under realistic variation (the paper's
+    /// Fig. 5 with --study fig5): launch direction and distance per cell, fall rate, share
+    /// balanced; sensitivity to each source of variation.
+    Study(study::StudyArgs),
 }
 
 /// Arguments of `kick defaults`.
@@ -66,6 +70,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Zmp(args) => zmp::run(&args),
         Command::Coverage(args) => coverage::run(&args),
         Command::Schema(args) => schema::run(&args),
+        Command::Study(args) => study::run(&args),
         Command::Defaults(args) => {
             let params = kick_core::engine::KickParams::defaults_for(args.robot);
             output::line(&serde_json::to_string_pretty(&params)?)?;

@@ -202,6 +202,17 @@ impl FootContour {
         }
     }
 
+    /// The contour's radius of curvature at parameter `s`, m: ρ = |Ċ|³ / |Ċ × C̈| (`None` where
+    /// the contour is straight).
+    #[must_use]
+    pub fn curvature_radius(&self, s: f64) -> Option<f64> {
+        let d1 = self.curve.derivative(s);
+        let d2 = self.curve.second_derivative(s);
+        let cross = (d1.x * d2.y - d1.y * d2.x).abs();
+        let speed = d1.norm();
+        (cross > 1e-12 * speed * speed * speed).then(|| speed * speed * speed / cross)
+    }
+
     /// The range of kick directions (degrees, from +x towards +y) the right-foot contour faces:
     /// the directions of its outward normals at s = 1 and s = 0. For the NAO contour: −90°..90°.
     #[must_use]
@@ -287,6 +298,23 @@ fn contact_on(curve: &CubicBezier<2>, d: &Unit<Vector2<f64>>) -> Option<Contact>
 )]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_radius_of_curvature_of_a_bezier_quarter_circle_is_its_radius() {
+        // The Bézier quarter circle of radius 0.05 m (k = 0.5523): ρ within 0.5 % of 0.05.
+        let k = 0.552_284_75 * 0.05;
+        let c = FootContour::new([
+            Vector2::new(0.05, 0.0),
+            Vector2::new(0.05, k),
+            Vector2::new(k, 0.05),
+            Vector2::new(0.0, 0.05),
+        ])
+        .unwrap();
+        for s in [0.0, 0.3, 0.5, 0.8, 1.0] {
+            let rho = c.curvature_radius(s).unwrap();
+            assert!((rho - 0.05).abs() < 0.05 * 5e-3, "s = {s}: {rho}");
+        }
+    }
 
     fn dir(deg: f64) -> Unit<Vector2<f64>> {
         let a = deg.to_radians();

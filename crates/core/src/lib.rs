@@ -35,6 +35,7 @@ pub mod foot;
 #[cfg(feature = "fuzz")]
 pub mod fuzz;
 pub mod geometry;
+pub mod impact;
 pub mod math;
 pub mod robot;
 pub mod sim;

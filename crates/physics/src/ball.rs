@@ -89,6 +89,9 @@ pub(crate) struct BallTrack {
     pub touch: Option<f64>,
     /// The ball's velocity when it first left the foot, m/s.
     pub launch: Option<Vector3<f64>>,
+    /// At the first touch: the contact normal from the foot into the ball (unit) and the
+    /// velocity of the foot's contact point, m/s.
+    pub strike: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
 impl BallTrack {
@@ -110,10 +113,15 @@ impl BallTrack {
         rest: &Vector2<f64>,
         demanded: f64,
         stopped: bool,
+        params: &BallParams,
     ) -> Option<BallOutcome> {
         let contact_time = self.touch?;
         let v = self.launch.unwrap_or_else(Vector3::zeros);
         let direction = kick_core::math::atan2(v.y, v.x).to_degrees();
+        let (normal, foot) = self.strike.unwrap_or((Vector3::zeros(), Vector3::zeros()));
+        let predicted =
+            kick_core::impact::launch_velocity(&normal, &foot, params.restitution, params.friction);
+        let (predicted_direction, predicted_speed) = kick_core::impact::horizontal(&predicted);
         Some(BallOutcome {
             contact_time,
             launch_velocity: [v.x, v.y, v.z],
@@ -123,6 +131,11 @@ impl BallTrack {
             rest_position: [rest.x, rest.y],
             distance: (rest - start).norm(),
             stopped,
+            contact_normal: [normal.x, normal.y, normal.z],
+            foot_velocity_at_contact: [foot.x, foot.y, foot.z],
+            predicted_launch_velocity: [predicted.x, predicted.y, predicted.z],
+            predicted_launch_direction: predicted_direction,
+            predicted_launch_speed: predicted_speed,
         })
     }
 }
@@ -378,7 +391,13 @@ mod tests {
         t.update(0.22, false, &Vector3::new(1.2, 1.2, 0.0));
         t.update(0.23, true, &Vector3::new(9.0, 0.0, 0.0));
         let o = t
-            .outcome(&Vector2::zeros(), &Vector2::new(3.0, 4.0), 0.0, true)
+            .outcome(
+                &Vector2::zeros(),
+                &Vector2::new(3.0, 4.0),
+                0.0,
+                true,
+                &BallParams::default(),
+            )
             .unwrap();
         assert_eq!(o.contact_time, 0.2);
         assert_eq!(o.launch_velocity, [1.2, 1.2, 0.0]);

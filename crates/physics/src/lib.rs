@@ -22,6 +22,7 @@ pub mod mjcf;
 pub mod plant;
 pub mod robot;
 pub mod servo;
+pub mod study;
 mod verdict;
 
 pub use plant::{ControlRow, PhysicsError, PhysicsPlant, upper_body_articulated};

@@ -369,6 +369,17 @@ pub struct BallOutcome {
     /// Whether it stopped within `physics.ball_time` (otherwise `rest_position` is where it was
     /// then).
     pub stopped: bool,
+    /// The contact normal at the first touch, from the foot into the ball (unit, world frame).
+    pub contact_normal: [f64; 3],
+    /// Velocity of the foot's contact point at the first touch, [x, y, z] m/s (world frame).
+    pub foot_velocity_at_contact: [f64; 3],
+    /// The launch the impulse model predicts from that normal and velocity
+    /// ([`crate::impact::launch_velocity`] with the ball's restitution and friction), m/s.
+    pub predicted_launch_velocity: [f64; 3],
+    /// Its horizontal direction, degrees (the `launch_direction` convention).
+    pub predicted_launch_direction: f64,
+    /// Its horizontal speed, m/s.
+    pub predicted_launch_speed: f64,
 }
 
 /// The physics plant's verdicts, each taken at every substep (world frame, SI units). After a

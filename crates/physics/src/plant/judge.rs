@@ -18,12 +18,36 @@ impl PhysicsPlant {
     /// The ball's first touch by the kick foot (its solid `kick_solid`) and its launch, at `t`.
     fn judge_ball(&mut self, kick_solid: rapier3d_f64::prelude::ColliderHandle, t: f64) {
         if let (Some(ball), Some(ball_collider)) = (self.ball, self.ball_collider) {
-            let touching = self
+            let pair = self
                 .world
                 .narrow_phase
                 .contact_pair(kick_solid, ball_collider)
-                .is_some_and(|p| p.total_impulse_magnitude() > 0.0);
+                .filter(|p| p.total_impulse_magnitude() > 0.0);
+            let touching = pair.is_some();
             let velocity = na_vec3(self.world.bodies[ball].linvel());
+            if self.ball_track.touch.is_none() {
+                // The first touch: the contact normal, oriented from the foot into the ball,
+                // and the velocity of the foot's point that touches the ball.
+                let centre = self.world.bodies[ball].translation();
+                let normal = pair
+                    .and_then(|p| {
+                        p.manifolds()
+                            .iter()
+                            .find(|m| !m.data.solver_contacts.is_empty())
+                    })
+                    .map(|m| m.data.normal);
+                let foot_body = self.world.colliders[kick_solid].parent();
+                if let (Some(normal), Some(foot_body)) = (normal, foot_body) {
+                    let foot = &self.world.bodies[foot_body];
+                    let n = if normal.dot(centre - foot.center_of_mass()) < 0.0 {
+                        -normal
+                    } else {
+                        normal
+                    };
+                    let foot_velocity = foot.velocity_at_point(centre - n * self.ball_radius);
+                    self.ball_track.strike = Some((na_vec3(n), na_vec3(foot_velocity)));
+                }
+            }
             self.ball_track.update(t, touching, &velocity);
         }
     }

@@ -212,6 +212,38 @@ impl PhysicsPlant {
         })
     }
 
+    /// Whether the robot has fallen (torso tilt or height, at any substep so far).
+    #[must_use]
+    pub const fn fell(&self) -> bool {
+        self.verdicts.fall_time.is_some()
+    }
+
+    /// Whether the kick foot has touched the ball and the ball has not left it yet.
+    #[must_use]
+    pub const fn ball_on_foot(&self) -> bool {
+        self.ball_track.touch.is_some() && self.ball_track.launch.is_none()
+    }
+
+    /// Puts the ball at `ball` (support-foot frame, m) instead of the request's ball, e.g. where
+    /// the robot's perception was off; takes effect at the next [`Plant::reset`] (which
+    /// [`kick_core::sim::Simulator::with_plant`] calls).
+    ///
+    /// # Errors
+    /// [`PhysicsError::Parameter`] when a coordinate is not finite or more than 1 m away.
+    pub fn set_ball_start(&mut self, ball: Vector2<f64>) -> Result<(), PhysicsError> {
+        for (name, value) in [("ball.x", ball.x), ("ball.y", ball.y)] {
+            if !(value.is_finite() && value.abs() <= 1.0) {
+                return Err(PhysicsError::Parameter {
+                    name,
+                    value,
+                    expected: "a finite coordinate within ±1 m",
+                });
+            }
+        }
+        self.ball_start = ball;
+        Ok(())
+    }
+
     /// Follows the ball to its rest after the robot has finished, up to `max_steps` steps of the
     /// ball alone; returns whether that is done (what [`Plant::finish`] completes at once, to
     /// spread over frames).
@@ -745,6 +777,7 @@ impl Plant for PhysicsPlant {
                 &position.xy(),
                 self.demanded_direction,
                 false,
+                &self.physics.ball,
             )
         });
         Some(PhysicsSummary {
@@ -793,6 +826,7 @@ impl Plant for PhysicsPlant {
                 &roll.position().xy(),
                 self.demanded_direction,
                 roll.stopped(),
+                &self.physics.ball,
             );
         }
     }
