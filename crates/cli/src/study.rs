@@ -182,8 +182,9 @@ pub struct CellReport {
     pub controller: ControllerKind,
     /// The perceived (planned) ball, [x, y] m; `None` when no executable position was found.
     pub ball: Option<[f64; 2]>,
-    /// Why the cell could not be run (no executable ball position).
-    pub refused: Option<String>,
+    /// Why the cell could not be run: the engine's reason at the preferred ball position when no
+    /// position near it is executable as requested.
+    pub placement_refused: Option<String>,
     /// The statistics over its kicks.
     #[serde(flatten)]
     pub stats: CellStats,
@@ -482,7 +483,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
                 speed: cell.speed,
                 controller: cell.controller,
                 ball: refused.is_none().then_some([cell.ball.x, cell.ball.y]),
-                refused: refused.clone(),
+                placement_refused: refused.clone(),
                 stats: *stats,
                 paper: paper(cell.foot, direction, cell.duration, cell.speed),
             }
@@ -668,7 +669,7 @@ fn text(report: &StudyReport) -> String {
             opt(c.stats.prediction_direction_error_mean, 1),
             paper
         );
-        if let Some(reason) = &c.refused {
+        if let Some(reason) = &c.placement_refused {
             let _ = writeln!(
                 s,
                 "       refused: {}",

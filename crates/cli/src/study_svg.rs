@@ -220,7 +220,7 @@ pub fn fig5(report: &StudyReport, outcomes: &[KickOutcome]) -> String {
                     hline(&mut s, &panel, px0, hx1, mean - sd, PAPER, true);
                 }
             }
-            if let Some(reason) = &cell.refused {
+            if let Some(reason) = &cell.placement_refused {
                 let _ = writeln!(
                     s,
                     r#"<text x="{:.1}" y="{:.1}" font-size="10" fill="{PAPER}" text-anchor="middle">{} refused</text><title>{}</title>"#,

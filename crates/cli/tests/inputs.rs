@@ -646,6 +646,20 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
         ],
         None,
     ));
+    // A study with a cell the paper measured and one it did not, and the sensitivity study.
+    runs.push((
+        "study",
+        vec![
+            "study",
+            "-n",
+            "3",
+            "--direction",
+            "0,30",
+            "--sensitivity",
+            "--json",
+        ],
+        None,
+    ));
     let mut leaves = std::collections::BTreeMap::<&str, std::collections::BTreeSet<String>>::new();
     let mut nodes = leaves.clone();
     for (output, args, stdin) in &runs {

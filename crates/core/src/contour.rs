@@ -301,7 +301,8 @@ mod tests {
 
     #[test]
     fn the_radius_of_curvature_of_a_bezier_quarter_circle_is_its_radius() {
-        // The Bézier quarter circle of radius 0.05 m (k = 0.5523): ρ within 0.5 % of 0.05.
+        // The Bézier quarter circle of radius 0.05 m (k = 0.5523): ρ within 2.5 % of 0.05 (the
+        // approximation's curvature is 2.2 % off at its ends).
         let k = 0.552_284_75 * 0.05;
         let c = FootContour::new([
             Vector2::new(0.05, 0.0),
@@ -312,8 +313,24 @@ mod tests {
         .unwrap();
         for s in [0.0, 0.3, 0.5, 0.8, 1.0] {
             let rho = c.curvature_radius(s).unwrap();
-            assert!((rho - 0.05).abs() < 0.05 * 5e-3, "s = {s}: {rho}");
+            assert!((rho - 0.05).abs() < 0.05 * 0.025, "s = {s}: {rho}");
         }
+        // At the ends the closed form of a cubic Bézier's curvature, κ(0) = (2/3)·|(P₁ − P₀) ×
+        // (P₂ − P₁)| / |P₁ − P₀|³ (independent of the derivative formulas), and by symmetry κ(1).
+        let p = c.control_points();
+        let (a, b) = (p[1] - p[0], p[2] - p[1]);
+        let kappa0 = 2.0 / 3.0 * (a.x * b.y - a.y * b.x).abs() / a.norm().powi(3);
+        assert!((c.curvature_radius(0.0).unwrap() * kappa0 - 1.0).abs() < 1e-12);
+        assert!((c.curvature_radius(1.0).unwrap() * kappa0 - 1.0).abs() < 1e-12);
+        // A straight contour has no radius.
+        let line = FootContour::new([
+            Vector2::new(0.0, 0.0),
+            Vector2::new(0.01, 0.01),
+            Vector2::new(0.02, 0.02),
+            Vector2::new(0.03, 0.03),
+        ])
+        .unwrap();
+        assert_eq!(line.curvature_radius(0.5), None);
     }
 
     fn dir(deg: f64) -> Unit<Vector2<f64>> {

@@ -205,8 +205,8 @@ pub struct CellStats {
     pub n: usize,
     /// Kicks run (refused ones included).
     pub kicks: usize,
-    /// Kicks the engine refused.
-    pub refused: usize,
+    /// Kicks the engine or the plant refused (their reasons are in the kicks' outcomes).
+    pub refused_kicks: usize,
     /// Mean launch direction, degrees (`None` when n = 0).
     pub direction_mean: Option<f64>,
     /// Its sample standard deviation, degrees (`None` when n < 2).
@@ -271,7 +271,7 @@ pub fn cell_stats(kicks: &[&KickOutcome]) -> CellStats {
     CellStats {
         n: launched.len(),
         kicks: kicks.len(),
-        refused: kicks.len() - simulated.len(),
+        refused_kicks: kicks.len() - simulated.len(),
         direction_mean,
         direction_std,
         distance_mean,
