@@ -119,6 +119,9 @@ fn every_command_of_the_readme_runs() {
         "kick.csv",
         "nao_v6.urdf",
         "coverage.csv",
+        "kicks.csv",
+        "plots/fig5.svg",
+        "plots/distance.svg",
     ] {
         let len = std::fs::metadata(dir.join(file)).map_or(0, |m| m.len());
         assert!(len > 0, "{file} was not written");

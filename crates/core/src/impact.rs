@@ -53,6 +53,17 @@ pub fn launch_velocity(
     }
 }
 
+/// The launch the plan predicts, before any simulation, m/s (support-foot frame): the impulse
+/// model with the planned contact normal — the contour's normal at the planned contact point,
+/// which eq. 3 makes the kick direction d — and the planned kick-foot velocity Ḃ at the first
+/// touch (`plan.contact_time`).
+#[must_use]
+pub fn planned_launch(plan: &crate::KickPlan, restitution: f64, friction: f64) -> Vector3<f64> {
+    let n = Vector3::new(plan.direction.x, plan.direction.y, 0.0);
+    let u = plan.evaluate(plan.contact_time).velocity;
+    launch_velocity(&n, &u, restitution, friction)
+}
+
 /// The horizontal part of a launch velocity: (direction in degrees, 0 = +x, positive toward +y;
 /// speed in m/s).
 #[must_use]
@@ -109,6 +120,24 @@ mod tests {
             launch_velocity(&nan, &Vector3::x(), 0.5, 0.3),
             Vector3::zeros()
         );
+    }
+
+    #[test]
+    fn the_plan_predicts_its_launch_from_its_own_contact() {
+        let plan = crate::plan(
+            &crate::KickRequest::default(),
+            &crate::PlannerParams::default(),
+        )
+        .unwrap();
+        let v = planned_launch(&plan, 0.5, 0.3);
+        let u = plan.evaluate(plan.contact_time).velocity;
+        let d = Vector3::new(plan.direction.x, plan.direction.y, 0.0);
+        // The normal part is (1 + e)·(u·d); friction adds at most 2/7 of the slip.
+        assert!((v.dot(&d) - 1.5 * u.dot(&d)).abs() < 1e-12);
+        let slip = (u - d * u.dot(&d)).norm();
+        assert!((v - d * v.dot(&d)).norm() <= 2.0 / 7.0 * slip + 1e-12);
+        let (dir, speed) = horizontal(&v);
+        assert!(dir.abs() < 15.0 && speed > 0.5, "{dir}° {speed} m/s");
     }
 
     #[test]

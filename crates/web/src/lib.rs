@@ -21,6 +21,7 @@ pub mod platform;
 pub mod plots;
 pub mod render3d;
 pub mod robot3d;
+pub mod robustness;
 pub mod run;
 pub mod stats;
 pub mod view3d;

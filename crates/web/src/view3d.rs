@@ -178,6 +178,10 @@ pub mod palette {
     pub const CONTACT: Color32 = Color32::from_rgb(250, 60, 200);
     /// The ball's launch direction (physics plant).
     pub const LAUNCH: Color32 = Color32::from_rgb(30, 160, 150);
+    /// The launch the plan predicts (impulse model), before any simulation.
+    pub const PREDICTED: Color32 = Color32::from_rgb(120, 90, 200);
+    /// A robustness study's balls at rest.
+    pub const STUDY: Color32 = Color32::from_rgb(31, 95, 168);
 }
 
 impl View3d {

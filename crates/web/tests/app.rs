@@ -610,3 +610,51 @@ fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept
     assert_eq!(harness.state().design, opened);
     harness.get_by_label_contains("more than the 1048576 a design file may have");
 }
+
+#[test]
+fn the_robustness_panel_runs_a_study_in_frame_slices_that_can_be_stopped() {
+    let mut harness = support::app(0.0);
+    harness.state_mut().simulation_budget = Some(std::time::Duration::from_millis(8));
+    harness.get_by_label("Run 30 kicks").scroll_to_me();
+    harness.run();
+    harness.get_by_label("Run 30 kicks").click();
+    harness.step();
+    harness.step();
+    let mut frames = 0_u32;
+    while harness.state().robustness().unwrap().count().0 < 3 {
+        harness.step();
+        frames += 1;
+        assert!(frames < 50_000, "the study does not advance");
+    }
+    // About 0.8 s of physics per kick in slices of at most 8 ms: many frames, never one long one.
+    assert!(frames > 30, "{frames} frames for 3 kicks");
+    harness.get_by_label_contains("running: ");
+    harness.get_by_label("Stop").click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("prediction error").scroll_to_me();
+    for _ in 0..30 {
+        harness.step();
+    }
+    harness.snapshot_options("app_robustness", &support::snapshot_options());
+    let r = harness.state().robustness().unwrap();
+    assert!(!r.running());
+    let (done, all) = r.count();
+    assert!(done >= 3 && all == 30, "{done} of {all}");
+    harness.get_by_label_contains(&format!("stopped after {done} of 30 kicks"));
+    // The balls came to rest ahead of the robot, roughly straight on for the default kick.
+    let rests = r.rest_positions();
+    assert_eq!(rests.len(), r.stats().n);
+    assert!(
+        rests.iter().all(|p| p.x > 1.0 && p.y.abs() < 0.5 * p.x),
+        "{rests:?}"
+    );
+    // A new design keeps the kicks, marked as the earlier design's.
+    let mut design = harness.state().design;
+    design.request.ball.x += 0.005;
+    harness.state_mut().design = design;
+    harness.step();
+    harness.step();
+    harness.get_by_label_contains("for an earlier design");
+    harness.get_by_label("Run 30 kicks");
+}

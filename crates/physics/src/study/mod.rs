@@ -108,52 +108,142 @@ pub fn run_kick(
     index: (usize, usize),
     draw: Draw,
 ) -> KickOutcome {
-    let mut engine_params = *params;
-    engine_params.controller = cell.controller;
-    let request = cell.request();
-    let (plant_model, plant_params) = draw.apply(model, &engine_params);
-    let refused = |reason: String, draw: Draw| KickOutcome {
-        cell: index.0,
-        index: index.1,
-        draw,
-        refused: Some(reason),
-        fell: false,
-        balanced: false,
-        min_cop_margin: f64::NAN,
-        ball: None,
-    };
-    let plant = PhysicsPlant::new(&plant_model, &plant_params, &request, draw.seed)
-        .and_then(|mut p| p.set_ball_start(draw.true_ball(&cell.ball)).map(|()| p));
-    let plant = match plant {
-        Ok(p) => p,
-        Err(e) => return refused(e.to_string(), draw),
-    };
-    let sim = Simulator::with_plant(model, &engine_params, &request, plant).and_then(|mut sim| {
-        // Once the robot has fallen nothing more is judged but the ball: it is followed alone
-        // to its rest (unless it is still on the foot), instead of simulating a robot on the
-        // ground to the end of its kick.
-        while !sim.step(1)? {
-            if sim.plant().fell() && !sim.plant().ball_on_foot() {
-                sim.plant_mut().finish();
-                break;
-            }
+    match KickRun::start(model, params, cell, index, draw) {
+        Err(outcome) => outcome,
+        Ok(mut run) => {
+            while !run.slice() {}
+            run.outcome()
         }
-        Ok(sim.into_simulation())
-    });
-    match sim {
-        Err(e) => refused(e.to_string(), draw),
-        Ok(sim) => {
-            let physics = sim.summary.physics;
-            KickOutcome {
+    }
+}
+
+/// Substeps of the plant's settling per [`KickRun::slice`] (about 2 ms natively).
+const SETTLE_SUBSTEPS_PER_SLICE: usize = 20;
+/// Steps of the ball's roll to rest (the ball alone) per [`KickRun::slice`] (about 1 ms).
+const ROLL_STEPS_PER_SLICE: usize = 400;
+
+/// One kick of a study, resumable: [`KickRun::slice`] does a few milliseconds of work (settling
+/// substeps, one engine cycle, or a stretch of the ball's roll), so that an app can run a study in
+/// frame slices; [`run_kick`] runs it to the end. Both give the same bits.
+pub struct KickRun {
+    sim: Box<Simulator<PhysicsPlant>>,
+    cell: usize,
+    index: usize,
+    draw: Draw,
+    /// The engine has ended (or the robot fell): only the ball is followed.
+    robot_done: bool,
+    /// Why the engine stopped the kick, if it did.
+    error: Option<String>,
+    done: bool,
+}
+
+impl KickRun {
+    /// The kick, ready to run.
+    ///
+    /// # Errors
+    /// The refused outcome when the plant or the engine refuses the kick (a parameter out of
+    /// range, a request the engine cannot execute).
+    pub fn start(
+        model: &RobotModel,
+        params: &KickParams,
+        cell: &Cell,
+        index: (usize, usize),
+        draw: Draw,
+    ) -> Result<Self, KickOutcome> {
+        let mut engine_params = *params;
+        engine_params.controller = cell.controller;
+        let request = cell.request();
+        let (plant_model, plant_params) = draw.apply(model, &engine_params);
+        let refused = |reason: String, draw: Draw| KickOutcome {
+            cell: index.0,
+            index: index.1,
+            draw,
+            refused: Some(reason),
+            fell: false,
+            balanced: false,
+            min_cop_margin: f64::NAN,
+            ball: None,
+        };
+        let plant = PhysicsPlant::new(&plant_model, &plant_params, &request, draw.seed)
+            .and_then(|mut p| p.set_ball_start(draw.true_ball(&cell.ball)).map(|()| p));
+        let mut plant = match plant {
+            Ok(p) => p,
+            Err(e) => return Err(refused(e.to_string(), draw)),
+        };
+        plant.defer_settling(true);
+        match Simulator::with_plant(model, &engine_params, &request, plant) {
+            Err(e) => Err(refused(e.to_string(), draw)),
+            Ok(sim) => Ok(Self {
+                sim: Box::new(sim),
                 cell: index.0,
                 index: index.1,
                 draw,
-                refused: None,
-                fell: physics.is_some_and(|p| p.fell),
-                balanced: sim.summary.balanced,
-                min_cop_margin: physics.map_or(f64::NAN, |p| p.min_cop_margin),
-                ball: physics.and_then(|p| p.ball),
+                robot_done: false,
+                error: None,
+                done: false,
+            }),
+        }
+    }
+
+    /// A slice of work; true once the kick and the ball's roll have ended. Once the robot has
+    /// fallen nothing more is judged but the ball: it is followed alone to its rest (unless it is
+    /// still on the foot), instead of simulating a robot on the ground to the end of its kick.
+    pub fn slice(&mut self) -> bool {
+        if self.done {
+            return true;
+        }
+        if !self.sim.plant_mut().settle(SETTLE_SUBSTEPS_PER_SLICE) {
+            return false;
+        }
+        if !self.robot_done {
+            match self.sim.step(1) {
+                Err(e) => {
+                    self.error = Some(e.to_string());
+                    self.done = true;
+                    return true;
+                }
+                Ok(ended) => {
+                    let plant = self.sim.plant();
+                    self.robot_done = ended || (plant.fell() && !plant.ball_on_foot());
+                }
             }
+            return false;
+        }
+        self.done = self.sim.plant_mut().roll_ball(ROLL_STEPS_PER_SLICE);
+        if self.done {
+            self.sim.plant_mut().finish();
+        }
+        self.done
+    }
+
+    /// Share of the engine's kick done, 0 … 1.
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        self.sim.progress()
+    }
+
+    /// What the kick did (as far as it ran).
+    #[must_use]
+    pub fn outcome(self) -> KickOutcome {
+        let Self {
+            sim,
+            cell,
+            index,
+            draw,
+            error,
+            ..
+        } = self;
+        let sim = sim.into_simulation();
+        let physics = sim.summary.physics;
+        KickOutcome {
+            cell,
+            index,
+            draw,
+            refused: error,
+            fell: physics.is_some_and(|p| p.fell),
+            balanced: sim.summary.balanced,
+            min_cop_margin: physics.map_or(f64::NAN, |p| p.min_cop_margin),
+            ball: physics.and_then(|p| p.ball),
         }
     }
 }

@@ -206,6 +206,8 @@ pub struct KickStudio {
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
     job: Option<Job>,
+    /// The robustness study of a design (in progress or done).
+    robustness: Option<crate::robustness::Robustness>,
     /// The most engine time per frame ([`SIMULATION_BUDGET`]; less when the rest of the frame
     /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
     /// that changed it (tests).
@@ -280,6 +282,7 @@ impl KickStudio {
             seen_fragment: None,
             drag_costs: Vec::new(),
             job: None,
+            robustness: None,
             simulation_budget: None,
         };
         // The first design is simulated to the end, so that the first frame shows it.
@@ -311,6 +314,46 @@ impl KickStudio {
             self.replan();
         }
         self.run_simulation();
+        self.run_robustness();
+    }
+
+    /// Starts a robustness study of the current design with the chosen balancer (replacing any
+    /// earlier one).
+    pub fn start_robustness(&mut self, kicks: usize) {
+        self.robustness = Some(crate::robustness::Robustness::new(
+            &self.design,
+            self.ui.controller,
+            kicks,
+        ));
+    }
+
+    /// The robustness study, if one was started.
+    #[must_use]
+    pub const fn robustness(&self) -> Option<&crate::robustness::Robustness> {
+        self.robustness.as_ref()
+    }
+
+    /// Advances the robustness study in what the frame leaves after the design's own simulation
+    /// (which goes first); a changed design stops it (its kicks stay, marked as the earlier
+    /// design's).
+    fn run_robustness(&mut self) {
+        let (Ok(setup), Some(study)) = (&self.setup, &mut self.robustness) else {
+            return;
+        };
+        if !study.running() {
+            return;
+        }
+        if study.design != self.design || study.controller != self.ui.controller {
+            study.stop();
+            return;
+        }
+        if self.job.is_some() && self.simulation_budget.is_some() {
+            return;
+        }
+        let budget = self
+            .simulation_budget
+            .map(|b| simulation_share(self.stats.ui_avg_ms, b));
+        study.advance(setup, budget);
     }
 
     /// Plans the current design at once (microseconds); its simulation starts when no other is
@@ -517,7 +560,13 @@ impl KickStudio {
         }
         self.stats
             .record_engine_time(engine_time.as_secs_f64() * 1e3);
-        if self.outcome.design != self.design || self.job.is_some() || self.outcome.runs_are_stale()
+        if self.outcome.design != self.design
+            || self.job.is_some()
+            || self.outcome.runs_are_stale()
+            || self
+                .robustness
+                .as_ref()
+                .is_some_and(crate::robustness::Robustness::running)
         {
             // The next frame simulates on.
             ctx.request_repaint();

@@ -98,6 +98,57 @@ impl KickStudio {
         self.balance_panel(ui);
         ui.add_space(6.0);
         self.plan_summary(ui);
+        ui.add_space(6.0);
+        self.robustness_panel(ui);
+    }
+
+    /// The robustness study: a small Monte Carlo of the current design on the physics plant
+    /// (ball perception, servos, masses, friction, rolling varied), in frame slices.
+    fn robustness_panel(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.heading("Robustness");
+            let running = self
+                .robustness
+                .as_ref()
+                .is_some_and(crate::robustness::Robustness::running);
+            if running {
+                if ui
+                    .button("Stop")
+                    .on_hover_text("Stop after the kicks done so far")
+                    .clicked()
+                    && let Some(r) = &mut self.robustness
+                {
+                    r.stop();
+                }
+            } else if ui
+                .button(format!("Run {} kicks", crate::robustness::DEFAULT_KICKS))
+                .on_hover_text(
+                    "Kick this design 30 times on the physics plant with realistic variation: the \
+                     ball where the robot sees it ± 5 mm, servo gain ± 10 % and delay ± 1 cycle, \
+                     link masses ± 3 % and COMs ± 2 mm, friction 0.8 … 1.2, rolling 0.25 … 0.35 \
+                     m/s² (`kick study` has the same draws). Runs alongside, never blocks.",
+                )
+                .clicked()
+            {
+                self.start_robustness(crate::robustness::DEFAULT_KICKS);
+            }
+        });
+        match &self.robustness {
+            None => {
+                ui.label(
+                    RichText::new(
+                        "How reliable is this design? The balls' rest positions appear in the \
+                         designer, the directions below.",
+                    )
+                    .weak()
+                    .small(),
+                );
+            }
+            Some(r) => {
+                let stale = r.design != self.design || r.controller != self.ui.controller;
+                r.ui(ui, stale);
+            }
+        }
     }
 
     /// The balance settings: the controller to simulate, the motion cycle and both balancers'

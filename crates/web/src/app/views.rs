@@ -254,6 +254,22 @@ impl KickStudio {
         let mut design = self.design;
         ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
             ui.label(RichText::new("Designer").strong());
+            let ball = kick_core::sim::world::BallParams::default();
+            let predicted_direction = self.outcome.plan().map(|p| {
+                kick_core::impact::horizontal(&kick_core::impact::planned_launch(
+                    p,
+                    ball.restitution,
+                    ball.friction,
+                ))
+                .0
+            });
+            // The study's balls, while it is the current design's.
+            let study_rests = self
+                .robustness
+                .as_ref()
+                .filter(|r| r.design == self.design)
+                .map(crate::robustness::Robustness::rest_positions)
+                .unwrap_or_default();
             let ball_outcome = self
                 .outcome
                 .runs()
@@ -269,6 +285,8 @@ impl KickStudio {
                     foot_now,
                     ball_outcome: ball_outcome.as_ref(),
                     refusal: self.outcome.refusal.as_ref(),
+                    predicted_direction,
+                    study_rests: &study_rests,
                 },
             );
         });

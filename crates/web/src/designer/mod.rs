@@ -19,6 +19,9 @@ use kick_core::trajectory::{breakpoints, segment_durations};
 use kick_core::{Foot, KickPlan, PlannerParams};
 use nalgebra::Vector2;
 
+mod marks;
+use marks::{draw_study, draw_violation, launch_marks, predicted_mark};
+
 /// Distance of the direction handle from the ball centre, beyond the ball's radius, m.
 pub const HANDLE_DISTANCE: f64 = 0.04;
 /// Pick radius of the ball and handle, screen points.
@@ -127,6 +130,10 @@ pub struct Marks<'a> {
     pub ball_outcome: Option<&'a BallOutcome>,
     /// Why the engine refuses the planned kick (drawn where it happens).
     pub refusal: Option<&'a EngineError>,
+    /// The launch direction the plan predicts, degrees ([`kick_core::impact::planned_launch`]).
+    pub predicted_direction: Option<f64>,
+    /// Where a robustness study's balls came to rest, support-foot frame, m.
+    pub study_rests: &'a [Vector2<f64>],
 }
 
 /// The sole outline of `foot` in its sole frame (from the model's left outline).
@@ -171,6 +178,8 @@ impl Designer {
             foot_now,
             ball_outcome,
             refusal,
+            predicted_direction,
+            study_rests,
         } = *marks;
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
         let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
@@ -233,6 +242,10 @@ impl Designer {
             arrow
         };
         painter.arrow(ball, handle - ball, arrow);
+        draw_study(&painter, &t, study_rests);
+        if let Some(direction) = predicted_direction {
+            predicted_mark(&painter, &t, r.ball, direction, handle.distance(ball));
+        }
         if let Some(outcome) = ball_outcome {
             launch_marks(&painter, &t, r.ball, outcome, handle.distance(ball));
         }
@@ -686,125 +699,6 @@ fn draw(
             palette::TRAJECTORY,
         );
     }
-}
-
-/// Where the kick the engine refuses breaks a rule, drawn on the planner's curve like the reach
-/// violation: the kick foot's solid where it comes too close to the support foot (with the
-/// clearance), or the point of the path where a kick-leg joint would leave its limits (with the
-/// joint, the angle it would need and its range).
-fn draw_violation(
-    painter: &egui::Painter,
-    t: &Transform,
-    plan: &KickPlan,
-    model: &RobotModel,
-    refusal: &EngineError,
-) {
-    let red = palette::UNREACHABLE;
-    let font = FontId::proportional(11.0);
-    let (at, label) = match *refusal {
-        EngineError::FeetCollide {
-            clearance_mm,
-            required_mm,
-            x_mm,
-            y_mm,
-            z_mm,
-            time,
-            ..
-        } => {
-            let sole = Vector2::new(x_mm, y_mm) * 1e-3;
-            let outline = sole_outline(model, plan.request.kick_foot);
-            painter.add(Shape::closed_line(
-                polygon(t, &outline, &sole),
-                Stroke::new(2.0, red),
-            ));
-            (
-                sole,
-                format!(
-                    " feet {clearance_mm:.1} mm apart at t = {time:.2} s, {z_mm:.0} mm up (need \
-                     {required_mm:.0} mm)"
-                ),
-            )
-        }
-        EngineError::KickLegLimit {
-            time,
-            joint,
-            angle_deg,
-            lower_deg,
-            upper_deg,
-            ..
-        } => (
-            plan.evaluate(time.min(plan.duration())).position.xy(),
-            format!(
-                " {} would need {angle_deg:.1}° (range {lower_deg:.1}° … {upper_deg:.1}°) at t = \
-                 {time:.2} s",
-                joint.name()
-            ),
-        ),
-        EngineError::KickLegTooFast {
-            time, joint, ratio, ..
-        } => (
-            plan.evaluate(time.min(plan.duration())).position.xy(),
-            format!(
-                " {} would need {ratio:.2} × its velocity limit at t = {time:.2} s",
-                joint.name()
-            ),
-        ),
-        EngineError::KickLegReach { time, .. } => (
-            plan.evaluate(time.min(plan.duration())).position.xy(),
-            format!(" the kick leg cannot reach here (t = {time:.2} s)"),
-        ),
-        _ => return,
-    };
-    let p = t.to_screen(&at);
-    painter.circle(p, 6.0, red.gamma_multiply(0.5), Stroke::new(2.0, red));
-    painter.text(
-        p + Vec2::new(8.0, 0.0),
-        Align2::LEFT_CENTER,
-        label,
-        font,
-        red,
-    );
-}
-
-/// The physics plant's ball outcome in the top view: the launch direction as an arrow from the
-/// ball (beside the demanded one, the handle), a dashed line towards where the ball came to
-/// rest, its rest point (when in view) and a label.
-fn launch_marks(
-    painter: &egui::Painter,
-    t: &Transform,
-    ball: Vector2<f64>,
-    outcome: &BallOutcome,
-    length: f32,
-) {
-    let start = t.to_screen(&ball);
-    let angle = outcome.launch_direction.to_radians();
-    // Screen y points down, the support frame's y to the left (up on the screen).
-    #[allow(clippy::cast_possible_truncation)]
-    let direction = Vec2::new(angle.cos() as f32, -(angle.sin() as f32));
-    let stroke = Stroke::new(2.5, palette::LAUNCH);
-    painter.arrow(start, direction * length * 1.4, stroke);
-    let rest = Vector2::new(outcome.rest_position[0], outcome.rest_position[1]);
-    let rest_screen = t.to_screen(&rest);
-    painter.add(Shape::dashed_line(
-        &[start, rest_screen],
-        Stroke::new(1.2, palette::LAUNCH),
-        6.0,
-        4.0,
-    ));
-    painter.circle_stroke(rest_screen, 6.0, Stroke::new(2.0, palette::LAUNCH));
-    painter.text(
-        start + direction * length * 1.45 + Vec2::new(4.0, 0.0),
-        Align2::LEFT_CENTER,
-        format!(
-            "launched {:.1}° ({:+.1}°), {:.2} m/s; rests {:.2} m away",
-            outcome.launch_direction,
-            outcome.direction_error,
-            outcome.launch_speed,
-            outcome.distance
-        ),
-        FontId::proportional(11.0),
-        palette::LAUNCH,
-    );
 }
 
 #[cfg(test)]
