@@ -144,6 +144,8 @@ fn paper_mirrored(foot: Foot, direction: f64, duration: f64, speed: f64) -> Opti
     if !normal {
         return None;
     }
+    // `d` is a whole number of degrees within ±180 here.
+    #[allow(clippy::cast_possible_truncation)]
     match d as i32 {
         0 => {
             p.direction_mean = Some(if left { -3.6 } else { -3.0 });

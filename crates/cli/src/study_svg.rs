@@ -141,13 +141,13 @@ pub fn fig5(report: &StudyReport, outcomes: &[KickOutcome]) -> String {
             hi = hi.max(*v + 3.0);
         }
         for &c in cells {
-            if let Some(p) = report.cells[c].paper {
-                if let Some(mean) = p.direction_mean {
-                    let mean = mean * mirror(report.cells[c].foot);
-                    let sd = p.direction_std.unwrap_or(0.0);
-                    lo = lo.min(mean - sd - 3.0);
-                    hi = hi.max(mean + sd + 3.0);
-                }
+            if let Some(p) = report.cells[c].paper
+                && let Some(mean) = p.direction_mean
+            {
+                let mean = mean * mirror(report.cells[c].foot);
+                let sd = p.direction_std.unwrap_or(0.0);
+                lo = lo.min(mean - sd - 3.0);
+                hi = hi.max(mean + sd + 3.0);
             }
         }
         let step = tick_step(hi - lo);
@@ -224,7 +224,7 @@ pub fn fig5(report: &StudyReport, outcomes: &[KickOutcome]) -> String {
                 let _ = writeln!(
                     s,
                     r#"<text x="{:.1}" y="{:.1}" font-size="10" fill="{PAPER}" text-anchor="middle">{} refused</text><title>{}</title>"#,
-                    (hx0 + hx1) / 2.0,
+                    f64::midpoint(hx0, hx1),
                     top + ph / 2.0,
                     cell.foot.name(),
                     xml(reason)
@@ -233,7 +233,7 @@ pub fn fig5(report: &StudyReport, outcomes: &[KickOutcome]) -> String {
             let _ = writeln!(
                 s,
                 r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{} ({})</text>"#,
-                (hx0 + hx1) / 2.0,
+                f64::midpoint(hx0, hx1),
                 top + ph + 16.0,
                 cell.foot.name(),
                 cell.stats.n

@@ -1,6 +1,7 @@
 //! `kick study` as a user runs it: the same seed gives the same bytes whatever the thread count,
 //! another seed other draws, the CSV has a row per kick, the plots are written, and bad
 //! arguments are refused with their range.
+#![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
 

@@ -115,7 +115,7 @@ impl Robustness {
                 match KickRun::start(&setup.model, &params, &self.cell, (0, index), draw) {
                     Ok(run) => self.current = Some(run),
                     Err(refused) => {
-                        self.outcomes.push(refused);
+                        self.outcomes.push(*refused);
                         continue;
                     }
                 }
@@ -296,6 +296,7 @@ fn histogram(values: &[f64], width: f64) -> Vec<Bar> {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // counts and bin centres are exact
 mod tests {
     use super::*;
 

@@ -540,7 +540,7 @@ impl<P: Plant> Simulator<P> {
             &self.engine,
             &self.samples,
             &self.instants,
-            self.plant.physics_summary(),
+            self.plant.physics_summary().as_ref(),
         );
         let ball_path = self.plant.ball_path().to_vec();
         (
@@ -588,7 +588,7 @@ fn summarise(
     engine: &KickEngine,
     samples: &[SimSample],
     instants: &InstantChecks,
-    physics: Option<PhysicsSummary>,
+    physics: Option<&PhysicsSummary>,
 ) -> SimSummary {
     let plan = engine.plan();
     let (mut sum2, mut count, mut max_err, mut max_nz) = (0.0, 0usize, 0.0f64, 0.0f64);
@@ -663,7 +663,7 @@ fn summarise(
         });
     }
     let balanced = engine.finished()
-        && physics.as_ref().map_or(
+        && physics.map_or(
             min_margin.0 >= 0.0 && instants.vanished.is_none(),
             PhysicsSummary::stable,
         );
@@ -696,7 +696,7 @@ fn summarise(
         peak_command_velocity_joint: peak_velocity.1,
         peak_command_velocity_time: peak_velocity.2,
         cycles: samples.len(),
-        physics,
+        physics: physics.copied(),
     }
 }
 

@@ -109,7 +109,7 @@ pub fn run_kick(
     draw: Draw,
 ) -> KickOutcome {
     match KickRun::start(model, params, cell, index, draw) {
-        Err(outcome) => outcome,
+        Err(outcome) => *outcome,
         Ok(mut run) => {
             while !run.slice() {}
             run.outcome()
@@ -149,20 +149,22 @@ impl KickRun {
         cell: &Cell,
         index: (usize, usize),
         draw: Draw,
-    ) -> Result<Self, KickOutcome> {
+    ) -> Result<Self, Box<KickOutcome>> {
         let mut engine_params = *params;
         engine_params.controller = cell.controller;
         let request = cell.request();
         let (plant_model, plant_params) = draw.apply(model, &engine_params);
-        let refused = |reason: String, draw: Draw| KickOutcome {
-            cell: index.0,
-            index: index.1,
-            draw,
-            refused: Some(reason),
-            fell: false,
-            balanced: false,
-            min_cop_margin: f64::NAN,
-            ball: None,
+        let refused = |reason: String, draw: Draw| {
+            Box::new(KickOutcome {
+                cell: index.0,
+                index: index.1,
+                draw,
+                refused: Some(reason),
+                fell: false,
+                balanced: false,
+                min_cop_margin: f64::NAN,
+                ball: None,
+            })
         };
         let plant = PhysicsPlant::new(&plant_model, &plant_params, &request, draw.seed)
             .and_then(|mut p| p.set_ball_start(draw.true_ball(&cell.ball)).map(|()| p));

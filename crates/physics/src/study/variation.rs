@@ -256,7 +256,8 @@ fn normal(noise: &mut Noise, std: f64) -> f64 {
     noise.normal().clamp(-3.0, 3.0) * std
 }
 
-/// A uniform draw in [lo, hi].
+/// A uniform draw in [lo, hi] (a range with lo = hi exactly is no variation: no draw is taken).
+#[allow(clippy::float_cmp)]
 fn uniform(noise: &mut Noise, [lo, hi]: [f64; 2]) -> f64 {
     if lo == hi {
         return lo;
@@ -346,6 +347,7 @@ impl Draw {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, clippy::cast_precision_loss)] // values without variation are exact
 mod tests {
     use super::*;
 
@@ -449,12 +451,16 @@ mod tests {
 
     #[test]
     fn spreads_out_of_range_are_refused_with_their_name() {
-        let mut v = Variation::default();
-        v.friction = [1.2, 0.8];
+        let v = Variation {
+            friction: [1.2, 0.8],
+            ..Variation::default()
+        };
         let e = v.validate().unwrap_err();
         assert_eq!(e.name, "friction");
-        v = Variation::default();
-        v.ball_position_std = f64::NAN;
+        let v = Variation {
+            ball_position_std: f64::NAN,
+            ..Variation::default()
+        };
         assert!(
             v.validate()
                 .unwrap_err()
