@@ -42,9 +42,9 @@ impl Panel {
     }
 }
 
-/// "Nice" tick spacing for a range.
-fn tick_step(range: f64) -> f64 {
-    let raw = range / 6.0;
+/// "Nice" tick spacing (1, 2 or 5 × 10ⁿ) for about `ticks` ticks over `range`.
+pub(crate) fn tick_step(range: f64, ticks: f64) -> f64 {
+    let raw = range / ticks;
     let mag = 10f64.powf(raw.log10().floor());
     let n = raw / mag;
     mag * if n < 1.5 {
@@ -82,7 +82,7 @@ fn panel_svg(out: &mut String, p: &Panel, sim: &Simulation, title: &str, cart_ta
         (b1 - b0).max(0.0)
     );
     // grid and ticks
-    let step = tick_step(p.hi - p.lo);
+    let step = tick_step(p.hi - p.lo, 6.0);
     let mut v = (p.lo / step).ceil() * step;
     while v <= p.hi + 1e-9 {
         let y = p.py(v);
@@ -96,7 +96,7 @@ fn panel_svg(out: &mut String, p: &Panel, sim: &Simulation, title: &str, cart_ta
         );
         v += step;
     }
-    let tstep = tick_step(p.t_max);
+    let tstep = tick_step(p.t_max, 6.0);
     let mut t = 0.0;
     while t <= p.t_max + 1e-9 {
         let x = p.px(t);

@@ -29,20 +29,9 @@ impl Panel {
     }
 }
 
-/// "Nice" tick spacing for a range.
+/// "Nice" tick spacing for about five ticks over `range`.
 fn tick_step(range: f64) -> f64 {
-    let raw = range / 5.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let n = raw / mag;
-    mag * if n < 1.5 {
-        1.0
-    } else if n < 3.5 {
-        2.0
-    } else if n < 7.5 {
-        5.0
-    } else {
-        10.0
-    }
+    crate::plot::tick_step(range, 5.0)
 }
 
 /// The y axis with ticks and grid lines.

@@ -209,12 +209,7 @@ impl Robustness {
             .collect();
         let bars = histogram(&directions, 2.0);
         let demanded = self.cell.direction.to_degrees();
-        Plot::new("robustness_histogram")
-            .height(110.0)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
+        fixed_plot("robustness_histogram", 110.0)
             .x_axis_label("launch direction, °")
             .y_axis_label("kicks")
             .show(ui, |plot| {
@@ -240,13 +235,8 @@ impl Robustness {
             [-ball.y, ball.x],
             [-(ball.y + s * reach), ball.x + c * reach],
         ];
-        Plot::new("robustness_rests")
-            .height(150.0)
+        fixed_plot("robustness_rests", 150.0)
             .data_aspect(1.0)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
             .x_axis_label("← left · right →, m")
             .y_axis_label("forward, m")
             .x_axis_formatter(|mark, _| format!("{:.1}", -mark.value + 0.0))
@@ -268,6 +258,16 @@ impl Robustness {
                 );
             });
     }
+}
+
+/// A plot of `height` points that neither pans nor zooms (the panel is scrolled instead).
+fn fixed_plot(id: &'static str, height: f32) -> Plot<'static> {
+    Plot::new(id)
+        .height(height)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
 }
 
 /// The balancer's engine kind.
