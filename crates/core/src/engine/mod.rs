@@ -50,6 +50,7 @@ use crate::dynamics::{
     zmp_with_derivatives_of,
 };
 use crate::estimation::{JointEstimator, SensorReading};
+use crate::geometry::convex_margin;
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
@@ -341,6 +342,45 @@ fn held_ankle(check: &LegCheck) -> Option<Adaptation> {
     })
 }
 
+/// Refuses a ball lying on either foot's sole in the start pose, judged with the whole foot
+/// outline seen from above ([`RobotModel::foot_outline`]: the support polygon and the front
+/// contour), not only the front contour the planner knows: the ball circle (centre p_ball,
+/// radius r) overlaps a foot when the signed distance of p_ball to its outline (positive inside,
+/// [`convex_margin`]) exceeds −r. The kick foot stands at the planner's start r₀ (mirrored for a
+/// left kick), the support foot at the origin. Checked before any planning, so that a ball
+/// dropped on a foot is told so, not that it is out of reach.
+///
+/// # Errors
+/// [`PlanError::BallOverlapsFoot`] with the clearance −margin − r (m, negative).
+fn check_ball_on_soles(
+    model: &RobotModel,
+    planner: &PlannerParams,
+    request: &KickRequest,
+) -> Result<(), EngineError> {
+    // The planner's start is given for a right kick (canonical frame): mirrored for the left.
+    let kick_origin = match request.kick_foot {
+        Foot::Right => planner.start.xy(),
+        Foot::Left => Vector2::new(planner.start.x, -planner.start.y),
+    };
+    let r = planner.ball_radius;
+    for (foot, which, origin) in [
+        (request.kick_foot, "kick", kick_origin),
+        (request.kick_foot.other(), "support", Vector2::zeros()),
+    ] {
+        let margin = convex_margin(&model.foot_outline(foot), &(request.ball - origin));
+        if margin > -r {
+            return Err(EngineError::Plan(PlanError::BallOverlapsFoot {
+                x: request.ball.x,
+                y: request.ball.y,
+                foot: which,
+                clearance: -margin - r,
+                radius: r,
+            }));
+        }
+    }
+    Ok(())
+}
+
 /// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
 /// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]).
 fn prepare(
@@ -349,6 +389,7 @@ fn prepare(
     request: &KickRequest,
 ) -> Result<Prepared, EngineError> {
     let (stand, planner) = stand_and_planner(model, params)?;
+    check_ball_on_soles(model, &planner, request)?;
     let support = request.kick_foot.other();
     let side = support.lateral_sign();
     let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);

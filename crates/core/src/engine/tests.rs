@@ -174,6 +174,51 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
 }
 
 #[test]
+fn a_ball_on_a_foot_is_refused_as_on_the_foot_not_as_out_of_reach() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    // On the kick foot, behind its front contour (where the planner's contour check cannot see
+    // it): the (25.7, −105) mm, for both feet; on the support foot; beside the heel.
+    for (foot, ball, which) in [
+        (Foot::Right, Vector2::new(0.0257, -0.105), "kick"),
+        (Foot::Left, Vector2::new(0.0257, 0.105), "kick"),
+        (Foot::Right, Vector2::new(0.02, 0.0), "support"),
+        (Foot::Right, Vector2::new(-0.03, -0.16), "kick"),
+    ] {
+        let request = KickRequest {
+            kick_foot: foot,
+            ball,
+            ..KickRequest::default()
+        };
+        let e = plan_kick(&model, &params, &request).unwrap_err();
+        let EngineError::Plan(PlanError::BallOverlapsFoot {
+            foot: f,
+            clearance,
+            x,
+            y,
+            ..
+        }) = e
+        else {
+            panic!("{ball:?} {foot:?}: {e}");
+        };
+        assert_eq!((f, x, y), (which, ball.x, ball.y));
+        assert!(clearance < 0.0, "{clearance}");
+    }
+    // Just clear of the kick foot's outline (beside it, ball radius + 1 mm): not this refusal.
+    let outline = model.foot_outline(Foot::Right);
+    let outer = outline.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+    let beside = KickRequest {
+        ball: Vector2::new(0.0, -0.1 + outer - 0.051),
+        ..KickRequest::default()
+    };
+    let r = plan_kick(&model, &params, &beside);
+    assert!(
+        !matches!(r, Err(EngineError::Plan(PlanError::BallOverlapsFoot { .. }))),
+        "{r:?}"
+    );
+}
+
+#[test]
 fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
     let model = RobotModel::nao_v6();
     let free = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
