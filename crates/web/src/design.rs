@@ -205,6 +205,16 @@ impl Design {
     /// # Errors
     /// [`DesignError`] saying what is wrong.
     pub fn from_json(text: &str) -> Result<Self, DesignError> {
+        Self::from_json_noted(text).map(|(design, _)| design)
+    }
+
+    /// Reads a design file as [`Design::from_json`] does, and says what was read differently
+    /// from what the file says: a direction beyond ±180° is read as the direction it points in
+    /// ([`normalised_angle`]).
+    ///
+    /// # Errors
+    /// [`DesignError`] saying what is wrong.
+    pub fn from_json_noted(text: &str) -> Result<(Self, Option<String>), DesignError> {
         if text.len() > MAX_DESIGN_BYTES {
             return Err(DesignError::Json(format!(
                 "{} bytes, more than the {MAX_DESIGN_BYTES} a design file may have (one takes about 2 kB)",
@@ -232,8 +242,18 @@ impl Design {
             let why = short_serde_message(&e.into_inner().to_string(), "a file the app saved");
             DesignError::Json(format!("{path}: {why}"))
         })?;
-        file.design.validate()?;
-        Ok(file.design)
+        let mut design = file.design;
+        let given = design.request.direction;
+        design.request.direction = normalised_angle(given);
+        let note = (design.request.direction != given).then(|| {
+            format!(
+                "its direction {}° was read as {}°, the direction it points in",
+                Num(given.to_degrees()),
+                Num(design.request.direction.to_degrees())
+            )
+        });
+        design.validate()?;
+        Ok((design, note))
     }
 
     /// The design as a URL fragment (without `#`): `v=1&foot=right&ball=170,-50&dir=0&T=0.9&speed=1`
@@ -330,8 +350,11 @@ impl Design {
                     );
                 }
                 "dir" => {
-                    r.direction =
-                        ranged(number(value)?, -180.0, false, 180.0, "−180° … 180°")?.to_radians();
+                    // Any finite angle, read as the direction it points in (−180° … 180°].
+                    r.direction = normalised_angle(
+                        ranged(number(value)?, -1e6, false, 1e6, "degrees, |dir| ≤ 1e6")?
+                            .to_radians(),
+                    );
                 }
                 "T" => r.duration = ranged(number(value)?, 0.0, true, 10.0, "0 < T ≤ 10 s")?,
                 "speed" => {
@@ -359,6 +382,23 @@ impl Design {
         }
         design.validate()?;
         Ok(design)
+    }
+}
+
+/// `angle` (rad) wrapped into (−π, π]: the direction a person reads (−180° … 180°] for any
+/// finite angle, so that 15 rad reads 139.4° and 1000° reads −80°. Non-finite angles are
+/// returned as they are (validation refuses them).
+#[must_use]
+pub fn normalised_angle(angle: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    if !angle.is_finite() || (angle > -PI && angle <= PI) {
+        return angle;
+    }
+    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
     }
 }
 
@@ -911,5 +951,30 @@ mod tests {
         ] {
             assert!(Design::from_fragment(bad).is_err(), "{bad}");
         }
+    }
+
+    #[test]
+    fn directions_are_read_as_the_angle_they_point_in() {
+        use std::f64::consts::PI;
+        let deg = |d: f64| normalised_angle(d.to_radians()).to_degrees();
+        assert!((deg(1000.0) - (-80.0)).abs() < 1e-9);
+        assert!((deg(180.0) - 180.0).abs() < 1e-9);
+        assert!((deg(-180.0) - 180.0).abs() < 1e-9);
+        assert!((deg(540.0) - 180.0).abs() < 1e-9);
+        assert!((deg(-190.0) - 170.0).abs() < 1e-9);
+        assert!((deg(25.0) - 25.0).abs() < 1e-12);
+        assert!(normalised_angle(f64::NAN).is_nan());
+        // 15 rad in a file is 859.4°, the direction 139.4°.
+        assert!((normalised_angle(15.0).to_degrees() - 139.4).abs() < 0.05);
+        let mut file = Design::default();
+        file.request.direction = 15.0;
+        let text = file.to_json();
+        let read = Design::from_json(&text).unwrap();
+        assert!((read.request.direction - normalised_angle(15.0)).abs() < 1e-12);
+        assert!(read.request.direction.abs() <= PI);
+        // The URL: dir=1000 is −80°.
+        let link = Design::from_fragment("dir=1000").unwrap();
+        assert!((link.request.direction.to_degrees() + 80.0).abs() < 1e-9);
+        assert!(Design::from_fragment("dir=1e9").is_err());
     }
 }

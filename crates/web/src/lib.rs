@@ -9,6 +9,9 @@
 //! - [`designer`]: the top-view designer (paper Section 2, Fig. 1–2);
 //! - [`view3d`], [`robot3d`], [`render3d`]: the 3D view, the robot's primitives from the model,
 //!   and the egui-independent wgpu renderer;
+//! - [`history`]: undo and redo of design changes;
+//! - [`messages`]: the message list (severity, UI units, proposed values); [`theme`]: text
+//!   colours with AA contrast;
 //! - [`plots`]: time plots; [`stats`]: measured frame costs; [`platform`]: native/web differences;
 //! - [`app`]: the application.
 //!
@@ -17,6 +20,8 @@
 pub mod app;
 pub mod design;
 pub mod designer;
+pub mod history;
+pub mod messages;
 pub mod platform;
 pub mod plots;
 pub mod render3d;
@@ -24,6 +29,7 @@ pub mod robot3d;
 pub mod robustness;
 pub mod run;
 pub mod stats;
+pub mod theme;
 pub mod view3d;
 
 pub use app::KickStudio;

@@ -122,9 +122,14 @@ fn dragging_the_direction_handle_turns_the_kick() {
         "the handle is off-screen"
     );
     // Move the handle to the upper left of the ball: 45° towards +y (left).
+    let rect_before = harness.state().designer.rect;
     let r = from.distance(ball);
     let to = ball + egui::vec2(-r, -r) / 2f32.sqrt();
-    support::drag(&mut harness, from, to, 6);
+    support::drag_held(&mut harness, from, to, 6);
+    // The designer did not move during the drag (the messages above keep their height while the
+    // pointer is down, even when the kick under the handle has other messages).
+    assert_eq!(harness.state().designer.rect, rect_before);
+    support::release(&mut harness, to);
     let app = harness.state();
     let direction = app.design.request.direction.to_degrees();
     assert!((direction - 45.0).abs() < 1.0, "{direction}");
@@ -174,8 +179,8 @@ fn plot_selection_switches_the_plots() {
 fn the_controller_switch_re_simulates_and_overlays() {
     let mut harness = support::app(0.0);
     let preview = harness.state().outcome.runs()[0].clone();
-    // Two switches: in the balance panel and above the plots.
-    assert_eq!(harness.query_all_by_label("LQR").count(), 2);
+    // One switch, in the balance panel.
+    assert_eq!(harness.query_all_by_label("LQR").count(), 1);
     harness
         .query_all_by_label("LQR")
         .next()
@@ -191,7 +196,7 @@ fn the_controller_switch_re_simulates_and_overlays() {
     let label = runs[0].label();
     assert_eq!(harness.query_all_by_label(&label).count(), 2);
 
-    harness.get_by_label("overlay both").click();
+    harness.get_by_label("overlay both controllers").click();
     harness.run();
     let runs = harness.state().outcome.runs();
     assert_eq!(runs.len(), 2);
@@ -253,8 +258,9 @@ fn the_kinematic_preview_stands_in_when_the_engine_refuses() {
             .count(),
         2
     );
-    harness
-        .get_by_label_contains("the balance simulation (cart-table preview) refused this kick: ");
+    harness.get_by_label_contains(
+        "The engine refuses this kick (its violation is drawn in the designer): ",
+    );
     // The designer draws the violation on the planner's curve, and says what it is.
     let refusal = harness
         .state()
@@ -558,8 +564,8 @@ fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept
             "1e9 is out of range: expected −1000 … 1000 mm",
         ),
         (
-            "v=1&dir=1000",
-            "1000 is out of range: expected −180° … 180°",
+            "v=1&dir=1e9",
+            "1e9 is out of range: expected degrees, |dir| ≤ 1e6",
         ),
         ("v=1&T=-1", "-1 is out of range: expected 0 < T ≤ 10 s"),
         (
@@ -594,15 +600,24 @@ fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept
     assert!((opened.request.direction - 10f64.to_radians()).abs() < 1e-12);
     harness.get_by_label_contains("Opened the design of the link.");
 
-    // Design files: radians beyond ±π (a file written with degrees) and an oversized file.
+    // Angles beyond ±180° are read as the direction they point in, and say so: a link's
+    // dir=1000 is −80°, a file's 15 rad is 139.4°.
+    harness.state_mut().open_link("v=1&dir=1000");
+    harness.run();
+    let wrapped = harness.state().design.request.direction.to_degrees();
+    assert!((wrapped + 80.0).abs() < 1e-9, "{wrapped}");
     let mut file: serde_json::Value = serde_json::from_str(&opened.to_json()).unwrap();
     file["design"]["request"]["direction"] = serde_json::json!(15.0);
     harness
         .state_mut()
-        .import("degrees.json", &file.to_string());
+        .import("radians.json", &file.to_string());
+    harness.run();
+    let read = harness.state().design.request.direction.to_degrees();
+    assert!((read - 139.4).abs() < 0.05, "{read}");
+    harness.get_by_label_contains("its direction 859.4° was read as 139.4°");
+    harness.state_mut().import("opened.json", &opened.to_json());
     harness.run();
     assert_eq!(harness.state().design, opened);
-    harness.get_by_label_contains("direction = 15 rad: expected −π … π rad (−180° … 180°)");
     harness
         .state_mut()
         .import("huge.json", &" ".repeat(2 << 20));

@@ -22,6 +22,19 @@ impl KickStudio {
         };
     }
 
+    /// Replaces the design by `design` (a reset of `what`), saying how to get it back.
+    fn reset_to(&mut self, design: Design, what: &str) {
+        if design == self.design {
+            return;
+        }
+        self.design = design;
+        self.field_refusal = None;
+        self.notice = Some(Notice {
+            text: format!("Reset {what}; Ctrl+Z (or Undo) brings your design back."),
+            error: false,
+        });
+    }
+
     pub(super) fn menu(&mut self, ui: &mut egui::Ui) {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
@@ -82,17 +95,55 @@ impl KickStudio {
                         view.camera = OrbitCamera::default();
                     }
                 }
+                if ui.button("Fit the designer view (F)").clicked() {
+                    self.designer.request_fit();
+                }
                 if ui.button("Reset designer view").clicked() {
                     self.designer.view = DesignerView::default();
+                    self.designer.user_view = false;
                 }
             });
+            ui.menu_button("Reset", |ui| {
+                if ui
+                    .button("Reset the kick request")
+                    .on_hover_text("Ball, direction, T, v and foot back to the default kick; the planner and balance settings stay")
+                    .clicked()
+                {
+                    let mut d = self.design;
+                    d.request = Design::default().request;
+                    self.reset_to(d, "the kick request");
+                    ui.close();
+                }
+                if ui
+                    .button("Reset the whole design")
+                    .on_hover_text("The kick request, the planner parameters and the balance settings back to their defaults")
+                    .clicked()
+                {
+                    self.reset_to(Design::default(), "the whole design");
+                    ui.close();
+                }
+            });
+            ui.separator();
             if ui
-                .button("Reset design")
-                .on_hover_text("Back to the default kick and planner parameters")
+                .add_enabled(self.can_undo(), egui::Button::new("Undo"))
+                .on_hover_text("Undo the last design change (Ctrl+Z)")
                 .clicked()
             {
-                self.design = Design::default();
-                self.notice = None;
+                self.undo();
+            }
+            if ui
+                .add_enabled(self.can_redo(), egui::Button::new("Redo"))
+                .on_hover_text("Redo (Ctrl+Shift+Z)")
+                .clicked()
+            {
+                self.redo();
+            }
+            if ui
+                .button("?")
+                .on_hover_text("Keyboard shortcuts (?)")
+                .clicked()
+            {
+                self.shortcuts_open = !self.shortcuts_open;
             }
             ui.separator();
             ui.label(RichText::new("Kick Studio").strong());

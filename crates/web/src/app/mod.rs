@@ -14,8 +14,11 @@ use kick_core::{KickPlan, plan};
 use web_time::{Duration, Instant};
 
 mod menu;
+mod shortcuts;
 mod side_panel;
 mod views;
+
+pub use shortcuts::SHORTCUTS;
 
 /// Storage key of the persisted state.
 pub const STORAGE_KEY: &str = "kick-studio";
@@ -87,7 +90,7 @@ impl Default for UiSettings {
             controller: Controller::Preview,
             plant: PlantChoice::Physics,
             overlay: false,
-            show_stats: true,
+            show_stats: false,
             designer_view: DesignerView::default(),
             camera: OrbitCamera::default(),
             overlays: Overlays::default(),
@@ -119,6 +122,9 @@ pub struct Outcome {
     /// Why the engine refuses a kick the planner accepts (the plan is then the planner's, shown
     /// with the violation drawn on it).
     pub refusal: Option<EngineError>,
+    /// The value the refusal (of the plan, or the engine's) proposes ([`crate::messages::Fix`]),
+    /// found when the design was planned.
+    pub fix: Option<crate::messages::Fix>,
     /// The series (empty when the plan failed), or why they could not be made. While a new
     /// simulation runs these are the previous design's (see [`Outcome::runs_for`]).
     pub runs: Result<Vec<SimulatedKick>, String>,
@@ -206,6 +212,20 @@ pub struct KickStudio {
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
     job: Option<Job>,
+    /// The window with all messages is open.
+    all_messages_open: bool,
+    /// The height of the message list when no button was held (kept during a drag).
+    messages_height: Option<f32>,
+    /// Undo/redo of the design.
+    history: crate::history::History,
+    /// The shortcut sheet is open.
+    pub shortcuts_open: bool,
+    /// The kick foot and feasibility the designer was last fitted for (a change fits it again).
+    fitted_for: Option<(kick_core::Foot, bool)>,
+    /// The theme's colours are installed ([`crate::theme::install`], on the first frame).
+    themed: bool,
+    /// The last refused edit: the field's label and why (shown under the field).
+    pub field_refusal: Option<(String, String)>,
     /// The robustness study of a design (in progress or done).
     robustness: Option<crate::robustness::Robustness>,
     /// The most engine time per frame ([`SIMULATION_BUDGET`]; less when the rest of the frame
@@ -261,6 +281,7 @@ impl KickStudio {
             plan: plan(&design.request, &design.params).map_err(EngineError::from),
             adaptations: Vec::new(),
             refusal: None,
+            fix: None,
             runs: Ok(Vec::new()),
             runs_for: None,
         };
@@ -282,6 +303,13 @@ impl KickStudio {
             seen_fragment: None,
             drag_costs: Vec::new(),
             job: None,
+            all_messages_open: false,
+            messages_height: None,
+            themed: false,
+            history: crate::history::History::new(design),
+            shortcuts_open: false,
+            fitted_for: None,
+            field_refusal: None,
             robustness: None,
             simulation_budget: None,
         };
@@ -367,6 +395,10 @@ impl KickStudio {
         let feasible = plan.is_ok();
         self.outcome.design = self.design;
         self.outcome.request = request;
+        self.outcome.fix = match (&plan, &refusal) {
+            (Err(e), _) | (Ok(_), Some(e)) => crate::messages::Fix::for_error(e, &self.design),
+            _ => None,
+        };
         self.outcome.plan = plan;
         self.outcome.adaptations = adaptations;
         self.outcome.refusal = refusal;
@@ -447,15 +479,18 @@ impl KickStudio {
         match candidate.validate_edit(&self.design) {
             Ok(()) => {
                 self.design = candidate;
+                self.field_refusal = None;
                 if self.notice.as_ref().is_some_and(|n| n.error) {
                     self.notice = None;
                 }
             }
             Err(e) => {
+                let text = crate::messages::ui_units(&e.to_string());
                 self.notice = Some(Notice {
-                    text: format!("{what}: value refused — {e}"),
+                    text: format!("{what}: value refused — {text}"),
                     error: true,
                 });
+                self.field_refusal = Some((what.to_owned(), text));
             }
         }
     }
@@ -488,11 +523,14 @@ impl KickStudio {
 
     /// Imports a design from file text; a malformed file is refused and the design kept.
     pub fn import(&mut self, name: &str, text: &str) {
-        match Design::from_json(text) {
-            Ok(d) => {
+        match Design::from_json_noted(text) {
+            Ok((d, note)) => {
                 self.design = d;
                 self.notice = Some(Notice {
-                    text: format!("Imported the design from {name}."),
+                    text: match note {
+                        Some(note) => format!("Imported the design from {name}; {note}."),
+                        None => format!("Imported the design from {name}."),
+                    },
                     error: false,
                 });
             }
@@ -526,7 +564,12 @@ impl KickStudio {
     pub fn frame_ui(&mut self, ui: &mut egui::Ui) {
         self.stats.begin_frame();
         let ctx = ui.ctx().clone();
+        if !self.themed {
+            crate::theme::install(&ctx);
+            self.themed = true;
+        }
         self.poll_files(&ctx);
+        self.shortcuts(&ctx);
         let engine_start = Instant::now();
         self.refresh();
         let mut engine_time = engine_start.elapsed();
@@ -537,9 +580,11 @@ impl KickStudio {
                 ui.label(RichText::new(self.stats.line()).monospace().small());
             });
         }
+        // The plots grow with the window: 30 % of its height (230 points at 700, 320 at 1080).
+        let plots_height = (ctx.content_rect().height() * 0.3).max(200.0);
         egui::Panel::bottom("timeline")
             .resizable(true)
-            .default_size(270.0)
+            .default_size(plots_height)
             .show(ui, |ui| {
                 self.timeline(ui);
                 ui.separator();
@@ -551,7 +596,19 @@ impl KickStudio {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.request_panel(ui));
             });
+        // The designer fits itself to a new kick foot and to a refused kick (whose curve is
+        // gone), unless the user has set their own view.
+        // Never in the middle of a drag: the view would move under the pointer.
+        let fit_key = (self.design.request.kick_foot, self.outcome.plan.is_ok());
+        if self.fitted_for != Some(fit_key) && !ctx.input(|i| i.pointer.any_down()) {
+            // The first frame fits too: the view suits the window, whatever its size.
+            if !self.designer.user_view {
+                self.designer.fit_pending = true;
+            }
+            self.fitted_for = Some(fit_key);
+        }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        self.shortcut_sheet(&ctx);
         // Edits of this frame are planned now, so the next frame draws them.
         if self.outcome.design != self.design || self.outcome.request != self.run_request() {
             let replan_start = Instant::now();
@@ -591,6 +648,9 @@ impl KickStudio {
             self.ui.overlays = view.overlays;
         }
         self.ui.designer_view = self.designer.view;
+        // A change is one step of the history once no button is held (a whole drag is one).
+        let editing = ctx.input(|i| i.pointer.any_down());
+        self.history.observe(&self.design, editing);
         self.stats.end_frame();
         self.log_drag_costs();
         let ball = self

@@ -6,7 +6,7 @@ use crate::design::{
     BALANCE_FIELDS, BalanceField, BalanceSettings, BalanceUnit, PARAM_FIELDS, Unit,
 };
 use crate::run::{Controller, PlantChoice};
-use egui::{Color32, RichText};
+use egui::RichText;
 use kick_core::Foot;
 
 impl KickStudio {
@@ -23,6 +23,8 @@ impl KickStudio {
             d.request.ball.y = -d.request.ball.y;
             d.request.direction = -d.request.direction;
         }
+        let refusal = self.field_refusal.clone();
+        let mut changed = "";
         let grid = egui::Grid::new("request").num_columns(2).striped(true);
         grid.show(ui, |ui| {
             let mut x = d.request.ball.x * 1e3;
@@ -31,73 +33,98 @@ impl KickStudio {
             let help_y = "Ball centre, left of the support ankle (support-foot frame).";
             if number_row(ui, "ball x", help_x, &mut x, " mm", 0.5) {
                 d.request.ball.x = x * 1e-3;
+                changed = "ball x";
             }
+            refusal_row(ui, "ball x", refusal.as_ref());
             if number_row(ui, "ball y", help_y, &mut y, " mm", 0.5) {
                 d.request.ball.y = y * 1e-3;
+                changed = "ball y";
             }
+            refusal_row(ui, "ball y", refusal.as_ref());
             let mut deg = d.request.direction.to_degrees();
-            let help = "Kick direction d, from forward towards left.";
+            let help = "Kick direction d, from forward towards left (−180° … 180°; other angles are read as the direction they point in).";
             if number_row(ui, "direction", help, &mut deg, "°", 0.5) {
-                d.request.direction = deg.to_radians();
+                d.request.direction = crate::design::normalised_angle(deg.to_radians());
+                changed = "direction";
             }
+            refusal_row(ui, "direction", refusal.as_ref());
             let help = "Duration of the kick-foot motion (Section 2).";
-            number_row(ui, "duration T", help, &mut d.request.duration, " s", 0.01);
+            if number_row(ui, "duration T", help, &mut d.request.duration, " s", 0.01) {
+                changed = "duration T";
+            }
+            refusal_row(ui, "duration T", refusal.as_ref());
             let help = "Kick-foot speed at the ball; lowered by the planner if the foot would leave its reach (eq. 7).";
-            number_row(ui, "speed v", help, &mut d.request.speed, " m/s", 0.01);
+            if number_row(ui, "speed v", help, &mut d.request.speed, " m/s", 0.01) {
+                changed = "speed v";
+            }
+            refusal_row(ui, "speed v", refusal.as_ref());
         });
-        self.propose(d, "kick request");
+        if changed.is_empty() {
+            self.propose(d, "kick foot");
+        } else {
+            self.propose(d, changed);
+        }
+        ui.add_space(6.0);
+        self.plan_summary(ui);
 
         ui.add_space(6.0);
-        ui.horizontal(|ui| {
-            ui.heading("Planner parameters");
-            if ui
-                .small_button("reset")
-                .on_hover_text("Reset the planner parameters to the model-derived defaults")
-                .clicked()
-            {
-                let mut d = self.design;
-                d.params = kick_core::PlannerParams::default();
-                self.propose(d, "reset");
-            }
-        });
-        ui.label(
-            RichText::new("for a right-foot kick; mirrored for the left")
-                .weak()
-                .small(),
-        );
+        // Closed by default: twenty numbers a designer rarely touches, which would push the
+        // balance settings below the fold.
+        let mut reset = false;
         let mut d = self.design;
         let mut changed_label = "";
-        egui::Grid::new("params")
-            .num_columns(2)
-            .striped(true)
-            .show(ui, |ui| {
-                for field in PARAM_FIELDS {
-                    let mut v = field.unit.to_ui((field.get)(&d.params));
-                    let speed = if field.unit == Unit::Millimetre {
-                        0.5
-                    } else {
-                        0.01
-                    };
-                    if number_row(
-                        ui,
-                        field.label,
-                        field.help,
-                        &mut v,
-                        field.unit.suffix(),
-                        speed,
-                    ) {
-                        (field.set)(&mut d.params, field.unit.from_ui(v));
-                        changed_label = field.label;
-                    }
-                }
+        let refusal = self.field_refusal.clone();
+        let id = ui.make_persistent_id("planner parameters");
+        egui::collapsing_header::CollapsingState::load_with_default_open(ui.ctx(), id, false)
+            .show_header(ui, |ui| {
+                ui.heading("Planner parameters");
+                reset = ui
+                    .small_button("reset")
+                    .on_hover_text("Reset the planner parameters to the model-derived defaults")
+                    .clicked();
+            })
+            .body(|ui| {
+                ui.label(
+                    RichText::new("for a right-foot kick; mirrored for the left")
+                        .weak()
+                        .small(),
+                );
+                egui::Grid::new("params")
+                    .num_columns(2)
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for field in PARAM_FIELDS {
+                            let mut v = field.unit.to_ui((field.get)(&d.params));
+                            let speed = if field.unit == Unit::Millimetre {
+                                0.5
+                            } else {
+                                0.01
+                            };
+                            if number_row(
+                                ui,
+                                field.label,
+                                field.help,
+                                &mut v,
+                                field.unit.suffix(),
+                                speed,
+                            ) {
+                                (field.set)(&mut d.params, field.unit.from_ui(v));
+                                changed_label = field.label;
+                            }
+                            refusal_row(ui, field.label, refusal.as_ref());
+                        }
+                    });
             });
+        if reset {
+            let mut d = self.design;
+            d.params = kick_core::PlannerParams::default();
+            self.propose(d, "reset");
+        }
         if !changed_label.is_empty() {
             self.propose(d, changed_label);
         }
         ui.add_space(6.0);
         self.balance_panel(ui);
-        ui.add_space(6.0);
-        self.plan_summary(ui);
         ui.add_space(6.0);
         self.robustness_panel(ui);
     }
@@ -186,6 +213,7 @@ impl KickStudio {
         });
         let mut d = self.design;
         let mut changed_label = "";
+        let refusal = self.field_refusal.clone();
         egui::Grid::new("balance")
             .num_columns(2)
             .striped(true)
@@ -200,6 +228,7 @@ impl KickStudio {
                         }
                         changed_label = field.label;
                     }
+                    refusal_row(ui, field.label, refusal.as_ref());
                 }
             });
         if !changed_label.is_empty() {
@@ -243,9 +272,30 @@ impl KickStudio {
                 });
             }
             Err(e) => {
-                ui.colored_label(Color32::from_rgb(210, 50, 50), e.to_string());
+                ui.colored_label(
+                    crate::theme::Palette::for_visuals(ui.visuals()).error,
+                    crate::messages::ui_units(&e.to_string()),
+                );
             }
         }
+    }
+}
+
+/// Under the field `label`, the reason its last edit was refused (if it was this field's).
+fn refusal_row(ui: &mut egui::Ui, label: &str, refusal: Option<&(String, String)>) {
+    if let Some((field, text)) = refusal
+        && field == label
+    {
+        ui.label("");
+        ui.add(
+            egui::Label::new(
+                RichText::new(format!("refused: {text}"))
+                    .small()
+                    .color(crate::theme::Palette::for_visuals(ui.visuals()).error),
+            )
+            .wrap(),
+        );
+        ui.end_row();
     }
 }
 

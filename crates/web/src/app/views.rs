@@ -2,71 +2,78 @@
 //! side, the playback controls and the plots.
 
 use super::{KickStudio, NOTICE_HEIGHT};
+use crate::messages::{self, Fix, Message, Severity};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
-use crate::run::{Controller, stand_sample};
+use crate::run::stand_sample;
 use crate::view3d::SceneInput;
-use egui::{Color32, RichText};
+use egui::RichText;
 
 impl KickStudio {
-    fn notices(&mut self, ui: &mut egui::Ui) {
-        let red = Color32::from_rgb(210, 50, 50);
-        let orange = Color32::from_rgb(220, 130, 20);
+    /// Everything to say about the current design, sorted by severity ([`crate::messages`]).
+    pub fn messages(&self) -> Vec<Message> {
+        let mut out = Vec::new();
         match &self.outcome.plan {
             Err(e) => {
-                ui.colored_label(red, format!("Infeasible request: {e}"));
+                out.push(
+                    Message::new(Severity::Error, &format!("Infeasible request: {e}"))
+                        .with_fix(self.outcome.fix),
+                );
             }
             Ok(p) => {
-                let changes: Vec<String> = self
-                    .outcome
-                    .adaptations
-                    .iter()
-                    .filter(|a| a.changes_request())
-                    .map(ToString::to_string)
-                    .collect();
-                if !changes.is_empty() {
-                    ui.colored_label(
-                        orange,
-                        format!(
-                            "Adapted: the request as given cannot be executed; the engine changed: {}.",
-                            changes.join("; ")
-                        ),
+                if let Some(e) = &self.outcome.refusal {
+                    out.push(
+                        Message::new(
+                            Severity::Error,
+                            &format!("The engine refuses this kick (its violation is drawn in the designer): {e}"),
+                        )
+                        .with_fix(self.outcome.fix),
                     );
                 }
-                for a in self
+                // An ankle held at its limit within the tolerance is said once, with the
+                // simulation's clamps below, when there are any.
+                let clamps = self
                     .outcome
-                    .adaptations
-                    .iter()
-                    .filter(|a| !a.changes_request())
-                {
-                    ui.colored_label(orange, format!("Kick sole: {a}."));
-                }
+                    .runs()
+                    .first()
+                    .is_some_and(|r| r.clamped_span().is_some());
+                out.extend(
+                    messages::adaptation_messages(&self.outcome.adaptations)
+                        .into_iter()
+                        .filter(|m| !(clamps && m.severity == Severity::Info)),
+                );
                 let lowered = self
                     .outcome
                     .adaptations
                     .iter()
                     .any(|a| matches!(a, kick_core::engine::Adaptation::SpeedLowered { .. }));
                 if p.speed_reduced && !lowered {
-                    ui.colored_label(
-                        orange,
-                        format!(
-                            "Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
-                            p.requested_speed, p.speed
-                        ),
+                    out.push(
+                        Message::new(
+                            Severity::Warning,
+                            &format!(
+                                "Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
+                                p.requested_speed, p.speed
+                            ),
+                        )
+                        .with_fix(Some(Fix::Speed((p.speed * 100.0).floor() / 100.0))),
                     );
                 }
                 if p.early_contact {
-                    ui.colored_label(
-                        orange,
-                        format!(
+                    out.push(Message::new(
+                        Severity::Warning,
+                        &format!(
                             "Early contact: the foot touches the ball at t = {:.3} s, before the contact segment r2 → r3: the kick will not go where it was planned to.",
                             p.contact_time
                         ),
-                    );
+                    ));
                 }
             }
         }
         if let Err(e) = &self.outcome.runs {
-            ui.colored_label(red, format!("No motion series: {e}"));
+            out.push(Message::new(
+                Severity::Error,
+                &format!("No motion series: {e}"),
+            ));
         }
         if let Some(run) = self.outcome.runs().first()
             && let Some((first, last)) = run.clamped_span()
@@ -84,8 +91,42 @@ impl KickStudio {
                     )
                 })
                 .collect();
-            ui.colored_label(
-                orange,
+            // Ankle joints held at their limit tilt the kick sole: a fact when the engine's own
+            // check finds the tilt within the tolerance, a warning otherwise.
+            let tolerated = !run.joints_at_limit.is_empty()
+                && run
+                    .joints_at_limit
+                    .iter()
+                    .all(|a| a.joint.name().contains("Ankle"))
+                && self.outcome.adaptations.iter().all(|a| match a {
+                    kick_core::engine::Adaptation::AnkleHeldAtLimit { tilt, .. } => {
+                        tilt.abs() <= messages::TOLERATED_SOLE_TILT
+                    }
+                    _ => true,
+                });
+            let tilt = self.outcome.adaptations.iter().find_map(|a| match a {
+                kick_core::engine::Adaptation::AnkleHeldAtLimit { tilt, .. } => Some(*tilt),
+                _ => None,
+            });
+            let text = if tolerated {
+                format!(
+                    "Joint limits: {} held at its limit for {} cycles between t = {first:.2} and {last:.2} s; the kick sole tilts there{}, within the 2° tolerated.",
+                    run.joints_at_limit
+                        .iter()
+                        .map(|a| a.joint.name())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    run.joints_at_limit
+                        .iter()
+                        .map(|a| a.cycles)
+                        .max()
+                        .unwrap_or(0),
+                    tilt.map_or(String::new(), |t| format!(
+                        " (up to {:.1}° in the plan's check)",
+                        t.to_degrees()
+                    )),
+                )
+            } else {
                 format!(
                     "Joint limits: the leg IK clamped {} samples between t = {first:.2} and {last:.2} s{}; there the kick foot is not flat on the planned trajectory.",
                     run.clamped_samples(),
@@ -93,68 +134,90 @@ impl KickStudio {
                         String::new()
                     } else {
                         format!(", holding {}", held.join(", "))
-                    }
-                ),
-            );
+                    },
+                )
+            };
+            out.push(Message::new(
+                if tolerated {
+                    Severity::Info
+                } else {
+                    Severity::Warning
+                },
+                &text,
+            ));
         }
         if let Some(run) = self.outcome.runs().first()
             && let Some(note) = &run.note
         {
-            let colour = if run.source.is_simulation() {
-                ui.visuals().text_color()
-            } else {
-                orange
-            };
-            ui.colored_label(colour, note);
+            // The simulation's verdict is a fact; a preview's note says why there is no
+            // simulation, which the engine's refusal above already says.
+            if run.source.is_simulation() {
+                out.push(Message::new(Severity::Info, note));
+            } else if self.outcome.refusal.is_none() {
+                out.push(Message::new(Severity::Error, note));
+            }
         }
-        let mut dismiss = false;
         if let Some(n) = &self.notice {
-            ui.horizontal(|ui| {
-                ui.colored_label(
-                    if n.error {
-                        red
-                    } else {
-                        Color32::from_rgb(40, 140, 80)
-                    },
-                    &n.text,
-                );
-                dismiss = ui.small_button("dismiss").clicked();
-            });
+            let mut m = Message::new(
+                if n.error {
+                    Severity::Error
+                } else {
+                    Severity::Done
+                },
+                &n.text,
+            );
+            m.dismissible = true;
+            out.push(m);
         }
-        if dismiss {
-            self.notice = None;
-        }
+        messages::sort(&mut out);
+        out
     }
 
     pub(super) fn timeline(&mut self, ui: &mut egui::Ui) {
         let duration = self.duration();
         ui.horizontal(|ui| {
-            let label = if self.animation.playing {
+            let playable = duration > 0.0;
+            let label = if self.animation.playing && playable {
                 "Pause"
             } else {
                 "Play"
             };
-            if ui.button(label).clicked() {
-                self.animation.playing = !self.animation.playing;
-                if self.animation.playing && self.animation.time >= duration {
-                    self.animation.time = 0.0;
-                }
+            if ui
+                .add_enabled(playable, egui::Button::new(label))
+                .on_hover_text("Space")
+                .on_disabled_hover_text("Nothing to play: the design has no motion yet")
+                .clicked()
+            {
+                self.toggle_play();
             }
+            let t_label = ui.label("t").id;
+            // The slider takes the row's room that the other controls leave (at least 160 points).
+            ui.spacing_mut().slider_width = (ui.available_width() - 430.0).max(160.0);
+            // Clamped on edits only: egui rounds a value it clamps to the decimals shown, which
+            // would snap every frame's time to 10 ms.
             let slider = egui::Slider::new(&mut self.animation.time, 0.0..=duration.max(1e-3))
-                .text("t")
                 .suffix(" s")
-                .fixed_decimals(2);
-            if ui.add(slider).dragged() {
+                .fixed_decimals(2)
+                .clamping(egui::SliderClamping::Edits);
+            if ui
+                .add_enabled(playable, slider)
+                .labelled_by(t_label)
+                .on_hover_text("← / → one motion cycle, Home / End")
+                .dragged()
+            {
                 self.animation.playing = false;
             }
-            egui::ComboBox::from_label("playback")
+            let playback_label = ui.label("playback").id;
+            egui::ComboBox::from_id_salt("playback")
                 .selected_text(format!("{}×", self.ui.playback_speed))
                 .width(60.0)
                 .show_ui(ui, |ui| {
                     for s in [0.1, 0.25, 0.5, 1.0, 2.0] {
                         ui.selectable_value(&mut self.ui.playback_speed, s, format!("{s}×"));
                     }
-                });
+                })
+                .response
+                .labelled_by(playback_label);
             ui.checkbox(&mut self.ui.looping, "loop");
             if let Some(run) = self.outcome.runs().first() {
                 let phase = run.phase_at(self.animation.time).map_or("–", |p| p.name);
@@ -176,11 +239,8 @@ impl KickStudio {
                 .first()
                 .is_some_and(|r| r.source.is_simulation());
             ui.add_enabled_ui(simulated, |ui| {
-                ui.label("controller");
-                for c in Controller::ALL {
-                    ui.selectable_value(&mut self.ui.controller, c, c.label());
-                }
-                ui.checkbox(&mut self.ui.overlay, "overlay both");
+                ui.checkbox(&mut self.ui.overlay, "overlay both controllers")
+                    .on_hover_text("Also simulate the other balancer and draw its series (the controller is chosen in Balance, left)");
             })
             .response
             .on_disabled_hover_text(
@@ -213,17 +273,37 @@ impl KickStudio {
     }
 
     pub(super) fn central(&mut self, ui: &mut egui::Ui) {
-        // Notices live in a strip of fixed height, so that the views below do not move when one
-        // appears or disappears (for instance in the middle of a drag).
-        let strip = egui::vec2(ui.available_width(), NOTICE_HEIGHT);
-        let (strip, _) = ui.allocate_exact_size(strip, egui::Sense::hover());
-        ui.scope_builder(egui::UiBuilder::new().max_rect(strip), |ui| {
-            egui::ScrollArea::vertical()
-                .id_salt("notices")
-                .max_height(NOTICE_HEIGHT)
-                .auto_shrink([false, false])
-                .show(ui, |ui| self.notices(ui));
-        });
+        // The messages take at least three lines, so that the views below do not move when one
+        // appears or disappears (for instance in the middle of a drag), and grow to show every
+        // message whole up to 40 % of the height; the rest open in a window.
+        // During a drag the list keeps the height it had when the button went down, so that
+        // the designer does not move under the pointer; messages that no longer fit wait behind
+        // the "more" button until the button is released.
+        let list = self.messages();
+        let pressed = ui.input(|i| i.pointer.any_down());
+        let (max_height, min_height) = match (pressed, self.messages_height) {
+            (true, Some(h)) => (h, h),
+            _ => (
+                (ui.available_height() * 0.4).max(NOTICE_HEIGHT),
+                NOTICE_HEIGHT,
+            ),
+        };
+        let top = ui.cursor().min.y;
+        let response = messages::list_ui(ui, &list, max_height, &mut self.all_messages_open);
+        let used = ui.cursor().min.y - top;
+        if used < min_height {
+            ui.add_space(min_height - used);
+        }
+        if !pressed {
+            self.messages_height = Some(used.max(min_height));
+        }
+        if response.dismissed {
+            self.notice = None;
+        }
+        if let Some(fix) = response.fix {
+            let fixed = fix.apply(&self.design);
+            self.propose(fixed, "proposed value");
+        }
         let support = self.design.request.kick_foot.other();
         let sample = self
             .outcome
@@ -247,7 +327,10 @@ impl KickStudio {
             egui::vec2(half, rect.height()),
         );
         let Ok(setup) = &self.setup else {
-            ui.colored_label(Color32::RED, "The robot model could not be set up.");
+            ui.colored_label(
+                crate::theme::Palette::for_visuals(ui.visuals()).error,
+                "The robot model could not be set up.",
+            );
             return;
         };
         let progress = self.progress_text();
@@ -331,7 +414,7 @@ pub(super) fn progress_label(ui: &mut egui::Ui, text: Option<&str>) {
         ui.label(
             RichText::new(text)
                 .italics()
-                .color(Color32::from_rgb(220, 130, 20)),
+                .color(crate::theme::Palette::for_visuals(ui.visuals()).progress),
         )
         .on_hover_text(
             "Until it is done, the animation and the plots show the previous design's simulation.",

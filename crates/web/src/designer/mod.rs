@@ -4,7 +4,9 @@
 //! at kick height, the six reference points, the de Boor points with their control polygon, the
 //! spline (red where the ankle is out of reach), the contact point with its tangent, the kick hip
 //! and the ball with its direction handle. The ball and the handle are dragged with the primary
-//! button; dragging elsewhere pans, scrolling zooms, double-click resets the view.
+//! button; dragging elsewhere pans, scrolling zooms, a double click (or F) fits the view to the feet, ball
+//! and curve; it also fits itself after a change of foot or a refused kick unless the user has
+//! zoomed or panned.
 //!
 //! Screen: x forward points up, y left points left; a millimetre grid underneath.
 
@@ -17,7 +19,7 @@ use kick_core::robot::RobotModel;
 use kick_core::sim::world::BallOutcome;
 use kick_core::trajectory::{breakpoints, segment_durations};
 use kick_core::{Foot, KickPlan, PlannerParams};
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 
 mod marks;
 use marks::{draw_study, draw_violation, launch_marks, predicted_mark};
@@ -69,6 +71,10 @@ pub struct Designer {
     /// Ball centre minus the ground point under the pointer when the ball was grabbed, m: the
     /// ball keeps this offset to the pointer instead of jumping under it.
     pub grab_offset: Vector2<f64>,
+    /// The user zoomed or panned since the last fit: automatic fits keep the user's view.
+    pub user_view: bool,
+    /// A fit was asked for ([`Designer::request_fit`]); done when the designer is next drawn.
+    pub fit_pending: bool,
 }
 
 impl Default for Designer {
@@ -78,6 +84,8 @@ impl Default for Designer {
             drag: DragTarget::None,
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
             grab_offset: Vector2::zeros(),
+            user_view: false,
+            fit_pending: false,
         }
     }
 }
@@ -156,6 +164,55 @@ impl Designer {
         }
     }
 
+    /// Asks for a fit of the view on the next frame (the F key, a double click): the user's own
+    /// view is given up.
+    pub fn request_fit(&mut self) {
+        self.user_view = false;
+        self.fit_pending = true;
+    }
+
+    /// Fits the view to what a designer works on: both feet (the kick foot at the start pose),
+    /// the ball and its direction handle, the kick-foot curve and its reference points, with a
+    /// margin for their labels (in the last frame's rectangle).
+    pub fn fit(&mut self, design: &Design, plan: Option<&KickPlan>, model: &RobotModel) {
+        let kick = design.request.kick_foot;
+        let kick_origin = start_for(&design.params, kick).xy();
+        let mut points: Vec<Vector2<f64>> = model.foot_outline(kick.other());
+        points.extend(model.foot_outline(kick).iter().map(|p| p + kick_origin));
+        let r = &design.request;
+        let radius = design.params.ball_radius;
+        for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+            points.push(r.ball + Vector2::new(dx, dy) * radius);
+        }
+        points.push(r.ball + r.direction_vector() * (radius + HANDLE_DISTANCE + 0.01));
+        if let Some(plan) = plan {
+            points.extend(plan.reference_points.iter().map(|p| p.xy()));
+            let n = 40;
+            for k in 0..=n {
+                let t = plan.spline.end() * f64::from(k) / f64::from(n);
+                points.push(plan.spline.evaluate_fast(t).position.xy());
+            }
+        }
+        let (mut lo, mut hi) = (points[0], points[0]);
+        for p in &points {
+            lo = lo.inf(p);
+            hi = hi.sup(p);
+        }
+        // Screen x shows −y, screen y shows −x; 36 points of margin each side for labels.
+        let margin = 36.0;
+        let w = (self.rect.width() - 2.0 * margin).max(32.0);
+        let h = (self.rect.height() - 2.0 * margin).max(32.0);
+        #[allow(clippy::cast_possible_truncation)]
+        let (ex, ey) = (
+            ((hi.x - lo.x) as f32).max(0.02),
+            ((hi.y - lo.y) as f32).max(0.02),
+        );
+        self.view.scale = (w / ey).min(h / ex).clamp(300.0, 20_000.0);
+        let centre = (lo + hi) / 2.0;
+        self.view.centre = [centre.x, centre.y];
+        self.fit_pending = false;
+    }
+
     /// Screen position of the direction handle for `design`.
     #[must_use]
     pub fn handle_position(&self, design: &Design) -> Pos2 {
@@ -187,6 +244,9 @@ impl Designer {
             egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer top view")
         });
         self.rect = rect;
+        if self.fit_pending {
+            self.fit(design, plan, model);
+        }
         self.handle_input(ui, &response, design);
         let t = self.transform();
         let painter = ui.painter_at(rect);
@@ -312,6 +372,7 @@ impl Designer {
                     }
                 }
                 DragTarget::None => {
+                    self.user_view = true;
                     let delta = response.drag_delta();
                     self.view.centre[0] += f64::from(delta.y / self.view.scale);
                     self.view.centre[1] += f64::from(delta.x / self.view.scale);
@@ -322,13 +383,14 @@ impl Designer {
             self.drag = DragTarget::None;
         }
         if response.double_clicked() {
-            self.view = DesignerView::default();
+            self.request_fit();
         }
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0
                 && let Some(pointer) = response.hover_pos()
             {
+                self.user_view = true;
                 let before = t.to_world(pointer);
                 self.view.scale = (self.view.scale * (scroll * 0.002).exp()).clamp(300.0, 20_000.0);
                 let after = self.transform().to_world(pointer);
@@ -536,24 +598,47 @@ fn draw(
         palette::KICK,
     );
 
-    let Some(plan) = plan else {
-        return;
-    };
     let grey = if dark {
-        Color32::from_gray(140)
+        Color32::from_gray(150)
     } else {
-        Color32::from_gray(120)
+        Color32::from_gray(95)
     };
-
-    // The strike-out circle (Fig. 1b) and the reach at kick height.
+    // The strike-out circle (Fig. 1b), the reach at kick height and the kick hip: the plan's,
+    // or without a plan the parameters' (mirrored for a left kick), so that a refused kick still
+    // shows where the ball can go.
+    let mirror = |v: Vector3<f64>| Vector3::new(v.x, v.y * -kick.lateral_sign(), v.z);
+    let p = &design.params;
+    let (circle_centre, circle_radius, reach_centre, reach_radius, hip, kick_z) = plan.map_or_else(
+        || {
+            let c = mirror(Vector3::new(p.circle_centre.x, p.circle_centre.y, 0.0));
+            (
+                c.xy(),
+                p.circle_radius,
+                mirror(p.reach_centre()),
+                p.reach_radius,
+                mirror(p.hip),
+                p.kick_height,
+            )
+        },
+        |plan| {
+            (
+                plan.circle_centre,
+                plan.circle_radius,
+                plan.reach_centre,
+                plan.reach_radius,
+                plan.hip,
+                plan.reference_points[2].z,
+            )
+        },
+    );
     dashed_closed(
         painter,
-        circle_points(t, &plan.circle_centre, plan.circle_radius),
+        circle_points(t, &circle_centre, circle_radius),
         Stroke::new(1.0, grey),
     );
     // Label the circle on its outer side (away from the support foot).
     let side = -kick.other().lateral_sign();
-    let label_at = plan.circle_centre + Vector2::new(-0.5, 0.866 * side) * plan.circle_radius;
+    let label_at = circle_centre + Vector2::new(-0.5, 0.866 * side) * circle_radius;
     painter.text(
         t.to_screen(&label_at),
         if side > 0.0 {
@@ -565,10 +650,10 @@ fn draw(
         font.clone(),
         grey,
     );
-    let h = plan.reference_points[2].z - plan.reach_centre.z;
-    let reach2 = plan.reach_radius * plan.reach_radius - h * h;
+    let h = kick_z - reach_centre.z;
+    let reach2 = reach_radius * reach_radius - h * h;
     if reach2 > 0.0 {
-        let points = circle_points(t, &plan.reach_centre.xy(), reach2.sqrt());
+        let points = circle_points(t, &reach_centre.xy(), reach2.sqrt());
         painter.extend(Shape::dotted_line(
             &[points.as_slice(), &points[..1]].concat(),
             palette::UNREACHABLE.gamma_multiply(0.6),
@@ -576,7 +661,7 @@ fn draw(
             1.0,
         ));
     }
-    let hip = t.to_screen(&plan.hip.xy());
+    let hip = t.to_screen(&hip.xy());
     painter.line_segment(
         [hip - Vec2::splat(5.0), hip + Vec2::splat(5.0)],
         Stroke::new(1.5, grey),
@@ -585,13 +670,17 @@ fn draw(
         [hip + Vec2::new(-5.0, 5.0), hip + Vec2::new(5.0, -5.0)],
         Stroke::new(1.5, grey),
     );
+    // Below the cross, clear of the reference points' labels beside the curve.
     painter.text(
-        hip + Vec2::new(7.0, 0.0),
-        Align2::LEFT_CENTER,
+        hip + Vec2::new(0.0, 8.0),
+        Align2::CENTER_TOP,
         "kick hip",
         font.clone(),
         grey,
     );
+    let Some(plan) = plan else {
+        return;
+    };
 
     // The kick sole at ball contact (b), its front contour and the contact point with its tangent.
     let b = plan.ball_contact_origin.xy();

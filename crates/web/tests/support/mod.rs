@@ -22,6 +22,18 @@ pub fn app(time: f64) -> Harness<'static, KickStudio> {
     harness
 }
 
+/// The app at another window size (points), paused at `time`.
+#[allow(dead_code)] // not every test file uses it
+pub fn app_sized(size: Vec2, time: f64) -> Harness<'static, KickStudio> {
+    let mut harness = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(|cc| KickStudio::new(cc));
+    harness.state_mut().simulation_budget = None;
+    pause(&mut harness, time);
+    harness
+}
+
 /// Stops the animation at `time` and hides the timing line, then lets the UI settle.
 pub fn pause(harness: &mut Harness<'_, KickStudio>, time: f64) {
     let app = harness.state_mut();
@@ -33,6 +45,13 @@ pub fn pause(harness: &mut Harness<'_, KickStudio>, time: f64) {
 
 /// Drags with the primary button from `from` to `to` in `steps` moves, one frame each.
 pub fn drag(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: u16) {
+    drag_held(harness, from, to, steps);
+    release(harness, to);
+}
+
+/// Presses the primary button at `from` and moves to `to` in `steps` frames, keeping it held.
+#[allow(dead_code, reason = "not every test binary holds a drag")]
+pub fn drag_held(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: u16) {
     harness.event(Event::PointerMoved(from));
     harness.step();
     harness.event(Event::PointerButton {
@@ -47,8 +66,12 @@ pub fn drag(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: 
         harness.event(Event::PointerMoved(p));
         harness.step();
     }
+}
+
+/// Releases the primary button at `at` and runs the app until it settles.
+pub fn release(harness: &mut Harness<'_, KickStudio>, at: Pos2) {
     harness.event(Event::PointerButton {
-        pos: to,
+        pos: at,
         button: PointerButton::Primary,
         pressed: false,
         modifiers: Modifiers::NONE,
