@@ -208,6 +208,8 @@ pub struct KickStudio {
     fragment_design: Option<Design>,
     /// The URL fragment last written or opened (a different one was pasted into the tab).
     seen_fragment: Option<String>,
+    /// The plot legend entries the user switched off (clicking an entry toggles it).
+    pub plot_hidden: std::collections::BTreeSet<String>,
     /// Per-frame costs of the designer drag in progress: (re-plan, re-simulate, frame), ms.
     drag_costs: Vec<[f64; 3]>,
     /// The simulation in progress.
@@ -301,6 +303,7 @@ impl KickStudio {
             pending_open: PendingOpen::default(),
             fragment_design: None,
             seen_fragment: None,
+            plot_hidden: std::collections::BTreeSet::new(),
             drag_costs: Vec::new(),
             job: None,
             all_messages_open: false,
@@ -581,10 +584,15 @@ impl KickStudio {
             });
         }
         // The plots grow with the window: 30 % of its height (230 points at 700, 320 at 1080).
-        let plots_height = (ctx.content_rect().height() * 0.3).max(200.0);
+        // The plots grow with the window: at least 30 % of its height (200 points at the
+        // least), at most 60 %; the user can resize in between.
+        let window_height = ctx.content_rect().height();
+        let plots_height = (window_height * 0.3).max(200.0);
         egui::Panel::bottom("timeline")
             .resizable(true)
             .default_size(plots_height)
+            .min_size(plots_height)
+            .max_size((window_height * 0.6).max(plots_height))
             .show(ui, |ui| {
                 self.timeline(ui);
                 ui.separator();

@@ -257,8 +257,43 @@ impl KickStudio {
             (Some(p), Some(r)) => Some((p.requested_speed, p.speed, r.kick_start + p.contact_time)),
             _ => None,
         };
-        let input = PlotInput { runs, speeds };
-        if let Some(t) = plots_ui(ui, self.ui.plot, &input, self.animation.time) {
+        let input = PlotInput {
+            runs,
+            speeds,
+            model: self.setup.as_ref().ok().map(|s| &s.model),
+        };
+        // The overlay's two verdicts side by side (the message list above has the chosen
+        // controller's).
+        if runs.len() > 1 {
+            ui.columns(runs.len(), |cols| {
+                for (col, run) in cols.iter_mut().zip(runs) {
+                    let style = if std::ptr::eq(run, &runs[0]) {
+                        "solid"
+                    } else {
+                        "dashed"
+                    };
+                    col.label(
+                        RichText::new(format!(
+                            "{style} line: {}",
+                            run.note.as_deref().unwrap_or("–")
+                        ))
+                        .small(),
+                    );
+                }
+            });
+        }
+        if self.ui.plot == PlotKind::FootSpeed
+            && let Some(note) = crate::plots::foot_speed_note(&input)
+        {
+            ui.label(RichText::new(note).small());
+        }
+        if let Some(t) = plots_ui(
+            ui,
+            self.ui.plot,
+            &input,
+            self.animation.time,
+            &mut self.plot_hidden,
+        ) {
             self.animation.time = t;
             self.animation.playing = false;
         }

@@ -281,15 +281,18 @@ impl SimulatedKick {
     #[must_use]
     pub fn to_csv(&self) -> String {
         let mut out = format!(
-            "# {}\n# support foot: {}\nt",
+            "# {}\n# support foot: {}\n# units: SI (s, rad, m in the support-foot frame), named in each column\nt_s",
             self.source.label(),
             self.support
         );
         for j in JointId::ALL {
             out.push(',');
             out.push_str(j.name());
+            out.push_str("_rad");
         }
-        out.push_str(",com_x,com_y,com_z,zmp_x,zmp_y,zmp_cart_table_x,zmp_cart_table_y\n");
+        out.push_str(
+            ",com_x_m,com_y_m,com_z_m,zmp_x_m,zmp_y_m,zmp_cart_table_x_m,zmp_cart_table_y_m\n",
+        );
         for s in &self.samples {
             let _ = write!(out, "{:.4}", s.t);
             for v in s.q.0 {
