@@ -419,10 +419,11 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     Ok(())
 }
 
-/// The sampled trajectory as CSV (header + one row per sample).
+/// The sampled trajectory as CSV (header with each column's SI unit + one row per sample).
 fn csv(p: &KickPlan, dt: f64) -> String {
     use crate::output::csv_number as n;
-    let mut out = String::from("t,x,y,z,vx,vy,vz,ax,ay,az,reachable\n");
+    let mut out =
+        String::from("t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ax_m_s2,ay_m_s2,az_m_s2,reachable\n");
     for s in p.samples(dt) {
         let (r, v, a) = (s.point.position, s.point.velocity, s.point.acceleration);
         let _ = writeln!(

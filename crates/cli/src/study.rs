@@ -713,7 +713,7 @@ fn text(report: &StudyReport) -> String {
 fn csv(placed: &[(Cell, Option<String>)], outcomes: &[KickOutcome], model: &RobotModel) -> String {
     use output::csv_number as f;
     let mut s = String::from(
-        "cell,foot,direction_deg,duration,speed,controller,kick,seed,ball_x,ball_y,ball_dx,ball_dy,stiffness_scale,delay_cycles,mass_change_kg,friction,rolling_deceleration,refused,fell,balanced,min_cop_margin,contact_time,launch_direction_deg,launch_speed,distance,rest_x,rest_y,predicted_direction_deg,predicted_speed\n",
+        "cell,foot,direction_deg,duration_s,speed_m_s,controller,kick,seed,ball_x_m,ball_y_m,ball_dx_m,ball_dy_m,stiffness_scale,delay_cycles,mass_change_kg,friction,rolling_deceleration_m_s2,refused,fell,balanced,min_cop_margin_m,contact_time_s,launch_direction_deg,launch_speed_m_s,distance_m,rest_x_m,rest_y_m,predicted_direction_deg,predicted_speed_m_s\n",
     );
     for k in outcomes {
         let (cell, _) = &placed[k.cell];

@@ -143,8 +143,9 @@ fn simulate_outputs_summary_json_csv_and_comparison() {
     csv.push("--csv");
     let out = String::from_utf8(kick(&csv).stdout).unwrap();
     let header = out.lines().next().unwrap();
-    assert!(header.starts_with("t,phase,zmp_true_x"));
-    assert!(header.contains("q_true.LKneePitch"));
+    assert!(header.starts_with("t_s,phase,zmp_true_x_m"));
+    assert!(header.contains("q_true.LKneePitch_rad"));
+    assert!(header.contains("qd_true.LKneePitch_rad_s"));
     assert!(out.lines().count() > 200);
 
     let mut compare = args.clone();

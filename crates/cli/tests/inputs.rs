@@ -491,7 +491,10 @@ fn outputs_are_checked_before_the_work_and_go_where_asked() {
     assert!(out.stdout.is_empty());
     let csv = std::fs::read_to_string(&path).unwrap();
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("t,x,y,z,vx,vy,vz,ax,ay,az,reachable"));
+    assert_eq!(
+        lines.next(),
+        Some("t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ax_m_s2,ay_m_s2,az_m_s2,reachable")
+    );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 19, "T = 0.9 s at 50 ms");
     assert!(rows.iter().all(|r| r.split(',').count() == 11));
