@@ -226,7 +226,7 @@ fn simulate_on_the_physics_plant_reports_its_verdicts_and_exports_the_world() {
         out.lines()
             .next()
             .unwrap()
-            .contains(",ball_x,ball_y,ball_z,cop_x,")
+            .contains(",ball_x_m,ball_y_m,ball_z_m,cop_x_m,")
     );
     // exports need the physics plant
     let mut servo = vec!["simulate"];
