@@ -213,7 +213,10 @@ fn a_ball_on_a_foot_is_refused_as_on_the_foot_not_as_out_of_reach() {
     };
     let r = plan_kick(&model, &params, &beside);
     assert!(
-        !matches!(r, Err(EngineError::Plan(PlanError::BallOverlapsFoot { .. }))),
+        !matches!(
+            r,
+            Err(EngineError::Plan(PlanError::BallOverlapsFoot { .. }))
+        ),
         "{r:?}"
     );
 }

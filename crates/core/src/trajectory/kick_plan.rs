@@ -8,7 +8,7 @@ use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// How a strike-out or swing-out point was constructed.
-// Four independent facts about one construction, reported as such (not a state machine).
+// Five independent facts about one construction, reported as such (not a state machine).
 #[allow(clippy::struct_excessive_bools)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct PointConstruction {
@@ -20,6 +20,10 @@ pub struct PointConstruction {
     pub pulled_back: bool,
     /// Even at the minimum distance the point lies within the support-leg margin.
     pub within_margin: bool,
+    /// The user moved the point (a direct edit): it lies at the construction plus its offset
+    /// ([`crate::trajectory::PlannerParams::strike_out_offset`], `swing_out_offset`).
+    #[serde(default)]
+    pub edited: bool,
 }
 
 /// A complete kick-foot trajectory (support-foot frame of the actual support foot, SI units).

@@ -44,7 +44,9 @@ use contact::{bisect, contact_instant};
 pub use contact::{contact_point, contour_clearance};
 pub use error::PlanError;
 pub use kick_plan::{KickPlan, PointConstruction, TrajectorySample};
-pub use params::{NAO_BUMPER_HEIGHT, NAO_FOOT_HEIGHT, NAO_LEG_LENGTH, PlannerParams};
+pub use params::{
+    MAX_POINT_OFFSET, NAO_BUMPER_HEIGHT, NAO_FOOT_HEIGHT, NAO_LEG_LENGTH, PlannerParams,
+};
 use points::check_ball_clear_of_feet;
 pub use points::{reference_points, strike_and_swing_points};
 pub use reach::max_reach_distance;
@@ -91,7 +93,9 @@ fn plan_canonical(request: &KickRequest, params: &PlannerParams) -> Result<KickP
     let d = Unit::new_normalize(request.direction_vector());
     check_ball_clear_of_feet(request, params)?;
     let (contact, b) = contact_point(&params.contour, &request.ball, &d)?;
-    let (s1, strike_out, s2, swing_out) = strike_and_swing_points(&b, &d, params);
+    let (s1, mut strike_out, s2, mut swing_out) = strike_and_swing_points(&b, &d, params);
+    strike_out.edited = params.point_edited(1);
+    swing_out.edited = params.point_edited(4);
     let points = reference_points(&b, &d, &s1, &s2, params);
     let centre = params.reach_centre();
     let reach = params.reach_radius;

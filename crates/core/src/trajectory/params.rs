@@ -64,7 +64,19 @@ pub struct PlannerParams {
     pub min_speed: f64,
     /// The foot-front contour (right foot).
     pub contour: FootContour,
+    /// Direct edit of r₁ (strike-out): its offset from the constructed s₁ in the ground plane,
+    /// m. Default zero: as constructed (Fig. 1b). The designer's drag of r₁ sets it.
+    pub strike_out_offset: Vector2<f64>,
+    /// Direct edit of r₄ (swing-out): its offset from the constructed s₂ in the ground plane, m.
+    /// Default zero.
+    pub swing_out_offset: Vector2<f64>,
+    /// Direct edit of r₅ (the end pose of the spline, from which the foot is lowered back to
+    /// r₀): its offset from r₀ + end_raise·ẑ, m. Default zero.
+    pub end_offset: Vector3<f64>,
 }
+
+/// The largest offset of a directly edited reference point from its construction, per axis, m.
+pub const MAX_POINT_OFFSET: f64 = 0.2;
 
 impl Default for PlannerParams {
     fn default() -> Self {
@@ -147,6 +159,9 @@ impl PlannerParams {
             support_leg_margin: 0.005,
             min_speed: 0.1,
             contour: FootContour::nao(),
+            strike_out_offset: Vector2::zeros(),
+            swing_out_offset: Vector2::zeros(),
+            end_offset: Vector3::zeros(),
         }
     }
 
@@ -247,6 +262,31 @@ impl PlannerParams {
             "0 ≤ margin ≤ 1 m",
         )?;
         positive("min_speed", self.min_speed, 10.0, "0 < v_min ≤ 10 m/s")?;
+        for (name, v) in [
+            ("strike_out_offset.x", self.strike_out_offset.x),
+            ("strike_out_offset.y", self.strike_out_offset.y),
+            ("swing_out_offset.x", self.swing_out_offset.x),
+            ("swing_out_offset.y", self.swing_out_offset.y),
+            ("end_offset.x", self.end_offset.x),
+            ("end_offset.y", self.end_offset.y),
+            ("end_offset.z", self.end_offset.z),
+        ] {
+            if !(v.is_finite() && v.abs() <= MAX_POINT_OFFSET) {
+                return Err(PlanError::InvalidParameter {
+                    name,
+                    value: v,
+                    expected: "an offset within ±0.2 m of the constructed point",
+                });
+            }
+        }
+        let end_height = self.start.z + self.end_raise + self.end_offset.z;
+        if end_height < 0.0 {
+            return Err(PlanError::InvalidParameter {
+                name: "end_offset.z",
+                value: self.end_offset.z,
+                expected: "r5 on or above the ground: end_offset.z ≥ −(start.z + end_raise)",
+            });
+        }
         if self.strike_out_min > self.strike_out_max {
             return Err(PlanError::InvalidParameter {
                 name: "strike_out_min",
@@ -273,7 +313,22 @@ impl PlannerParams {
             hip: m3(self.hip),
             circle_centre: Vector2::new(self.circle_centre.x, -self.circle_centre.y),
             support_leg_y: -self.support_leg_y,
+            strike_out_offset: Vector2::new(self.strike_out_offset.x, -self.strike_out_offset.y),
+            swing_out_offset: Vector2::new(self.swing_out_offset.x, -self.swing_out_offset.y),
+            end_offset: m3(self.end_offset),
             ..*self
+        }
+    }
+
+    /// Whether reference point `index` (0 … 5) is edited directly: r₁, r₄ or r₅ with a non-zero
+    /// offset.
+    #[must_use]
+    pub fn point_edited(&self, index: usize) -> bool {
+        match index {
+            1 => self.strike_out_offset != Vector2::zeros(),
+            4 => self.swing_out_offset != Vector2::zeros(),
+            5 => self.end_offset != Vector3::zeros(),
+            _ => false,
         }
     }
 }

@@ -84,7 +84,11 @@ pub fn strike_and_swing_points(
     (b + d.into_inner() * tau1, c1, b + d.into_inner() * tau2, c2)
 }
 
-/// Step 2: the six reference points r₀ … r₅ (canonical frame).
+/// Step 2: the six reference points r₀ … r₅ (canonical frame):
+/// r₀ = start, r₁ = (s₁ + Δ₁, h), r₂ = (b − λ₁d, h), r₃ = (b + λ₂d, h), r₄ = (s₂ + Δ₄, h),
+/// r₅ = r₀ + end_raise·ẑ + Δ₅, with h the kick height and Δ₁, Δ₄, Δ₅ the direct edits
+/// ([`PlannerParams::strike_out_offset`], [`PlannerParams::swing_out_offset`],
+/// [`PlannerParams::end_offset`]; zero unless the user moved the point).
 #[must_use]
 pub fn reference_points(
     b: &Vector2<f64>,
@@ -97,11 +101,11 @@ pub fn reference_points(
     let lift = |p: Vector2<f64>| Vector3::new(p.x, p.y, h);
     [
         params.start,
-        lift(*s1),
+        lift(s1 + params.strike_out_offset),
         lift(b - d.into_inner() * params.lambda_before),
         lift(b + d.into_inner() * params.lambda_after),
-        lift(*s2),
-        params.start + Vector3::new(0.0, 0.0, params.end_raise),
+        lift(s2 + params.swing_out_offset),
+        params.start + Vector3::new(0.0, 0.0, params.end_raise) + params.end_offset,
     ]
 }
 

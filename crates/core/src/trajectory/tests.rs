@@ -449,3 +449,86 @@ fn a_left_kick_refusal_names_the_left_kick_ball_and_direction() {
     let e = plan(&r, &params).unwrap_err();
     assert!(e.to_string().contains("-120.0°"), "{e}");
 }
+
+#[test]
+fn edited_points_move_by_their_offsets_and_mirror_with_the_kick() {
+    let base = default_plan();
+    let params = PlannerParams {
+        strike_out_offset: Vector2::new(-0.01, 0.012),
+        swing_out_offset: Vector2::new(0.008, -0.006),
+        end_offset: Vector3::new(0.01, 0.005, 0.004),
+        ..PlannerParams::default()
+    };
+    let edited = plan(&KickRequest::default(), &params).unwrap();
+    let moved = |i: usize| edited.reference_points[i] - base.reference_points[i];
+    assert!((moved(1) - Vector3::new(-0.01, 0.012, 0.0)).norm() < 1e-15);
+    assert!((moved(4) - Vector3::new(0.008, -0.006, 0.0)).norm() < 1e-15);
+    assert!((moved(5) - params.end_offset).norm() < 1e-15);
+    for i in [0, 2, 3] {
+        assert_eq!(moved(i), Vector3::zeros(), "r{i} is not edited");
+    }
+    assert!(edited.strike_out.edited && edited.swing_out.edited);
+    assert!(!base.strike_out.edited && !base.swing_out.edited);
+    // The spline still passes through every reference point at its knot.
+    let u = edited.spline.breakpoints();
+    for (i, r) in edited.reference_points.iter().enumerate() {
+        assert!((edited.spline.evaluate(u[i]).position - r).norm() < 1e-12);
+    }
+    // The offsets are canonical (right-foot kick), like every planner parameter: the left kick
+    // of the mirrored request is the exact mirror image.
+    let right = request(0.17, -0.1, 20.0, 1.2, 1.0, Foot::Right);
+    let left = request(0.17, 0.1, -20.0, 1.2, 1.0, Foot::Left);
+    let (pr, pl) = (
+        plan(&right, &params).unwrap(),
+        plan(&left, &params).unwrap(),
+    );
+    for (a, b) in pr.reference_points.iter().zip(&pl.reference_points) {
+        assert!(
+            (a.x - b.x).abs() < 1e-12 && (a.y + b.y).abs() < 1e-12 && (a.z - b.z).abs() < 1e-12
+        );
+    }
+}
+
+#[test]
+fn edited_points_are_still_checked_and_refused_with_their_range() {
+    // Pulled out of the reach sphere: refused as that reference point.
+    let far = PlannerParams {
+        strike_out_offset: Vector2::new(-0.15, -0.05),
+        ..PlannerParams::default()
+    };
+    let e = plan(&KickRequest::default(), &far).unwrap_err();
+    assert!(
+        matches!(e, PlanError::ReferencePointOutOfReach { index: 1, .. }),
+        "{e}"
+    );
+    for (params, name) in [
+        (
+            PlannerParams {
+                swing_out_offset: Vector2::new(f64::NAN, 0.0),
+                ..PlannerParams::default()
+            },
+            "swing_out_offset.x",
+        ),
+        (
+            PlannerParams {
+                strike_out_offset: Vector2::new(0.0, 0.3),
+                ..PlannerParams::default()
+            },
+            "strike_out_offset.y",
+        ),
+        (
+            PlannerParams {
+                end_offset: Vector3::new(0.0, 0.0, -0.02),
+                ..PlannerParams::default()
+            },
+            "end_offset.z",
+        ),
+    ] {
+        let e = plan(&KickRequest::default(), &params).unwrap_err();
+        assert!(
+            matches!(e, PlanError::InvalidParameter { name: n, .. } if n == name),
+            "{e}"
+        );
+        assert!(e.to_string().contains(name), "{e}");
+    }
+}
