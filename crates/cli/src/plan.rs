@@ -275,6 +275,9 @@ fn construction(c: PointConstruction) -> String {
     if c.within_margin {
         notes.push("still within the support-leg margin");
     }
+    if c.edited {
+        notes.push("moved by a direct edit");
+    }
     if notes.is_empty() {
         "on the strike-out circle".to_owned()
     } else {
