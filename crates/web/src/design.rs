@@ -656,6 +656,55 @@ pub const PARAM_FIELDS: &[ParamField] = &[
         MetrePerSecond,
         min_speed
     ),
+    scalar!(
+        "strike_out_dx",
+        "r1 edit x",
+        "Direct edit of r1 (strike-out): its offset from the constructed point (right-foot kick frame; drag r1 in the designer, 0 = as constructed).",
+        Millimetre,
+        strike_out_offset.x
+    ),
+    scalar!(
+        "strike_out_dy",
+        "r1 edit y",
+        "Direct edit of r1 (strike-out): its offset from the constructed point (right-foot kick frame).",
+        Millimetre,
+        strike_out_offset.y
+    ),
+    scalar!(
+        "swing_out_dx",
+        "r4 edit x",
+        "Direct edit of r4 (swing-out): its offset from the constructed point (right-foot kick frame; drag r4 in the designer).",
+        Millimetre,
+        swing_out_offset.x
+    ),
+    scalar!(
+        "swing_out_dy",
+        "r4 edit y",
+        "Direct edit of r4 (swing-out): its offset from the constructed point (right-foot kick frame).",
+        Millimetre,
+        swing_out_offset.y
+    ),
+    scalar!(
+        "end_dx",
+        "r5 edit x",
+        "Direct edit of r5 (the end pose, from which the foot is lowered to its start): its offset (drag r5 in the designer or the side view).",
+        Millimetre,
+        end_offset.x
+    ),
+    scalar!(
+        "end_dy",
+        "r5 edit y",
+        "Direct edit of r5 (the end pose): its offset (right-foot kick frame).",
+        Millimetre,
+        end_offset.y
+    ),
+    scalar!(
+        "end_dz",
+        "r5 edit z",
+        "Direct edit of r5 (the end pose): its height offset above start + end raise (drag r5 in the side view).",
+        Millimetre,
+        end_offset.z
+    ),
 ];
 
 /// How a balance setting is shown in the UI.

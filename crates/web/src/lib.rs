@@ -20,6 +20,7 @@
 pub mod app;
 pub mod design;
 pub mod designer;
+pub mod edits;
 pub mod history;
 pub mod messages;
 pub mod platform;

@@ -182,6 +182,11 @@ pub mod palette {
     pub const PREDICTED: Color32 = Color32::from_rgb(120, 90, 200);
     /// A robustness study's balls at rest.
     pub const STUDY: Color32 = Color32::from_rgb(31, 95, 168);
+    /// A directly edited reference point, and the handles that edit (the direction handle's
+    /// yellow).
+    pub const EDITED: Color32 = Color32::from_rgb(250, 200, 40);
+    /// [`EDITED`] for text on a light background (4.5:1 against the light designer).
+    pub const EDITED_ON_LIGHT: Color32 = Color32::from_rgb(140, 95, 0);
 }
 
 impl View3d {

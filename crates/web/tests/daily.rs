@@ -123,7 +123,7 @@ fn keyboard_shortcuts_play_step_seek_fit_and_show_their_sheet() {
     harness.key_press(Key::F);
     harness.run();
     let scale = harness.state().designer.view.scale;
-    assert!(scale > 900.0, "{scale}");
+    assert!(scale > 2.0 * 300.0, "{scale}");
     // ? opens the sheet, Esc closes it.
     harness.event(egui::Event::Text("?".to_owned()));
     harness.run();

@@ -130,6 +130,12 @@ pub struct Outcome {
     pub runs: Result<Vec<SimulatedKick>, String>,
     /// The design and request [`Outcome::runs`] were simulated for (`None`: nothing yet).
     pub runs_for: Option<(Design, RunRequest)>,
+    /// The engine's raise of the kick foot for foot clearance and the lowest clearance along
+    /// the commanded path (the side view draws both; `None` without a plan).
+    pub clearance: Option<(
+        kick_core::engine::FootRaise,
+        kick_core::engine::collision::FootClearance,
+    )>,
 }
 
 impl Outcome {
@@ -197,6 +203,8 @@ pub struct KickStudio {
     pub animation: Animation,
     /// The designer.
     pub designer: Designer,
+    /// The designer's side view (x–z).
+    pub side_view: crate::designer::SideView,
     /// The last import/export/edit message.
     pub notice: Option<Notice>,
     /// Frame costs.
@@ -286,6 +294,7 @@ impl KickStudio {
             fix: None,
             runs: Ok(Vec::new()),
             runs_for: None,
+            clearance: None,
         };
         let mut app = Self {
             design,
@@ -296,6 +305,7 @@ impl KickStudio {
                 playing: true,
             },
             designer,
+            side_view: crate::designer::SideView::default(),
             notice: None,
             stats: FrameStats::default(),
             setup,
@@ -400,6 +410,27 @@ impl KickStudio {
         self.outcome.request = request;
         self.outcome.fix = match (&plan, &refusal) {
             (Err(e), _) | (Ok(_), Some(e)) => crate::messages::Fix::for_error(e, &self.design),
+            _ => None,
+        };
+        self.outcome.clearance = match (&self.setup, &plan) {
+            (Ok(setup), Ok(p)) => {
+                let params = self.design.kick_params(ControllerKind::Preview);
+                let support = self.design.request.kick_foot.other();
+                let raise = kick_core::engine::collision::raise_for_clearance(
+                    &setup.model,
+                    &params,
+                    p,
+                    support,
+                );
+                let lowest = kick_core::engine::collision::path_clearance(
+                    &setup.model,
+                    &params,
+                    p,
+                    &raise,
+                    support,
+                );
+                Some((raise, lowest))
+            }
             _ => None,
         };
         self.outcome.plan = plan;
@@ -673,7 +704,24 @@ impl KickStudio {
             ("handleX", f64::from(handle.x)),
             ("handleY", f64::from(handle.y)),
             ("designerScale", f64::from(self.designer.view.scale)),
+            ("kickHeight", self.design.params.kick_height),
         ]);
+        // Where the browser test grabs r1 (top view) and the kick plane (side view), and what
+        // the plan made of them.
+        if let Some(plan) = self.outcome.plan() {
+            let r1 = plan.reference_points[1];
+            let s = self.designer.transform().to_screen(&r1.xy());
+            values.extend([
+                ("r1X", f64::from(s.x)),
+                ("r1Y", f64::from(s.y)),
+                ("r1x", r1.x),
+                ("r1y", r1.y),
+                ("planKickHeight", plan.reference_points[2].z),
+            ]);
+        }
+        if let Some(p) = self.side_view.plane_handle {
+            values.extend([("planeX", f64::from(p.x)), ("planeY", f64::from(p.y))]);
+        }
         // The primary run's digest in two exact 32-bit halves (a float holds 53 bits), for the
         // browser test to compare with the native run's.
         if let Some(digest) = self.outcome.runs().first().and_then(|r| r.digest) {

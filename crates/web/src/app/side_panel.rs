@@ -236,8 +236,9 @@ impl KickStudio {
         }
     }
 
-    fn plan_summary(&self, ui: &mut egui::Ui) {
+    fn plan_summary(&mut self, ui: &mut egui::Ui) {
         ui.heading("Plan");
+        self.edits_ui(ui);
         match &self.outcome.plan {
             Ok(p) => {
                 egui::Grid::new("plan").num_columns(2).show(ui, |ui| {
@@ -277,6 +278,55 @@ impl KickStudio {
                     crate::messages::ui_units(&e.to_string()),
                 );
             }
+        }
+    }
+}
+
+impl KickStudio {
+    /// The direct edits of the trajectory (dragged in the designer), each with its offset and a
+    /// button that takes it back.
+    fn edits_ui(&mut self, ui: &mut egui::Ui) {
+        let edits = crate::edits::edits(&self.design);
+        if edits.is_empty() {
+            ui.label(
+                RichText::new("Drag r1, r4 or r5 in the designer, or the kick plane in the side view, to edit the curve.")
+                    .small()
+                    .weak(),
+            );
+            return;
+        }
+        let mut reset = None;
+        egui::Grid::new("edits").num_columns(2).show(ui, |ui| {
+            for edit in edits {
+                let o = edit.offset(&self.design) * 1e3;
+                ui.label(edit.label());
+                ui.horizontal(|ui| {
+                    ui.label(match edit {
+                        crate::edits::Edit::KickHeight => format!(
+                            "{:.1} mm ({:+.1})",
+                            self.design.params.kick_height * 1e3,
+                            o.z
+                        ),
+                        crate::edits::Edit::End => {
+                            format!("{:+.1}, {:+.1}, {:+.1} mm", o.x, o.y, o.z)
+                        }
+                        _ => format!("{:+.1}, {:+.1} mm", o.x, o.y),
+                    });
+                    if ui
+                        .small_button(format!("reset {}", edit.short()))
+                        .on_hover_text(format!("Take back the edit of {}", edit.label()))
+                        .clicked()
+                    {
+                        reset = Some(edit);
+                    }
+                });
+                ui.end_row();
+            }
+        });
+        if let Some(edit) = reset {
+            let mut d = self.design;
+            edit.reset(&mut d);
+            self.propose(d, edit.label());
         }
     }
 }

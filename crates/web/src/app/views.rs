@@ -2,6 +2,7 @@
 //! side, the playback controls and the plots.
 
 use super::{KickStudio, NOTICE_HEIGHT};
+use crate::designer::SideInput;
 use crate::messages::{self, Fix, Message, Severity};
 use crate::plots::{PlotInput, PlotKind, plots_ui};
 use crate::run::stand_sample;
@@ -370,7 +371,33 @@ impl KickStudio {
         };
         let progress = self.progress_text();
         let mut design = self.design;
-        ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
+        // The top view over the side view (x–z), which gets a quarter of the height.
+        let side_height = (left.height() * 0.26).clamp(90.0, 260.0);
+        let (top, side) = left.split_top_bottom_at_y(left.bottom() - side_height);
+        let side = side.with_min_y(side.top() + 4.0);
+        ui.scope_builder(egui::UiBuilder::new().max_rect(side), |ui| {
+            let clearance = self.outcome.clearance.as_ref();
+            let input = SideInput {
+                plan: self.outcome.plan(),
+                model: &setup.model,
+                solid_height: self
+                    .design
+                    .kick_params(kick_core::engine::ControllerKind::Preview)
+                    .physics
+                    .foot
+                    .solid_height,
+                raise: clearance.map(|c| &c.0),
+                clearance: clearance.map(|c| &c.1),
+                foot_now: self
+                    .outcome
+                    .runs()
+                    .first()
+                    .and_then(|r| r.sample_at(self.animation.time))
+                    .map(|s| s.kick_sole),
+            };
+            self.side_view.ui(ui, &mut design, &input);
+        });
+        ui.scope_builder(egui::UiBuilder::new().max_rect(top), |ui| {
             ui.label(RichText::new("Designer").strong());
             let ball = kick_core::sim::world::BallParams::default();
             let predicted_direction = self.outcome.plan().map(|p| {

@@ -2,7 +2,8 @@
 //! the physics plant's launch and the ball's rest, the plan's predicted launch, and the rest
 //! positions of a robustness study's balls.
 
-use super::{Transform, polygon, sole_outline};
+use super::draw::polygon;
+use super::{Transform, sole_outline};
 use crate::view3d::palette;
 use egui::{Align2, FontId, Shape, Stroke, Vec2};
 use kick_core::KickPlan;

@@ -12,8 +12,15 @@ pub const SIZE: Vec2 = Vec2::new(1400.0, 900.0);
 /// `time` with the frame-cost line hidden so that frames are deterministic, and without a
 /// per-frame simulation budget.
 pub fn app(time: f64) -> Harness<'static, KickStudio> {
+    app_stepping(time, 0.25)
+}
+
+/// [`app`] with frames `step_dt` seconds apart (kittest's default is 0.25 s, close to egui's
+/// 0.3 s double-click delay: tests that double-click step faster).
+pub fn app_stepping(time: f64, step_dt: f32) -> Harness<'static, KickStudio> {
     let mut harness = Harness::builder()
         .with_size(SIZE)
+        .with_step_dt(step_dt)
         .wgpu()
         .build_eframe(|cc| KickStudio::new(cc));
     // Each edit is simulated to the end in its frame, so that `Harness::run` settles.
