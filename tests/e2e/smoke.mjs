@@ -6,7 +6,9 @@
 // equals `kick simulate --digest`, passed as the third argument), dragging the ball changes the
 // design (seen in the URL fragment), File > Export design downloads it as JSON, a malformed file
 // is refused on import and a valid one applied; prints the per-frame costs measured while
-// dragging and the time of the whole physics run in wasm. Exits non-zero on any failure.
+// dragging and the time of the whole physics run in wasm; r1 and the kick plane are dragged
+// (direct edits, in the URL and the plan) and both taken back with Ctrl+Z. Exits non-zero on any
+// failure.
 
 import { chromium } from "playwright-core";
 import { inflateSync } from "node:zlib";
@@ -254,6 +256,61 @@ try {
     check(afterGood.includes("ball=175,-45"), `a valid design file is imported (${afterGood})`);
   }
   await page.screenshot({ path: join(outDir, "imported.png") });
+
+  // Direct editing: drag r1 in the top view and the kick plane's handle in the side view; each
+  // re-plans and lands in the URL; Ctrl+Z twice takes both back.
+  async function dragFromTo(x0, y0, dx, dy, steps = 8) {
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    for (let k = 1; k <= steps; k++) {
+      await page.mouse.move(x0 + (dx * k) / steps, y0 + (dy * k) / steps);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    }
+    await page.mouse.up();
+    await nextFrames(3);
+  }
+  async function hashAfter(previous) {
+    await page.waitForFunction((h) => location.hash !== h, previous, { timeout: 30000 }).catch(() => {});
+    await nextFrames(2);
+    return page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
+  }
+  const unedited = await page.evaluate(() => ({ hash: location.hash, probe: { ...window.__kickStudio } }));
+  check(
+    Number.isFinite(unedited.probe.r1X) && Number.isFinite(unedited.probe.planeX),
+    `the app publishes r1 (${unedited.probe.r1X}, ${unedited.probe.r1Y}) and the kick plane handle (${unedited.probe.planeX}, ${unedited.probe.planeY})`,
+  );
+  // r1 15 px forward (up) and 8 px to the left.
+  await dragFromTo(unedited.probe.r1X, unedited.probe.r1Y, -8, -15);
+  const r1Edited = await hashAfter(unedited.hash);
+  const mmPx = 1000 / r1Edited.probe.designerScale;
+  const r1Moved = [(r1Edited.probe.r1x - unedited.probe.r1x) * 1000, (r1Edited.probe.r1y - unedited.probe.r1y) * 1000];
+  check(
+    /p\.strike_out_dx=/.test(r1Edited.hash) && Math.abs(r1Moved[0] - 15 * mmPx) < 0.5 && Math.abs(r1Moved[1] - 8 * mmPx) < 0.5,
+    `dragging r1 edits it and the plan follows: moved (${r1Moved.map((v) => v.toFixed(1))}) mm, expected (${(15 * mmPx).toFixed(1)}, ${(8 * mmPx).toFixed(1)}); ${r1Edited.hash}`,
+  );
+  await page.screenshot({ path: join(outDir, "edited-r1.png") });
+  await dragFromTo(r1Edited.probe.planeX, r1Edited.probe.planeY, 0, -10);
+  const raised = await hashAfter(r1Edited.hash);
+  check(
+    /p\.kick_height=/.test(raised.hash) &&
+      raised.probe.kickHeight > unedited.probe.kickHeight + 0.002 &&
+      Math.abs(raised.probe.planKickHeight - raised.probe.kickHeight) < 1e-9,
+    `dragging the kick plane raises it and the plan: ${(unedited.probe.kickHeight * 1000).toFixed(1)} -> ${(raised.probe.kickHeight * 1000).toFixed(1)} mm (plan ${(raised.probe.planKickHeight * 1000).toFixed(1)} mm)`,
+  );
+  await page.screenshot({ path: join(outDir, "edited-plane.png") });
+  await page.keyboard.press("Control+z");
+  await nextFrames(3);
+  await page.keyboard.press("Control+z");
+  const undone = await hashAfter(raised.hash);
+  await page.waitForFunction((h) => location.hash === h, unedited.hash, { timeout: 30000 }).catch(() => {});
+  const undoneHash = await page.evaluate(() => location.hash);
+  const undoneProbe = await page.evaluate(() => ({ ...window.__kickStudio }));
+  check(
+    undoneHash === unedited.hash &&
+      Math.abs(undoneProbe.planKickHeight - unedited.probe.kickHeight) < 1e-9 &&
+      Math.abs(undoneProbe.r1x - unedited.probe.r1x) < 1e-9,
+    `Ctrl+Z twice takes both edits back (URL ${undoneHash}, plan kick height ${(undoneProbe.planKickHeight * 1000).toFixed(1)} mm; after the first ${undone.hash})`,
+  );
 
   const unexpected = consoleErrors.filter((e) => !e.includes("favicon"));
   check(unexpected.length === 0, `no console errors${unexpected.length ? ": " + unexpected.join(" | ") : ""}`);

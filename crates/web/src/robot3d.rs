@@ -1,7 +1,10 @@
-//! The NAO as renderable primitives, generated from the engine's robot model: a box for the torso,
-//! a sphere for the head, a capsule along every link towards its child joints (or its centre of
-//! mass for leaves), its radius from the link's mass, and the soles extruded from the model's
-//! outline. This is the boundary between the engine's nalgebra and the renderer's glam.
+//! The NAO as renderable primitives, generated from the engine's robot model (no vendor meshes:
+//! their licence forbids redistribution): a torso shell with a chest plate, a head with its face
+//! (two eyes and a visor towards +x, ears at the sides) so that front and back read at a glance,
+//! a capsule along every link towards its child joints (or its centre of mass for leaves), its
+//! radius from the link's mass, and the soles extruded from the model's outline. Shell parts are
+//! white, joints and accents grey, as on the real robot. This is the boundary between the
+//! engine's nalgebra and the renderer's glam.
 
 use crate::render3d::mesh::MeshData;
 use glam::{Mat4, Vec2, Vec3};
@@ -17,7 +20,9 @@ const RADIUS_RANGE: (f64, f64) = (0.012, 0.03);
 /// Thickness of the extruded sole, m.
 pub const SOLE_THICKNESS: f32 = 0.016;
 /// Tessellation of round solids.
-const SEGMENTS: u32 = 16;
+const SEGMENTS: u32 = 24;
+/// The head's radius, m (NAO head about 104 mm wide).
+const HEAD_RADIUS: f32 = 0.052;
 
 /// A nalgebra vector as glam.
 #[must_use]
@@ -54,6 +59,10 @@ pub enum LinkKind {
     LeftFoot,
     /// The right foot.
     RightFoot,
+    /// The eyes (the robot's front).
+    Eyes,
+    /// Grey accents: the face visor, ears, chest plate.
+    Accent,
 }
 
 /// One link's mesh in the link frame.
@@ -117,7 +126,7 @@ pub fn link_meshes(model: &RobotModel) -> Vec<LinkMesh> {
         };
         let mesh = match kind {
             LinkKind::Torso => torso_mesh(model),
-            LinkKind::Head => MeshData::sphere(vec3(&data.com), 0.052, SEGMENTS),
+            LinkKind::Head => MeshData::sphere(vec3(&data.com), HEAD_RADIUS, SEGMENTS),
             LinkKind::LeftFoot | LinkKind::RightFoot => {
                 let foot = if kind == LinkKind::LeftFoot {
                     Foot::Left
@@ -130,7 +139,66 @@ pub fn link_meshes(model: &RobotModel) -> Vec<LinkMesh> {
         };
         out.push(LinkMesh { link, kind, mesh });
     }
+    out.extend(face_meshes(model));
     out
+}
+
+/// The face and chest details: eyes and visor on the head's front (+x), ears at its sides, the
+/// chest plate on the torso's front. Sizes from NAO proportions (head ≈ 104 mm wide).
+fn face_meshes(model: &RobotModel) -> Vec<LinkMesh> {
+    let head = JointId::HeadPitch.child_link();
+    let c = vec3(&model.links[head].com);
+    let r = HEAD_RADIUS;
+    let mut eyes = MeshData::default();
+    for side in [-1.0f32, 1.0] {
+        // On the sphere at 24° to the side and 8° up.
+        let (yaw, pitch) = (0.42f32 * side, 0.14f32);
+        let dir = Vec3::new(
+            yaw.cos() * pitch.cos(),
+            yaw.sin() * pitch.cos(),
+            pitch.sin(),
+        );
+        eyes.append(&MeshData::sphere(c + dir * (r * 0.93), 0.011, SEGMENTS));
+    }
+    let mut accents = MeshData::default();
+    // The visor: a flat band across the face, below the eyes' centre line.
+    accents.append(&MeshData::cuboid(
+        c + Vec3::new(r * 0.82, 0.0, -0.006),
+        Vec3::new(0.012, 0.028, 0.007),
+    ));
+    for side in [-1.0f32, 1.0] {
+        accents.append(&MeshData::capsule(
+            c + Vec3::new(0.0, side * r * 0.9, 0.0),
+            c + Vec3::new(0.0, side * (r + 0.006), 0.0),
+            0.018,
+            SEGMENTS,
+        ));
+    }
+    // The chest plate on the torso's front.
+    let shoulder = model.joint(JointId::LShoulderPitch).origin;
+    #[allow(clippy::cast_possible_truncation)]
+    let chest = Vec3::new(
+        (model.links[0].com.x + 0.045) as f32,
+        0.0,
+        (shoulder.z - 0.045) as f32,
+    );
+    vec![
+        LinkMesh {
+            link: head,
+            kind: LinkKind::Eyes,
+            mesh: eyes,
+        },
+        LinkMesh {
+            link: head,
+            kind: LinkKind::Accent,
+            mesh: accents,
+        },
+        LinkMesh {
+            link: 0,
+            kind: LinkKind::Accent,
+            mesh: MeshData::cuboid(chest, Vec3::new(0.006, 0.03, 0.022)),
+        },
+    ]
 }
 
 /// The torso box: from just above the hips to the shoulders, as wide as the shoulder joints
@@ -211,9 +279,28 @@ mod tests {
     fn every_link_has_a_mesh_and_the_soles_touch_the_sole_plane() {
         let model = RobotModel::nao_v6();
         let meshes = link_meshes(&model);
-        assert_eq!(meshes.len(), LINK_COUNT);
+        for link in 0..LINK_COUNT {
+            assert!(
+                meshes.iter().any(|m| m.link == link),
+                "link {link} has no mesh"
+            );
+        }
         assert!(meshes.iter().all(|m| !m.mesh.indices.is_empty()));
-        let foot = &meshes[RobotModel::ankle_link(Foot::Left)];
+        // The face looks forward: the eyes are in front of the head's centre.
+        let head = JointId::HeadPitch.child_link();
+        let centre = model.links[head].com.x;
+        let eyes = meshes.iter().find(|m| m.kind == LinkKind::Eyes).unwrap();
+        #[allow(clippy::cast_possible_truncation)]
+        let front = eyes
+            .mesh
+            .vertices
+            .iter()
+            .all(|v| v.position[0] > centre as f32 + 0.03);
+        assert!(front, "the eyes are on the front (+x) of the head");
+        let foot = meshes
+            .iter()
+            .find(|m| m.link == RobotModel::ankle_link(Foot::Left))
+            .unwrap();
         let lowest = foot
             .mesh
             .vertices

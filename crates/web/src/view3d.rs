@@ -37,9 +37,59 @@ impl Default for OrbitCamera {
     }
 }
 
+/// A named camera direction of the 3D view.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CameraPreset {
+    /// The default three-quarter view from the front right.
+    ThreeQuarter,
+    /// From the front (+x), looking back at the robot's face.
+    Front,
+    /// From the kick side.
+    Side,
+    /// From above.
+    Top,
+}
+
+impl CameraPreset {
+    /// Every preset, in UI order.
+    pub const ALL: [Self; 4] = [Self::ThreeQuarter, Self::Front, Self::Side, Self::Top];
+
+    /// The button label.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::ThreeQuarter => "3/4",
+            Self::Front => "front",
+            Self::Side => "side",
+            Self::Top => "top",
+        }
+    }
+}
+
 impl OrbitCamera {
     /// Vertical field of view, rad.
     pub const FOV: f32 = 0.75;
+
+    /// The camera of `preset` for a kick with the `kick` foot (the side view looks from the kick
+    /// side), around the default target and distance.
+    #[must_use]
+    pub fn preset(preset: CameraPreset, kick: Foot) -> Self {
+        let side = match kick {
+            Foot::Right => -1.0,
+            Foot::Left => 1.0,
+        };
+        let (yaw, pitch) = match preset {
+            CameraPreset::ThreeQuarter => (0.8 * side, 0.38),
+            CameraPreset::Front => (0.0, 0.12),
+            CameraPreset::Side => (side * std::f32::consts::FRAC_PI_2, 0.12),
+            CameraPreset::Top => (side * 0.05, 1.5),
+        };
+        Self {
+            yaw,
+            pitch,
+            ..Self::default()
+        }
+    }
 
     /// Camera position.
     #[must_use]
@@ -283,8 +333,11 @@ impl View3d {
                             palette::SUPPORT
                         }
                     }
-                    LinkKind::LeftLeg | LinkKind::RightLeg => Color32::from_rgb(200, 203, 210),
-                    LinkKind::Other => Color32::from_rgb(150, 155, 165),
+                    // NAO: white shells on legs and arms, grey accents, dark eyes.
+                    LinkKind::LeftLeg | LinkKind::RightLeg => Color32::from_rgb(228, 229, 233),
+                    LinkKind::Other => Color32::from_rgb(215, 217, 222),
+                    LinkKind::Accent => Color32::from_rgb(105, 110, 120),
+                    LinkKind::Eyes => Color32::from_rgb(40, 70, 120),
                 };
                 scene.instances.push(Instance {
                     mesh: *mesh,
@@ -455,7 +508,76 @@ impl View3d {
             rect,
             SceneCallback { scene, rect },
         ));
+        self.legend(ui, rect, input);
         response
+    }
+
+    /// What the markers and lines of the scene are, for the legend.
+    #[must_use]
+    pub fn legend_entries(&self, input: &SceneInput<'_>) -> Vec<(Color32, &'static str)> {
+        let mut out = vec![
+            (palette::KICK, "kick foot"),
+            (palette::SUPPORT, "support foot"),
+        ];
+        if self.overlays.trajectory && input.plan.is_some() {
+            out.push((palette::TRAJECTORY, "planned foot path, r0…r5"));
+        }
+        if let Some(run) = input.run.filter(|_| self.overlays.zmp_com) {
+            out.push((palette::COM, "COM and its ground point"));
+            if run.physics.is_some() {
+                out.push((palette::COP, "CoP (measured)"));
+            } else {
+                out.push((palette::ZMP, "ZMP"));
+                out.push((palette::ZMP_CART_TABLE, "cart-table ZMP"));
+            }
+        }
+        if input.run.is_some_and(|r| r.ball_path.len() >= 2) {
+            out.push((palette::BALL_PATH, "ball path, rest"));
+            out.push((palette::CONTACT, "ball at contact"));
+        }
+        out
+    }
+
+    /// The legend of the scene's markers, at the bottom left of `rect`.
+    fn legend(&self, ui: &egui::Ui, rect: Rect, input: &SceneInput<'_>) {
+        let entries = self.legend_entries(input);
+        let font = egui::FontId::proportional(11.0);
+        let line = 15.0;
+        #[allow(clippy::cast_precision_loss, reason = "a few entries")]
+        let height = entries.len() as f32 * line + 8.0;
+        let width = 170.0;
+        let area = Rect::from_min_size(
+            rect.left_bottom() + egui::vec2(6.0, -height - 6.0),
+            egui::vec2(width, height),
+        );
+        let painter = ui.painter_at(rect);
+        let dark = ui.visuals().dark_mode;
+        painter.rect_filled(
+            area,
+            4.0,
+            if dark {
+                Color32::from_black_alpha(150)
+            } else {
+                Color32::from_white_alpha(190)
+            },
+        );
+        let text = if dark {
+            Color32::from_gray(225)
+        } else {
+            Color32::from_gray(25)
+        };
+        for (k, (colour, label)) in entries.iter().enumerate() {
+            #[allow(clippy::cast_precision_loss, reason = "a few entries")]
+            let y = area.top() + 4.0 + line * (k as f32 + 0.5);
+            painter.circle_filled(egui::pos2(area.left() + 10.0, y), 4.5, *colour);
+            painter.text(
+                egui::pos2(area.left() + 20.0, y),
+                egui::Align2::LEFT_CENTER,
+                *label,
+                font.clone(),
+                text,
+            );
+        }
     }
 }
 

@@ -438,6 +438,20 @@ impl KickStudio {
         ui.scope_builder(egui::UiBuilder::new().max_rect(right), |ui| {
             ui.horizontal(|ui| {
                 ui.label(RichText::new("3D").strong());
+                if let Some(view) = &mut self.view3d {
+                    for preset in crate::view3d::CameraPreset::ALL {
+                        if ui
+                            .small_button(preset.label())
+                            .on_hover_text(format!("Camera: {} view", preset.label()))
+                            .clicked()
+                        {
+                            view.camera = crate::view3d::OrbitCamera::preset(
+                                preset,
+                                self.design.request.kick_foot,
+                            );
+                        }
+                    }
+                }
                 if let Some(run) = self.outcome.runs().first() {
                     ui.label(RichText::new(run.label()).italics().weak());
                 }

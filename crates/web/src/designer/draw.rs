@@ -2,6 +2,7 @@
 //! circle, reach at kick height, kick hip, contact, de Boor points, the spline (red out of
 //! reach), the rejected curve of a lowered speed and the reference points (edited ones marked).
 
+use super::labels::Labels;
 use super::{Transform, sole_outline};
 use crate::design::{Design, start_for};
 use crate::view3d::palette;
@@ -211,17 +212,16 @@ pub(super) fn draw(
         [hip + Vec2::new(-5.0, 5.0), hip + Vec2::new(5.0, -5.0)],
         Stroke::new(1.5, grey),
     );
-    // Below the cross, clear of the reference points' labels beside the curve.
-    painter.text(
-        hip + Vec2::new(0.0, 8.0),
-        Align2::CENTER_TOP,
-        "kick hip",
-        font.clone(),
-        grey,
-    );
+    // Labels of points are placed last, clear of each other and of the markers.
+    let mut labels = Labels::default();
+    labels.marker(hip, 6.0);
+    labels.marker(t.to_screen(&design.request.ball), 4.0);
     let Some(plan) = plan else {
+        labels.place(painter, hip, "kick hip", &font, grey);
         return;
     };
+    // (label anchor, text, font, colour) of the rejected curve, placed last.
+    let mut rejected_label: Vec<(Pos2, String, FontId, Color32)> = Vec::new();
 
     // The kick sole at ball contact (b), its front contour and the contact point with its tangent.
     let b = plan.ball_contact_origin.xy();
@@ -245,10 +245,10 @@ pub(super) fn draw(
         Stroke::new(1.5, ink),
     );
     painter.circle_filled(t.to_screen(&contact), 3.5, ink);
-    painter.text(
+    labels.marker(t.to_screen(&contact), 4.0);
+    let contact_label = (
         t.to_screen(&(contact + tangent)),
-        Align2::LEFT_CENTER,
-        " contact",
+        "contact".to_owned(),
         font.clone(),
         ink,
     );
@@ -266,23 +266,28 @@ pub(super) fn draw(
         4.0,
         3.0,
     ));
-    for (i, p) in de_boor.iter().enumerate() {
+    for p in &de_boor {
         painter.rect_filled(
             Rect::from_center_size(*p, Vec2::splat(6.0)),
             0.0,
             palette::DE_BOOR,
         );
-        // d0 = d1 and d6 = d7 coincide: label once.
-        if i != 1 && i != 7 {
-            painter.text(
-                *p + Vec2::new(5.0, 4.0),
-                Align2::LEFT_TOP,
+        labels.marker(*p, 3.0);
+    }
+    // d0 = d1 and d6 = d7 coincide: label once.
+    let de_boor_labels: Vec<_> = de_boor
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != 1 && *i != 7)
+        .map(|(i, p)| {
+            (
+                *p,
                 format!("d{i}"),
                 FontId::proportional(10.0),
                 palette::DE_BOOR,
-            );
-        }
-    }
+            )
+        })
+        .collect();
 
     // At a reduced speed, the rejected curve of the requested speed, faint (Fig. 2, left).
     if let Some(rejected) = requested_speed_curve(plan, &design.params) {
@@ -298,22 +303,19 @@ pub(super) fn draw(
             .fold((plan.reach_centre, 0.0), |best, x| {
                 if x.1 > best.1 { x } else { best }
             });
-        painter.text(
+        rejected_label.push((
             t.to_screen(&far.xy()),
-            Align2::LEFT_TOP,
-            format!(
-                " rejected: {:.2} m/s leaves the reach",
-                plan.requested_speed
-            ),
+            format!("rejected: {:.2} m/s leaves the reach", plan.requested_speed),
             font.clone(),
             palette::UNREACHABLE.gamma_multiply(0.8),
-        );
+        ));
     }
     // The spline, red where the ankle would be out of reach.
     draw_reach_coloured(painter, t, &plan.spline, plan, 2.5, 1.0);
 
     // The six reference points; the draggable ones (r1, r4, r5) larger, the edited ones ringed
     // in the handle's yellow and labelled so.
+    let mut pending: Vec<(Pos2, String, FontId, Color32)> = Vec::new();
     for (i, r) in plan.reference_points.iter().enumerate() {
         let p = t.to_screen(&r.xy());
         let edit = crate::edits::Edit::of_point(i);
@@ -327,9 +329,9 @@ pub(super) fn draw(
             Color32::WHITE,
             Stroke::new(2.0, palette::TRAJECTORY),
         );
-        painter.text(
-            p + Vec2::new(-6.0, -4.0),
-            Align2::RIGHT_BOTTOM,
+        labels.marker(p, if edited { 8.0 } else { 5.0 });
+        pending.push((
+            p,
             if edited {
                 format!("r{i} edited")
             } else {
@@ -341,6 +343,15 @@ pub(super) fn draw(
                 (true, false) => palette::EDITED_ON_LIGHT,
                 (false, _) => palette::TRAJECTORY,
             },
-        );
+        ));
+    }
+    // The reference points' labels first, then the de Boor points', the contact, the hip and
+    // the rejected curve's.
+    pending.extend(de_boor_labels);
+    pending.push(contact_label);
+    pending.push((hip, "kick hip".to_owned(), font.clone(), grey));
+    pending.extend(rejected_label);
+    for (at, text, font, colour) in &pending {
+        labels.place(painter, *at, text, font, *colour);
     }
 }

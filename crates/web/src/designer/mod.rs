@@ -21,6 +21,7 @@ use nalgebra::{Vector2, Vector3};
 
 mod draw;
 mod input;
+mod labels;
 mod marks;
 mod side;
 use draw::draw;

@@ -1,6 +1,9 @@
 //! Helpers shared by the app tests: a headless wgpu harness around the real app, pointer drags,
 //! and the snapshot options.
 
+// Each test binary uses some of the helpers.
+#![allow(dead_code)]
+
 use egui::{Event, Modifiers, PointerButton, Pos2, Vec2};
 use egui_kittest::{Harness, SnapshotOptions};
 use kick_studio::KickStudio;
@@ -30,7 +33,6 @@ pub fn app_stepping(time: f64, step_dt: f32) -> Harness<'static, KickStudio> {
 }
 
 /// The app at another window size (points), paused at `time`.
-#[allow(dead_code)] // not every test file uses it
 pub fn app_sized(size: Vec2, time: f64) -> Harness<'static, KickStudio> {
     let mut harness = Harness::builder()
         .with_size(size)
@@ -57,7 +59,6 @@ pub fn drag(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: 
 }
 
 /// Presses the primary button at `from` and moves to `to` in `steps` frames, keeping it held.
-#[allow(dead_code, reason = "not every test binary holds a drag")]
 pub fn drag_held(harness: &mut Harness<'_, KickStudio>, from: Pos2, to: Pos2, steps: u16) {
     harness.event(Event::PointerMoved(from));
     harness.step();
