@@ -7,8 +7,8 @@
 // design (seen in the URL fragment), File > Export design downloads it as JSON, a malformed file
 // is refused on import and a valid one applied; prints the per-frame costs measured while
 // dragging and the time of the whole physics run in wasm; r1 and the kick plane are dragged
-// (direct edits, in the URL and the plan) and both taken back with Ctrl+Z. Exits non-zero on any
-// failure.
+// (direct edits, in the URL and the plan) and both taken back with Ctrl+Z; a link pasted into the
+// open tab opens at once. Exits non-zero on any failure.
 
 import { chromium } from "playwright-core";
 import { inflateSync } from "node:zlib";
@@ -260,12 +260,16 @@ try {
   // Direct editing: drag r1 in the top view and the kick plane's handle in the side view; each
   // re-plans and lands in the URL; Ctrl+Z twice takes both back.
   async function dragFromTo(x0, y0, dx, dy, steps = 8) {
+    // As a person does: arrive, press, then move (each seen by the app in its own frame).
     await page.mouse.move(x0, y0);
+    await nextFrames(2);
     await page.mouse.down();
+    await nextFrames(1);
     for (let k = 1; k <= steps; k++) {
       await page.mouse.move(x0 + (dx * k) / steps, y0 + (dy * k) / steps);
-      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      await nextFrames(1);
     }
+    await nextFrames(1);
     await page.mouse.up();
     await nextFrames(3);
   }
@@ -282,11 +286,11 @@ try {
   // r1 15 px forward (up) and 8 px to the left.
   await dragFromTo(unedited.probe.r1X, unedited.probe.r1Y, -8, -15);
   const r1Edited = await hashAfter(unedited.hash);
-  const mmPx = 1000 / r1Edited.probe.designerScale;
+  const mmPx = 1000 / unedited.probe.designerScale;
   const r1Moved = [(r1Edited.probe.r1x - unedited.probe.r1x) * 1000, (r1Edited.probe.r1y - unedited.probe.r1y) * 1000];
   check(
     /p\.strike_out_dx=/.test(r1Edited.hash) && Math.abs(r1Moved[0] - 15 * mmPx) < 0.5 && Math.abs(r1Moved[1] - 8 * mmPx) < 0.5,
-    `dragging r1 edits it and the plan follows: moved (${r1Moved.map((v) => v.toFixed(1))}) mm, expected (${(15 * mmPx).toFixed(1)}, ${(8 * mmPx).toFixed(1)}); ${r1Edited.hash}`,
+    `dragging r1 edits it and the plan follows: moved (${r1Moved.map((v) => v.toFixed(1))}) mm, expected (${(15 * mmPx).toFixed(1)}, ${(8 * mmPx).toFixed(1)}) at ${unedited.probe.designerScale.toFixed(1)} px/m (after: ${r1Edited.probe.designerScale.toFixed(1)}); ${r1Edited.hash}`,
   );
   await page.screenshot({ path: join(outDir, "edited-r1.png") });
   await dragFromTo(r1Edited.probe.planeX, r1Edited.probe.planeY, 0, -10);
@@ -311,6 +315,20 @@ try {
       Math.abs(undoneProbe.r1x - unedited.probe.r1x) < 1e-9,
     `Ctrl+Z twice takes both edits back (URL ${undoneHash}, plan kick height ${(undoneProbe.planKickHeight * 1000).toFixed(1)} mm; after the first ${undone.hash})`,
   );
+
+  // A link pasted into the open tab (a hashchange, no reload) opens its design at once.
+  await page.evaluate(() => {
+    location.hash = "#v=1&foot=left&ball=160,90&dir=-10&T=1.2&speed=1";
+  });
+  await page
+    .waitForFunction(() => window.__kickStudio.kickFootLeft === 1 && Math.abs(window.__kickStudio.ballYmm - 90) < 1e-6, null, { timeout: 30000 })
+    .catch(() => {});
+  const pasted = await page.evaluate(() => ({ ...window.__kickStudio }));
+  check(
+    pasted.kickFootLeft === 1 && Math.abs(pasted.ballXmm - 160) < 1e-6 && Math.abs(pasted.ballYmm - 90) < 1e-6,
+    `a link pasted into the open tab opens at once (left foot ${pasted.kickFootLeft}, ball ${pasted.ballXmm}, ${pasted.ballYmm} mm)`,
+  );
+  await page.screenshot({ path: join(outDir, "pasted-link.png") });
 
   const unexpected = consoleErrors.filter((e) => !e.includes("favicon"));
   check(unexpected.length === 0, `no console errors${unexpected.length ? ": " + unexpected.join(" | ") : ""}`);

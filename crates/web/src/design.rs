@@ -245,7 +245,7 @@ impl Design {
         let mut design = file.design;
         let given = design.request.direction;
         design.request.direction = normalised_angle(given);
-        let note = (design.request.direction != given).then(|| {
+        let note = (design.request.direction.to_bits() != given.to_bits()).then(|| {
             format!(
                 "its direction {}° was read as {}°, the direction it points in",
                 Num(given.to_degrees()),

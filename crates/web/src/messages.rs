@@ -9,6 +9,7 @@ use crate::theme::Palette;
 use kick_core::display::Num;
 use kick_core::engine::{Adaptation, EngineError};
 use kick_core::trajectory::PlanError;
+use std::fmt::Write as _;
 
 /// How much a message matters; the list is ordered by it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -291,17 +292,17 @@ pub fn ui_units(text: &str) -> String {
             && let Some((a, b, close)) = pair(&chars, i + 1)
             && let Some(after) = unit(&chars, close, "m")
         {
-            out.push_str(&format!("({}, {}) mm", show(a * 1e3), show(b * 1e3)));
+            let _ = write!(out, "({}, {}) mm", show(a * 1e3), show(b * 1e3));
             i = after;
             continue;
         }
         let boundary = i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '.');
         if boundary && let Some((value, end)) = number(&chars, i) {
             if let Some(after) = unit(&chars, end, "m") {
-                out.push_str(&format!("{} mm", show(value * 1e3)));
+                let _ = write!(out, "{} mm", show(value * 1e3));
                 i = after;
             } else if let Some(after) = unit(&chars, end, "rad") {
-                out.push_str(&format!("{}°", show(value.to_degrees())));
+                let _ = write!(out, "{}°", show(value.to_degrees()));
                 i = after;
             } else {
                 out.extend(&chars[i..end]);

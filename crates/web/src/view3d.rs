@@ -500,7 +500,13 @@ impl View3d {
     /// Shows the view in `ui`, filling the available space.
     pub fn ui(&mut self, ui: &mut egui::Ui, input: &SceneInput<'_>) -> egui::Response {
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
-        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        // A fixed id, so that an orbit survives a message appearing above (see the designer).
+        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+        let response = ui.interact(
+            rect,
+            egui::Id::unique("kick-studio 3D view"),
+            Sense::click_and_drag(),
+        );
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D view"));
         self.camera.handle(ui, &response);
         let scene = self.scene(input, rect.width() / rect.height(), ui.visuals().dark_mode);

@@ -3,6 +3,9 @@
 //! never clipped, proposed values applied by a button, refusals next to their field), the
 //! designer that fits, and text contrast.
 
+// Restored values are compared exactly: undo and reset give back the very same numbers.
+#![allow(clippy::float_cmp)]
+
 mod support;
 
 use egui::{Key, Modifiers};

@@ -96,8 +96,8 @@ fn the_kick_plane_is_dragged_in_the_side_view_and_reset_by_its_button() {
     harness.run();
     let app = harness.state();
     assert_eq!(
-        app.design.params.kick_height,
-        default_kick_height(app.design.params.ball_radius)
+        app.design.params.kick_height.to_bits(),
+        default_kick_height(app.design.params.ball_radius).to_bits()
     );
     assert!(edits(&app.design).is_empty());
 }
@@ -114,7 +114,7 @@ fn r5_is_dragged_in_the_side_view_and_still_checked() {
         )
     };
     // The side view's scale: the plane handle sits at the kick height, r5 at its own height.
-    let plan = harness.state().outcome.plan().unwrap().clone();
+    let plan = *harness.state().outcome.plan().unwrap();
     let scale = f64::from(from.y - handle.y) / (plan.reference_points[2].z - r5.z);
     support::drag(&mut harness, from, from + egui::vec2(-15.0, -9.0), 3);
     let app = harness.state();
@@ -143,4 +143,28 @@ fn r5_is_dragged_in_the_side_view_and_still_checked() {
     let at = harness.state().side_view.end_handle.unwrap();
     double_click(&mut harness, at);
     assert!(edits(&harness.state().design).is_empty());
+}
+
+#[test]
+fn a_drag_survives_a_message_appearing_in_the_middle_of_it() {
+    // Moving r1 of this kick makes the engine hold an ankle at its limit part of the way: a
+    // message appears above the designer during the drag. The drag goes on to the end (the
+    // designer's id does not depend on the widgets before it).
+    let mut harness = support::app_stepping(0.0, 0.05);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.175, -0.045);
+    harness.state_mut().propose(d, "test");
+    harness.run();
+    let (from, scale) = {
+        let app = harness.state();
+        let r1 = app.outcome.plan().unwrap().reference_points[1];
+        (
+            app.designer.transform().to_screen(&r1.xy()),
+            f64::from(app.designer.view.scale),
+        )
+    };
+    support::drag(&mut harness, from, from + egui::vec2(-8.0, -15.0), 8);
+    let offset = harness.state().design.params.strike_out_offset;
+    let expected = Vector2::new(15.0, 8.0) / scale;
+    assert!((offset - expected).norm() < 2e-4, "{offset} vs {expected}");
 }

@@ -23,11 +23,11 @@ impl KickStudio {
     }
 
     /// Replaces the design by `design` (a reset of `what`), saying how to get it back.
-    fn reset_to(&mut self, design: Design, what: &str) {
-        if design == self.design {
+    fn reset_to(&mut self, design: &Design, what: &str) {
+        if *design == self.design {
             return;
         }
-        self.design = design;
+        self.design = *design;
         self.field_refusal = None;
         self.notice = Some(Notice {
             text: format!("Reset {what}; Ctrl+Z (or Undo) brings your design back."),
@@ -111,7 +111,7 @@ impl KickStudio {
                 {
                     let mut d = self.design;
                     d.request = Design::default().request;
-                    self.reset_to(d, "the kick request");
+                    self.reset_to(&d, "the kick request");
                     ui.close();
                 }
                 if ui
@@ -119,7 +119,7 @@ impl KickStudio {
                     .on_hover_text("The kick request, the planner parameters and the balance settings back to their defaults")
                     .clicked()
                 {
-                    self.reset_to(Design::default(), "the whole design");
+                    self.reset_to(&Design::default(), "the whole design");
                     ui.close();
                 }
             });

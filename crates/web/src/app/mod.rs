@@ -705,6 +705,14 @@ impl KickStudio {
             ("handleY", f64::from(handle.y)),
             ("designerScale", f64::from(self.designer.view.scale)),
             ("kickHeight", self.design.params.kick_height),
+            ("ballXmm", self.design.request.ball.x * 1e3),
+            ("ballYmm", self.design.request.ball.y * 1e3),
+            (
+                "kickFootLeft",
+                f64::from(u8::from(
+                    self.design.request.kick_foot == kick_core::Foot::Left,
+                )),
+            ),
         ]);
         // Where the browser test grabs r1 (top view) and the kick plane (side view), and what
         // the plan made of them.

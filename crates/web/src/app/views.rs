@@ -11,6 +11,7 @@ use egui::RichText;
 
 impl KickStudio {
     /// Everything to say about the current design, sorted by severity ([`crate::messages`]).
+    #[must_use]
     pub fn messages(&self) -> Vec<Message> {
         let mut out = Vec::new();
         match &self.outcome.plan {
@@ -267,12 +268,8 @@ impl KickStudio {
         // controller's).
         if runs.len() > 1 {
             ui.columns(runs.len(), |cols| {
-                for (col, run) in cols.iter_mut().zip(runs) {
-                    let style = if std::ptr::eq(run, &runs[0]) {
-                        "solid"
-                    } else {
-                        "dashed"
-                    };
+                for (k, (col, run)) in cols.iter_mut().zip(runs).enumerate() {
+                    let style = if k == 0 { "solid" } else { "dashed" };
                     col.label(
                         RichText::new(format!(
                             "{style} line: {}",

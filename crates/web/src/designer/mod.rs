@@ -197,7 +197,7 @@ impl Designer {
         }
         points.push(r.ball + r.direction_vector() * (radius + HANDLE_DISTANCE + 0.01));
         if let Some(plan) = plan {
-            points.extend(plan.reference_points.iter().map(|p| p.xy()));
+            points.extend(plan.reference_points.iter().map(Vector3::xy));
             let n = 40;
             for k in 0..=n {
                 let t = plan.spline.end() * f64::from(k) / f64::from(n);
@@ -250,7 +250,14 @@ impl Designer {
             study_rests,
         } = *marks;
         let size = ui.available_size().max(Vec2::new(64.0, 64.0));
-        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        // A fixed id: an automatic one follows the widgets before it, and a message that
+        // appears during a drag would end the drag.
+        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+        let response = ui.interact(
+            rect,
+            egui::Id::unique("kick-studio designer top view"),
+            Sense::click_and_drag(),
+        );
         response.widget_info(|| {
             egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer top view")
         });
@@ -333,11 +340,26 @@ impl Designer {
                 Color32::from_gray(40),
             ),
         );
+        // The caption on its own band along the bottom, over the drawing (the fit keeps a
+        // margin wider than the band), so that it never reads as part of it.
+        let band = Rect::from_min_max(
+            rect.left_bottom() - Vec2::new(0.0, 17.0),
+            rect.right_bottom(),
+        );
+        painter.rect_filled(
+            band,
+            0.0,
+            if dark {
+                Color32::from_gray(24)
+            } else {
+                Color32::from_gray(250)
+            },
+        );
         painter.text(
-            rect.left_bottom() + Vec2::new(6.0, -6.0),
-            Align2::LEFT_BOTTOM,
+            band.left_center() + Vec2::new(6.0, 0.0),
+            Align2::LEFT_CENTER,
             format!(
-                "support-foot frame · ball ({:.1}, {:.1}) mm · direction {:.1}° · drag the ball or the yellow handle; drag elsewhere to pan, scroll to zoom",
+                "support-foot frame · ball ({:.1}, {:.1}) mm · direction {:.1}° · drag the ball, the yellow handle or r1, r4, r5; elsewhere to pan, scroll to zoom, F to fit",
                 r.ball.x * 1e3,
                 r.ball.y * 1e3,
                 r.direction.to_degrees()

@@ -182,7 +182,13 @@ impl SideView {
     /// Shows the side view of `design`; edits it when a handle is dragged.
     pub fn ui(&mut self, ui: &mut egui::Ui, design: &mut Design, input: &SideInput<'_>) {
         let size = ui.available_size().max(Vec2::new(64.0, 48.0));
-        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        // A fixed id (see the top view).
+        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+        let response = ui.interact(
+            rect,
+            egui::Id::unique("kick-studio designer side view"),
+            Sense::click_and_drag(),
+        );
         response.widget_info(|| {
             egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer side view")
         });

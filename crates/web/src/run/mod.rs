@@ -330,11 +330,22 @@ impl SimulatedKick {
         struct File<'a> {
             source: &'a str,
             support_foot: Foot,
+            /// The unit of every sample field (SI; positions in the support-foot frame).
+            units: std::collections::BTreeMap<&'static str, &'static str>,
             joints: Vec<&'static str>,
             samples: Vec<Row>,
         }
         let file = File {
             source: self.source.label(),
+            units: [
+                ("t", "s"),
+                ("q", "rad"),
+                ("com", "m"),
+                ("zmp", "m"),
+                ("zmp_cart_table", "m"),
+            ]
+            .into_iter()
+            .collect(),
             support_foot: self.support,
             joints: JointId::ALL.iter().map(|j| j.name()).collect(),
             samples: self

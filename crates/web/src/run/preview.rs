@@ -298,5 +298,8 @@ mod tests {
         assert!(csv.contains("LHipYawPitch"));
         let json: serde_json::Value = serde_json::from_str(&run.to_json()).unwrap();
         assert_eq!(json["samples"].as_array().unwrap().len(), run.samples.len());
+        assert_eq!(json["units"]["q"], "rad");
+        assert_eq!(json["units"]["t"], "s");
+        assert!(csv.contains(",com_x_m,") && csv.contains("t_s,"));
     }
 }
