@@ -77,7 +77,7 @@ mod tests {
     #[test]
     fn a_second_label_at_the_same_point_goes_elsewhere() {
         let ctx = egui::Context::default();
-        let _ = ctx.run_ui(egui::RawInput::default(), |ui| {
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
             let painter = ui.painter().clone();
             let mut labels = Labels::default();
             let font = FontId::proportional(11.0);
@@ -98,5 +98,7 @@ mod tests {
                 assert!(!a.intersects(labels.taken[0]), "a label covers the marker");
             }
         });
+        // The font atlas this frame built is not uploaded anywhere.
+        output.textures_delta.clear();
     }
 }
