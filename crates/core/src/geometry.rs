@@ -166,6 +166,29 @@ pub fn convex_distance(a: &[Vector2<f64>], b: &[Vector2<f64>], shift: &Vector2<f
     d
 }
 
+/// The Minkowski difference a ⊖ b = {x − y : x ∈ a, y ∈ b} of two convex polygons, as a
+/// counter-clockwise convex polygon (the hull of the n·m vertex differences aᵢ − bⱼ; O(n·m log nm),
+/// once). It holds exactly the shifts s for which a and b + s overlap, so that the signed distance
+/// of the two polygons is the signed distance of s to it:
+/// [`convex_distance`](a, b, s) = −[`convex_margin`](a ⊖ b, s), in O(n + m) per shift instead of
+/// O(n·m) (what the foot-clearance check evaluates at every millisecond of a kick).
+#[must_use]
+pub fn minkowski_difference(a: &[Vector2<f64>], b: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
+    let differences: Vec<Vector2<f64>> = a
+        .iter()
+        .flat_map(|x| b.iter().map(move |y| x - y))
+        .collect();
+    convex_hull(&differences)
+}
+
+/// Signed distance between two convex polygons a and b + `shift` from their Minkowski difference
+/// `difference` = a ⊖ b ([`minkowski_difference`]), m: as [`convex_distance`] (positive apart,
+/// minus the penetration depth when overlapping, +∞ for an empty polygon).
+#[must_use]
+pub fn convex_distance_from_difference(difference: &[Vector2<f64>], shift: &Vector2<f64>) -> f64 {
+    -convex_margin(difference, shift)
+}
+
 #[cfg(test)]
 #[allow(
     clippy::float_cmp,
@@ -201,6 +224,48 @@ mod tests {
         let d2 = convex_distance(&b, &a, &(-s));
         assert!((d1 - d2).abs() < 1e-12, "{d1} {d2}");
         assert_eq!(convex_distance(&a, &[], &s), f64::INFINITY);
+    }
+
+    #[test]
+    fn the_minkowski_difference_gives_the_distance_of_squares() {
+        let a = square(Vector2::zeros(), 1.0);
+        let b = square(Vector2::zeros(), 0.5);
+        let m = minkowski_difference(&a, &b);
+        // a ⊖ b of squares of half-sides 1 and 0.5: the square of half-side 1.5
+        assert_eq!(m.len(), 4);
+        assert!((polygon_area(&m) - 9.0).abs() < 1e-12);
+        for s in [(2.0, 0.0), (1.0, 0.3), (3.0, 3.0), (0.0, 0.0), (-1.6, 0.2)] {
+            let s = Vector2::new(s.0, s.1);
+            let exact = convex_distance(&a, &b, &s);
+            let fast = convex_distance_from_difference(&m, &s);
+            assert!((exact - fast).abs() < 1e-12, "{s:?}: {exact} vs {fast}");
+        }
+        assert_eq!(
+            convex_distance_from_difference(&minkowski_difference(&a, &[]), &Vector2::zeros()),
+            f64::INFINITY
+        );
+    }
+
+    proptest::proptest! {
+        /// The Minkowski difference and the pairwise separating-axis computation agree on any
+        /// pair of convex polygons and any shift (apart, touching, overlapping).
+        #[test]
+        fn the_minkowski_difference_agrees_with_the_pairwise_distance(
+            pa in proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..12),
+            pb in proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..12),
+            sx in -3.0f64..3.0,
+            sy in -3.0f64..3.0,
+        ) {
+            let hull = |p: &[(f64, f64)]| {
+                convex_hull(&p.iter().map(|(x, y)| Vector2::new(*x, *y)).collect::<Vec<_>>())
+            };
+            let (a, b) = (hull(&pa), hull(&pb));
+            proptest::prop_assume!(a.len() >= 3 && b.len() >= 3);
+            let s = Vector2::new(sx, sy);
+            let exact = convex_distance(&a, &b, &s);
+            let fast = convex_distance_from_difference(&minkowski_difference(&a, &b), &s);
+            proptest::prop_assert!((exact - fast).abs() < 1e-12, "{} vs {}", exact, fast);
+        }
     }
 
     #[test]

@@ -178,6 +178,9 @@ pub struct SceneInput<'a> {
     pub support: Foot,
     /// Support polygon of the support foot (its sole frame = world).
     pub support_polygon: &'a [nalgebra::Vector2<f64>],
+    /// With "overlay both controllers": the other controller's series and its sample at the
+    /// time shown, drawn dashed (its COM, ZMP or CoP, and the ball's path).
+    pub other: Option<(&'a SimulatedKick, Option<&'a RunSample>)>,
 }
 
 /// The 3D view's GPU handles and camera.
@@ -435,7 +438,47 @@ impl View3d {
                 self.marker_at(&mut scene, foot_of_com, 0.005, palette::COM);
             }
         }
+        if let Some((other, sample)) = input.other {
+            self.other_run(&mut scene, other, sample);
+        }
         scene
+    }
+
+    /// The overlay's other controller, dashed: its COM path and COM at the time shown, its
+    /// ZMP (servo plant) or measured CoP (physics plant), and the ball's path and rest.
+    fn other_run(&self, scene: &mut Scene, run: &SimulatedKick, sample: Option<&RunSample>) {
+        const DASH: f32 = 0.006;
+        let lift = |v: nalgebra::Vector2<f64>| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.002));
+        if self.overlays.zmp_com {
+            let com: Vec<Vec3> = run.samples.iter().map(|s| vec3(&s.com)).collect();
+            scene.dashed_polyline(&com, DASH, rgba(palette::COM.gamma_multiply(0.7)));
+            if run.physics.is_none() {
+                let zmp: Vec<Vec3> = run.samples.iter().map(|s| lift(s.zmp)).collect();
+                scene.dashed_polyline(&zmp, DASH, rgba(palette::ZMP));
+            } else {
+                let cop: Vec<Vec3> = run
+                    .samples
+                    .iter()
+                    .filter_map(|s| s.world.and_then(|w| w.cop))
+                    .map(lift)
+                    .collect();
+                scene.dashed_polyline(&cop, DASH, rgba(palette::COP));
+            }
+            if let Some(s) = sample {
+                self.marker_at(scene, vec3(&s.com), 0.006, palette::COM.gamma_multiply(0.6));
+            }
+        }
+        if run.ball_path.len() >= 2 {
+            let path: Vec<Vec3> = run
+                .ball_path
+                .iter()
+                .map(|v| vec3(&nalgebra::Vector3::new(v.x, v.y, 0.002)))
+                .collect();
+            scene.dashed_polyline(&path, 2.0 * DASH, rgba(palette::BALL_PATH));
+            if let Some(rest) = path.last() {
+                self.marker_at(scene, *rest, 0.009, palette::BALL_PATH.gamma_multiply(0.6));
+            }
+        }
     }
 
     /// The ball's path on the physics plant (on the ground, to its rest), the ball where the kick
@@ -520,26 +563,32 @@ impl View3d {
 
     /// What the markers and lines of the scene are, for the legend.
     #[must_use]
-    pub fn legend_entries(&self, input: &SceneInput<'_>) -> Vec<(Color32, &'static str)> {
-        let mut out = vec![
-            (palette::KICK, "kick foot"),
-            (palette::SUPPORT, "support foot"),
+    pub fn legend_entries(&self, input: &SceneInput<'_>) -> Vec<(Color32, String)> {
+        let mut out: Vec<(Color32, String)> = vec![
+            (palette::KICK, "kick foot".to_owned()),
+            (palette::SUPPORT, "support foot".to_owned()),
         ];
         if self.overlays.trajectory && input.plan.is_some() {
-            out.push((palette::TRAJECTORY, "planned foot path, r0…r5"));
+            out.push((palette::TRAJECTORY, "planned foot path, r0…r5".to_owned()));
         }
         if let Some(run) = input.run.filter(|_| self.overlays.zmp_com) {
-            out.push((palette::COM, "COM and its ground point"));
+            out.push((palette::COM, "COM and its ground point".to_owned()));
             if run.physics.is_some() {
-                out.push((palette::COP, "CoP (measured)"));
+                out.push((palette::COP, "CoP (measured)".to_owned()));
             } else {
-                out.push((palette::ZMP, "ZMP"));
-                out.push((palette::ZMP_CART_TABLE, "cart-table ZMP"));
+                out.push((palette::ZMP, "ZMP".to_owned()));
+                out.push((palette::ZMP_CART_TABLE, "cart-table ZMP".to_owned()));
             }
         }
         if input.run.is_some_and(|r| r.ball_path.len() >= 2) {
-            out.push((palette::BALL_PATH, "ball path, rest"));
-            out.push((palette::CONTACT, "ball at contact"));
+            out.push((palette::BALL_PATH, "ball path, rest".to_owned()));
+            out.push((palette::CONTACT, "ball at contact".to_owned()));
+        }
+        if let Some((other, _)) = input.other {
+            out.push((
+                Color32::from_gray(140),
+                format!("dashed: {}", other.source.short_label()),
+            ));
         }
         out
     }
@@ -579,7 +628,7 @@ impl View3d {
             painter.text(
                 egui::pos2(area.left() + 20.0, y),
                 egui::Align2::LEFT_CENTER,
-                *label,
+                label,
                 font.clone(),
                 text,
             );

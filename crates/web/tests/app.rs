@@ -319,9 +319,10 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
     assert!(frames > 3, "{frames} frames: the budget was not applied");
     let app = harness.state();
     assert!(app.simulation_progress().is_none());
-    // One engine slice per frame (egui may run a frame's UI twice, for a sizing pass).
+    // One engine slice per frame (egui may run a frame's UI twice, for a sizing pass), but
+    // for the frame after the edit: the physics plant waits while a design is being edited.
     assert!(
-        app.stats.simulate_frames >= frames,
+        app.stats.simulate_frames + 1 >= frames,
         "{}",
         app.stats.simulate_frames
     );
@@ -333,6 +334,61 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
         plant: kick_studio::run::PlantChoice::Physics,
     };
     let expected = kick_studio::run::simulate(&setup, &design, &plan, &request).unwrap();
+    assert!(same(app.outcome.runs(), expected.as_slice()));
+    assert_eq!(
+        app.stats.simulate_cycles,
+        expected.iter().map(|r| r.samples.len()).sum::<usize>()
+    );
+}
+
+#[test]
+fn the_physics_waits_while_the_ball_is_dragged_and_simulates_the_design_let_go_of() {
+    let mut harness = support::app(0.0);
+    harness.state_mut().simulation_budget = Some(kick_studio::app::SIMULATION_BUDGET);
+    let (from, scale) = {
+        let app = harness.state();
+        (
+            app.designer.transform().to_screen(&app.design.request.ball),
+            app.designer.view.scale,
+        )
+    };
+    // 20 points towards the kick hip (+y) and 10 forward, held.
+    let to = from + egui::vec2(-20.0, -10.0);
+    support::drag_held(&mut harness, from, to, 5);
+    {
+        let app = harness.state();
+        let moved = app.design.request.ball - Design::default().request.ball;
+        assert!(
+            (moved - Vector2::new(10.0, 20.0) / f64::from(scale)).norm() < 2e-4,
+            "{moved}"
+        );
+        // The plan follows the pointer; no physics run has started for any design of the drag.
+        assert_eq!(
+            app.outcome.plan().unwrap().request.ball,
+            app.design.request.ball
+        );
+        assert!(app.outcome.runs_are_stale());
+        assert!(app.simulation_progress().is_none());
+    }
+    harness.event(egui::Event::PointerButton {
+        pos: to,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    let mut frames = 0;
+    while harness.state().outcome.runs_are_stale() {
+        harness.step();
+        frames += 1;
+        assert!(frames < 2000, "the simulation does not finish");
+    }
+    // One physics run, of the design let go of.
+    let app = harness.state();
+    assert!(frames > 3, "{frames} frames: the budget was not applied");
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let plan = app.outcome.plan().unwrap();
+    let expected =
+        kick_studio::run::simulate(&setup, &app.design, plan, &app.outcome.request).unwrap();
     assert!(same(app.outcome.runs(), expected.as_slice()));
     assert_eq!(
         app.stats.simulate_cycles,

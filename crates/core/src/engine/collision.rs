@@ -28,7 +28,7 @@ use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
 use super::phase::Phase;
 use super::phase::smoothstep;
 use crate::Foot;
-use crate::geometry::convex_distance;
+use crate::geometry::{convex_distance, convex_distance_from_difference, minkowski_difference};
 use crate::robot::model::RobotModel;
 use crate::trajectory::KickPlan;
 use nalgebra::{Vector2, Vector3};
@@ -55,14 +55,63 @@ pub fn feet_clearance(
     height: f64,
     kick_sole: &Vector3<f64>,
 ) -> f64 {
-    let d_xy = convex_distance(support_outline, kick_outline, &kick_sole.xy());
-    let d_z = kick_sole.z - height;
+    combine(
+        convex_distance(support_outline, kick_outline, &kick_sole.xy()),
+        kick_sole.z - height,
+    )
+}
+
+/// The clearance from the distance seen from above d_xy and the height gap d_z (module
+/// documentation), m.
+fn combine(d_xy: f64, d_z: f64) -> f64 {
     if d_z <= 0.0 {
         d_xy
     } else if d_xy <= 0.0 {
         d_z
     } else {
         d_xy.hypot(d_z)
+    }
+}
+
+/// The two foot solids of a kick, prepared for many clearance queries along its path: their
+/// Minkowski difference seen from above (support ⊖ kick, [`minkowski_difference`]: O(n + m) per
+/// query instead of the O(n·m) of [`convex_distance`]), their bounding boxes and height.
+pub(super) struct Feet {
+    /// Support outline ⊖ kick outline (support-foot frame), counter-clockwise, m.
+    difference: Vec<Vector2<f64>>,
+    /// Bounding boxes of the support and the kick outline.
+    support_box: (Vector2<f64>, Vector2<f64>),
+    kick_box: (Vector2<f64>, Vector2<f64>),
+    /// Height of the solids, m.
+    height: f64,
+}
+
+impl Feet {
+    /// The feet of a kick over `support`.
+    pub(super) fn new(model: &RobotModel, params: &KickParams, support: Foot) -> Self {
+        let support_outline = model.foot_outline(support);
+        let kick_outline = model.foot_outline(support.other());
+        Self {
+            difference: minkowski_difference(&support_outline, &kick_outline),
+            support_box: bounding_box(&support_outline),
+            kick_box: bounding_box(&kick_outline),
+            height: params.physics.foot.solid_height,
+        }
+    }
+
+    /// The signed distance seen from above with the kick sole at `kick_xy`, m.
+    fn distance_xy(&self, kick_xy: &Vector2<f64>) -> f64 {
+        convex_distance_from_difference(&self.difference, kick_xy)
+    }
+
+    /// [`feet_clearance`] with the kick sole at `kick_sole`, m.
+    fn clearance(&self, kick_sole: &Vector3<f64>) -> f64 {
+        combine(self.distance_xy(&kick_sole.xy()), kick_sole.z - self.height)
+    }
+
+    /// A lower bound on the distance seen from above ([`box_gap`]), m.
+    fn gap(&self, kick_xy: &Vector2<f64>) -> f64 {
+        box_gap(&self.support_box, &self.kick_box, kick_xy)
     }
 }
 
@@ -80,7 +129,7 @@ fn bounding_box(outline: &[Vector2<f64>]) -> (Vector2<f64>, Vector2<f64>) {
 /// A lower bound on the distance seen from above between an outline with bounding box `a` and
 /// one with bounding box `b` shifted by `shift`: the gap between the boxes, m (0 where they
 /// overlap). Where it is at least the clearance that matters, the exact distance
-/// ([`convex_distance`], O(n·m) in the outlines' vertices) need not be computed.
+/// ([`Feet::distance_xy`], O(n + m) in the outlines' vertices) need not be computed.
 fn box_gap(
     a: &(Vector2<f64>, Vector2<f64>),
     b: &(Vector2<f64>, Vector2<f64>),
@@ -103,13 +152,15 @@ pub fn raise_for_clearance(
     plan: &KickPlan,
     support: Foot,
 ) -> FootRaise {
+    raise_with(&Feet::new(model, params, support), params, plan)
+}
+
+/// [`raise_for_clearance`] with the feet prepared.
+pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> FootRaise {
     const STEP: f64 = 0.002;
     const WIDTH: f64 = 0.12;
     const FADE: f64 = 0.06;
-    let support_outline = model.foot_outline(support);
-    let kick_outline = model.foot_outline(support.other());
-    let target = params.physics.foot.solid_height + params.foot_clearance + 0.002;
-    let (support_box, kick_box) = (bounding_box(&support_outline), bounding_box(&kick_outline));
+    let target = feet.height + params.foot_clearance + 0.002;
     let total = plan.duration();
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (total / STEP).ceil() as usize;
@@ -119,10 +170,10 @@ pub fn raise_for_clearance(
         .map(|k| {
             let p = plan.evaluate(at(k)).position;
             let near = params.foot_clearance + 0.002;
-            if box_gap(&support_box, &kick_box, &p.xy()) >= near {
+            if feet.gap(&p.xy()) >= near {
                 return 0.0;
             }
-            let d_xy = convex_distance(&support_outline, &kick_outline, &p.xy());
+            let d_xy = feet.distance_xy(&p.xy());
             if d_xy < near {
                 (target - p.z).max(0.0)
             } else {
@@ -164,10 +215,16 @@ pub fn path_clearance(
     raise: &FootRaise,
     support: Foot,
 ) -> FootClearance {
-    let support_outline = model.foot_outline(support);
-    let kick_outline = model.foot_outline(support.other());
-    let height = params.physics.foot.solid_height;
-    let (support_box, kick_box) = (bounding_box(&support_outline), bounding_box(&kick_outline));
+    clearance_with(&Feet::new(model, params, support), params, plan, raise)
+}
+
+/// [`path_clearance`] with the feet prepared.
+pub(super) fn clearance_with(
+    feet: &Feet,
+    params: &KickParams,
+    plan: &KickPlan,
+    raise: &FootRaise,
+) -> FootClearance {
     let total = plan.duration() + nominal_lowering(params);
     let step = 0.001;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
@@ -184,11 +241,11 @@ pub fn path_clearance(
         let r = kick_sole_target(plan, params, raise, Some(s), 0.0);
         // The boxes' gap (with the height gap) bounds the clearance from below: a sample that
         // cannot be the new smallest is skipped.
-        let bound = box_gap(&support_box, &kick_box, &r.xy()).hypot((r.z - height).max(0.0));
+        let bound = feet.gap(&r.xy()).hypot((r.z - feet.height).max(0.0));
         if bound >= worst.clearance {
             continue;
         }
-        let c = feet_clearance(&support_outline, &kick_outline, height, &r);
+        let c = feet.clearance(&r);
         if c < worst.clearance {
             worst = FootClearance {
                 clearance: c,

@@ -301,6 +301,7 @@ struct Prepared {
     stand: Stance,
     plan: KickPlan,
     raise: FootRaise,
+    clearance: collision::FootClearance,
     adaptations: Vec<Adaptation>,
     peak_speed: PeakJointSpeed,
 }
@@ -311,14 +312,15 @@ fn attempt(
     model: &RobotModel,
     params: &KickParams,
     lean: &Stance,
+    solids: &collision::Feet,
     planner: &PlannerParams,
     request: &KickRequest,
-) -> Result<(KickPlan, FootRaise, LegCheck), EngineError> {
+) -> Result<(KickPlan, FootRaise, LegCheck, collision::FootClearance), EngineError> {
     let kick_plan = plan(request, planner)?;
     let support = request.kick_foot.other();
-    let raise = collision::raise_for_clearance(model, params, &kick_plan, support);
+    let raise = collision::raise_with(solids, params, &kick_plan);
     let check = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
-    let feet = collision::path_clearance(model, params, &kick_plan, &raise, support);
+    let feet = collision::clearance_with(solids, params, &kick_plan, &raise);
     if feet.clearance < params.foot_clearance {
         return Err(EngineError::FeetCollide {
             time: feet.time,
@@ -330,7 +332,7 @@ fn attempt(
             z_mm: feet.kick_sole.z * 1e3,
         });
     }
-    Ok((kick_plan, raise, check))
+    Ok((kick_plan, raise, check, feet))
 }
 
 /// The adaptation that names an airborne ankle held at its limit, if the check found one.
@@ -394,12 +396,14 @@ fn prepare(
     let side = support.lateral_sign();
     let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
     let lean = lean_posture(model, &stand, support, &target)?;
-    let refusal = match attempt(model, params, &lean, &planner, request) {
-        Ok((plan, raise, check)) => {
+    let solids = collision::Feet::new(model, params, support);
+    let refusal = match attempt(model, params, &lean, &solids, &planner, request) {
+        Ok((plan, raise, check, clearance)) => {
             return Ok(Prepared {
                 stand,
                 plan,
                 raise,
+                clearance,
                 adaptations: held_ankle(&check).into_iter().collect(),
                 peak_speed: check.peak_speed,
             });
@@ -414,9 +418,14 @@ fn prepare(
         if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
             continue;
         }
-        if let Ok((mut plan, raise, check)) =
-            attempt(model, params, &lean, &candidate.planner, &candidate.request)
-            && !plan.early_contact
+        if let Ok((mut plan, raise, check, clearance)) = attempt(
+            model,
+            params,
+            &lean,
+            &solids,
+            &candidate.planner,
+            &candidate.request,
+        ) && !plan.early_contact
         {
             let mut adaptations = candidate.changes;
             adaptations.extend(held_ankle(&check));
@@ -428,6 +437,7 @@ fn prepare(
                 stand,
                 plan,
                 raise,
+                clearance,
                 adaptations,
                 peak_speed: check.peak_speed,
             });
@@ -447,6 +457,12 @@ pub struct ExecutablePlan {
     /// The fastest kick-leg joint along the planned path relative to its velocity limit (with
     /// the torso held in the lean over the support foot; the balancer's torso motion adds to it).
     pub peak_joint_speed: PeakJointSpeed,
+    /// The raise of the kick-foot path that keeps it clear of the support foot
+    /// ([`collision::raise_for_clearance`]; none when the spline clears it as planned).
+    pub raise: FootRaise,
+    /// The smallest clearance between the foot solids along the commanded path, raised
+    /// ([`collision::path_clearance`]; at least [`KickParams::foot_clearance`]).
+    pub clearance: collision::FootClearance,
 }
 
 /// The kick-foot plan the engine executes for `request`, its adaptations and its fastest
@@ -465,6 +481,8 @@ pub fn plan_kick(
         plan: p.plan,
         adaptations: p.adaptations,
         peak_joint_speed: p.peak_speed,
+        raise: p.raise,
+        clearance: p.clearance,
     })
 }
 

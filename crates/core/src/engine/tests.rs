@@ -131,8 +131,25 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         plan,
         adaptations,
         peak_joint_speed,
+        raise,
+        clearance,
     } = plan_kick(&model, &KickParams::default(), &r).unwrap();
     assert!(peak_joint_speed.ratio > 0.0 && peak_joint_speed.ratio.is_finite());
+    // The raise and the clearance are those of the plan it returns, and the feet clear.
+    let support = r.kick_foot.other();
+    let params = KickParams::default();
+    assert_eq!(
+        raise,
+        collision::raise_for_clearance(&model, &params, &plan, support)
+    );
+    assert_eq!(
+        clearance,
+        collision::path_clearance(&model, &params, &plan, &raise, support)
+    );
+    assert!(
+        clearance.clearance >= params.foot_clearance,
+        "{clearance:?}"
+    );
     let changes: Vec<_> = adaptations.iter().filter(|a| a.changes_request()).collect();
     assert!(!changes.is_empty(), "{adaptations:?}");
     // The adapted plan is the one the engine executes, for the same ball and direction, and it

@@ -9,7 +9,8 @@ use crate::run::{Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick,
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, View3d};
 use egui::RichText;
-use kick_core::engine::{Adaptation, ControllerKind, EngineError, plan_kick};
+use kick_core::engine::collision::{self, FootClearance};
+use kick_core::engine::{Adaptation, ControllerKind, EngineError, FootRaise, plan_kick};
 use kick_core::{KickPlan, plan};
 use web_time::{Duration, Instant};
 
@@ -132,10 +133,7 @@ pub struct Outcome {
     pub runs_for: Option<(Design, RunRequest)>,
     /// The engine's raise of the kick foot for foot clearance and the lowest clearance along
     /// the commanded path (the side view draws both; `None` without a plan).
-    pub clearance: Option<(
-        kick_core::engine::FootRaise,
-        kick_core::engine::collision::FootClearance,
-    )>,
+    pub clearance: Option<(FootRaise, FootClearance)>,
 }
 
 impl Outcome {
@@ -378,6 +376,7 @@ impl KickStudio {
     /// (which goes first); a changed design stops it (its kicks stay, marked as the earlier
     /// design's).
     fn run_robustness(&mut self) {
+        let budget = self.simulation_budget.map(|b| self.frame_share(b));
         let (Ok(setup), Some(study)) = (&self.setup, &mut self.robustness) else {
             return;
         };
@@ -391,9 +390,6 @@ impl KickStudio {
         if self.job.is_some() && self.simulation_budget.is_some() {
             return;
         }
-        let budget = self
-            .simulation_budget
-            .map(|b| simulation_share(self.stats.ui_avg_ms, b));
         study.advance(setup, budget);
     }
 
@@ -403,7 +399,7 @@ impl KickStudio {
     fn replan(&mut self) {
         let request = self.run_request();
         let t0 = Instant::now();
-        let (plan, adaptations, refusal) = plan_design(&self.setup, &self.design);
+        let (plan, adaptations, refusal, clearance) = plan_design(&self.setup, &self.design);
         self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
         let feasible = plan.is_ok();
         self.outcome.design = self.design;
@@ -412,27 +408,7 @@ impl KickStudio {
             (Err(e), _) | (Ok(_), Some(e)) => crate::messages::Fix::for_error(e, &self.design),
             _ => None,
         };
-        self.outcome.clearance = match (&self.setup, &plan) {
-            (Ok(setup), Ok(p)) => {
-                let params = self.design.kick_params(ControllerKind::Preview);
-                let support = self.design.request.kick_foot.other();
-                let raise = kick_core::engine::collision::raise_for_clearance(
-                    &setup.model,
-                    &params,
-                    p,
-                    support,
-                );
-                let lowest = kick_core::engine::collision::path_clearance(
-                    &setup.model,
-                    &params,
-                    p,
-                    &raise,
-                    support,
-                );
-                Some((raise, lowest))
-            }
-            _ => None,
-        };
+        self.outcome.clearance = clearance;
         self.outcome.plan = plan;
         self.outcome.adaptations = adaptations;
         self.outcome.refusal = refusal;
@@ -449,13 +425,29 @@ impl KickStudio {
     }
 
     /// Starts the simulation of the current design if it has none and none is running, and
-    /// advances the running one within the budget. A finished simulation replaces the runs;
-    /// the one of the newest design starts next (so that while dragging, the runs follow the
-    /// pointer a few frames behind).
+    /// advances the running one within the budget. A finished simulation replaces the runs.
+    ///
+    /// While the design is being edited (a drag re-plans in every frame) the servo plant's
+    /// simulation of the design being left runs on in the least share of the frame
+    /// ([`KickStudio::frame_share`]) and the one of the newest design starts after it, so that
+    /// its runs follow the pointer a few frames behind; the physics plant's (seconds of work for
+    /// one design, one cycle a good part of a frame) waits. Once the edit is over, a simulation
+    /// of an earlier design is dropped and the current design's starts at once.
     fn run_simulation(&mut self) {
         let Ok(setup) = &self.setup else {
             return;
         };
+        let editing = self.stats.last_frame_replanned && self.simulation_budget.is_some();
+        if editing && self.outcome.request.plant == PlantChoice::Physics {
+            return;
+        }
+        if !editing
+            && self.job.as_ref().is_some_and(|j| {
+                (j.design, j.request) != (self.outcome.design, self.outcome.request)
+            })
+        {
+            self.job = None;
+        }
         let t0 = Instant::now();
         if self.job.is_none()
             && self.outcome.runs_are_stale()
@@ -468,16 +460,13 @@ impl KickStudio {
                 frames: 0,
             });
         }
-        let ui_avg_ms = self.stats.ui_avg_ms;
+        let share = self.simulation_budget.map(|b| self.frame_share(b));
         let Some(job) = &mut self.job else {
             return;
         };
         job.frames += 1;
-        // What the rest of the frame needs and what building the engines took come off the
-        // budget.
-        let budget = self
-            .simulation_budget
-            .map(|b| simulation_share(ui_avg_ms, b).saturating_sub(t0.elapsed()));
+        // What building the engines took comes off the budget.
+        let budget = share.map(|b| b.saturating_sub(t0.elapsed()));
         let Some(runs) = job.work.advance(setup, budget) else {
             return;
         };
@@ -488,6 +477,20 @@ impl KickStudio {
         self.job = None;
         let duration = self.duration();
         self.animation.time = self.animation.time.min(duration);
+    }
+
+    /// The simulation's share of this frame, at most `most`: what the UI leaves of
+    /// [`FRAME_TARGET`] ([`simulation_share`]), but only the least share
+    /// ([`MIN_SIMULATION_BUDGET`]) while the design is being edited (the last frame re-planned:
+    /// a drag re-plans in every frame), so that a drag stays within a 60 Hz frame. The results
+    /// of a design the pointer has already left are worth little; the simulation of the design
+    /// let go of then gets the whole share.
+    fn frame_share(&self, most: Duration) -> Duration {
+        if self.stats.last_frame_replanned {
+            MIN_SIMULATION_BUDGET.min(most)
+        } else {
+            simulation_share(self.stats.ui_avg_ms, most)
+        }
     }
 
     /// Whether a simulation is in progress, and how far (0…1).
@@ -811,40 +814,52 @@ impl eframe::App for KickStudio {
     }
 }
 
-/// The plan the engine executes for `design` and its adaptations ([`plan_kick`]): the paper's
-/// planner, the kick-leg and clearance checks, and the search for a nearby executable kick. When
-/// the engine refuses what the planner accepts, the planner's plan and the engine's refusal.
-/// Without a robot (setup failed) only the paper's planner runs.
-fn plan_design(
-    setup: &Result<RobotSetup, String>,
-    design: &Design,
-) -> (
+/// What [`plan_design`] gives: the plan (or why there is none), the adaptations, the engine's
+/// refusal of the planner's plan, and the feet's raise and clearance along it.
+type Planned = (
     Result<KickPlan, EngineError>,
     Vec<Adaptation>,
     Option<EngineError>,
-) {
-    match setup {
-        Ok(setup) => match plan_kick(
-            &setup.model,
-            &design.kick_params(ControllerKind::Preview),
-            &design.request,
-        ) {
-            Ok(x) => (Ok(x.plan), x.adaptations, None),
-            // The planner's own refusal (reach, contour, timing): nothing to show.
-            Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new(), None),
-            // The engine refuses what the planner accepts (the kick leg cannot follow it, the
-            // feet would collide): the designer shows the planner's curve with the violation,
-            // the simulation the kinematic preview with the engine's reason.
-            Err(e) => match plan(&design.request, &design.params) {
-                Ok(p) => (Ok(p), Vec::new(), Some(e)),
-                Err(_) => (Err(e), Vec::new(), None),
-            },
-        },
-        Err(_) => (
+    Option<(FootRaise, FootClearance)>,
+);
+
+/// The plan the engine executes for `design`, its adaptations ([`plan_kick`]) and the feet's
+/// clearance along it (the engine's raise of the kick foot and the smallest clearance): the
+/// paper's planner, the kick-leg and clearance checks, and the search for a nearby executable
+/// kick. When the engine refuses what the planner accepts, the planner's plan, the engine's
+/// refusal and the clearance of the planner's plan (what the side view shows). Without a robot
+/// (setup failed) only the paper's planner runs.
+fn plan_design(setup: &Result<RobotSetup, String>, design: &Design) -> Planned {
+    let Ok(setup) = setup else {
+        return (
             plan(&design.request, &design.params).map_err(EngineError::from),
             Vec::new(),
             None,
+            None,
+        );
+    };
+    let params = design.kick_params(ControllerKind::Preview);
+    match plan_kick(&setup.model, &params, &design.request) {
+        Ok(x) => (
+            Ok(x.plan),
+            x.adaptations,
+            None,
+            Some((x.raise, x.clearance)),
         ),
+        // The planner's own refusal (reach, contour, timing): nothing to show.
+        Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new(), None, None),
+        // The engine refuses what the planner accepts (the kick leg cannot follow it, the
+        // feet would collide): the designer shows the planner's curve with the violation,
+        // the simulation the kinematic preview with the engine's reason.
+        Err(e) => match plan(&design.request, &design.params) {
+            Ok(p) => {
+                let support = design.request.kick_foot.other();
+                let raise = collision::raise_for_clearance(&setup.model, &params, &p, support);
+                let lowest = collision::path_clearance(&setup.model, &params, &p, &raise, support);
+                (Ok(p), Vec::new(), Some(e), Some((raise, lowest)))
+            }
+            Err(_) => (Err(e), Vec::new(), None, None),
+        },
     }
 }
 
@@ -872,5 +887,20 @@ mod tests {
             SIMULATION_BUDGET
         );
         assert_eq!(simulation_share(-3.0, SIMULATION_BUDGET), SIMULATION_BUDGET);
+    }
+
+    #[test]
+    fn while_the_design_is_edited_the_simulation_gets_the_least_share() {
+        let mut app = KickStudio::with_design(Design::default(), UiSettings::default());
+        app.stats.ui_avg_ms = 3.0;
+        app.stats.last_frame_replanned = false;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), Duration::from_millis(8));
+        // A drag re-plans in every frame.
+        app.stats.last_frame_replanned = true;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
+        assert_eq!(
+            app.frame_share(Duration::from_millis(1)),
+            Duration::from_millis(1)
+        );
     }
 }

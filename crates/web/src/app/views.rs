@@ -449,8 +449,25 @@ impl KickStudio {
                         }
                     }
                 }
-                if let Some(run) = self.outcome.runs().first() {
-                    ui.label(RichText::new(run.label()).italics().weak());
+                match self.outcome.runs() {
+                    [run, other, ..] => {
+                        ui.label(
+                            RichText::new(format!(
+                                "solid: {} · dashed: {}{}",
+                                run.source.short_label(),
+                                other.source.short_label(),
+                                run.plant
+                                    .map(|p| format!(", {} plant", p.label()))
+                                    .unwrap_or_default()
+                            ))
+                            .italics()
+                            .weak(),
+                        );
+                    }
+                    [run] => {
+                        ui.label(RichText::new(run.label()).italics().weak());
+                    }
+                    [] => {}
                 }
                 progress_label(ui, progress.as_deref());
             });
@@ -466,6 +483,11 @@ impl KickStudio {
                         sample: sample.as_ref(),
                         support,
                         support_polygon: &polygon,
+                        other: self
+                            .outcome
+                            .runs()
+                            .get(1)
+                            .map(|r| (r, r.sample_at(self.animation.time))),
                     };
                     view.ui(ui, &input);
                 }

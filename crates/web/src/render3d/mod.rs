@@ -86,6 +86,34 @@ impl Scene {
         }
     }
 
+    /// Appends a dashed polyline: dashes of `dash` (world units, m) with gaps as long, measured
+    /// along the line; segments with a non-finite end are left out.
+    pub fn dashed_polyline(&mut self, points: &[Vec3], dash: f32, colour: [f32; 4]) {
+        if !(dash.is_finite() && dash > 0.0) {
+            return;
+        }
+        // Distance along the line, in dash lengths; even intervals are drawn.
+        let mut along = 0.0f32;
+        for w in points.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if !(a.is_finite() && b.is_finite()) {
+                continue;
+            }
+            let length = a.distance(b) / dash;
+            let mut t = 0.0f32;
+            while t < length {
+                let phase = along + t;
+                let end = (phase.floor() + 1.0 - along).min(length);
+                #[allow(clippy::cast_possible_truncation, reason = "a dash count")]
+                if (phase.floor() as i64) % 2 == 0 {
+                    self.line(a.lerp(b, t / length), a.lerp(b, end / length), colour);
+                }
+                t = end;
+            }
+            along += length;
+        }
+    }
+
     /// Appends a translucent triangle.
     pub fn triangle(&mut self, a: Vec3, b: Vec3, c: Vec3, colour: [f32; 4]) {
         for p in [a, b, c] {

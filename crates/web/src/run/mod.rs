@@ -90,6 +90,15 @@ impl RunSource {
         }
     }
 
+    /// The short name of the source (the controller's name; "kinematic preview").
+    #[must_use]
+    pub const fn short_label(self) -> &'static str {
+        match self {
+            Self::KinematicPreview => "kinematic preview",
+            Self::Simulation(c) => c.label(),
+        }
+    }
+
     /// Whether the series come from a balance simulation.
     #[must_use]
     pub const fn is_simulation(self) -> bool {
