@@ -8,7 +8,7 @@ use crate::render3d::{Instance, MeshId, Renderer, Scene};
 use crate::robot3d::{LinkKind, link_meshes, mat4, vec3};
 use crate::run::{RunSample, SimulatedKick};
 use eframe::egui_wgpu;
-use egui::{Color32, Rect, Sense, Vec2};
+use egui::{Color32, Rect, Vec2};
 use glam::{Mat4, Vec3};
 use kick_core::robot::{KinematicsData, RobotModel, forward_kinematics};
 use kick_core::{Foot, KickPlan};
@@ -542,15 +542,8 @@ impl View3d {
 
     /// Shows the view in `ui`, filling the available space.
     pub fn ui(&mut self, ui: &mut egui::Ui, input: &SceneInput<'_>) -> egui::Response {
-        let size = ui.available_size().max(Vec2::new(64.0, 64.0));
-        // A fixed id, so that an orbit survives a message appearing above (see the designer).
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-        let response = ui.interact(
-            rect,
-            egui::Id::unique("kick-studio 3D view"),
-            Sense::click_and_drag(),
-        );
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D view"));
+        // A fixed id, so that an orbit survives a message appearing above.
+        let (rect, response) = crate::designer::canvas(ui, Vec2::new(64.0, 64.0), "3D view");
         self.camera.handle(ui, &response);
         let scene = self.scene(input, rect.width() / rect.height(), ui.visuals().dark_mode);
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(
@@ -593,7 +586,9 @@ impl View3d {
         out
     }
 
-    /// The legend of the scene's markers, at the bottom left of `rect`.
+    /// The legend of the scene's markers, at the bottom left of `rect`. In a small view (where
+    /// it would cover more than a third of the robot's height) only a "legend" tab shows, and
+    /// the legend opens while the pointer is over it.
     fn legend(&self, ui: &egui::Ui, rect: Rect, input: &SceneInput<'_>) {
         let entries = self.legend_entries(input);
         let font = egui::FontId::proportional(11.0);
@@ -607,6 +602,39 @@ impl View3d {
         );
         let painter = ui.painter_at(rect);
         let dark = ui.visuals().dark_mode;
+        if height > rect.height() / 3.0 {
+            let tab = Rect::from_min_size(
+                rect.left_bottom() + egui::vec2(6.0, -26.0),
+                egui::vec2(64.0, 20.0),
+            );
+            let open = ui
+                .ctx()
+                .pointer_hover_pos()
+                .is_some_and(|p| tab.contains(p) || (area.contains(p) && rect.contains(p)));
+            if !open {
+                painter.rect_filled(
+                    tab,
+                    4.0,
+                    if dark {
+                        Color32::from_black_alpha(150)
+                    } else {
+                        Color32::from_white_alpha(190)
+                    },
+                );
+                painter.text(
+                    tab.center(),
+                    egui::Align2::CENTER_CENTER,
+                    "legend",
+                    font,
+                    if dark {
+                        Color32::from_gray(225)
+                    } else {
+                        Color32::from_gray(25)
+                    },
+                );
+                return;
+            }
+        }
         painter.rect_filled(
             area,
             4.0,

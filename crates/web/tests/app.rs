@@ -535,13 +535,7 @@ fn snapshot_default_design() {
 #[test]
 fn snapshot_left_kick_com_plot() {
     let mut harness = support::app(0.0);
-    let mut d = harness.state().design;
-    d.request.kick_foot = Foot::Left;
-    d.request.ball = Vector2::new(0.16, 0.06);
-    d.request.direction = (-20f64).to_radians();
-    harness.state_mut().propose(d, "test");
-    harness.state_mut().ui.plot = PlotKind::Com;
-    support::pause(&mut harness, 1.6);
+    support::left_kick(&mut harness, PlotKind::Com);
     harness.snapshot_options("app_left_kick_com", &support::snapshot_options());
 }
 

@@ -316,8 +316,53 @@ fn snapshots_at_three_window_sizes() {
     for (name, size) in [
         ("app_1024x700", egui::vec2(1024.0, 700.0)),
         ("app_1920x1080", egui::vec2(1920.0, 1080.0)),
+        ("app_2560x1440", egui::vec2(2560.0, 1440.0)),
     ] {
         let mut harness = support::app_sized(size, 1.45);
         results.add(harness.try_snapshot_options(name, &support::snapshot_options()));
     }
+}
+
+/// The width of the parameter panel, points: where the designer beside it begins.
+fn panel_width(harness: &egui_kittest::Harness<'_, kick_studio::KickStudio>) -> f32 {
+    harness.get_by_label("designer top view").rect().left()
+}
+
+#[test]
+fn the_parameter_panel_keeps_its_width_whatever_it_shows() {
+    let mut harness = support::app(0.0);
+    let width = panel_width(&harness);
+    assert!(width > 250.0, "{width}");
+    let default = harness.state().design;
+    let mut states = Vec::new();
+    // A refused kick, a value refused under its field, the left foot with a long kick the
+    // balance refuses, the overlay, the servo plant and the planner parameters opened.
+    let mut far = default;
+    far.request.ball = Vector2::new(0.3, -0.1);
+    states.push(("refused kick", far));
+    let mut left = default;
+    left.request.kick_foot = Foot::Left;
+    left.request.ball.y = -left.request.ball.y;
+    left.request.duration = 2.0;
+    states.push(("left foot, T = 2 s", left));
+    for (what, design) in states {
+        harness.state_mut().design = design;
+        harness.run();
+        assert_eq!(panel_width(&harness), width, "{what}");
+    }
+    let mut bad = harness.state().design;
+    bad.request.speed = -3.0;
+    harness.state_mut().propose(bad, "speed v");
+    harness.run();
+    harness.get_by_label_contains("refused: the design is invalid");
+    assert_eq!(panel_width(&harness), width, "a refused value");
+    harness.state_mut().ui.overlay = true;
+    harness.run();
+    assert_eq!(panel_width(&harness), width, "overlay");
+    harness.get_by_label("servo model").click();
+    harness.run();
+    assert_eq!(panel_width(&harness), width, "servo plant");
+    harness.get_by_label_contains("Planner parameters").click();
+    harness.run();
+    assert_eq!(panel_width(&harness), width, "planner parameters opened");
 }

@@ -7,10 +7,8 @@
 mod support;
 
 use egui_kittest::kittest::Queryable as _;
-use kick_core::Foot;
 use kick_studio::plots::PlotKind;
 use kick_studio::run::Controller;
-use nalgebra::Vector2;
 
 #[test]
 fn a_legend_entry_hides_and_shows_its_series() {
@@ -81,13 +79,7 @@ fn the_foot_speed_plot_explains_planned_against_simulated_contact() {
 #[test]
 fn the_joint_plot_marks_limits_and_the_joints_held_at_them() {
     let mut harness = support::app(0.0);
-    let mut d = harness.state().design;
-    d.request.kick_foot = Foot::Left;
-    d.request.ball = Vector2::new(0.16, 0.06);
-    d.request.direction = (-20f64).to_radians();
-    harness.state_mut().propose(d, "test");
-    harness.state_mut().ui.plot = PlotKind::KickLegJoints;
-    support::pause(&mut harness, 1.6);
+    support::left_kick(&mut harness, PlotKind::KickLegJoints);
     let run = &harness.state().outcome.runs()[0];
     assert!(
         !run.joints_at_limit.is_empty(),

@@ -240,6 +240,8 @@ pub struct KickStudio {
     /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
     /// that changed it (tests).
     pub simulation_budget: Option<Duration>,
+    /// Since when a pointer button has been held, at the start of this frame (`None`: none is).
+    held_since: Option<Instant>,
 }
 
 impl KickStudio {
@@ -323,6 +325,7 @@ impl KickStudio {
             field_refusal: None,
             robustness: None,
             simulation_budget: None,
+            held_since: None,
         };
         // The first design is simulated to the end, so that the first frame shows it.
         app.replan();
@@ -427,7 +430,7 @@ impl KickStudio {
     /// Starts the simulation of the current design if it has none and none is running, and
     /// advances the running one within the budget. A finished simulation replaces the runs.
     ///
-    /// While the design is being edited (a drag re-plans in every frame) the servo plant's
+    /// While the design is being edited ([`KickStudio::editing`]) the servo plant's
     /// simulation of the design being left runs on in the least share of the frame
     /// ([`KickStudio::frame_share`]) and the one of the newest design starts after it, so that
     /// its runs follow the pointer a few frames behind; the physics plant's (seconds of work for
@@ -437,7 +440,7 @@ impl KickStudio {
         let Ok(setup) = &self.setup else {
             return;
         };
-        let editing = self.stats.last_frame_replanned && self.simulation_budget.is_some();
+        let editing = self.editing() && self.simulation_budget.is_some();
         if editing && self.outcome.request.plant == PlantChoice::Physics {
             return;
         }
@@ -479,14 +482,20 @@ impl KickStudio {
         self.animation.time = self.animation.time.min(duration);
     }
 
+    /// Whether the design is being edited: a button is held (a drag, which may pause between
+    /// moves) or the last frame re-planned.
+    fn editing(&self) -> bool {
+        self.held_since.is_some() || self.stats.last_frame_replanned
+    }
+
     /// The simulation's share of this frame, at most `most`: what the UI leaves of
     /// [`FRAME_TARGET`] ([`simulation_share`]), but only the least share
-    /// ([`MIN_SIMULATION_BUDGET`]) while the design is being edited (the last frame re-planned:
-    /// a drag re-plans in every frame), so that a drag stays within a 60 Hz frame. The results
+    /// ([`MIN_SIMULATION_BUDGET`]) while the design is being edited ([`KickStudio::editing`]),
+    /// so that a drag stays within a 60 Hz frame. The results
     /// of a design the pointer has already left are worth little; the simulation of the design
     /// let go of then gets the whole share.
     fn frame_share(&self, most: Duration) -> Duration {
-        if self.stats.last_frame_replanned {
+        if self.editing() {
             MIN_SIMULATION_BUDGET.min(most)
         } else {
             simulation_share(self.stats.ui_avg_ms, most)
@@ -607,6 +616,11 @@ impl KickStudio {
         }
         self.poll_files(&ctx);
         self.shortcuts(&ctx);
+        self.held_since = if ctx.input(|i| i.pointer.any_down()) {
+            self.held_since.or_else(|| Some(Instant::now()))
+        } else {
+            None
+        };
         let engine_start = Instant::now();
         self.refresh();
         let mut engine_time = engine_start.elapsed();
@@ -636,7 +650,11 @@ impl KickStudio {
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.request_panel(ui));
+                // Full width whatever it shows: the panel's width does not follow its content
+                // (it jumped between states).
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, true])
+                    .show(ui, |ui| self.request_panel(ui));
             });
         // The designer fits itself to a new kick foot and to a refused kick (whose curve is
         // gone), unless the user has set their own view.
@@ -902,5 +920,9 @@ mod tests {
             app.frame_share(Duration::from_millis(1)),
             Duration::from_millis(1)
         );
+        // A drag that pauses between moves (no re-plan) with its button held.
+        app.stats.last_frame_replanned = false;
+        app.held_since = Some(Instant::now());
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
     }
 }

@@ -21,6 +21,59 @@ use nalgebra::{Vector2, Vector3};
 
 mod draw;
 mod input;
+
+/// A drawing area filling what `ui` has left (at least `min` points), clickable and draggable,
+/// named `label` for screen readers and tests. Its id is fixed (made from `label`): an automatic
+/// one follows the widgets before it, and a message appearing above in the middle of a drag
+/// would end the drag.
+pub fn canvas(ui: &mut egui::Ui, min: Vec2, label: &'static str) -> (Rect, egui::Response) {
+    let size = ui.available_size().max(min);
+    let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+    let response = ui.interact(
+        rect,
+        egui::Id::unique(("kick-studio canvas", label)),
+        Sense::click_and_drag(),
+    );
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
+    (rect, response)
+}
+
+/// Paints the first of `texts` (longest first) that fits in `width` points, or the last one.
+pub fn fitting_text(
+    painter: &egui::Painter,
+    at: Pos2,
+    anchor: Align2,
+    width: f32,
+    texts: &[&str],
+    font: &FontId,
+    colour: Color32,
+) {
+    let layout = |t: &str| painter.layout_no_wrap(t.to_owned(), font.clone(), colour);
+    let galley = texts
+        .iter()
+        .map(|t| layout(t))
+        .find(|g| g.size().x <= width)
+        .or_else(|| texts.last().map(|t| layout(t)));
+    if let Some(galley) = galley {
+        let rect = anchor.anchor_size(at, galley.size());
+        painter.galley(rect.min, galley, colour);
+    }
+}
+
+/// The spacing of the axis labels, mm: the smallest of 50, 100, 200 and 500 mm that puts two
+/// labels at least `min_points` apart at `points_per_metre` (labels closer than that would run
+/// into each other in a small window).
+#[must_use]
+pub fn label_step_mm(points_per_metre: f32, min_points: f32) -> i64 {
+    [50, 100, 200, 500]
+        .into_iter()
+        .find(|mm| {
+            #[allow(clippy::cast_precision_loss, reason = "a few hundred mm")]
+            let points = *mm as f32 / 1000.0 * points_per_metre;
+            points >= min_points
+        })
+        .unwrap_or(1000)
+}
 mod labels;
 mod marks;
 mod side;
@@ -249,18 +302,7 @@ impl Designer {
             predicted_direction,
             study_rests,
         } = *marks;
-        let size = ui.available_size().max(Vec2::new(64.0, 64.0));
-        // A fixed id: an automatic one follows the widgets before it, and a message that
-        // appears during a drag would end the drag.
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-        let response = ui.interact(
-            rect,
-            egui::Id::unique("kick-studio designer top view"),
-            Sense::click_and_drag(),
-        );
-        response.widget_info(|| {
-            egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer top view")
-        });
+        let (rect, response) = canvas(ui, Vec2::new(64.0, 64.0), "designer top view");
         self.rect = rect;
         if self.fit_pending {
             self.fit(design, plan, model);
@@ -355,16 +397,25 @@ impl Designer {
                 Color32::from_gray(250)
             },
         );
-        painter.text(
+        let where_ = format!(
+            "ball ({:.1}, {:.1}) mm · direction {:.1}°",
+            r.ball.x * 1e3,
+            r.ball.y * 1e3,
+            r.direction.to_degrees()
+        );
+        fitting_text(
+            &painter,
             band.left_center() + Vec2::new(6.0, 0.0),
             Align2::LEFT_CENTER,
-            format!(
-                "support-foot frame · ball ({:.1}, {:.1}) mm · direction {:.1}° · drag the ball, the yellow handle or r1, r4, r5; elsewhere to pan, scroll to zoom, F to fit",
-                r.ball.x * 1e3,
-                r.ball.y * 1e3,
-                r.direction.to_degrees()
-            ),
-            FontId::proportional(11.0),
+            band.width() - 12.0,
+            &[
+                &format!(
+                    "support-foot frame · {where_} · drag the ball, the yellow handle or r1, r4, r5; elsewhere to pan, scroll to zoom, F to fit"
+                ),
+                &format!("{where_} · drag the ball, the handle or r1, r4, r5; F to fit"),
+                &where_,
+            ],
+            &FontId::proportional(11.0),
             ui.visuals().weak_text_color(),
         );
         response
@@ -399,6 +450,12 @@ impl Designer {
             ((lo * 1000.0 / step_mm as f64).floor() as i64)
                 ..=((hi * 1000.0 / step_mm as f64).ceil() as i64)
         };
+        // Labels far enough apart for their text: x labels stand on their line, y labels
+        // ("y −150") side by side.
+        let (x_labels, y_labels) = (
+            label_step_mm(self.view.scale, 16.0),
+            label_step_mm(self.view.scale, 46.0),
+        );
         for k in range(x0, x1) {
             let mm = k * step_mm;
             let x = mm as f64 / 1000.0;
@@ -409,7 +466,7 @@ impl Designer {
                 s,
                 Stroke::new(1.0, if major { coarse } else { fine }),
             );
-            if major && s > rect.top() + 24.0 {
+            if mm % x_labels == 0 && s > rect.top() + 24.0 {
                 painter.text(
                     Pos2::new(rect.left() + 3.0, s - 1.0),
                     Align2::LEFT_BOTTOM,
@@ -429,7 +486,7 @@ impl Designer {
                 rect.y_range(),
                 Stroke::new(1.0, if major { coarse } else { fine }),
             );
-            if major && s > rect.left() + 60.0 {
+            if mm % y_labels == 0 && s > rect.left() + 60.0 {
                 painter.text(
                     Pos2::new(s + 2.0, rect.top() + 2.0),
                     Align2::LEFT_TOP,
@@ -446,6 +503,16 @@ impl Designer {
 mod tests {
     use super::*;
     use kick_core::bspline::KickSpline;
+
+    #[test]
+    fn axis_labels_thin_out_when_the_view_is_small() {
+        // 1000 points per metre: 50 mm is 50 points.
+        assert_eq!(label_step_mm(1000.0, 46.0), 50);
+        assert_eq!(label_step_mm(600.0, 46.0), 100);
+        assert_eq!(label_step_mm(300.0, 46.0), 200);
+        assert_eq!(label_step_mm(100.0, 46.0), 500);
+        assert_eq!(label_step_mm(10.0, 46.0), 1000);
+    }
     use kick_core::{KickRequest, PlannerParams, plan};
 
     #[test]

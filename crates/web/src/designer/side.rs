@@ -13,7 +13,7 @@
 use crate::design::Design;
 use crate::edits::Edit;
 use crate::view3d::palette;
-use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2};
 use kick_core::KickPlan;
 use kick_core::engine::FootRaise;
 use kick_core::engine::collision::FootClearance;
@@ -181,17 +181,7 @@ impl SideView {
 
     /// Shows the side view of `design`; edits it when a handle is dragged.
     pub fn ui(&mut self, ui: &mut egui::Ui, design: &mut Design, input: &SideInput<'_>) {
-        let size = ui.available_size().max(Vec2::new(64.0, 48.0));
-        // A fixed id (see the top view).
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-        let response = ui.interact(
-            rect,
-            egui::Id::unique("kick-studio designer side view"),
-            Sense::click_and_drag(),
-        );
-        response.widget_info(|| {
-            egui::WidgetInfo::labeled(egui::Role::Canvas, true, "designer side view")
-        });
+        let (rect, response) = super::canvas(ui, Vec2::new(64.0, 48.0), "designer side view");
         self.rect = rect;
         let t = match (self.drag, self.frozen) {
             (Some(_), Some(frozen)) => frozen,
@@ -218,11 +208,17 @@ impl SideView {
             },
         );
         draw_side(&painter, &t, rect, design, input, dark);
-        painter.text(
+        super::fitting_text(
+            &painter,
             rect.left_top() + Vec2::new(6.0, 4.0),
             Align2::LEFT_TOP,
-            "side view (x–z) · drag the kick plane's handle or r5 · double-click an edited one to reset it",
-            FontId::proportional(11.0),
+            rect.width() - 12.0,
+            &[
+                "side view (x–z) · drag the kick plane's handle or r5 · double-click an edited one to reset it",
+                "side view (x–z) · drag the kick plane or r5",
+                "side view (x–z)",
+            ],
+            &FontId::proportional(11.0),
             ui.visuals().weak_text_color(),
         );
     }
@@ -307,6 +303,8 @@ fn draw_side(
     } else {
         Color32::from_gray(225)
     };
+    // Labels ("x −350") far enough apart for their text.
+    let label_step = super::label_step_mm(t.scale, 42.0);
     #[allow(clippy::cast_possible_truncation, reason = "grid index")]
     for k in ((left / 0.05).floor() as i32)..=((right / 0.05).ceil() as i32) {
         let x = f64::from(k) * 0.05;
@@ -316,15 +314,22 @@ fn draw_side(
             [Pos2::new(top.x, rect.top()), bottom],
             Stroke::new(1.0, grid),
         );
-        painter.text(
-            bottom + Vec2::new(2.0, 2.0),
-            Align2::LEFT_TOP,
-            format!("x {}", k * 50),
-            FontId::proportional(9.5),
-            grey,
-        );
+        if i64::from(k) * 50 % label_step == 0 {
+            painter.text(
+                bottom + Vec2::new(2.0, 2.0),
+                Align2::LEFT_TOP,
+                format!("x {}", k * 50),
+                FontId::proportional(9.5),
+                grey,
+            );
+        }
     }
-    for k in 1..=5 {
+    // z labels every 20 mm, or 40 or 100 mm when the view is too low for their text.
+    let every = [1, 2, 5]
+        .into_iter()
+        .find(|k| f64::from(*k) * 0.02 * f64::from(t.scale) >= 13.0)
+        .unwrap_or(5);
+    for k in (every..=5).step_by(usize::try_from(every).unwrap_or(1)) {
         let z = f64::from(k) * 0.02;
         let y = t.to_screen(0.0, z).y;
         if y < rect.top() + 2.0 * MARGIN {
@@ -497,15 +502,21 @@ fn draw_side(
         );
         let mark = t.to_screen(c.kick_sole.x, c.kick_sole.z);
         painter.circle_filled(mark, 3.0, colour);
-        painter.text(
+        let mm = c.clearance * 1e3;
+        super::fitting_text(
+            painter,
             rect.right_top() + Vec2::new(-6.0, 18.0),
             Align2::RIGHT_TOP,
-            format!(
-                "feet closest: {:.1} mm apart (commanded, {}; kick foot dashed)",
-                c.clearance * 1e3,
-                c.phase.label()
-            ),
-            font.clone(),
+            rect.width() - 12.0,
+            &[
+                &format!(
+                    "feet closest: {mm:.1} mm apart (commanded, {}; kick foot dashed)",
+                    c.phase.label()
+                ),
+                &format!("feet closest: {mm:.1} mm ({})", c.phase.label()),
+                &format!("feet {mm:.1} mm"),
+            ],
+            &font,
             colour,
         );
     }

@@ -43,6 +43,18 @@ pub fn app_sized(size: Vec2, time: f64) -> Harness<'static, KickStudio> {
     harness
 }
 
+/// Proposes the left-foot kick of the plot tests: ball (0.16, 0.06) m, kicked at −20° (its
+/// kick leg holds LAnkleRoll at its limit), shows `plot` and pauses at 1.6 s.
+pub fn left_kick(harness: &mut Harness<'_, KickStudio>, plot: kick_studio::plots::PlotKind) {
+    let mut d = harness.state().design;
+    d.request.kick_foot = kick_core::Foot::Left;
+    d.request.ball = nalgebra::Vector2::new(0.16, 0.06);
+    d.request.direction = (-20f64).to_radians();
+    harness.state_mut().propose(d, "test");
+    harness.state_mut().ui.plot = plot;
+    pause(harness, 1.6);
+}
+
 /// Stops the animation at `time` and hides the timing line, then lets the UI settle.
 pub fn pause(harness: &mut Harness<'_, KickStudio>, time: f64) {
     let app = harness.state_mut();
