@@ -166,19 +166,59 @@ pub fn convex_distance(a: &[Vector2<f64>], b: &[Vector2<f64>], shift: &Vector2<f
     d
 }
 
-/// The Minkowski difference a ⊖ b = {x − y : x ∈ a, y ∈ b} of two convex polygons, as a
-/// counter-clockwise convex polygon (the hull of the n·m vertex differences aᵢ − bⱼ; O(n·m log nm),
-/// once). It holds exactly the shifts s for which a and b + s overlap, so that the signed distance
-/// of the two polygons is the signed distance of s to it:
+/// The Minkowski difference a ⊖ b = {x − y : x ∈ a, y ∈ b} of two counter-clockwise convex
+/// polygons without collinear vertices (as [`convex_hull`] gives them), as a counter-clockwise
+/// convex polygon. It holds exactly the shifts s for which a and b + s overlap, so that the
+/// signed distance of the two polygons is the signed distance of s to it:
 /// [`convex_distance`](a, b, s) = −[`convex_margin`](a ⊖ b, s), in O(n + m) per shift instead of
 /// O(n·m) (what the foot-clearance check evaluates at every millisecond of a kick).
+///
+/// Built in O(n + m) as the Minkowski sum a ⊕ (−b) (−b, b turned by 180°, is counter-clockwise
+/// too): both start at their lowest vertex and their edges are merged by direction. Polygons of
+/// fewer than three vertices take the hull of all n·m differences instead.
 #[must_use]
 pub fn minkowski_difference(a: &[Vector2<f64>], b: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
-    let differences: Vec<Vector2<f64>> = a
-        .iter()
-        .flat_map(|x| b.iter().map(move |y| x - y))
-        .collect();
-    convex_hull(&differences)
+    let negated: Vec<Vector2<f64>> = b.iter().map(|v| -v).collect();
+    if a.len() < 3 || b.len() < 3 {
+        let differences: Vec<Vector2<f64>> = a
+            .iter()
+            .flat_map(|x| negated.iter().map(move |y| x + y))
+            .collect();
+        return convex_hull(&differences);
+    }
+    // The lowest (then leftmost) vertex: where a counter-clockwise walk starts with edges
+    // pointing at angles in [0, 2π).
+    let lowest = |p: &[Vector2<f64>]| {
+        (0..p.len())
+            .min_by(|&i, &j| p[i].y.total_cmp(&p[j].y).then(p[i].x.total_cmp(&p[j].x)))
+            .unwrap_or(0)
+    };
+    let (p, q) = (a, negated.as_slice());
+    let (n, m) = (p.len(), q.len());
+    let (i0, j0) = (lowest(p), lowest(q));
+    let at = |poly: &[Vector2<f64>], start: usize, k: usize| poly[(start + k) % poly.len()];
+    let mut out = Vec::with_capacity(n + m);
+    let (mut i, mut j) = (0, 0);
+    while i < n || j < m {
+        out.push(at(p, i0, i) + at(q, j0, j));
+        let edge_p = at(p, i0, i + 1) - at(p, i0, i);
+        let edge_q = at(q, j0, j + 1) - at(q, j0, j);
+        // Whichever edge turns less comes first; parallel edges together.
+        let turn = if i >= n {
+            -1.0
+        } else if j >= m {
+            1.0
+        } else {
+            edge_p.perp(&edge_q)
+        };
+        if turn >= 0.0 {
+            i += 1;
+        }
+        if turn <= 0.0 {
+            j += 1;
+        }
+    }
+    out
 }
 
 /// Signed distance between two convex polygons a and b + `shift` from their Minkowski difference

@@ -90,6 +90,14 @@ pub(super) fn draw_violation(
     );
 }
 
+/// The unit screen vector of the ground direction `angle` (rad from the support frame's x
+/// axis, counter-clockwise seen from above) at `at`: through the view's transform, so that 0°
+/// (forward) points up on the screen as the x axis does.
+fn screen_direction(t: &Transform, at: Vector2<f64>, angle: f64) -> Vec2 {
+    let ahead = at + Vector2::new(angle.cos(), angle.sin()) * 0.1;
+    (t.to_screen(&ahead) - t.to_screen(&at)).normalized()
+}
+
 /// The physics plant's ball outcome in the top view: the launch direction as an arrow from the
 /// ball (beside the demanded one, the handle), a dashed line towards where the ball came to
 /// rest, its rest point (when in view) and a label.
@@ -101,10 +109,7 @@ pub(super) fn launch_marks(
     length: f32,
 ) {
     let start = t.to_screen(&ball);
-    let angle = outcome.launch_direction.to_radians();
-    // Screen y points down, the support frame's y to the left (up on the screen).
-    #[allow(clippy::cast_possible_truncation)]
-    let direction = Vec2::new(angle.cos() as f32, -(angle.sin() as f32));
+    let direction = screen_direction(t, ball, outcome.launch_direction.to_radians());
     let stroke = Stroke::new(2.5, palette::LAUNCH);
     painter.arrow(start, direction * length * 1.4, stroke);
     let rest = Vector2::new(outcome.rest_position[0], outcome.rest_position[1]);
@@ -116,8 +121,9 @@ pub(super) fn launch_marks(
         4.0,
     ));
     painter.circle_stroke(rest_screen, 6.0, Stroke::new(2.0, palette::LAUNCH));
-    painter.text(
-        start + direction * length * 1.45 + Vec2::new(4.0, 0.0),
+    text_inside(
+        painter,
+        start + direction * length * 0.8 - direction.rot90() * 10.0,
         Align2::LEFT_CENTER,
         format!(
             "launched {:.1}° ({:+.1}°), {:.2} m/s; rests {:.2} m away",
@@ -126,9 +132,29 @@ pub(super) fn launch_marks(
             outcome.launch_speed,
             outcome.distance
         ),
-        FontId::proportional(11.0),
+        11.0,
         palette::LAUNCH,
     );
+}
+
+/// Paints `text` at `at` (by `anchor`), moved into the painter's clip rectangle (below its top
+/// band of axis labels) where it would leave it.
+fn text_inside(
+    painter: &egui::Painter,
+    at: egui::Pos2,
+    anchor: Align2,
+    text: String,
+    size: f32,
+    colour: egui::Color32,
+) {
+    let galley = painter.layout_no_wrap(text, FontId::proportional(size), colour);
+    let rect = anchor.anchor_size(at, galley.size());
+    let room = painter.clip_rect();
+    let room =
+        egui::Rect::from_min_max(room.min + Vec2::new(4.0, 18.0), room.max - Vec2::splat(4.0));
+    let dx = (room.left() - rect.left()).max(0.0) + (room.right() - rect.right()).min(0.0);
+    let dy = (room.top() - rect.top()).max(0.0) + (room.bottom() - rect.bottom()).min(0.0);
+    painter.galley(rect.min + Vec2::new(dx, dy), galley, colour);
 }
 
 /// The launch the plan predicts ([`kick_core::impact::planned_launch`], degrees): a dashed arrow
@@ -141,18 +167,17 @@ pub(super) fn predicted_mark(
     length: f32,
 ) {
     let start = t.to_screen(&ball);
-    let angle = direction_deg.to_radians();
-    #[allow(clippy::cast_possible_truncation)]
-    let d = Vec2::new(angle.cos() as f32, -(angle.sin() as f32));
+    let d = screen_direction(t, ball, direction_deg.to_radians());
     let stroke = Stroke::new(1.5, palette::PREDICTED);
     let end = start + d * length * 1.25;
     painter.add(Shape::dashed_line(&[start, end], stroke, 5.0, 3.0));
     painter.circle_filled(end, 2.5, palette::PREDICTED);
-    painter.text(
-        end + Vec2::new(4.0, 12.0),
+    text_inside(
+        painter,
+        start + d * length * 0.8 - d.rot90() * 10.0 + Vec2::new(0.0, 14.0),
         Align2::LEFT_CENTER,
         format!("predicted {direction_deg:.1}°"),
-        FontId::proportional(10.0),
+        10.0,
         palette::PREDICTED,
     );
 }
@@ -176,7 +201,8 @@ pub(super) fn draw_study(painter: &egui::Painter, t: &Transform, rests: &[Vector
     if !clip.contains(m) {
         // The balls rest metres away: say where, at the edge toward them.
         let at = clip.shrink(16.0).clamp(m);
-        painter.text(
+        text_inside(
+            painter,
             at,
             Align2::CENTER_CENTER,
             format!(
@@ -184,7 +210,7 @@ pub(super) fn draw_study(painter: &egui::Painter, t: &Transform, rests: &[Vector
                 rests.len(),
                 mean.norm()
             ),
-            FontId::proportional(10.0),
+            10.0,
             palette::STUDY,
         );
         return;
@@ -199,4 +225,31 @@ pub(super) fn draw_study(painter: &egui::Painter, t: &Transform, rests: &[Vector
         FontId::proportional(10.0),
         palette::STUDY,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::designer::DesignerView;
+
+    #[test]
+    fn a_ground_direction_points_on_the_screen_as_the_axes_do() {
+        let t = Transform {
+            rect: egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0, 300.0)),
+            view: DesignerView::default(),
+        };
+        let ball = Vector2::new(0.17, -0.1);
+        // Forward (x) is up on the screen, left (y) is left.
+        let up = screen_direction(&t, ball, 0.0);
+        assert!((up - Vec2::new(0.0, -1.0)).length() < 1e-6, "{up:?}");
+        let left = screen_direction(&t, ball, std::f64::consts::FRAC_PI_2);
+        assert!((left - Vec2::new(-1.0, 0.0)).length() < 1e-6, "{left:?}");
+        // 45° to the left: up and left.
+        let diagonal = screen_direction(&t, ball, std::f64::consts::FRAC_PI_4);
+        let h = std::f32::consts::FRAC_1_SQRT_2;
+        assert!(
+            (diagonal - Vec2::new(-h, -h)).length() < 1e-5,
+            "{diagonal:?}"
+        );
+    }
 }
