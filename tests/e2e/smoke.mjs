@@ -169,18 +169,25 @@ try {
   await page.mouse.move(ballX, ballY);
   await page.mouse.down();
   const steps = 40;
+  // The costs of a re-planning frame are taken only from samples after a new re-plan (the
+  // first move may not have been drawn yet: its values would be those of a frame before the
+  // drag).
+  let replansSeen = await page.evaluate(() => window.__kickStudio.replans);
   for (let k = 1; k <= steps; k++) {
     await page.mouse.move(ballX - (40 * k) / steps, ballY - (25 * k) / steps);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const s = await page.evaluate(() => ({ ...window.__kickStudio }));
     frameMs.push(s.frameMs);
-    planMs.push(s.planMs);
     simulateMs.push(s.simulateMs);
-    editFrameMs.push(s.editFrameMs);
     appIntervals.push(s.intervalMs);
     engineMs.push(s.engineMs);
     uiMs.push(s.uiMs);
-    editEngineMs.push(s.editEngineMs);
+    if (s.replans > replansSeen) {
+      planMs.push(s.planMs);
+      editFrameMs.push(s.editFrameMs);
+      editEngineMs.push(s.editEngineMs);
+      replansSeen = s.replans;
+    }
   }
   await page.mouse.up();
   // The app writes the URL fragment once the button is released (not in every frame of a drag).

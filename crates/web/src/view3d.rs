@@ -407,12 +407,7 @@ impl View3d {
                 &at(&|s| vec3(&s.com)),
                 rgba(palette::COM.gamma_multiply(0.7)),
             );
-            let cop: Vec<Vec3> = run
-                .samples
-                .iter()
-                .filter_map(|s| s.world.and_then(|w| w.cop))
-                .map(lift)
-                .collect();
+            let cop = cop_path(run);
             if cop.len() >= 2 {
                 scene.polyline(&cop, rgba(palette::COP));
             }
@@ -456,13 +451,7 @@ impl View3d {
                 let zmp: Vec<Vec3> = run.samples.iter().map(|s| lift(s.zmp)).collect();
                 scene.dashed_polyline(&zmp, DASH, rgba(palette::ZMP));
             } else {
-                let cop: Vec<Vec3> = run
-                    .samples
-                    .iter()
-                    .filter_map(|s| s.world.and_then(|w| w.cop))
-                    .map(lift)
-                    .collect();
-                scene.dashed_polyline(&cop, DASH, rgba(palette::COP));
+                scene.dashed_polyline(&cop_path(run), DASH, rgba(palette::COP));
             }
             if let Some(s) = sample {
                 self.marker_at(scene, vec3(&s.com), 0.006, palette::COM.gamma_multiply(0.6));
@@ -612,15 +601,7 @@ impl View3d {
                 .pointer_hover_pos()
                 .is_some_and(|p| tab.contains(p) || (area.contains(p) && rect.contains(p)));
             if !open {
-                painter.rect_filled(
-                    tab,
-                    4.0,
-                    if dark {
-                        Color32::from_black_alpha(150)
-                    } else {
-                        Color32::from_white_alpha(190)
-                    },
-                );
+                painter.rect_filled(tab, 4.0, legend_backdrop(dark));
                 painter.text(
                     tab.center(),
                     egui::Align2::CENTER_CENTER,
@@ -635,15 +616,7 @@ impl View3d {
                 return;
             }
         }
-        painter.rect_filled(
-            area,
-            4.0,
-            if dark {
-                Color32::from_black_alpha(150)
-            } else {
-                Color32::from_white_alpha(190)
-            },
-        );
+        painter.rect_filled(area, 4.0, legend_backdrop(dark));
         let text = if dark {
             Color32::from_gray(225)
         } else {
@@ -661,6 +634,25 @@ impl View3d {
                 text,
             );
         }
+    }
+}
+
+/// The measured centre of pressure's path of a physics run, 2 mm above the ground (empty on the
+/// servo plant).
+fn cop_path(run: &SimulatedKick) -> Vec<Vec3> {
+    run.samples
+        .iter()
+        .filter_map(|s| s.world.and_then(|w| w.cop))
+        .map(|c| vec3(&nalgebra::Vector3::new(c.x, c.y, 0.002)))
+        .collect()
+}
+
+/// The backdrop of the 3D legend and its tab.
+fn legend_backdrop(dark: bool) -> Color32 {
+    if dark {
+        Color32::from_black_alpha(150)
+    } else {
+        Color32::from_white_alpha(190)
     }
 }
 

@@ -52,8 +52,11 @@ fn the_overlay_shares_one_legend_and_shows_both_verdicts() {
             "no verdict {wanted:?}"
         );
     }
+    // The 3D view names both: the chosen controller solid, the other dashed.
+    harness.get_by_label("solid: cart-table preview · dashed: LQR, physics plant");
     harness.state_mut().ui.controller = Controller::Lqr;
     harness.run();
+    harness.get_by_label("solid: LQR · dashed: cart-table preview, physics plant");
     harness.snapshot_options("app_overlay", &support::snapshot_options());
 }
 

@@ -656,3 +656,45 @@ impl Renderer {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dashed_polyline_draws_every_other_dash_along_its_whole_length() {
+        let mut scene = Scene::default();
+        // 10 dashes' length over two segments (6 and 4 dash lengths), with a gap in the data.
+        let points = [
+            Vec3::ZERO,
+            Vec3::new(0.6, 0.0, 0.0),
+            Vec3::new(0.6, 0.4, 0.0),
+            Vec3::new(f32::NAN, 0.0, 0.0),
+        ];
+        scene.dashed_polyline(&points, 0.1, [1.0; 4]);
+        let drawn: f32 = scene
+            .lines
+            .chunks(2)
+            .map(|l| Vec3::from(l[0].position).distance(Vec3::from(l[1].position)))
+            .sum();
+        assert!((drawn - 0.5).abs() < 1e-5, "{drawn}");
+        // Dashes start at 0, 0.2, 0.4 along x and continue round the corner (rounding may add
+        // slivers at a segment's end).
+        let dashes = scene
+            .lines
+            .chunks(2)
+            .filter(|l| Vec3::from(l[0].position).distance(Vec3::from(l[1].position)) > 1e-4)
+            .count();
+        assert_eq!(dashes, 5);
+        assert!(
+            scene
+                .lines
+                .iter()
+                .all(|v| v.position.iter().all(|c| c.is_finite()))
+        );
+        // A nonsense dash length draws nothing.
+        let mut none = Scene::default();
+        none.dashed_polyline(&points, 0.0, [1.0; 4]);
+        assert!(none.lines.is_empty());
+    }
+}
