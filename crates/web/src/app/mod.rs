@@ -240,8 +240,8 @@ pub struct KickStudio {
     /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
     /// that changed it (tests).
     pub simulation_budget: Option<Duration>,
-    /// Since when a pointer button has been held, at the start of this frame (`None`: none is).
-    held_since: Option<Instant>,
+    /// The design when the pointer button held now was pressed (`None`: none is held).
+    pressed_on: Option<Design>,
 }
 
 impl KickStudio {
@@ -325,7 +325,7 @@ impl KickStudio {
             field_refusal: None,
             robustness: None,
             simulation_budget: None,
-            held_since: None,
+            pressed_on: None,
         };
         // The first design is simulated to the end, so that the first frame shows it.
         app.replan();
@@ -482,10 +482,11 @@ impl KickStudio {
         self.animation.time = self.animation.time.min(duration);
     }
 
-    /// Whether the design is being edited: a button is held (a drag, which may pause between
-    /// moves) or the last frame re-planned.
+    /// Whether the design is being edited: the last frame re-planned, or a button is held that
+    /// has changed the design since it was pressed (a drag, which may pause between moves; not
+    /// an orbit of the 3D view or a scrub of the time slider).
     fn editing(&self) -> bool {
-        self.held_since.is_some() || self.stats.last_frame_replanned
+        self.stats.last_frame_replanned || self.pressed_on.is_some_and(|d| d != self.design)
     }
 
     /// The simulation's share of this frame, at most `most`: what the UI leaves of
@@ -616,8 +617,8 @@ impl KickStudio {
         }
         self.poll_files(&ctx);
         self.shortcuts(&ctx);
-        self.held_since = if ctx.input(|i| i.pointer.any_down()) {
-            self.held_since.or_else(|| Some(Instant::now()))
+        self.pressed_on = if ctx.input(|i| i.pointer.any_down()) {
+            self.pressed_on.or(Some(self.design))
         } else {
             None
         };
@@ -920,9 +921,14 @@ mod tests {
             app.frame_share(Duration::from_millis(1)),
             Duration::from_millis(1)
         );
-        // A drag that pauses between moves (no re-plan) with its button held.
+        // A button held that has not changed the design (an orbit of the 3D view): the full
+        // share; one that has (a drag that pauses between moves, no re-plan): the least.
         app.stats.last_frame_replanned = false;
-        app.held_since = Some(Instant::now());
+        app.pressed_on = Some(app.design);
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), Duration::from_millis(8));
+        let mut moved = app.design;
+        moved.request.ball.x += 0.01;
+        app.pressed_on = Some(moved);
         assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
     }
 }
