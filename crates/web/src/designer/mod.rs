@@ -38,6 +38,16 @@ pub fn canvas(ui: &mut egui::Ui, min: Vec2, label: &'static str) -> (Rect, egui:
     (rect, response)
 }
 
+/// The background of the designer's views (and of the caption band under the top view).
+#[must_use]
+pub fn canvas_background(dark: bool) -> Color32 {
+    if dark {
+        Color32::from_gray(24)
+    } else {
+        Color32::from_gray(250)
+    }
+}
+
 /// Paints the first of `texts` (longest first) that fits in `width` points, or the last one.
 pub fn fitting_text(
     painter: &egui::Painter,
@@ -311,15 +321,7 @@ impl Designer {
         let t = self.transform();
         let painter = ui.painter_at(rect);
         let dark = ui.visuals().dark_mode;
-        painter.rect_filled(
-            rect,
-            0.0,
-            if dark {
-                Color32::from_gray(24)
-            } else {
-                Color32::from_gray(250)
-            },
-        );
+        painter.rect_filled(rect, 0.0, canvas_background(dark));
         self.grid(&painter, &t, dark);
         draw(&painter, &t, design, plan, model, dark);
         if let (Some(plan), Some(refusal)) = (plan, refusal) {
@@ -388,15 +390,7 @@ impl Designer {
             rect.left_bottom() - Vec2::new(0.0, 17.0),
             rect.right_bottom(),
         );
-        painter.rect_filled(
-            band,
-            0.0,
-            if dark {
-                Color32::from_gray(24)
-            } else {
-                Color32::from_gray(250)
-            },
-        );
+        painter.rect_filled(band, 0.0, canvas_background(dark));
         let where_ = format!(
             "ball ({:.1}, {:.1}) mm · direction {:.1}°",
             r.ball.x * 1e3,

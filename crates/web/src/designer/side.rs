@@ -198,15 +198,7 @@ impl SideView {
         });
         let painter = ui.painter_at(rect);
         let dark = ui.visuals().dark_mode;
-        painter.rect_filled(
-            rect,
-            0.0,
-            if dark {
-                Color32::from_gray(24)
-            } else {
-                Color32::from_gray(250)
-            },
-        );
+        painter.rect_filled(rect, 0.0, super::canvas_background(dark));
         draw_side(&painter, &t, rect, design, input, dark);
         super::fitting_text(
             &painter,
