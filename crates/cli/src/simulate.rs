@@ -495,6 +495,13 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
         ),
         None => "ball: not touched".to_owned(),
     });
+    if let Some(b) = p.ball.as_ref().filter(|b| b.touches > 1) {
+        v.push(format!(
+            "ball: the foot touched it {} times (it caught up with the ball it had launched); \
+             it left the foot for the last time at {:.2} m/s toward {:.1}°",
+            b.touches, b.last_launch_speed, b.last_launch_direction
+        ));
+    }
     v
 }
 

@@ -89,6 +89,13 @@ pub(crate) struct BallTrack {
     pub touch: Option<f64>,
     /// The ball's velocity when it first left the foot, m/s.
     pub launch: Option<Vector3<f64>>,
+    /// How many separate times the foot touched the ball (a touch begins when the foot pushes
+    /// the ball after a substep in which it did not).
+    pub touches: usize,
+    /// The ball's velocity when it last left the foot, m/s.
+    pub last_launch: Option<Vector3<f64>>,
+    /// Whether the foot pushed the ball in the previous substep.
+    touching: bool,
     /// At the first touch: the contact normal from the foot into the ball (unit) and the
     /// velocity of the foot's contact point, m/s.
     pub strike: Option<(Vector3<f64>, Vector3<f64>)>,
@@ -100,9 +107,16 @@ impl BallTrack {
         if touching && self.touch.is_none() {
             self.touch = Some(t);
         }
-        if !touching && self.touch.is_some() && self.launch.is_none() {
-            self.launch = Some(*velocity);
+        if touching && !self.touching {
+            self.touches += 1;
         }
+        if !touching && self.touching {
+            if self.launch.is_none() {
+                self.launch = Some(*velocity);
+            }
+            self.last_launch = Some(*velocity);
+        }
+        self.touching = touching;
     }
 
     /// The outcome, if the ball was touched: launch from this track, rest at `rest`, the
@@ -118,6 +132,7 @@ impl BallTrack {
         let contact_time = self.touch?;
         let v = self.launch.unwrap_or_else(Vector3::zeros);
         let direction = kick_core::math::atan2(v.y, v.x).to_degrees();
+        let last = self.last_launch.unwrap_or(v);
         let (normal, foot) = self.strike.unwrap_or((Vector3::zeros(), Vector3::zeros()));
         let predicted =
             kick_core::impact::launch_velocity(&normal, &foot, params.restitution, params.friction);
@@ -136,6 +151,10 @@ impl BallTrack {
             predicted_launch_velocity: [predicted.x, predicted.y, predicted.z],
             predicted_launch_direction: predicted_direction,
             predicted_launch_speed: predicted_speed,
+            touches: self.touches,
+            last_launch_velocity: [last.x, last.y, last.z],
+            last_launch_speed: last.xy().norm(),
+            last_launch_direction: kick_core::math::atan2(last.y, last.x).to_degrees(),
         })
     }
 }
@@ -372,6 +391,54 @@ mod tests {
         assert!(path.len() > 100);
         assert!((path[path.len() - 1].position - rest).norm() < 0.01);
         let _ = ball_world;
+    }
+
+    /// The ball alone on the floor from the same starting states in both engines (the MuJoCo
+    /// fixture's `ball_roll`, made by `scripts/fixtures/physics_mujoco.py` on the exported MJCF).
+    /// Rolling, this plant stops the ball where v²/(2a) says (a = 0.30 m/s²); MuJoCo's rolling
+    /// friction (condim 6, a soft constraint like its contacts) lets it roll about 14 % farther, a
+    /// deceleration of about 0.26 m/s² — one reason the two engines' ball distances differ
+    /// (ARCHITECTURE.md, "Physics"). A ball that starts sliding without spin ends about 18 % shorter
+    /// here than in MuJoCo, its sliding phase included.
+    #[test]
+    fn the_ball_rolls_as_in_mujoco_up_to_its_rolling_friction() {
+        let fixtures: serde_json::Value =
+            serde_json::from_str(include_str!("../tests/fixtures/mujoco_agreement.json")).unwrap();
+        let rolls = fixtures["ball_roll"].as_array().unwrap();
+        assert!(rolls.len() >= 3);
+        let r = 0.05;
+        let params = PhysicsParams::default();
+        let a = params.ball.rolling_deceleration;
+        for roll in rolls {
+            let v = roll["speed"].as_f64().unwrap();
+            let w = roll["spin"].as_f64().unwrap();
+            let mujoco = roll["x_below_10_mm_s"].as_f64().unwrap();
+            let mut path = Vec::new();
+            let mut ours = BallRoll::new(
+                (
+                    Vector3::new(0.0, 0.0, r),
+                    Vector3::new(v, 0.0, 0.0),
+                    Vector3::new(0.0, w, 0.0),
+                ),
+                r,
+                &params,
+                0.0,
+                0.012,
+            );
+            while !ours.roll(1000, &mut path) {}
+            let x = ours.position().x;
+            let ratio = x / mujoco;
+            println!(
+                "v {v} m/s, spin {w} rad/s: rapier {x:.3} m, MuJoCo {mujoco:.3} m ({ratio:.3})"
+            );
+            if (w * r - v).abs() < 1e-9 {
+                let expected = v * v / (2.0 * a);
+                assert!((x - expected).abs() < 0.02 * expected, "{x} vs {expected}");
+                assert!((0.84..=0.9).contains(&ratio), "rolling: {ratio}");
+            } else {
+                assert!((0.75..=0.9).contains(&ratio), "sliding: {ratio}");
+            }
+        }
     }
 
     #[test]

@@ -33,6 +33,8 @@ struct Comparison {
     direction: (f64, f64),
     speed: (f64, f64),
     distance: (f64, f64),
+    touches: (u64, u64),
+    last_speed: (f64, f64),
 }
 
 fn compare(case: &Value) -> Comparison {
@@ -124,6 +126,11 @@ fn compare(case: &Value) -> Comparison {
         ),
         speed: (ball.launch_speed, mj_ball["launch_speed"].as_f64().unwrap()),
         distance: (ball.distance, mj_ball["distance"].as_f64().unwrap()),
+        touches: (ball.touches as u64, mj_ball["touches"].as_u64().unwrap()),
+        last_speed: (
+            ball.last_launch_speed,
+            mj_ball["last_launch_speed"].as_f64().unwrap(),
+        ),
     }
 }
 
@@ -136,13 +143,13 @@ fn the_physics_agrees_with_mujoco() {
     let results: Vec<Comparison> = cases.iter().map(compare).collect();
     println!(
         "| kick | fell (rapier / MuJoCo) | sole lifted | largest sole tilt | feet touched | lift time, s | CoP RMS, weight shift | \
-         CoP RMS, one foot before a lift or the ball (± 1 cycle) | launch direction | launch speed, m/s | distance, m |"
+         CoP RMS, one foot before a lift or the ball (± 1 cycle) | launch direction | launch speed, m/s | foot touches | last launch speed, m/s | distance, m |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in &results {
         println!(
             "| {} | {} / {} | {} / {} | {:.1}° / {:.1}° | {} | {:.3} / {:.3} | {:.1} mm | {:.1} mm ({:.1} mm) | {:.1}° / {:.1}° | \
-             {:.2} / {:.2} | {:.2} / {:.2} |",
+             {:.2} / {:.2} | {} / {} | {:.2} / {:.2} | {:.2} / {:.2} |",
             c.name,
             c.fell.0,
             c.fell.1,
@@ -160,6 +167,10 @@ fn the_physics_agrees_with_mujoco() {
             c.direction.1,
             c.speed.0,
             c.speed.1,
+            c.touches.0,
+            c.touches.1,
+            c.last_speed.0,
+            c.last_speed.1,
             c.distance.0,
             c.distance.1
         );

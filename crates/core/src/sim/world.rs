@@ -380,6 +380,17 @@ pub struct BallOutcome {
     pub predicted_launch_direction: f64,
     /// Its horizontal speed, m/s.
     pub predicted_launch_speed: f64,
+    /// How many separate times the kick foot touched the ball while the robot ran: more than one
+    /// when the foot catches up with the ball it launched (the ball slides on the carpet and slows
+    /// while the foot still speeds up) and pushes it again.
+    pub touches: usize,
+    /// Ball velocity when it left the foot for the last time, [x, y, z] m/s (world frame; equal to
+    /// `launch_velocity` after a single touch).
+    pub last_launch_velocity: [f64; 3],
+    /// Its horizontal speed, m/s.
+    pub last_launch_speed: f64,
+    /// Its horizontal direction, degrees (the `launch_direction` convention).
+    pub last_launch_direction: f64,
 }
 
 /// The physics plant's verdicts, each taken at every substep (world frame, SI units). After a

@@ -415,8 +415,16 @@ pub fn physics_note(
         )
     };
     let ball = p.ball.map_or("the ball was not touched".to_owned(), |b| {
+        let again = if b.touches > 1 {
+            format!(
+                " (the foot hit it {} times, the last sent it at {:.2} m/s)",
+                b.touches, b.last_launch_speed
+            )
+        } else {
+            String::new()
+        };
         format!(
-            "ball launched at {:.2} m/s toward {:.1}° (error {:+.1}°), {} {:.2} m away",
+            "ball launched at {:.2} m/s toward {:.1}° (error {:+.1}°){again}, {} {:.2} m away",
             b.launch_speed,
             b.launch_direction,
             b.direction_error,
