@@ -35,7 +35,7 @@ pub struct SimulateArgs {
     /// The balancer: preview (cart-table preview control) or lqr.
     #[arg(long, default_value = "preview")]
     pub controller: ControllerKind,
-    /// Motion cycle, s, 0.001 … 0.05 (default: the robot's, 0.012 for the NAO V6, 0.010 for the
+    /// Motion cycle, s, 0.002 … 0.03 (default: the robot's, 0.012 for the NAO V6, 0.010 for the
     /// V5); the servo delay and the balancers' horizons keep their durations.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
@@ -681,9 +681,10 @@ fn simulate_on(
 fn prepare_params(args: &SimulateArgs) -> Result<KickParams> {
     let mut params = load_params(args.params.as_ref(), args.robot)?;
     if let Some(dt) = args.dt {
-        if !(dt.is_finite() && (0.001..=0.05).contains(&dt)) {
+        if !(dt.is_finite() && (0.002..=0.03).contains(&dt)) {
             bail!(
-                "--dt = {} s: expected a motion cycle of 0.001 … 0.05 s",
+                "--dt = {} s: expected a motion cycle of 0.002 … 0.03 s (where the default kick \
+                 balances with both balancers)",
                 kick_core::display::Num(dt)
             );
         }

@@ -319,7 +319,10 @@ fn every_command_takes_the_robot_version() {
     args.extend(REQUEST);
     args.extend(["--plant", "servo", "--dt", "0.005", "--json"]);
     let v: Value = serde_json::from_slice(&kick(&args).stdout).unwrap();
-    assert_eq!(v["parameters"]["plant"]["delay_cycles"], 5);
+    // 24 ms at 5 ms: 4 whole cycles and 0.8 of one more
+    assert_eq!(v["parameters"]["plant"]["delay_cycles"], 4);
+    let fraction = v["parameters"]["plant"]["delay_fraction"].as_f64().unwrap();
+    assert!((fraction - 0.8).abs() < 1e-9, "{fraction}");
     assert_eq!(v["parameters"]["preview"]["horizon"], 120);
     assert_eq!(v["summary"]["balanced"], true);
     assert_eq!(v["summary"]["margin_interval"], 0.001);

@@ -359,7 +359,7 @@ fn messages_are_short_and_speak_in_the_units_typed() {
     ];
     assert_refused(
         &kick(&with(&sim, &["--dt", "-1"])),
-        "--dt = -1 s: expected a motion cycle of 0.001 … 0.05 s",
+        "--dt = -1 s: expected a motion cycle of 0.002 … 0.03 s",
         false,
     );
     let out = kick(&with(&sim, &["--seed", "-1"]));

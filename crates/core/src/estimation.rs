@@ -45,6 +45,10 @@ pub struct EstimatorParams {
     pub use_gyro: bool,
     /// Servo delay assumed by the estimator, cycles. Default 2 (the plant's default).
     pub delay_cycles: usize,
+    /// The part of one more cycle of the delay, in [0, 1) (the plant's
+    /// [`crate::engine::PlantParams::delay_fraction`]): the commanded motion is interpolated
+    /// between the commands of `delay_cycles` and `delay_cycles + 1` cycles ago. Default 0.
+    pub delay_fraction: f64,
 }
 
 impl Default for EstimatorParams {
@@ -56,6 +60,7 @@ impl Default for EstimatorParams {
             gyro_variance: 0.01 * 0.01,
             use_gyro: true,
             delay_cycles: 2,
+            delay_fraction: 0.0,
         }
     }
 }
@@ -335,7 +340,7 @@ impl JointEstimator {
             f,
             q_noise,
             r_enc,
-            history: vec![*q0; params.delay_cycles + 3],
+            history: vec![*q0; params.delay_cycles + 4],
             offsets: [Vector3::zeros(); JOINT_COUNT],
             offset_covariance: Matrix3::from_diagonal(&prior),
             leg: LegFilter::new(prior),
@@ -352,14 +357,8 @@ impl JointEstimator {
     /// The commanded motion that reaches the joints now: the command of `delay` cycles ago and its
     /// backward differences.
     fn commanded(&self) -> JointState {
-        let n = self.history.len();
-        let d = self.params.delay_cycles;
-        let (c0, c1, c2) = (
-            &self.history[n - 1 - d],
-            &self.history[n - 2 - d],
-            &self.history[n - 3 - d],
-        );
-        let mut s = JointState::at_rest(*c0);
+        let (c0, c1, c2) = (self.delayed(0), self.delayed(1), self.delayed(2));
+        let mut s = JointState::at_rest(c0);
         for j in JointId::ALL {
             let v0 = (c0[j] - c1[j]) / self.dt;
             let v1 = (c1[j] - c2[j]) / self.dt;
@@ -454,7 +453,24 @@ impl JointEstimator {
     /// The commanded posture that reaches the joints now.
     #[must_use]
     pub fn commanded_now(&self) -> Joints {
-        self.history[self.history.len() - 1 - self.params.delay_cycles]
+        self.delayed(0)
+    }
+
+    /// The command of d + f + k cycles ago (d, f the delay): the commands of d + k and d + k + 1
+    /// cycles ago interpolated with weight f.
+    fn delayed(&self, k: usize) -> Joints {
+        let n = self.history.len();
+        let d = self.params.delay_cycles + k;
+        let f = self.params.delay_fraction;
+        let (a, b) = (&self.history[n - 1 - d], &self.history[n - 2 - d]);
+        if f == 0.0 {
+            return *a;
+        }
+        let mut q = *a;
+        for j in JointId::ALL {
+            q[j] = a[j] + (b[j] - a[j]) * f;
+        }
+        q
     }
 }
 

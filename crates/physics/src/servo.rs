@@ -3,7 +3,10 @@
 //!
 //! A command sent at cycle k takes effect `delay` cycles later and is interpolated linearly over
 //! the following cycle (as in the servo plant): during cycle k the target is
-//! u(s) = u_{k−d−1} + (u_{k−d} − u_{k−d−1})·s, s ∈ [0, 1) the fraction of the cycle.
+//! u(s) = u_{k−d−1} + (u_{k−d} − u_{k−d−1})·s, s ∈ [0, 1) the fraction of the cycle. A delay of
+//! d + f cycles (`PlantParams::delay_fraction` f) shifts this signal by f more: until s = f the
+//! target is on the ramp before, u_{k−d−2} + (u_{k−d−1} − u_{k−d−2})·(s − f + 1), then
+//! u_{k−d−1} + (u_{k−d} − u_{k−d−1})·(s − f).
 //!
 //! The motor torque at the joint is that of a PWM-driven DC motor:
 //!
@@ -19,17 +22,19 @@
 
 use kick_core::robot::joint::Joints;
 
-/// The commands of the last `delay + 2` cycles, newest last.
+/// The commands of the last `delay + 3` cycles, newest last.
 #[derive(Clone, Debug)]
 pub(crate) struct CommandQueue {
     queue: Vec<Joints>,
+    fraction: f64,
 }
 
 impl CommandQueue {
-    /// A queue for `delay` cycles of delay, filled with `q0`.
-    pub(crate) fn new(delay: usize, q0: &Joints) -> Self {
+    /// A queue for a delay of `delay` + `fraction` cycles, filled with `q0`.
+    pub(crate) fn new(delay: usize, fraction: f64, q0: &Joints) -> Self {
         Self {
-            queue: vec![*q0; delay + 2],
+            queue: vec![*q0; delay + 3],
+            fraction,
         }
     }
 
@@ -49,10 +54,21 @@ impl CommandQueue {
         }
     }
 
-    /// The ramp of this cycle: the command of `delay + 1` cycles ago and that of `delay` ago
-    /// (the queue holds `delay + 2` commands, the newest sent this cycle).
-    pub(crate) fn ramp(&self) -> (&Joints, &Joints) {
-        (&self.queue[0], &self.queue[1])
+    /// The ramps of this cycle: the commands of `delay + 2`, `delay + 1` and `delay` cycles ago
+    /// (the queue holds `delay + 3` commands, the newest sent this cycle).
+    pub(crate) fn ramp(&self) -> (&Joints, &Joints, &Joints) {
+        (&self.queue[0], &self.queue[1], &self.queue[2])
+    }
+
+    /// The target of joint `id` at fraction `s` ∈ [0, 1) of this cycle (module documentation).
+    pub(crate) fn target(&self, id: kick_core::robot::joint::JointId, s: f64) -> f64 {
+        let f = self.fraction;
+        let (before, u0, u1) = self.ramp();
+        if s < f {
+            target(before[id], u0[id], s - f + 1.0)
+        } else {
+            target(u0[id], u1[id], s - f)
+        }
     }
 }
 
@@ -89,18 +105,40 @@ mod tests {
 
     #[test]
     fn the_queue_delays_and_ramps() {
-        let mut q = CommandQueue::new(2, &Joints::ZERO);
+        let mut q = CommandQueue::new(2, 0.0, &Joints::ZERO);
         let mut c = Joints::ZERO;
         for k in 1..=4 {
             c[JointId::HeadYaw] = f64::from(k);
             q.push(&c);
-            let (a, b) = q.ramp();
+            let (_, a, b) = q.ramp();
             // cycle k ramps from command k − 3 to command k − 2 (0 before the first)
             assert_eq!(a[JointId::HeadYaw], f64::from((k - 3).max(0)));
             assert_eq!(b[JointId::HeadYaw], f64::from((k - 2).max(0)));
+            let middle = 0.5 * (a[JointId::HeadYaw] + b[JointId::HeadYaw]);
+            assert_eq!(q.target(JointId::HeadYaw, 0.5), middle);
         }
         q.reset(&Joints::ZERO);
         assert_eq!(q.ramp().1[JointId::HeadYaw], 0.0);
+    }
+
+    #[test]
+    fn a_fractional_delay_shifts_the_ramps() {
+        // Command k (of value k) is sent at cycle k. With a delay of d whole cycles the target at
+        // time t (in cycles) is t − (d + 1); a delay of 1.25 cycles makes it t − 2.25 (0 before).
+        let mut q = CommandQueue::new(1, 0.25, &Joints::ZERO);
+        let mut c = Joints::ZERO;
+        for k in 1..=6 {
+            c[JointId::HeadYaw] = f64::from(k);
+            q.push(&c);
+            for s in [0.0, 0.1, 0.25, 0.6, 0.9] {
+                let expected = (f64::from(k) + s - 2.25).max(0.0);
+                let got = q.target(JointId::HeadYaw, s);
+                assert!(
+                    (got - expected).abs() < 1e-12,
+                    "k {k} s {s}: {got} vs {expected}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -791,7 +791,7 @@ pub const BALANCE_FIELDS: &[BalanceField] = &[
     balance!(
         "cycle",
         "cycle time ΔT",
-        "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it; editing it rescales both horizons (and the servo delay) to keep their durations.",
+        "Motion cycle of the engine: 12 ms on the NAO V6, 10 ms on the V5. The preview and LQR gains are designed for it; editing it rescales both horizons (and the servo delay) to keep their durations. 2–30 ms: where the default kick balances with both balancers.",
         Millisecond,
         cycle_time
     ),

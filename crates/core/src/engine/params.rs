@@ -105,6 +105,10 @@ pub struct PlantParams {
     /// Cycles between sending a command and the joint starting to follow it. Default 2 (24 ms at
     /// 12 ms; the original engine modelled 40 ms at 10 ms including the sensor path).
     pub delay_cycles: usize,
+    /// The part of one more cycle the delay lasts, in [0, 1): the delay is
+    /// (`delay_cycles` + `delay_fraction`)·ΔT. Default 0. [`KickParams::with_cycle_time`] sets it
+    /// so that the delay keeps its duration at every cycle time (24 ms at 15.8 ms: 1.519 cycles).
+    pub delay_fraction: f64,
     /// Time constant of each joint's first-order lag behind its (linearly interpolated) command,
     /// s. Default 0.015.
     pub time_constant: f64,
@@ -131,6 +135,7 @@ impl Default for PlantParams {
     fn default() -> Self {
         Self {
             delay_cycles: 2,
+            delay_fraction: 0.0,
             time_constant: 0.015,
             velocity_scale: 1.0,
             acceleration_scale: 1.0,
@@ -342,6 +347,25 @@ pub struct KickParams {
     pub physics: PhysicsParams,
 }
 
+/// A delay of n + f cycles of `old` s in cycles of `dt` s: whole cycles and the fraction of one
+/// more, (n + f)·old/dt (unchanged where either cycle is not a positive number).
+fn rescale_delay(n: usize, f: f64, old: f64, dt: f64) -> (usize, f64) {
+    if !(dt.is_finite() && dt > 0.0 && old.is_finite() && old > 0.0 && f.is_finite()) {
+        return (n, f);
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let delay = (n as f64 + f) * old / dt;
+    let whole = (delay + 1e-9).floor().clamp(0.0, 1e6);
+    let fraction = (delay - whole).clamp(0.0, 1.0);
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let whole = whole as usize;
+    if fraction < 1e-9 {
+        (whole, 0.0)
+    } else {
+        (whole, fraction)
+    }
+}
+
 impl Default for KickParams {
     fn default() -> Self {
         Self {
@@ -402,10 +426,13 @@ impl KickParams {
 
     /// These parameters at motion cycle `dt` (s), with every parameter counted in cycles rescaled
     /// to keep its duration: the servo delay and the estimator's model of it
-    /// (`plant.delay_cycles`, `estimator.delay_cycles`; by default 2 cycles = 24 ms) and both
-    /// balancers' horizons (`preview.horizon`, `lqr.horizon`; by default 50 cycles = 0.6 s). A count
-    /// n at ΔT becomes round(n·ΔT/dt) (halves round down: a delay of 1.5 cycles becomes 1), horizons
-    /// at least 1. The weights stay: they are per cycle on both sides of each balancer's trade-off.
+    /// (`plant.delay_cycles` + `plant.delay_fraction`, `estimator.delay_cycles` +
+    /// `estimator.delay_fraction`; by default 2 cycles = 24 ms) exactly, as whole cycles and a
+    /// fraction of one more ((n + f)·ΔT/dt: 24 ms at 15.8 ms is 1 + 0.519 cycles; rounded to whole
+    /// cycles, 31.6 ms of delay made the cart-table preview balancer oscillate at half the cycle
+    /// rate and the default kick fall off its support polygon at 15.7–15.9 ms), and both
+    /// balancers' horizons (`preview.horizon`, `lqr.horizon`; by default 50 cycles = 0.6 s): a
+    /// count n at ΔT becomes round(n·ΔT/dt) (halves round down), at least 1. The weights stay: they are per cycle on both sides of each balancer's trade-off.
     /// So a kick behaves the same in time at every cycle time; with only `cycle_time` changed, the
     /// default kick loses its balance below 8 ms and above 13 ms (a 2-cycle delay at 14 ms is
     /// 28 ms; a 50-cycle preview at 5 ms sees 0.25 s ahead).
@@ -430,8 +457,14 @@ impl KickParams {
         };
         let mut p = *self;
         p.cycle_time = dt;
-        p.plant.delay_cycles = rescale(self.plant.delay_cycles, 0);
-        p.estimator.delay_cycles = rescale(self.estimator.delay_cycles, 0);
+        (p.plant.delay_cycles, p.plant.delay_fraction) =
+            rescale_delay(self.plant.delay_cycles, self.plant.delay_fraction, old, dt);
+        (p.estimator.delay_cycles, p.estimator.delay_fraction) = rescale_delay(
+            self.estimator.delay_cycles,
+            self.estimator.delay_fraction,
+            old,
+            dt,
+        );
         p.preview.horizon = rescale(self.preview.horizon, 1);
         p.lqr.horizon = rescale(self.lqr.horizon, 1);
         p
@@ -444,12 +477,12 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 27] = [
+        let checks: [(&'static str, f64, bool, &'static str); 29] = [
             (
                 "cycle_time",
                 self.cycle_time,
-                (0.001..=0.05).contains(&self.cycle_time),
-                "1 ms ≤ dt ≤ 50 ms",
+                (0.002..=0.03).contains(&self.cycle_time),
+                "2 ms ≤ dt ≤ 30 ms (where the default kick balances with both balancers)",
             ),
             (
                 "zmp_target_forward",
@@ -555,6 +588,12 @@ impl KickParams {
                 "0 … 20 cycles",
             ),
             (
+                "plant.delay_fraction",
+                self.plant.delay_fraction,
+                (0.0..1.0).contains(&self.plant.delay_fraction),
+                "0 ≤ f < 1 (of a cycle)",
+            ),
+            (
                 "plant.time_constant",
                 self.plant.time_constant,
                 self.plant.time_constant > 0.0 && self.plant.time_constant <= 1.0,
@@ -607,6 +646,12 @@ impl KickParams {
                 self.estimator.delay_cycles as f64,
                 self.estimator.delay_cycles <= 20,
                 "0 … 20 cycles",
+            ),
+            (
+                "estimator.delay_fraction",
+                self.estimator.delay_fraction,
+                (0.0..1.0).contains(&self.estimator.delay_fraction),
+                "0 ≤ f < 1 (of a cycle)",
             ),
         ];
         for (name, value, ok, expected) in checks {

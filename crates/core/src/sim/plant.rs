@@ -1,8 +1,8 @@
 //! The simulated robot behind a trait, so a physics-engine plant can replace it.
 //!
 //! [`ServoPlant`]: the support foot stays on the ground; each joint follows its command through a
-//! servo model — the command takes effect `delay_cycles` after it was sent and is interpolated
-//! linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T, and the joint lags behind
+//! servo model — the command takes effect `delay_cycles` (+ `delay_fraction`) cycles after it was
+//! sent and is interpolated linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T, and the joint lags behind
 //! it as τ θ̇ = u − θ, integrated exactly per substep (θ(h) = u(h) − bτ + (θ₀ − u₀ + bτ)e^(−h/τ)
 //! for u = u₀ + b t, θ̇ = (u − θ)/τ, θ̈ = (b − θ̇)/τ) as long as |θ̇| stays within the joint's
 //! velocity limit v_max and |θ̈| within the acceleration limit a_max = s_a·v_max/τ (s_a
@@ -163,7 +163,7 @@ impl ServoPlant {
             params: *params,
             dt,
             noise: Noise::new(seed),
-            queue: vec![Joints::ZERO; params.delay_cycles + 2],
+            queue: vec![Joints::ZERO; params.delay_cycles + 3],
             state: JointState::default(),
             support: Foot::Left,
             kin: KinematicsData::new(),
@@ -235,12 +235,15 @@ impl Plant for ServoPlant {
 
     fn advance(&mut self, _phase: Phase) {
         let p = &self.params;
-        // The ramp of this cycle: from the command of d + 1 cycles ago to that of d cycles ago.
+        // The ramp of this cycle: from the command of d + 1 cycles ago to that of d cycles ago,
+        // for a delay of d + f cycles the ramp before it until the fraction f of the cycle.
         let n = self.queue.len();
-        let (u0, u1) = (
+        let (u_before, u0, u1) = (
+            self.queue[n - 3 - p.delay_cycles],
             self.queue[n - 2 - p.delay_cycles],
             self.queue[n - 1 - p.delay_cycles],
         );
+        let f = p.delay_fraction;
         #[allow(clippy::cast_precision_loss)]
         let h = self.dt / self.substeps as f64;
         let tau = p.time_constant;
@@ -256,9 +259,23 @@ impl Plant for ServoPlant {
                 }
                 let vmax = joint.velocity_limit * p.velocity_scale;
                 let amax = p.acceleration_scale * vmax / tau;
-                let b = (u1[j] - u0[j]) / self.dt;
+                let (ua, b) = if f == 0.0 {
+                    let b = (u1[j] - u0[j]) / self.dt;
+                    (u0[j] + b * t0, b)
+                } else {
+                    // u at fraction x of the cycle, over the substep its chord (exact but where
+                    // the fraction f falls inside the substep)
+                    let u_at = |x: f64| {
+                        if x < f {
+                            u_before[j] + (u0[j] - u_before[j]) * (x - f + 1.0)
+                        } else {
+                            u0[j] + (u1[j] - u0[j]) * (x - f)
+                        }
+                    };
+                    let ua = u_at(t0 / self.dt);
+                    (ua, (u_at((t0 + h) / self.dt) - ua) / h)
+                };
                 let (q, qd) = (self.state.q[j], self.state.qd[j]);
-                let ua = u0[j] + b * t0;
                 // The exact lag over this substep.
                 let q_lag = ua + b * h - b * tau + (q - ua + b * tau) * decay;
                 let qd_lag = (ua + b * h - q_lag) / tau;

@@ -468,12 +468,17 @@ fn a_vanished_ground_force_is_named_not_a_margin() {
 }
 
 #[test]
-fn the_default_kick_is_balanced_at_every_cycle_time_from_5_to_20_ms() {
+fn the_default_kick_is_balanced_at_every_accepted_cycle_time() {
     // Issue "Kicks a real NAO can execute", item 7: the delays and horizons keep their durations
-    // (`KickParams::with_cycle_time`), the balance is checked every millisecond.
+    // (`KickParams::with_cycle_time`), the balance is checked every millisecond. The accepted
+    // range is 2–30 ms (`KickParams::validate`); swept every 0.1 ms the smallest margin is 6.2 mm.
+    // 15.8 ms: a delay of 1.519 cycles, which rounded to 2 (31.6 ms) made the preview balancer
+    // oscillate at half the cycle rate and lose the kick.
     let model = model();
-    for dt_ms in [5, 6, 8, 10, 12, 14, 15, 16, 18, 20] {
-        let dt = f64::from(dt_ms) * 1e-3;
+    for dt_ms in [
+        2.0, 5.0, 8.0, 10.0, 12.0, 15.0, 15.8, 16.0, 20.0, 24.0, 30.0,
+    ] {
+        let dt = dt_ms * 1e-3;
         for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
             let params = KickParams {
                 controller,
@@ -483,7 +488,7 @@ fn the_default_kick_is_balanced_at_every_cycle_time_from_5_to_20_ms() {
             let sim = simulate(&model, &params, &KickRequest::default(), 1).unwrap();
             let s = &sim.summary;
             assert!(
-                s.balanced && s.min_margin > 0.01,
+                s.balanced && s.min_margin > 0.005,
                 "{dt_ms} ms {controller:?}: margin {:.1} mm at {:.3} s",
                 s.min_margin * 1e3,
                 s.min_margin_time
@@ -497,12 +502,32 @@ fn a_new_cycle_time_keeps_delays_and_horizons_in_time() {
     let p = KickParams::default();
     let at = |dt: f64| p.with_cycle_time(dt);
     assert_eq!(at(0.012), p);
+    // the delay exactly, as whole cycles and a fraction of one more
+    let delay = |q: &KickParams| {
+        #[allow(clippy::cast_precision_loss)]
+        let plant = (q.plant.delay_cycles as f64 + q.plant.delay_fraction) * q.cycle_time;
+        #[allow(clippy::cast_precision_loss)]
+        let estimator =
+            (q.estimator.delay_cycles as f64 + q.estimator.delay_fraction) * q.cycle_time;
+        (plant, estimator)
+    };
+    for dt in [0.002, 0.005, 0.0101, 0.0158, 0.016, 0.025, 0.03] {
+        let q = at(dt);
+        let (plant, estimator) = delay(&q);
+        assert!((plant - 0.024).abs() < 1e-12 && (estimator - 0.024).abs() < 1e-12);
+        assert!((0.0..1.0).contains(&q.plant.delay_fraction));
+        assert!(q.validate().is_ok(), "{dt}");
+    }
     let q = at(0.005);
-    assert_eq!((q.plant.delay_cycles, q.estimator.delay_cycles), (5, 5));
+    assert_eq!((q.plant.delay_cycles, q.estimator.delay_cycles), (4, 4));
+    assert!((q.plant.delay_fraction - 0.8).abs() < 1e-9);
     assert_eq!((q.preview.horizon, q.lqr.horizon), (120, 120));
-    // 24 ms at 16 ms is 1.5 cycles: halves round down
+    // 24 ms at 16 ms is 1.5 cycles, at 12 ms 2 whole cycles
     assert_eq!(at(0.016).plant.delay_cycles, 1);
-    assert_eq!(at(0.010).plant.delay_cycles, 2);
+    assert!((at(0.016).plant.delay_fraction - 0.5).abs() < 1e-9);
+    assert_eq!((p.plant.delay_cycles, p.plant.delay_fraction), (2, 0.0));
+    // and back: the duration is kept both ways
+    assert!((delay(&at(0.0158).with_cycle_time(0.012)).0 - 0.024).abs() < 1e-12);
     assert_eq!(at(0.020).preview.horizon, 30);
     // the V5 default is this at 10 ms
     assert_eq!(

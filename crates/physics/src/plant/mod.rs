@@ -16,7 +16,7 @@ use crate::ball::{BallRoll, BallTrack, rolling_resistance};
 use crate::convert::{na_pose, na_rotation, na_vec3};
 use crate::ground::{FSR_LEFT, FSR_RIGHT, GroundReading, fsr_readings};
 use crate::robot::{BALL, GROUND, RobotBodies, SOLE_POINTS, build, foot_index, groups};
-use crate::servo::{CommandQueue, motor_torque, target};
+use crate::servo::{CommandQueue, motor_torque};
 use crate::verdict::Verdicts;
 use kick_core::Foot;
 use kick_core::dynamics::JointState;
@@ -184,7 +184,11 @@ impl PhysicsPlant {
             ground: None,
             ball: None,
             ball_collider: None,
-            commands: CommandQueue::new(params.plant.delay_cycles, &Joints::ZERO),
+            commands: CommandQueue::new(
+                params.plant.delay_cycles,
+                params.plant.delay_fraction,
+                &Joints::ZERO,
+            ),
             state: JointState::default(),
             support: request.kick_foot.other(),
             time: 0.0,
@@ -485,8 +489,6 @@ impl PhysicsPlant {
         let Some(robot) = &self.robot else {
             return;
         };
-        let (u0, u1) = self.commands.ramp();
-        let (u0, u1) = (*u0, *u1);
         for body in robot
             .joints
             .iter()
@@ -510,7 +512,7 @@ impl PhysicsPlant {
             }
             let joint = self.model.joint(id);
             let max = servo.torque_scale * joint.stall_torque;
-            let u = target(u0[id], u1[id], s).clamp(joint.lower, joint.upper);
+            let u = self.commands.target(id, s).clamp(joint.lower, joint.upper);
             row.u[id] = u;
             let (explicit, total) = motor_torque(
                 servo.stiffness,
