@@ -613,7 +613,7 @@ fn text(report: &StudyReport) -> String {
     );
     let _ = writeln!(
         s,
-        "{:<6} {:>5} {:>5} {:>4} {:>15} {:>4} {:>16} {:>16} {:>6} {:>6} {:>8}   paper: direction, distance",
+        "{:<6} {:>5} {:>5} {:>4} {:>15} {:>4} {:>16} {:>16} {:>6} {:>6} {:>8} {:>7}   paper: direction, distance",
         "foot",
         "dir°",
         "T s",
@@ -624,7 +624,8 @@ fn text(report: &StudyReport) -> String {
         "distance m (σ)",
         "fell",
         "bal.",
-        "pred. Δ°"
+        "pred. Δ°",
+        "2+ hits"
     );
     for c in &report.cells {
         let ball = c.ball.map_or_else(
@@ -645,7 +646,7 @@ fn text(report: &StudyReport) -> String {
         });
         let _ = writeln!(
             s,
-            "{:<6} {:>5.0} {:>5.2} {:>4.1} {:>15} {:>4} {:>16} {:>16} {:>6} {:>6} {:>8}   {}",
+            "{:<6} {:>5.0} {:>5.2} {:>4.1} {:>15} {:>4} {:>16} {:>16} {:>6} {:>6} {:>8} {:>7}   {}",
             c.foot.name(),
             c.direction,
             c.duration,
@@ -669,6 +670,9 @@ fn text(report: &StudyReport) -> String {
                 .balanced_share
                 .map_or_else(|| "–".to_owned(), |f| format!("{:.0}%", f * 100.0)),
             opt(c.stats.prediction_direction_error_mean, 1),
+            c.stats
+                .multi_touch_share
+                .map_or_else(|| "–".to_owned(), |f| format!("{:.0}%", f * 100.0)),
             paper
         );
         if let Some(reason) = &c.placement_refused {
@@ -713,7 +717,7 @@ fn text(report: &StudyReport) -> String {
 fn csv(placed: &[(Cell, Option<String>)], outcomes: &[KickOutcome], model: &RobotModel) -> String {
     use output::csv_number as f;
     let mut s = String::from(
-        "cell,foot,direction_deg,duration_s,speed_m_s,controller,kick,seed,ball_x_m,ball_y_m,ball_dx_m,ball_dy_m,stiffness_scale,delay_cycles,mass_change_kg,friction,rolling_deceleration_m_s2,refused,fell,balanced,min_cop_margin_m,contact_time_s,launch_direction_deg,launch_speed_m_s,distance_m,rest_x_m,rest_y_m,predicted_direction_deg,predicted_speed_m_s\n",
+        "cell,foot,direction_deg,duration_s,speed_m_s,controller,kick,seed,ball_x_m,ball_y_m,ball_dx_m,ball_dy_m,stiffness_scale,delay_cycles,mass_change_kg,friction,rolling_deceleration_m_s2,refused,fell,balanced,min_cop_margin_m,contact_time_s,launch_direction_deg,launch_speed_m_s,distance_m,rest_x_m,rest_y_m,predicted_direction_deg,predicted_speed_m_s,touches,last_launch_speed_m_s\n",
     );
     for k in outcomes {
         let (cell, _) = &placed[k.cell];
@@ -722,7 +726,7 @@ fn csv(placed: &[(Cell, Option<String>)], outcomes: &[KickOutcome], model: &Robo
         let o = |x: Option<f64>| x.map_or_else(String::new, f);
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             k.cell,
             cell.foot.name(),
             f(cell.direction.to_degrees()),
@@ -757,6 +761,8 @@ fn csv(placed: &[(Cell, Option<String>)], outcomes: &[KickOutcome], model: &Robo
             o(b.map(|b| b.rest_position[1])),
             o(b.map(|b| b.predicted_launch_direction)),
             o(b.map(|b| b.predicted_launch_speed)),
+            b.map_or_else(String::new, |b| b.touches.to_string()),
+            o(b.map(|b| b.last_launch_speed)),
         );
     }
     s

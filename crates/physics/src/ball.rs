@@ -471,5 +471,26 @@ mod tests {
         assert!((o.launch_direction - 45.0).abs() < 1e-12);
         assert!((o.direction_error - 45.0).abs() < 1e-12);
         assert_eq!(o.distance, 5.0);
+        // the second touch has begun, not ended: the last launch is still the first
+        assert_eq!(o.touches, 2);
+        assert_eq!(o.last_launch_velocity, [1.2, 1.2, 0.0]);
+        t.update(0.24, false, &Vector3::new(0.0, 2.0, 0.0));
+        t.update(0.25, false, &Vector3::new(0.0, 1.9, 0.0));
+        t.update(0.26, true, &Vector3::new(0.0, 3.0, 0.0));
+        t.update(0.27, false, &Vector3::new(0.0, 3.0, 0.0));
+        let o = t
+            .outcome(
+                &Vector2::zeros(),
+                &Vector2::new(3.0, 4.0),
+                0.0,
+                true,
+                &BallParams::default(),
+            )
+            .unwrap();
+        assert_eq!(o.touches, 3);
+        assert_eq!(o.launch_velocity, [1.2, 1.2, 0.0]);
+        assert_eq!(o.last_launch_velocity, [0.0, 3.0, 0.0]);
+        assert_eq!(o.last_launch_speed, 3.0);
+        assert!((o.last_launch_direction - 90.0).abs() < 1e-12);
     }
 }

@@ -319,6 +319,11 @@ pub struct CellStats {
     pub prediction_direction_error_rms: Option<f64>,
     /// Mean relative error of the predicted launch speed against the simulated one.
     pub prediction_speed_error_mean: Option<f64>,
+    /// Mean number of separate touches of the ball by the kick foot, over the launched kicks.
+    pub touches_mean: Option<f64>,
+    /// Share of the launched kicks in which the foot touched the ball more than once (it caught
+    /// up with the ball it had launched).
+    pub multi_touch_share: Option<f64>,
 }
 
 /// Mean and sample standard deviation.
@@ -358,6 +363,10 @@ pub fn cell_stats(kicks: &[&KickOutcome]) -> CellStats {
         .filter(|b| b.predicted_launch_speed > 0.0)
         .map(|b| b.predicted_launch_speed / b.launch_speed - 1.0)
         .collect();
+    #[allow(clippy::cast_precision_loss)]
+    let touches: Vec<f64> = launched.iter().map(|b| b.touches as f64).collect();
+    let multi_touch_share = (!launched.is_empty())
+        .then(|| launched.iter().filter(|b| b.touches > 1).count() as f64 / launched.len() as f64);
     let rms = (!prediction.is_empty())
         .then(|| (prediction.iter().map(|e| e * e).sum::<f64>() / prediction.len() as f64).sqrt());
     CellStats {
@@ -374,6 +383,8 @@ pub fn cell_stats(kicks: &[&KickOutcome]) -> CellStats {
         prediction_direction_error_mean: mean_std(&prediction).0,
         prediction_direction_error_rms: rms,
         prediction_speed_error_mean: mean_std(&speed_error).0,
+        touches_mean: mean_std(&touches).0,
+        multi_touch_share,
     }
 }
 
