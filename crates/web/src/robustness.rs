@@ -195,6 +195,14 @@ impl Robustness {
                 ),
             );
             row(
+                "foot touches",
+                format!(
+                    "{} per kick · {} % twice or more",
+                    opt(s.touches_mean, 1.0, 1),
+                    opt(s.multi_touch_share, 100.0, 0)
+                ),
+            );
+            row(
                 "prediction error",
                 format!(
                     "{}° RMS (impulse model at first touch)",
