@@ -457,15 +457,17 @@ mod tests {
         t.update(0.21, true, &Vector3::new(1.0, 0.1, 0.0));
         t.update(0.22, false, &Vector3::new(1.2, 1.2, 0.0));
         t.update(0.23, true, &Vector3::new(9.0, 0.0, 0.0));
-        let o = t
-            .outcome(
+        let outcome = |t: &BallTrack| {
+            t.outcome(
                 &Vector2::zeros(),
                 &Vector2::new(3.0, 4.0),
                 0.0,
                 true,
                 &BallParams::default(),
             )
-            .unwrap();
+            .unwrap()
+        };
+        let o = outcome(&t);
         assert_eq!(o.contact_time, 0.2);
         assert_eq!(o.launch_velocity, [1.2, 1.2, 0.0]);
         assert!((o.launch_direction - 45.0).abs() < 1e-12);
@@ -478,15 +480,7 @@ mod tests {
         t.update(0.25, false, &Vector3::new(0.0, 1.9, 0.0));
         t.update(0.26, true, &Vector3::new(0.0, 3.0, 0.0));
         t.update(0.27, false, &Vector3::new(0.0, 3.0, 0.0));
-        let o = t
-            .outcome(
-                &Vector2::zeros(),
-                &Vector2::new(3.0, 4.0),
-                0.0,
-                true,
-                &BallParams::default(),
-            )
-            .unwrap();
+        let o = outcome(&t);
         assert_eq!(o.touches, 3);
         assert_eq!(o.launch_velocity, [1.2, 1.2, 0.0]);
         assert_eq!(o.last_launch_velocity, [0.0, 3.0, 0.0]);
