@@ -432,7 +432,8 @@ impl KickParams {
     /// cycles, 31.6 ms of delay made the cart-table preview balancer oscillate at half the cycle
     /// rate and the default kick fall off its support polygon at 15.7–15.9 ms), and both
     /// balancers' horizons (`preview.horizon`, `lqr.horizon`; by default 50 cycles = 0.6 s): a
-    /// count n at ΔT becomes round(n·ΔT/dt) (halves round down), at least 1. The weights stay: they are per cycle on both sides of each balancer's trade-off.
+    /// count n at ΔT becomes round(n·ΔT/dt) (halves round down), at least 1. The weights stay:
+    /// they are per cycle on both sides of each balancer's trade-off.
     /// So a kick behaves the same in time at every cycle time; with only `cycle_time` changed, the
     /// default kick loses its balance below 8 ms and above 13 ms (a 2-cycle delay at 14 ms is
     /// 28 ms; a 50-cycle preview at 5 ms sees 0.25 s ahead).

@@ -2,8 +2,9 @@
 //!
 //! [`ServoPlant`]: the support foot stays on the ground; each joint follows its command through a
 //! servo model — the command takes effect `delay_cycles` (+ `delay_fraction`) cycles after it was
-//! sent and is interpolated linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T, and the joint lags behind
-//! it as τ θ̇ = u − θ, integrated exactly per substep (θ(h) = u(h) − bτ + (θ₀ − u₀ + bτ)e^(−h/τ)
+//! sent and is interpolated linearly over the following cycle, u(t) = u₀ + (u₁ − u₀)(t − t₀)/T
+//! (a fraction f of the delay shifts this ramp by f·T), and the joint lags behind it as
+//! τ θ̇ = u − θ, integrated exactly per substep (θ(h) = u(h) − bτ + (θ₀ − u₀ + bτ)e^(−h/τ)
 //! for u = u₀ + b t, θ̇ = (u − θ)/τ, θ̈ = (b − θ̇)/τ) as long as |θ̇| stays within the joint's
 //! velocity limit v_max and |θ̈| within the acceleration limit a_max = s_a·v_max/τ (s_a
 //! [`PlantParams::acceleration_scale`]: by default the lag's own acceleration when it starts from
