@@ -83,7 +83,7 @@ fn invalid_requests_fail_with_a_reason() {
         "--ball",
         "0.17,-0.02",
         "--direction",
-        "-60",
+        "-50",
         "--duration",
         "1.2",
         "--speed",
@@ -376,13 +376,22 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
         "--speed",
         "1",
     ];
-    let bare = kick(&[&["plan"], &request[..], &["--planner-only"]].concat());
-    assert!(bare.status.success());
-    assert!(!String::from_utf8_lossy(&bare.stdout).contains("ADAPTED"));
+    // With the paper's retraction time uncapped the strike-out of this kick dips beside the
+    // support foot (the default third of T leaves it time to clear it).
     let dir = std::env::temp_dir().join(format!("kick-cli-adapt-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
+    let paper = dir.join("paper.json");
+    std::fs::write(&paper, r#"{"planner": {"retract_share_max": 1.0}}"#).unwrap();
+    let paper = ["--params", paper.to_str().unwrap()];
+    let bare = kick(&[&["plan"], &request[..], &paper, &["--planner-only"]].concat());
+    assert!(bare.status.success());
+    assert!(!String::from_utf8_lossy(&bare.stdout).contains("ADAPTED"));
     let strict = dir.join("strict.json");
-    std::fs::write(&strict, r#"{"adapt": false}"#).unwrap();
+    std::fs::write(
+        &strict,
+        r#"{"adapt": false, "planner": {"retract_share_max": 1.0}}"#,
+    )
+    .unwrap();
     let refused = kick(
         &[
             &["plan"],
@@ -393,7 +402,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
     );
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("the feet would come"));
-    let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
+    let out = kick(&[&["plan"], &request[..], &paper, &["--json"]].concat());
     assert!(
         out.status.success(),
         "{}",
@@ -407,7 +416,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
             .any(|a| a["kind"] != "ankle_held_at_limit"),
         "{adaptations:?}"
     );
-    let text = kick(&[&["plan"], &request[..]].concat());
+    let text = kick(&[&["plan"], &request[..], &paper].concat());
     assert!(String::from_utf8_lossy(&text.stdout).contains("ADAPTED"));
 
     // A small grid: three directions at one ball position, planning only.

@@ -597,7 +597,7 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             vec![
                 "plan",
                 "--ball",
-                "0.17,-0.08",
+                "0.16,-0.14",
                 "--direction",
                 "-30",
                 "--duration",
@@ -636,7 +636,7 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
         vec![
             "simulate",
             "--ball",
-            "0.17,-0.08",
+            "0.16,-0.14",
             "--direction",
             "-30",
             "--duration",

@@ -373,7 +373,7 @@ fn phase_end(doc: &Value, phase: &str) -> f64 {
 
 const CLAIMS: &[Claim] = &[
     Claim {
-        quoted: "the default kick: RAnklePitch at 1.32×",
+        quoted: "the default kick: RAnklePitch at 1.31×",
         actual: || {
             let p = &plan_default()["peak_joint_speed"];
             format!(
@@ -384,7 +384,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "with the balancer's torso motion, 1.42×",
+        quoted: "with the balancer's torso motion, 1.41×",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -394,7 +394,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "on the servo plant the default kick commands RAnklePitch at 1.42× its\nlimit",
+        quoted: "on the servo plant the default kick commands RAnklePitch at 1.41× its\nlimit",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -432,7 +432,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "tracks it within 4.0 mm RMS (the LQR: 15.5 mm) and finishes in 4.04 s",
+        quoted: "tracks it within 3.9 mm RMS (the LQR: 15.7 mm) and finishes in 4.04 s",
         actual: || {
             let (p, l) = (servo("preview"), servo("lqr"));
             let rms = |d: &Value| d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3;
@@ -445,7 +445,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 1.7–2.6 mm",
+        quoted: "physics plant is 1.6–3.0 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

@@ -432,6 +432,8 @@ pub enum Unit {
     Millimetre,
     /// Metres per second, shown as is.
     MetrePerSecond,
+    /// A share (0 … 1), shown in per cent.
+    Percent,
 }
 
 impl Unit {
@@ -441,6 +443,7 @@ impl Unit {
         match self {
             Self::Millimetre => si * 1e3,
             Self::MetrePerSecond => si,
+            Self::Percent => si * 1e2,
         }
     }
 
@@ -450,6 +453,7 @@ impl Unit {
         match self {
             Self::Millimetre => ui * 1e-3,
             Self::MetrePerSecond => ui,
+            Self::Percent => ui * 1e-2,
         }
     }
 
@@ -459,6 +463,7 @@ impl Unit {
         match self {
             Self::Millimetre => " mm",
             Self::MetrePerSecond => " m/s",
+            Self::Percent => " %",
         }
     }
 }
@@ -634,6 +639,14 @@ pub const PARAM_FIELDS: &[ParamField] = &[
         "Largest follow-through ‖s2 − r3‖.",
         Millimetre,
         follow_through_max
+    ),
+    scalar!(
+        "retract_share_max",
+        "retraction max",
+        "Largest share of T the retraction r4 → r5 may take (the paper's 4‖r5 − r4‖/v is capped \
+         here; the original engine used a third).",
+        Percent,
+        retract_share_max
     ),
     scalar!(
         "support_leg_y",

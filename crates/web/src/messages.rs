@@ -452,7 +452,7 @@ mod tests {
     #[test]
     fn a_too_short_duration_proposes_the_shortest_accepted_t_on_a_10_ms_grid() {
         let request = KickRequest {
-            duration: 0.3,
+            duration: 0.15,
             ..KickRequest::default()
         };
         let design = Design {

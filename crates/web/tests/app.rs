@@ -121,10 +121,11 @@ fn dragging_the_direction_handle_turns_the_kick() {
         harness.state().designer.rect.contains(from),
         "the handle is off-screen"
     );
-    // Move the handle to the upper left of the ball: 45° towards +y (left).
+    // Move the handle to the upper left of the ball: 30° towards +y (left; screen up is +x).
     let rect_before = harness.state().designer.rect;
     let r = from.distance(ball);
-    let to = ball + egui::vec2(-r, -r) / 2f32.sqrt();
+    let (sin, cos) = 30f32.to_radians().sin_cos();
+    let to = ball + egui::vec2(-sin, -cos) * r;
     support::drag_held(&mut harness, from, to, 6);
     // The designer did not move during the drag (the messages above keep their height while the
     // pointer is down, even when the kick under the handle has other messages).
@@ -132,8 +133,8 @@ fn dragging_the_direction_handle_turns_the_kick() {
     support::release(&mut harness, to);
     let app = harness.state();
     let direction = app.design.request.direction.to_degrees();
-    assert!((direction - 45.0).abs() < 1.0, "{direction}");
-    let plan = app.outcome.plan().expect("a 45° kick is feasible");
+    assert!((direction - 30.0).abs() < 1.0, "{direction}");
+    let plan = app.outcome.plan().expect("a 30° kick is feasible");
     assert!((plan.direction.y.atan2(plan.direction.x).to_degrees() - direction).abs() < 1e-9);
 }
 
@@ -473,16 +474,16 @@ fn invalid_values_are_refused_with_the_reason() {
 fn infeasible_requests_show_the_engine_error() {
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
-    d.request.duration = 0.3;
+    d.request.duration = 0.15;
     harness.state_mut().propose(d, "duration");
     harness.run();
     let app = harness.state();
-    assert_eq!(app.design.request.duration, 0.3);
+    assert_eq!(app.design.request.duration, 0.15);
     let error = app
         .outcome
         .plan
         .as_ref()
-        .expect_err("T = 0.3 s is too short")
+        .expect_err("T = 0.15 s is too short")
         .to_string();
     assert!(error.contains("too short"), "{error}");
     harness.get_by_label(&format!("Infeasible request: {error}"));
@@ -580,9 +581,12 @@ fn the_app_simulates_the_default_kick_bit_for_bit_as_the_command_line_does() {
 #[test]
 fn an_adapted_kick_says_what_the_engine_changed() {
     // A kick 30° outwards whose strike-out would swing the kick foot back too close to the
-    // support foot: the engine shortens the strike-out, and the notice line says so.
+    // support foot: the engine shortens the strike-out, and the notice line says so. (With the
+    // paper's retraction time uncapped; the default third of T leaves the strike-out time to
+    // clear the support foot.)
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
+    d.params.retract_share_max = 1.0;
     d.request.ball = Vector2::new(0.17, -0.08);
     d.request.direction = (-30f64).to_radians();
     d.request.duration = 0.9;

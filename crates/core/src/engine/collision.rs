@@ -263,6 +263,15 @@ mod tests {
     use super::*;
     use crate::trajectory::{KickRequest, plan};
 
+    /// The default parameters with the paper's retraction time Δ₄ = 4‖r₅ − r₄‖/v uncapped: its
+    /// shorter strike-out dips the kick foot beside the support foot, the geometry these tests
+    /// need (with the default third of T the same kicks clear it).
+    fn paper_timing() -> KickParams {
+        let mut params = KickParams::default();
+        params.planner.retract_share_max = 1.0;
+        params
+    }
+
     #[test]
     fn the_feet_at_the_stand_are_22_mm_apart_and_a_foot_above_clears_by_its_height() {
         let model = RobotModel::nao_v6();
@@ -282,7 +291,7 @@ mod tests {
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     fn the_bounding_box_shortcut_finds_the_same_smallest_clearance_as_every_sample() {
         let model = RobotModel::nao_v6();
-        let params = KickParams::default();
+        let params = paper_timing();
         let planner = crate::engine::planner_params(&model, &params).unwrap();
         let (support, kick) = (
             model.foot_outline(Foot::Left),
@@ -324,7 +333,7 @@ mod tests {
     #[test]
     fn a_ball_in_front_of_the_kick_foot_keeps_the_feet_apart_and_one_before_the_gap_does_not() {
         let model = RobotModel::nao_v6();
-        let params = KickParams::default();
+        let params = paper_timing();
         let planner = crate::engine::planner_params(&model, &params).unwrap();
         let at = |y: f64| {
             let request = KickRequest {

@@ -18,7 +18,7 @@ fn infeasible_kicks_and_parameters_are_refused_with_reasons() {
     // a side kick far out on the kick side needs the ankle beyond its limit
     let r = KickRequest {
         ball: Vector2::new(0.17, -0.02),
-        direction: (-60f64).to_radians(),
+        direction: (-50f64).to_radians(),
         ..KickRequest::default()
     };
     let e = KickEngine::new(&model, &KickParams::default(), &r).unwrap_err();
@@ -111,8 +111,11 @@ fn multibody_correction_is_zero_outside_the_kick() {
 fn a_refused_kick_is_adapted_and_says_what_changed() {
     // A kick 30° outwards with the ball a little inside the kick foot: its strike-out swings the
     // kick foot back beside the support foot, closer than the 10 mm clearance, so the kick as
-    // requested is refused; with the strike-out shortened it is not.
+    // requested is refused; with the strike-out shortened it is not. (With the paper's
+    // retraction time uncapped: the default third of T leaves the strike-out time to clear it.)
     let model = RobotModel::nao_v6();
+    let mut params = KickParams::default();
+    params.planner.retract_share_max = 1.0;
     let r = KickRequest {
         ball: Vector2::new(0.17, -0.08),
         direction: (-30f64).to_radians(),
@@ -122,7 +125,7 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
     };
     let strict = KickParams {
         adapt: false,
-        ..KickParams::default()
+        ..params
     };
     let e = KickEngine::new(&model, &strict, &r).unwrap_err();
     assert!(matches!(e, EngineError::FeetCollide { .. }), "{e}");
@@ -133,11 +136,10 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         peak_joint_speed,
         raise,
         clearance,
-    } = plan_kick(&model, &KickParams::default(), &r).unwrap();
+    } = plan_kick(&model, &params, &r).unwrap();
     assert!(peak_joint_speed.ratio > 0.0 && peak_joint_speed.ratio.is_finite());
     // The raise and the clearance are those of the plan it returns, and the feet clear.
     let support = r.kick_foot.other();
-    let params = KickParams::default();
     assert_eq!(
         raise,
         collision::raise_for_clearance(&model, &params, &plan, support)
@@ -154,7 +156,7 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
     assert!(!changes.is_empty(), "{adaptations:?}");
     // The adapted plan is the one the engine executes, for the same ball and direction, and it
     // keeps the foot within the reach sphere.
-    let engine = KickEngine::new(&model, &KickParams::default(), &r).unwrap();
+    let engine = KickEngine::new(&model, &params, &r).unwrap();
     assert_eq!(engine.adaptations(), adaptations.as_slice());
     assert_eq!(engine.plan().spline, plan.spline);
     assert_eq!(plan.request.ball, r.ball);

@@ -413,9 +413,9 @@ pub struct PhysicsSummary {
     pub max_support_sole_slip: f64,
     /// Largest rotation of the support sole about the vertical from its start, rad.
     pub max_support_sole_yaw: f64,
-    /// Smallest signed distance of the measured centre of pressure to the support polygon (both
-    /// soles' hull in double support, the support sole otherwise, at their poses in the world),
-    /// m; negative: outside. Substeps without ground force count as −(support-polygon size).
+    /// Smallest signed distance of the measured centre of pressure to the support polygon of the
+    /// soles on the ground (both soles' hull while the kick sole carries at least 1 % of the
+    /// weight, the support sole otherwise, at their poses in the world), m; negative: outside. Substeps without ground force count as −(support-polygon size).
     pub min_cop_margin: f64,
     /// When it occurred, s.
     pub min_cop_margin_time: f64,

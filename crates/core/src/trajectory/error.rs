@@ -44,8 +44,8 @@ pub enum PlanError {
     /// T is too short for the ball-contact and lowering segments at the requested speed.
     #[error(
         "duration T = {} s is too short: at {} m/s the ball contact ({} s) and \
-         the lowering ({} s) alone take {} s; use T > {} s or a higher speed",
-        Num(*.duration), Num(*.speed), Num(*.contact), Num(*.lowering), Num(*.needed), Num(*.needed)
+         the lowering ({} s) leave no time for the rest; use T > {} s or a higher speed",
+        Num(*.duration), Num(*.speed), Num(*.contact), Num(*.lowering), Num(*.needed)
     )]
     DurationTooShort {
         /// Requested T, s.
@@ -56,7 +56,8 @@ pub enum PlanError {
         contact: f64,
         /// Δ₄, s.
         lowering: f64,
-        /// Δ₂ + Δ₄, s.
+        /// The shortest duration that leaves the other segments time, s (Δ₂ + Δ₄ unless Δ₄ is
+        /// capped at its share of T).
         needed: f64,
     },
     /// The ball-contact segment cannot be reached by the kick foot.

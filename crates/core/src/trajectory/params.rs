@@ -55,6 +55,12 @@ pub struct PlannerParams {
     pub follow_through_min: f64,
     /// Largest follow-through ‖s₂ − r₃‖, m. Default 0.085.
     pub follow_through_max: f64,
+    /// Largest share of T the retraction r₄ → r₅ may take: Δ₄ = min(4‖r₅ − r₄‖/v, share·T).
+    /// Default 1/3, as the original engine capped it. The paper's Δ₄ alone (0.53 s for the
+    /// default kick's 0.13 m back at v/4) leaves a T 0.9 s kick 0.26 s for the strike-out, the
+    /// approach and the swing-out together, whose accelerations then push the centre of pressure
+    /// to the sole's edges (measured on the physics plant); 1 gives the paper's formula.
+    pub retract_share_max: f64,
     /// Lateral position (y) of the support leg's sagittal plane, m. Default 0 (above the support
     /// sole origin).
     pub support_leg_y: f64,
@@ -155,6 +161,7 @@ impl PlannerParams {
             strike_out_max: 0.07,
             follow_through_min: 0.01,
             follow_through_max: 0.085,
+            retract_share_max: 1.0 / 3.0,
             support_leg_y: 0.0,
             support_leg_margin: 0.005,
             min_speed: 0.1,
@@ -254,6 +261,12 @@ impl PlannerParams {
             self.follow_through_max,
             1.0,
             "0 < max ≤ 1 m",
+        )?;
+        positive(
+            "retract_share_max",
+            self.retract_share_max,
+            1.0,
+            "0 < share ≤ 1 (of the duration T)",
         )?;
         non_negative(
             "support_leg_margin",

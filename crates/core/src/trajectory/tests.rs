@@ -67,7 +67,20 @@ fn durations_follow_the_paper() {
     assert!((sum - p.duration()).abs() < 1e-12, "{sum}");
     let v = p.speed;
     assert!((d[2] - (params.lambda_before + params.lambda_after) / v).abs() < 1e-15);
-    assert!((d[4] - 4.0 * (r[5] - r[4]).norm() / v).abs() < 1e-15);
+    // The paper's Δ₄ = 4‖r₅ − r₄‖/v (0.53 s here) is capped at a third of T (the original
+    // engine's cap) ...
+    let retract = 4.0 * (r[5] - r[4]).norm() / v;
+    assert!(retract > p.duration() / 3.0, "{retract}");
+    assert!((d[4] - p.duration() / 3.0).abs() < 1e-15, "{}", d[4]);
+    // ... and is the paper's own without the cap.
+    let paper = PlannerParams {
+        retract_share_max: 1.0,
+        ..PlannerParams::default()
+    };
+    let uncapped = plan(&KickRequest::default(), &paper).unwrap();
+    let r_paper = &uncapped.reference_points;
+    let d_paper = uncapped.durations[4];
+    assert!((d_paper - 4.0 * (r_paper[5] - r_paper[4]).norm() / uncapped.speed).abs() < 1e-15);
     // centripetal: Δᵢ / √chordᵢ equal for i = 0, 1, 3
     let ratio = |i: usize| d[i] / (r[i + 1] - r[i]).norm().sqrt();
     assert!((ratio(0) - ratio(1)).abs() < 1e-12);
@@ -347,14 +360,15 @@ fn errors_name_the_problem() {
     assert!(e.to_string().contains("speed = -1"), "{e}");
     let e = plan(
         &KickRequest {
-            duration: 0.2,
+            duration: 0.16,
             ..base
         },
         &params,
     )
     .unwrap_err();
     assert!(matches!(e, PlanError::DurationTooShort { .. }), "{e}");
-    assert!(e.to_string().contains("use T >"), "{e}");
+    // Δ₂ = 0.11 s at 1 m/s and Δ₄ capped at T/3: T must exceed 0.11 / (2/3) = 0.165 s.
+    assert!(e.to_string().contains("use T > 0.165 s"), "{e}");
     let e = plan(
         &KickRequest {
             ball: Vector2::new(0.45, -0.06),

@@ -5,7 +5,8 @@ use crate::bspline::{POINTS, SEGMENTS};
 use nalgebra::Vector3;
 
 /// Step 3: the segment durations Δ₀ … Δ₄ (s) for duration T and speed v:
-/// Δ₂ = (λ₁ + λ₂)/v, Δ₄ = 4‖r₅ − r₄‖/v, and Δᵢ = (T − Δ₂ − Δ₄)·√‖r_{i+1} − rᵢ‖ / Σ_{k∈{0,1,3}} √‖r_{k+1} − r_k‖
+/// Δ₂ = (λ₁ + λ₂)/v, Δ₄ = min(4‖r₅ − r₄‖/v, s·T) (the paper's Δ₄, capped at the share
+/// s = [`PlannerParams::retract_share_max`] of T as in the original engine), and Δᵢ = (T − Δ₂ − Δ₄)·√‖r_{i+1} − rᵢ‖ / Σ_{k∈{0,1,3}} √‖r_{k+1} − r_k‖
 /// for i ∈ {0, 1, 3} (centripetal parameterisation).
 ///
 /// # Errors
@@ -38,16 +39,25 @@ pub(super) fn durations_from_chords(
     params: &PlannerParams,
 ) -> Result<[f64; SEGMENTS], PlanError> {
     let contact = (params.lambda_before + params.lambda_after) / speed;
-    let lowering = 4.0 * chord[4] / speed;
+    let share = params.retract_share_max;
+    let uncapped = 4.0 * chord[4] / speed;
+    let lowering = uncapped.min(share * duration);
     let rest = duration - contact - lowering;
     // Every centripetal segment needs a positive duration; require at least 1 µs in total.
     if !(rest > 1e-6) {
+        // The shortest T with rest > 0: Δ₂ + 4‖r₅ − r₄‖/v while that retraction stays within
+        // its share of T, else Δ₂/(1 − share).
+        let needed = if uncapped <= share * (contact + uncapped) || share >= 1.0 {
+            contact + uncapped
+        } else {
+            contact / (1.0 - share)
+        };
         return Err(PlanError::DurationTooShort {
             duration,
             speed,
             contact,
             lowering,
-            needed: contact + lowering,
+            needed,
         });
     }
     let w = [chord[0].sqrt(), chord[1].sqrt(), chord[3].sqrt()];

@@ -1,8 +1,13 @@
 //! The verdicts at every substep: fall, support-sole lift, slip and turn, kick-foot ground contact,
 //! feet clearance, torque and speed ratios, the ball's launch, and the centre of pressure against
-//! the support polygon of the phase.
+//! the support polygon of the soles on the ground.
 
 use super::{FALL_TILT, GRAVITY, LIFT_HEIGHT, LIFT_TILT, PhysicsPlant};
+
+/// The share of the weight from which the kick sole counts as on the ground, so that the support
+/// polygon is the hull of both soles (1 %, about 0.5 N on the NAO: above the contact solver's
+/// noise on a sole that just grazes the floor).
+pub(super) const KICK_SOLE_ON_GROUND: f64 = 0.01;
 use crate::convert::na_vec3;
 use crate::robot::foot_index;
 use kick_core::Foot;
@@ -52,8 +57,8 @@ impl PhysicsPlant {
         }
     }
 
-    /// The support polygon now (world, ground plane): the support sole's, or in double support
-    /// the hull of both soles', at their poses. Written into `self.hull`.
+    /// The support polygon now (world, ground plane): the support sole's, or, while the kick sole
+    /// is on the ground too, the hull of both soles', at their poses. Written into `self.hull`.
     fn support_polygon(&mut self, double_support: bool) {
         let Some(robot) = &self.robot else {
             return;
@@ -142,9 +147,15 @@ impl PhysicsPlant {
                 .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
         }
         self.judge_ball(robot.feet[kick].solid, t);
-        // Centre of pressure against the support polygon of this phase.
-        self.support_polygon(phase.double_support());
+        // Centre of pressure against the support polygon of the soles on the ground: the support
+        // sole's, and the hull of both while the kick sole carries at least KICK_SOLE_ON_GROUND
+        // of the weight — whatever the phase says. (Judged by the phase, the kick foot's first
+        // millimetre of touchdown, a cycle before the engine senses it, put the CoP between the
+        // feet "outside" the support sole; and after the kick foot had left the ground during the
+        // weight shift its sole still counted.)
         let weight = self.model.total_mass() * GRAVITY;
+        let kick_on_ground = self.reading.force[kick] >= KICK_SOLE_ON_GROUND * weight;
+        self.support_polygon(kick_on_ground);
         let margin = match self.reading.cop(0.01 * weight) {
             Some(cop) => convex_margin(&self.hull, &cop),
             // No ground force: as far out as the polygon is large.

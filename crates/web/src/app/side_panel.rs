@@ -95,10 +95,9 @@ impl KickStudio {
                     .show(ui, |ui| {
                         for field in PARAM_FIELDS {
                             let mut v = field.unit.to_ui((field.get)(&d.params));
-                            let speed = if field.unit == Unit::Millimetre {
-                                0.5
-                            } else {
-                                0.01
+                            let speed = match field.unit {
+                                Unit::Millimetre | Unit::Percent => 0.5,
+                                Unit::MetrePerSecond => 0.01,
                             };
                             if number_row(
                                 ui,
