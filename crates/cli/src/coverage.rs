@@ -392,7 +392,10 @@ fn report(rows: &[Row], plants: Plants) -> String {
                 ..
             } => {
                 accepted += 1;
-                if a.iter().any(|k| !k.starts_with("sole tilted")) {
+                // How the kick is executed (sole tilted, leaned forward) is not a change of it.
+                if a.iter()
+                    .any(|k| !k.starts_with("sole tilted") && !k.starts_with("leaned forward"))
+                {
                     adapted += 1;
                 }
                 for kind in a {

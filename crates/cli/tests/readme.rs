@@ -373,7 +373,7 @@ fn phase_end(doc: &Value, phase: &str) -> f64 {
 
 const CLAIMS: &[Claim] = &[
     Claim {
-        quoted: "the default kick: RAnklePitch at 1.31×",
+        quoted: "the default kick: RAnklePitch at 1.35×",
         actual: || {
             let p = &plan_default()["peak_joint_speed"];
             format!(
@@ -384,7 +384,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "with the balancer's torso motion, 1.41×",
+        quoted: "with the balancer's torso motion, 1.45×",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -394,7 +394,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "on the servo plant the default kick commands RAnklePitch at 1.41× its\nlimit",
+        quoted: "on the servo plant the default kick commands RAnklePitch at 1.45× its\nlimit",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -405,7 +405,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "1.0 lowers the default kick to 0.70 m/s",
+        quoted: "1.0 lowers the default kick to 0.68 m/s",
         actual: || {
             let dir = std::env::temp_dir().join(format!("kick-claims-{}", std::process::id()));
             std::fs::create_dir_all(&dir).unwrap();
@@ -421,7 +421,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "its weight shift takes 1.44 s until the balance condition holds and\nthe kick 4.62 s in all",
+        quoted: "its weight shift takes 1.48 s until the balance condition holds and\nthe kick 4.62 s in all",
         actual: || {
             let d = servo("lqr");
             format!(
@@ -432,7 +432,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "tracks it within 3.9 mm RMS (the LQR: 15.7 mm) and finishes in 4.04 s",
+        quoted: "tracks it within 3.9 mm RMS (the LQR: 15.0 mm) and finishes in 3.73 s",
         actual: || {
             let (p, l) = (servo("preview"), servo("lqr"));
             let rms = |d: &Value| d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3;
@@ -445,7 +445,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 1.6–3.0 mm",
+        quoted: "physics plant is 5.1–6.1 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

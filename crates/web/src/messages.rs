@@ -153,13 +153,14 @@ pub fn adaptation_messages(adaptations: &[Adaptation]) -> Vec<Message> {
         ));
     }
     for a in adaptations.iter().filter(|a| !a.changes_request()) {
-        let severity = match a {
+        let (severity, what) = match a {
             Adaptation::AnkleHeldAtLimit { tilt, .. } if tilt.abs() <= TOLERATED_SOLE_TILT => {
-                Severity::Info
+                (Severity::Info, "Kick sole")
             }
-            _ => Severity::Warning,
+            Adaptation::LeanedForward { .. } => (Severity::Info, "Balance"),
+            _ => (Severity::Warning, "Kick sole"),
         };
-        out.push(Message::new(severity, &format!("Kick sole: {a}.")));
+        out.push(Message::new(severity, &format!("{what}: {a}.")));
     }
     out
 }
@@ -472,6 +473,22 @@ mod tests {
         assert!(plan(&fixed.request, &fixed.params).is_ok(), "{t}");
         let shorter = Fix::Duration(t - 0.01).apply(&design);
         assert!(plan(&shorter.request, &shorter.params).is_err(), "{t}");
+    }
+
+    #[test]
+    fn leaning_forward_is_told_as_how_the_kick_is_balanced_not_as_a_change() {
+        let m = adaptation_messages(&[Adaptation::LeanedForward {
+            from: 0.0175,
+            to: 0.025,
+        }]);
+        assert_eq!(m.len(), 1);
+        assert_eq!(m[0].severity, Severity::Info);
+        assert!(
+            m[0].text.starts_with("Balance: leaned forward"),
+            "{}",
+            m[0].text
+        );
+        assert!(!m[0].text.contains("Adapted"), "{}", m[0].text);
     }
 
     #[test]

@@ -289,7 +289,7 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
     harness.state_mut().simulation_budget = Some(std::time::Duration::from_millis(1));
     harness.state_mut().ui.overlay = true;
     let mut design = harness.state().design;
-    design.request.ball.x += 0.01;
+    design.request.ball.x -= 0.01;
     harness.state_mut().design = design;
     harness.step();
     {

@@ -19,6 +19,14 @@
 //!    (the reach-driven reduction of eq. 7 happens inside the planner and is reported by the
 //!    plan itself).
 //!
+//! Before any of these, the request as given is tried once more with the robot **leaning
+//! forward** ([`LEAN_FORWARD`]): the target ZMP on the support sole moved forward, which brings
+//! the kick hip over the ball by as much. It changes how the kick is executed, not the request —
+//! at the price of margin at the toe edge, which the swing-out's stop pushes the centre of
+//! pressure to (the reason the default target sits behind the sole's middle) — so it comes
+//! first; the knobs above are then tried in the default lean and, if none is enough there, in
+//! the forward lean.
+//!
 //! A candidate counts only if it passes every check of the requested kick and its foot meets the
 //! ball on the contact segment (no early contact: otherwise it would not kick where it was
 //! asked to).
@@ -73,6 +81,15 @@ pub enum Adaptation {
         /// The speed planned with, m/s.
         to: f64,
     },
+    /// Not a change of the request but of its execution: the robot leans further forward over
+    /// the support foot (the target ZMP moved forward along the sole, m), bringing the kick hip
+    /// nearer the ball, with less margin to the toe edge.
+    LeanedForward {
+        /// The target's distance ahead of the ankle in [`super::KickParams`], m.
+        from: f64,
+        /// The distance used, m.
+        to: f64,
+    },
     /// Not a change of the request but of its execution: an ankle joint of the kick leg is held
     /// at its limit while the foot is in the air, so the sole tilts instead of staying flat
     /// (allowed up to [`super::KickParams::airborne_sole_tilt`]; the foot's path is unaffected).
@@ -89,10 +106,14 @@ pub enum Adaptation {
 
 impl Adaptation {
     /// Whether this changes the request (strike-out, follow-through, contact segment, kick plane,
-    /// speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`]).
+    /// speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`],
+    /// [`Adaptation::LeanedForward`]).
     #[must_use]
     pub const fn changes_request(&self) -> bool {
-        !matches!(self, Self::AnkleHeldAtLimit { .. })
+        !matches!(
+            self,
+            Self::AnkleHeldAtLimit { .. } | Self::LeanedForward { .. }
+        )
     }
 }
 
@@ -126,6 +147,13 @@ impl std::fmt::Display for Adaptation {
             Self::SpeedLowered { from, to } => {
                 write!(f, "speed lowered: {to:.2} m/s instead of {from:.2} m/s")
             }
+            Self::LeanedForward { from, to } => write!(
+                f,
+                "leaned forward to reach the ball: the ZMP target {:.1} mm instead of {:.1} mm \
+                 ahead of the ankle (less margin to the toe edge)",
+                to * 1e3,
+                from * 1e3
+            ),
             Self::AnkleHeldAtLimit { joint, tilt, time } => write!(
                 f,
                 "sole tilted: {} held at its limit, the kick sole tilts up to {:.1}° in the air \
@@ -136,6 +164,10 @@ impl std::fmt::Display for Adaptation {
         }
     }
 }
+
+/// How much further forward the target ZMP moves when the robot leans forward to reach the
+/// ball, m: 7.5 mm, back to the middle of the sole's x range (24.4 mm with the default target).
+pub const LEAN_FORWARD: f64 = 0.0075;
 
 /// Scale factors of the strike-out levels (level 0 = unchanged).
 const STRIKE_OUT: [f64; 3] = [1.0, 0.6, 0.3];
@@ -285,7 +317,7 @@ mod tests {
                     Adaptation::SpeedLowered { from, to } => {
                         assert!(to < from && (cand.request.speed - to).abs() < 1e-15);
                     }
-                    Adaptation::AnkleHeldAtLimit { .. } => {
+                    Adaptation::AnkleHeldAtLimit { .. } | Adaptation::LeanedForward { .. } => {
                         panic!("a candidate changes the request, not its execution");
                     }
                 }

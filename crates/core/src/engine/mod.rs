@@ -304,6 +304,9 @@ struct Prepared {
     clearance: collision::FootClearance,
     adaptations: Vec<Adaptation>,
     peak_speed: PeakJointSpeed,
+    /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
+    /// own, or further forward: [`Adaptation::LeanedForward`]).
+    zmp_target_forward: f64,
 }
 
 /// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
@@ -384,66 +387,124 @@ fn check_ball_on_soles(
 }
 
 /// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
-/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]).
+/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
+/// as given in the forward lean, then the candidates in the default lean, then in the forward lean.
 fn prepare(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<Prepared, EngineError> {
-    let (stand, planner) = stand_and_planner(model, params)?;
-    check_ball_on_soles(model, &planner, request)?;
-    let support = request.kick_foot.other();
-    let side = support.lateral_sign();
-    let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
-    let lean = lean_posture(model, &stand, support, &target)?;
-    let solids = collision::Feet::new(model, params, support);
-    let refusal = match attempt(model, params, &lean, &solids, &planner, request) {
-        Ok((plan, raise, check, clearance)) => {
-            return Ok(Prepared {
-                stand,
-                plan,
-                raise,
-                clearance,
-                adaptations: held_ankle(&check).into_iter().collect(),
-                peak_speed: check.peak_speed,
-            });
-        }
+    let nominal = Lean::new(model, params, request)?;
+    let refusal = match nominal.attempt(model, params, &nominal.planner, request) {
+        Ok(prepared) => return Ok(prepared),
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
-    for candidate in adapt::candidates(&planner, request) {
-        // A kick whose foot meets the ball before its contact segment (on the way back, or from
-        // the side) would not kick where it was asked to: not a nearby kick (checked first, it is
-        // the cheapest).
-        if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
-            continue;
-        }
-        if let Ok((mut plan, raise, check, clearance)) = attempt(
-            model,
-            params,
-            &lean,
-            &solids,
-            &candidate.planner,
-            &candidate.request,
-        ) && !plan.early_contact
-        {
-            let mut adaptations = candidate.changes;
-            adaptations.extend(held_ankle(&check));
-            // The plan answers the user's request: a lowered speed shows as a reduction.
-            plan.request.speed = request.speed;
-            plan.requested_speed = request.speed;
-            plan.speed_reduced = plan.speed < request.speed;
-            return Ok(Prepared {
-                stand,
-                plan,
-                raise,
-                clearance,
-                adaptations,
-                peak_speed: check.peak_speed,
-            });
+    let forward_params = KickParams {
+        zmp_target_forward: params.zmp_target_forward + adapt::LEAN_FORWARD,
+        ..*params
+    };
+    // Leaning forward only helps where the target stays on the sole (and its lean exists).
+    let forward = if forward_params.validate().is_ok() {
+        Lean::new(model, &forward_params, request).ok()
+    } else {
+        None
+    };
+    let leaned = Adaptation::LeanedForward {
+        from: params.zmp_target_forward,
+        to: forward_params.zmp_target_forward,
+    };
+    // The request as given, like the nominal attempt (an early contact is reported, not
+    // refused: it is what was asked for).
+    if let Some(f) = &forward
+        && let Ok(mut prepared) = f.attempt(model, &forward_params, &f.planner, request)
+    {
+        prepared.adaptations.insert(0, leaned);
+        return Ok(prepared);
+    }
+    let leans = std::iter::once((&nominal, params, false))
+        .chain(forward.as_ref().map(|f| (f, &forward_params, true)));
+    for (lean, lean_params, leaning) in leans {
+        for candidate in adapt::candidates(&lean.planner, request) {
+            // A kick whose foot meets the ball before its contact segment (on the way back, or
+            // from the side) would not kick where it was asked to: not a nearby kick (checked
+            // first, it is the cheapest).
+            if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
+                continue;
+            }
+            if let Ok(mut prepared) =
+                lean.attempt(model, lean_params, &candidate.planner, &candidate.request)
+                && !prepared.plan.early_contact
+            {
+                let held = std::mem::take(&mut prepared.adaptations);
+                let mut adaptations = Vec::new();
+                if leaning {
+                    adaptations.push(leaned);
+                }
+                adaptations.extend(candidate.changes);
+                adaptations.extend(held);
+                prepared.adaptations = adaptations;
+                // The plan answers the user's request: a lowered speed shows as a reduction.
+                let plan = &mut prepared.plan;
+                plan.request.speed = request.speed;
+                plan.requested_speed = request.speed;
+                plan.speed_reduced = plan.speed < request.speed;
+                return Ok(prepared);
+            }
         }
     }
     Err(refusal)
+}
+
+/// The stand, the planner geometry and the lean of one ZMP target ([`prepare`]).
+struct Lean {
+    stand: Stance,
+    planner: PlannerParams,
+    posture: Stance,
+    solids: collision::Feet,
+}
+
+impl Lean {
+    fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+    ) -> Result<Self, EngineError> {
+        let (stand, planner) = stand_and_planner(model, params)?;
+        check_ball_on_soles(model, &planner, request)?;
+        let support = request.kick_foot.other();
+        let side = support.lateral_sign();
+        let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
+        let posture = lean_posture(model, &stand, support, &target)?;
+        let solids = collision::Feet::new(model, params, support);
+        Ok(Self {
+            stand,
+            planner,
+            posture,
+            solids,
+        })
+    }
+
+    /// [`attempt`] in this lean; the adaptations hold only the ankle held at its limit.
+    fn attempt(
+        &self,
+        model: &RobotModel,
+        params: &KickParams,
+        planner: &PlannerParams,
+        request: &KickRequest,
+    ) -> Result<Prepared, EngineError> {
+        let (plan, raise, check, clearance) =
+            attempt(model, params, &self.posture, &self.solids, planner, request)?;
+        Ok(Prepared {
+            stand: self.stand,
+            plan,
+            raise,
+            clearance,
+            adaptations: held_ankle(&check).into_iter().collect(),
+            peak_speed: check.peak_speed,
+            zmp_target_forward: params.zmp_target_forward,
+        })
+    }
 }
 
 /// The kick the engine executes for a request, before any cycle runs ([`plan_kick`]).
@@ -535,8 +596,14 @@ impl KickEngine {
             plan: kick_plan,
             raise,
             adaptations,
+            zmp_target_forward,
             ..
         } = prepare(model, params, request)?;
+        // The engine balances over the target the kick was planned in.
+        let params = &KickParams {
+            zmp_target_forward,
+            ..*params
+        };
         let support = request.kick_foot.other();
         let dt = params.cycle_time;
         let side = support.lateral_sign();

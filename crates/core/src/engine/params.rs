@@ -273,7 +273,9 @@ pub struct KickParams {
     pub adapt: bool,
     /// Stand posture at the start and end; its COM height is the cart-table c_z.
     pub stand: StandParams,
-    /// Target ZMP on the support sole: forward of the ankle, m. Default 0.025.
+    /// Target ZMP on the support sole: forward of the ankle, m. Default 0.0175 (see
+    /// [`crate::robot::posture::lean_target`]: behind the sole's middle, away from the toe edge
+    /// the kick's swing-out pushes the centre of pressure to).
     pub zmp_target_forward: f64,
     /// Target ZMP on the support sole: towards the other foot, m. Default 0.008 (see
     /// [`crate::robot::posture::lean_target`]).
@@ -375,7 +377,7 @@ impl Default for KickParams {
             derive_planner_geometry: true,
             adapt: true,
             stand: StandParams::default(),
-            zmp_target_forward: 0.025,
+            zmp_target_forward: 0.0175,
             zmp_target_inward: 0.008,
             shift_duration: 1.0,
             settle_tolerance: 0.003,

@@ -275,3 +275,49 @@ fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
     };
     assert!(plan_kick(&model, &bad, &KickRequest::default()).is_err());
 }
+
+#[test]
+fn a_ball_just_beyond_reach_is_kicked_leaning_forward_as_requested() {
+    // 19 cm ahead, 15° inwards: beyond the leg's reach in the default lean (ZMP target 17.5 mm
+    // ahead of the ankle), within it leaning over the sole's middle.
+    let model = RobotModel::nao_v6();
+    let r = KickRequest {
+        ball: Vector2::new(0.19, -0.08),
+        direction: 15f64.to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        kick_foot: Foot::Right,
+    };
+    let strict = KickParams {
+        adapt: false,
+        ..KickParams::default()
+    };
+    let e = KickEngine::new(&model, &strict, &r).unwrap_err();
+    assert!(adapt::adaptable(&e), "{e}");
+    let params = KickParams::default();
+    let engine = KickEngine::new(&model, &params, &r).unwrap();
+    let to = params.zmp_target_forward + adapt::LEAN_FORWARD;
+    assert_eq!(
+        engine.adaptations()[0],
+        Adaptation::LeanedForward {
+            from: params.zmp_target_forward,
+            to
+        }
+    );
+    // How the kick is executed, not what was asked for.
+    assert!(!engine.adaptations().iter().any(Adaptation::changes_request));
+    assert_eq!(engine.plan().request, r);
+    // The engine balances over the forward target, with the plan of that lean.
+    assert!((engine.phases.target_zmp.x - to).abs() < 1e-15);
+    let leaning = KickParams {
+        zmp_target_forward: to,
+        ..params
+    };
+    let direct = KickEngine::new(&model, &leaning, &r).unwrap();
+    assert_eq!(direct.plan().spline, engine.plan().spline);
+    assert!(
+        engine.adaptations()[0]
+            .to_string()
+            .contains("25.0 mm instead of 17.5 mm")
+    );
+}

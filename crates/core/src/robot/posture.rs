@@ -67,15 +67,19 @@ pub enum PostureError {
     },
 }
 
-/// Default COM target of the lean over the support foot, in the support sole frame, m: 25 mm in
-/// front of the ankle (the middle of the sole's x range, −50.7 … 99.4 mm) and 8 mm towards the
-/// other foot. The original engine aimed 3 mm *outwards*; with a translated upright torso and both
+/// Default COM target of the lean over the support foot, in the support sole frame, m: 17.5 mm in
+/// front of the ankle and 8 mm towards the other foot. Forward, the middle of the sole's x range
+/// (−50.7 … 99.4 mm) is 24.4 mm, but a kick disturbs the centre of pressure asymmetrically: on the
+/// physics plant it reached the toe edge as the kick foot stopped at the end of its swing-out
+/// (0.2–3.5 mm left) while the heel kept 24–55 mm during the strike-out, so the target sits 7.5 mm
+/// further back — as far as the default kick stays within the leg's reach at its requested speed
+/// (at 15 mm the kick hip is so far back that the default kick's speed is lowered to 0.80 m/s). The original engine aimed 3 mm *outwards*; with a translated upright torso and both
 /// soles down, the NAO's HipRoll limit (−21.74°) stops the lean at about 3 mm inwards for a COM
 /// height of 0.245 m (3 mm outwards at 0.26 m), so the target keeps a margin to that bound (and is
 /// 31 mm from the inner sole edge).
 #[must_use]
 pub fn lean_target(support: Foot) -> Vector2<f64> {
-    Vector2::new(0.025, -0.008 * support.lateral_sign())
+    Vector2::new(0.0175, -0.008 * support.lateral_sign())
 }
 
 /// Parameters of the stand posture.

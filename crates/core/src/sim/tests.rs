@@ -73,9 +73,9 @@ fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
 
 #[test]
 fn grid_of_kicks_stays_balanced() {
-    // Measured on this grid (224 accepted kicks): RATCHETS, lower them as the engine improves.
-    const TOO_CLOSE: usize = 24;
-    const OFF_SPEED: usize = 80;
+    // Measured on this grid (208 accepted kicks): RATCHETS, lower them as the engine improves.
+    const TOO_CLOSE: usize = 16;
+    const OFF_SPEED: usize = 82;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
@@ -227,19 +227,20 @@ fn grid_of_kicks_stays_balanced() {
         off_speed <= OFF_SPEED,
         "{off_speed} kicks off the planned contact speed"
     );
-    // Checked every millisecond, 12 of the 124 kicks accepted as requested leave the support
-    // polygon for a few milliseconds (by up to 61 mm), most right after a kick-leg joint runs
-    // into or comes off its limit or as the kick foot lifts; at the 12 ms cycles all of them were
-    // inside. Of the 100 the engine adapts (without adaptation refused), 20 do. Until the engine
-    // keeps the kick leg off its limits, this bounds how many may fail.
+    // Checked every millisecond, 4 of the 130 kicks accepted as requested (some of them leaning
+    // forward to reach the ball) leave the support polygon for a few milliseconds, right after a
+    // kick-leg joint runs into or comes off its limit or as the kick foot lifts; at the 12 ms
+    // cycles all of them were inside. Of the 78 the engine adapts (without adaptation refused), 9
+    // do (by up to 116 mm). Until the engine keeps the kick leg off its limits, this bounds how
+    // many may fail.
     assert!(
-        unbalanced.len() - adapted_unbalanced <= 12,
+        unbalanced.len() - adapted_unbalanced <= 4,
         "{} of {} kicks as requested not balanced at every instant",
         unbalanced.len() - adapted_unbalanced,
         feasible
     );
     assert!(
-        adapted_unbalanced <= 20,
+        adapted_unbalanced <= 9,
         "{adapted_unbalanced} of {adapted} adapted kicks not balanced at every instant"
     );
     // Every kick is clamped somewhere: the balancer's torso motion pushes the kick leg beyond the
@@ -427,6 +428,9 @@ fn a_partial_simulation_is_not_balanced_yet() {
 #[test]
 fn a_kick_the_leg_cannot_follow_is_not_balanced_and_reports_only_finite_figures() {
     // The request of the issue "Kicks a real NAO can execute" that reported a margin of −inf.
+    // Leaning over the sole's middle (a ZMP target 25 mm ahead of the ankle, the default until
+    // 2026-12-21) the kick leg cannot follow it and the kick is not balanced; in the default lean
+    // (17.5 mm) the planner lowers its speed to 1.04 m/s and it is. Both report finite figures.
     let model = model();
     let r = KickRequest {
         ball: Vector2::new(0.1694, 0.0110),
@@ -435,18 +439,25 @@ fn a_kick_the_leg_cannot_follow_is_not_balanced_and_reports_only_finite_figures(
         speed: 2.1630,
         kick_foot: Foot::Left,
     };
-    let sim = simulate(&model, &KickParams::default(), &r, 1).unwrap();
-    let s = &sim.summary;
-    assert!(!s.balanced);
-    for v in [
-        s.min_margin,
-        s.rms_tracking_error,
-        s.max_tracking_error,
-        s.min_vertical_force,
-    ] {
-        assert!(v.is_finite(), "{s:?}");
+    let middle = KickParams {
+        zmp_target_forward: 0.025,
+        ..KickParams::default()
+    };
+    for (params, balanced) in [(middle, false), (KickParams::default(), true)] {
+        let sim = simulate(&model, &params, &r, 1).unwrap();
+        let s = &sim.summary;
+        assert_eq!(s.balanced, balanced, "{s:?}");
+        assert!(s.speed < 0.6 * r.speed, "{}", s.speed);
+        for v in [
+            s.min_margin,
+            s.rms_tracking_error,
+            s.max_tracking_error,
+            s.min_vertical_force,
+        ] {
+            assert!(v.is_finite(), "{s:?}");
+        }
+        assert!((s.margin_interval - 0.001).abs() < 1e-12);
     }
-    assert!((s.margin_interval - 0.001).abs() < 1e-12);
 }
 
 #[test]

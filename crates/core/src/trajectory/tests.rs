@@ -469,14 +469,14 @@ fn edited_points_move_by_their_offsets_and_mirror_with_the_kick() {
     let base = default_plan();
     let params = PlannerParams {
         strike_out_offset: Vector2::new(-0.01, 0.012),
-        swing_out_offset: Vector2::new(0.008, -0.006),
+        swing_out_offset: Vector2::new(-0.008, -0.006),
         end_offset: Vector3::new(0.01, 0.005, 0.004),
         ..PlannerParams::default()
     };
     let edited = plan(&KickRequest::default(), &params).unwrap();
     let moved = |i: usize| edited.reference_points[i] - base.reference_points[i];
     assert!((moved(1) - Vector3::new(-0.01, 0.012, 0.0)).norm() < 1e-15);
-    assert!((moved(4) - Vector3::new(0.008, -0.006, 0.0)).norm() < 1e-15);
+    assert!((moved(4) - Vector3::new(-0.008, -0.006, 0.0)).norm() < 1e-15);
     assert!((moved(5) - params.end_offset).norm() < 1e-15);
     for i in [0, 2, 3] {
         assert_eq!(moved(i), Vector3::zeros(), "r{i} is not edited");

@@ -200,11 +200,15 @@ mod tests {
         let plan = plan(&request, &PlannerParams::default()).unwrap();
         assert_eq!(run.source, RunSource::KinematicPreview);
         assert_eq!(run.support, Foot::Left);
-        // The default strike-out asks for more ankle pitch than the NAO has with a flat foot
-        // (about −83° against the −68° limit), so the IK clamps there and only there.
+        // The default swing-back asks for more ankle pitch than the NAO has with a flat foot
+        // (about −83° against the −68° limit), so the IK clamps there — around the strike-out
+        // point r₁, from the strike-out into the approach — and only there.
         let (first, last) = run.clamped_span().unwrap();
         let strike_out = plan.spline.breakpoints()[1] + run.kick_start;
-        assert!(first > run.kick_start && first < strike_out, "{first}");
+        assert!(
+            first > run.kick_start + 0.5 * (strike_out - run.kick_start),
+            "{first}"
+        );
         assert!(
             last < plan.spline.breakpoints()[2] + run.kick_start,
             "{last}"
