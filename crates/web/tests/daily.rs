@@ -186,7 +186,7 @@ fn messages_read_in_millimetres_and_a_ball_on_the_foot_is_told_so() {
 fn a_proposed_value_is_applied_by_its_button() {
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
-    d.request.duration = 0.3;
+    d.request.duration = 0.15;
     harness.state_mut().propose(d, "duration T");
     harness.run();
     assert!(harness.state().outcome.plan().is_none());
@@ -197,7 +197,7 @@ fn a_proposed_value_is_applied_by_its_button() {
     let t = harness.state().design.request.duration;
     assert_eq!(label, format!("use T = {t:.2} s"));
     // The duration is no longer what stands in the way.
-    assert!(t > 0.3, "{t}");
+    assert!(t > 0.15, "{t}");
     let still = harness
         .state()
         .outcome
