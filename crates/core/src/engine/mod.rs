@@ -395,7 +395,7 @@ fn prepare(
     request: &KickRequest,
 ) -> Result<Prepared, EngineError> {
     let nominal = Lean::new(model, params, request)?;
-    let refusal = match nominal.attempt(model, params, &nominal.planner, request) {
+    let refusal = match nominal.attempt(model, &nominal.planner, request) {
         Ok(prepared) => return Ok(prepared),
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
@@ -417,14 +417,13 @@ fn prepare(
     // The request as given, like the nominal attempt (an early contact is reported, not
     // refused: it is what was asked for).
     if let Some(f) = &forward
-        && let Ok(mut prepared) = f.attempt(model, &forward_params, &f.planner, request)
+        && let Ok(mut prepared) = f.attempt(model, &f.planner, request)
     {
         prepared.adaptations.insert(0, leaned);
         return Ok(prepared);
     }
-    let leans = std::iter::once((&nominal, params, false))
-        .chain(forward.as_ref().map(|f| (f, &forward_params, true)));
-    for (lean, lean_params, leaning) in leans {
+    let leans = std::iter::once((&nominal, false)).chain(forward.as_ref().map(|f| (f, true)));
+    for (lean, leaning) in leans {
         for candidate in adapt::candidates(&lean.planner, request) {
             // A kick whose foot meets the ball before its contact segment (on the way back, or
             // from the side) would not kick where it was asked to: not a nearby kick (checked
@@ -432,8 +431,7 @@ fn prepare(
             if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
                 continue;
             }
-            if let Ok(mut prepared) =
-                lean.attempt(model, lean_params, &candidate.planner, &candidate.request)
+            if let Ok(mut prepared) = lean.attempt(model, &candidate.planner, &candidate.request)
                 && !prepared.plan.early_contact
             {
                 let held = std::mem::take(&mut prepared.adaptations);
@@ -456,8 +454,10 @@ fn prepare(
     Err(refusal)
 }
 
-/// The stand, the planner geometry and the lean of one ZMP target ([`prepare`]).
+/// The parameters with one ZMP target, and the stand, the planner geometry and the lean they
+/// give ([`prepare`]).
 struct Lean {
+    params: KickParams,
     stand: Stance,
     planner: PlannerParams,
     posture: Stance,
@@ -478,6 +478,7 @@ impl Lean {
         let posture = lean_posture(model, &stand, support, &target)?;
         let solids = collision::Feet::new(model, params, support);
         Ok(Self {
+            params: *params,
             stand,
             planner,
             posture,
@@ -489,12 +490,17 @@ impl Lean {
     fn attempt(
         &self,
         model: &RobotModel,
-        params: &KickParams,
         planner: &PlannerParams,
         request: &KickRequest,
     ) -> Result<Prepared, EngineError> {
-        let (plan, raise, check, clearance) =
-            attempt(model, params, &self.posture, &self.solids, planner, request)?;
+        let (plan, raise, check, clearance) = attempt(
+            model,
+            &self.params,
+            &self.posture,
+            &self.solids,
+            planner,
+            request,
+        )?;
         Ok(Prepared {
             stand: self.stand,
             plan,
@@ -502,7 +508,7 @@ impl Lean {
             clearance,
             adaptations: held_ankle(&check).into_iter().collect(),
             peak_speed: check.peak_speed,
-            zmp_target_forward: params.zmp_target_forward,
+            zmp_target_forward: self.params.zmp_target_forward,
         })
     }
 }
