@@ -406,7 +406,9 @@ fn prepare(
     };
     // Leaning forward only helps where the target stays on the sole (and its lean exists).
     let forward = if forward_params.validate().is_ok() {
-        Lean::new(model, &forward_params, request).ok()
+        Lean::new(model, &forward_params, request)
+            .ok()
+            .map(|lean| lean.with_hip_of(model, params))
     } else {
         None
     };
@@ -484,6 +486,32 @@ impl Lean {
             posture,
             solids,
         })
+    }
+
+    /// This lean with the kick hip of its own posture where the planner geometry was given
+    /// rather than derived (`derive_planner_geometry` false, as in the app, whose design holds
+    /// the geometry derived once for `nominal`'s target): the kick hip and the strike-out
+    /// circle's centre move by as much as the lean moves them; the user's other planner values
+    /// are kept.
+    fn with_hip_of(mut self, model: &RobotModel, nominal: &KickParams) -> Self {
+        if self.params.derive_planner_geometry {
+            return self;
+        }
+        let derived = |p: &KickParams| {
+            stand_and_planner(
+                model,
+                &KickParams {
+                    derive_planner_geometry: true,
+                    ..*p
+                },
+            )
+            .map(|(_, planner)| planner)
+        };
+        if let (Ok(here), Ok(there)) = (derived(&self.params), derived(nominal)) {
+            self.planner.hip += here.hip - there.hip;
+            self.planner.circle_centre += here.circle_centre - there.circle_centre;
+        }
+        self
     }
 
     /// [`attempt`] in this lean; the adaptations hold only the ankle held at its limit.

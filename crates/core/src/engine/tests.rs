@@ -321,3 +321,33 @@ fn a_ball_just_beyond_reach_is_kicked_leaning_forward_as_requested() {
             .contains("25.0 mm instead of 17.5 mm")
     );
 }
+
+#[test]
+fn leaning_forward_moves_a_given_planner_geometry_with_the_lean() {
+    // The app's designs hold the planner geometry derived once for the default lean
+    // (`derive_planner_geometry` false): leaning forward must move their kick hip as well, so
+    // that the same request is kicked as with the geometry derived.
+    let model = RobotModel::nao_v6();
+    let r = KickRequest {
+        ball: Vector2::new(0.19, -0.08),
+        direction: 15f64.to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        kick_foot: Foot::Right,
+    };
+    let derived = KickParams::default();
+    let given = KickParams {
+        planner: planner_params(&model, &derived).unwrap(),
+        derive_planner_geometry: false,
+        ..derived
+    };
+    let a = KickEngine::new(&model, &derived, &r).unwrap();
+    let b = KickEngine::new(&model, &given, &r).unwrap();
+    assert!(matches!(
+        b.adaptations()[0],
+        Adaptation::LeanedForward { .. }
+    ));
+    assert_eq!(a.adaptations(), b.adaptations());
+    assert!((a.plan().hip - b.plan().hip).norm() < 1e-12);
+    assert_eq!(a.plan().reference_points, b.plan().reference_points);
+}
