@@ -276,18 +276,22 @@ fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
     assert!(plan_kick(&model, &bad, &KickRequest::default()).is_err());
 }
 
-#[test]
-fn a_ball_just_beyond_reach_is_kicked_leaning_forward_as_requested() {
-    // 19 cm ahead, 15° inwards: beyond the leg's reach in the default lean (ZMP target 17.5 mm
-    // ahead of the ankle), within it leaning over the sole's middle.
-    let model = RobotModel::nao_v6();
-    let r = KickRequest {
+/// 19 cm ahead, 15° inwards: beyond the leg's reach in the default lean (ZMP target 17.5 mm
+/// ahead of the ankle), within it leaning over the sole's middle.
+fn just_beyond_reach() -> KickRequest {
+    KickRequest {
         ball: Vector2::new(0.19, -0.08),
         direction: 15f64.to_radians(),
         duration: 0.9,
         speed: 1.0,
         kick_foot: Foot::Right,
-    };
+    }
+}
+
+#[test]
+fn a_ball_just_beyond_reach_is_kicked_leaning_forward_as_requested() {
+    let model = RobotModel::nao_v6();
+    let r = just_beyond_reach();
     let strict = KickParams {
         adapt: false,
         ..KickParams::default()
@@ -328,13 +332,7 @@ fn leaning_forward_moves_a_given_planner_geometry_with_the_lean() {
     // (`derive_planner_geometry` false): leaning forward must move their kick hip as well, so
     // that the same request is kicked as with the geometry derived.
     let model = RobotModel::nao_v6();
-    let r = KickRequest {
-        ball: Vector2::new(0.19, -0.08),
-        direction: 15f64.to_radians(),
-        duration: 0.9,
-        speed: 1.0,
-        kick_foot: Foot::Right,
-    };
+    let r = just_beyond_reach();
     let derived = KickParams::default();
     let given = KickParams {
         planner: planner_params(&model, &derived).unwrap(),
