@@ -46,8 +46,8 @@ pub(super) fn durations_from_chords(
     // Every centripetal segment needs a positive duration; require at least 1 µs in total.
     if !(rest > 1e-6) {
         // The shortest T with rest > 0: Δ₂ + 4‖r₅ − r₄‖/v while that retraction stays within
-        // its share of T, else Δ₂/(1 − share).
-        let needed = if uncapped <= share * (contact + uncapped) || share >= 1.0 {
+        // its share of T (always so for a share of 1), else Δ₂/(1 − share).
+        let needed = if uncapped <= share * (contact + uncapped) {
             contact + uncapped
         } else {
             contact / (1.0 - share)

@@ -3,11 +3,6 @@
 //! the support polygon of the soles on the ground.
 
 use super::{FALL_TILT, GRAVITY, LIFT_HEIGHT, LIFT_TILT, PhysicsPlant};
-
-/// The share of the weight from which the kick sole counts as on the ground, so that the support
-/// polygon is the hull of both soles (1 %, about 0.5 N on the NAO: above the contact solver's
-/// noise on a sole that just grazes the floor).
-pub(super) const KICK_SOLE_ON_GROUND: f64 = 0.01;
 use crate::convert::na_vec3;
 use crate::robot::foot_index;
 use kick_core::Foot;
@@ -18,6 +13,11 @@ use kick_core::robot::joint::JointId;
 use nalgebra::{Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::parry::query;
+
+/// The share of the weight from which the kick sole counts as on the ground, so that the support
+/// polygon is the hull of both soles (1 %, about 0.5 N on the NAO: above the contact solver's
+/// noise on a sole that just grazes the floor).
+pub(super) const KICK_SOLE_ON_GROUND: f64 = 0.01;
 
 impl PhysicsPlant {
     /// The ball's first touch by the kick foot (its solid `kick_solid`) and its launch, at `t`.
