@@ -445,7 +445,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 5.1–6.1 mm",
+        quoted: "physics plant is 6.7–10.1 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

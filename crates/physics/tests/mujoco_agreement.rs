@@ -237,8 +237,8 @@ fn the_physics_agrees_with_mujoco() {
     );
     assert!(median(&dir) < 4.0, "{dir:?}");
     assert!(dir[dir.len() - 1] < 8.0, "{dir:?}");
-    // The issue asks for 15 % per kick. MuJoCo launches the ball faster in every kick (by 2–20 %
-    // in today's six, median 15.2 %: its soft floor and foot contacts let the foot push longer);
-    // this bounds the median where it is until that is understood.
-    assert!(median(&speed) < 0.16, "{speed:?}");
+    // The issue asks for 15 % per kick. MuJoCo launches the ball faster in every kick (by 2–19 %
+    // in today's six, median 7 %: its soft floor and foot contacts let the foot push longer); the
+    // median is held to the issue's 15 %.
+    assert!(median(&speed) < 0.15, "{speed:?}");
 }

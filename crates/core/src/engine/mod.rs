@@ -288,6 +288,8 @@ pub struct KickEngine {
     kick_load: Option<f64>,
     /// Kick-foot load when it lifted (the strike-out began), fraction of the weight.
     lift_load: Option<f64>,
+    /// The kick foot's load fraction at the first cycle of the shift to the support foot.
+    shift_start_load: Option<f64>,
     /// The kick sole's commanded position of the last cycle, support frame, m.
     kick_sole: Vector3<f64>,
     /// The raise of the kick-foot path that keeps it clear of the support foot.
@@ -723,6 +725,7 @@ impl KickEngine {
             unload_height: 0.0,
             kick_load: None,
             lift_load: None,
+            shift_start_load: None,
             kick_sole: start_sole,
             raise,
             adaptations,
@@ -816,6 +819,25 @@ impl KickEngine {
         self.lift_load
     }
 
+    /// During the shift ramp (length `ramp`, s): moves the unloading lift so that the kick foot's
+    /// load follows L₀·(1 − smoothstep(s)) ([`HandoverParams::unload_gain`]); nothing without FSRs
+    /// or with a zero gain.
+    fn follow_unload_schedule(&mut self, ramp: f64) {
+        let h = &self.params.handover;
+        let Some(load) = self.kick_load else {
+            return;
+        };
+        if h.unload_gain <= 0.0 {
+            return;
+        }
+        let dt = self.params.cycle_time;
+        let start = *self.shift_start_load.get_or_insert(load);
+        let wanted = start * (1.0 - smoothstep(self.phase_time / ramp));
+        let step =
+            (h.unload_gain * (load - wanted) * dt).clamp(-h.unload_speed * dt, h.unload_speed * dt);
+        self.unload_height = (self.unload_height + step).clamp(0.0, h.unload_max_height);
+    }
+
     fn end_phase(&mut self, end: PhaseEnd, carry: f64) {
         self.log.push(PhaseRecord {
             phase: self.phase,
@@ -837,6 +859,9 @@ impl KickEngine {
                 Phase::ShiftToSupport | Phase::ShiftBack => {
                     let ramp = self.phases.durations[self.phase.index()];
                     if self.phase_time + 1e-9 < ramp {
+                        if self.phase == Phase::ShiftToSupport {
+                            self.follow_unload_schedule(ramp);
+                        }
                         break;
                     }
                     let goal = self.phases.reference(self.phase, ramp);
@@ -855,8 +880,13 @@ impl KickEngine {
                         // support leg carries the robot.
                         settled = false;
                         let h = &self.params.handover;
+                        let speed = if h.unload_gain > 0.0 {
+                            (h.unload_gain * load).clamp(0.25 * h.unload_speed, h.unload_speed)
+                        } else {
+                            h.unload_speed
+                        };
                         self.unload_height =
-                            (self.unload_height + h.unload_speed * dt).min(h.unload_max_height);
+                            (self.unload_height + speed * dt).min(h.unload_max_height);
                     }
                     if settled {
                         self.end_phase(PhaseEnd::Balanced, 0.0);

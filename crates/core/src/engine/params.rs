@@ -161,9 +161,23 @@ pub struct HandoverParams {
     /// The kick foot may lift when its FSRs carry at most this fraction of the robot's weight.
     /// Default 0.05.
     pub unload_load: f64,
-    /// While the kick foot carries more, after the shift ramp, it is raised at this speed so that
-    /// the support leg takes the load, m/s. Default 0.02 (0.24 mm per 12 ms cycle).
+    /// The fastest the unloading lift moves, m/s; after the shift ramp, while the kick foot still
+    /// carries more than [`Self::unload_load`], it rises at g·L clamped to [v/4, v] (L its load as
+    /// a fraction of the weight, g [`Self::unload_gain`]), or at v when g = 0. Default 0.02
+    /// (0.24 mm per 12 ms cycle).
     pub unload_speed: f64,
+    /// Gain g of the load-following unload during the shift ramp, m/s per unit of load fraction:
+    /// the kick foot's load L is made to follow L*(s) = L₀·(1 − smoothstep(s)) (L₀ its load when
+    /// the shift started, s the ramp's progress, the smoothstep of the ZMP reference), each cycle
+    /// h ← clamp(h + clamp(g·(L − L*)·ΔT, ±v·ΔT), 0, h_max) for the unloading lift h. So the
+    /// support leg takes the weight as the ZMP moves over, the kick foot carries almost nothing
+    /// when the ramp ends, and no step of the lift pulls the last newtons off at once (measured on
+    /// the physics plant, default kick: the largest jump of the centre of pressure from one cycle
+    /// to the next during the unloading 16 mm with the lift after the ramp alone, 1.5 mm with
+    /// it). 0: no lift during the ramp. Default 0.03: the support sole's contact and leg
+    /// stiffness, about 0.76 of the weight per millimetre, make the loop unstable above
+    /// g ≈ 1/(ΔT · 760 m⁻¹) = 0.11 at ΔT = 12 ms; 0.03–0.05 give the same kicks.
+    pub unload_gain: f64,
     /// The highest it is raised for unloading, m; the shift phase's timeout ends the wait. Default
     /// 0.01.
     pub unload_max_height: f64,
@@ -183,6 +197,7 @@ impl Default for HandoverParams {
         Self {
             unload_load: 0.05,
             unload_speed: 0.02,
+            unload_gain: 0.03,
             unload_max_height: 0.01,
             touchdown_height: 0.005,
             touchdown_speed: 0.02,
@@ -198,7 +213,7 @@ impl HandoverParams {
     /// # Errors
     /// The first bad field: (name, value, what would be valid).
     pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
-        let checks: [(&'static str, f64, bool, &'static str); 7] = [
+        let checks: [(&'static str, f64, bool, &'static str); 8] = [
             (
                 "handover.unload_load",
                 self.unload_load,
@@ -210,6 +225,12 @@ impl HandoverParams {
                 self.unload_speed,
                 (0.0..=0.5).contains(&self.unload_speed),
                 "0 ≤ v ≤ 0.5 m/s",
+            ),
+            (
+                "handover.unload_gain",
+                self.unload_gain,
+                (0.0..=0.1).contains(&self.unload_gain),
+                "0 ≤ g ≤ 0.1 m/s per unit of load fraction (the loop is unstable above about 0.11)",
             ),
             (
                 "handover.unload_max_height",
