@@ -106,3 +106,52 @@ fn the_physics_kick_is_deterministic() {
     assert_eq!(a.samples, b.samples);
     assert_ne!(a.samples, c.samples);
 }
+
+/// Issue "Kicks a real NAO can execute", item 2: the kick foot is unloaded before it lifts (≤ 5 %
+/// of the weight on its FSRs) and gently (no jump of the measured centre of pressure over 10 mm
+/// from one cycle to the next from the second half of the weight shift, where the kick foot's load
+/// comes off, to the lift). With the lift after the ramp alone (`unload_gain` 0) the same kick
+/// fails the second: 24 mm. (The shift's first cycles swing the CoP up to 30 mm towards the kick
+/// foot whatever the unloading: to accelerate the COM over the support foot the ZMP must first
+/// move away from it.)
+#[test]
+fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
+    let model = RobotModel::nao_v6();
+    let weight = model.total_mass() * GRAVITY;
+    let request = KickRequest::default();
+    let shift = |gain: f64| {
+        let mut params = KickParams::default();
+        params.handover.unload_gain = gain;
+        let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+        let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+        let mut samples = Vec::new();
+        // Cycle by cycle until the first cycle of the strike-out.
+        loop {
+            assert!(!sim.step(1).unwrap(), "the kick ended before its strike-out");
+            let s = sim.samples().last().unwrap().clone();
+            let lifted = s.phase != Phase::ShiftToSupport;
+            samples.push(s);
+            if lifted {
+                break;
+            }
+        }
+        let cop = |s: &kick_core::sim::SimSample| s.world.as_ref().unwrap().cop.unwrap();
+        let ramp = params.shift_duration;
+        let shifting: Vec<_> = samples
+            .iter()
+            .filter(|s| s.phase == Phase::ShiftToSupport && s.t >= 0.5 * ramp)
+            .collect();
+        let jump = shifting
+            .windows(2)
+            .map(|w| (cop(w[1]) - cop(w[0])).norm())
+            .fold(0.0, f64::max);
+        let last = samples.last().unwrap().world.as_ref().unwrap();
+        let kick = usize::from(request.kick_foot == Foot::Right);
+        (jump, last.foot_force[kick] / weight)
+    };
+    let (jump, load) = shift(KickParams::default().handover.unload_gain);
+    assert!(jump < 0.010, "CoP jump {:.1} mm", jump * 1e3);
+    assert!(load <= 0.05, "kick-foot load at lift-off {:.1} %", load * 100.0);
+    let (jump_after_ramp, _) = shift(0.0);
+    assert!(jump_after_ramp > 0.010, "{:.1} mm", jump_after_ramp * 1e3);
+}
