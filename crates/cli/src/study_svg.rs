@@ -58,7 +58,10 @@ fn y_axis(s: &mut String, p: &Panel, unit: &str) {
     );
 }
 
+/// A tick label: an integer where the value is one, else one decimal; never "-0".
 fn fmt_tick(v: f64) -> String {
+    // −0.0 (from the ceiling of a small negative axis start) and rounding noise print as 0.
+    let v = if v.abs() < 1e-9 { 0.0 } else { v };
     if (v - v.round()).abs() < 1e-9 {
         format!("{v:.0}")
     } else {
@@ -495,4 +498,18 @@ pub fn sensitivity(report: &StudyReport) -> String {
     }
     s.push_str("</svg>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_tick;
+
+    #[test]
+    fn tick_labels_never_read_minus_zero() {
+        assert_eq!(fmt_tick(-0.0), "0");
+        assert_eq!(fmt_tick((-4.3_f64 / 20.0).ceil() * 20.0), "0");
+        assert_eq!(fmt_tick(-1e-12), "0");
+        assert_eq!(fmt_tick(-20.0), "-20");
+        assert_eq!(fmt_tick(2.5), "2.5");
+    }
 }

@@ -2,8 +2,9 @@
 //! and the slow touchdown after it.
 //!
 //! Kick clock s (time since the strike-out began), T the spline's duration:
-//! - before the strike-out: r₀ + h_u ẑ, with h_u the unloading lift (0 until the engine raises the
-//!   foot to take its load off, see [`crate::engine::HandoverParams::unload_load`]);
+//! - before the strike-out: r₀ + h_u ẑ, with h_u the unloading lift (0 without FSRs; with them the
+//!   engine servos it on the kick foot's load to take the load off, see
+//!   [`crate::engine::HandoverParams::unload_gain`] and [`crate::engine::HandoverParams::unload_load`]);
 //! - the spline, s ∈ [0, T]: B(s) + (h_u (1 − σ(s/Δ₀)) + L(s)) ẑ, the lift fading out over the
 //!   strike-out segment (σ the smoothstep 3u² − 2u³), L the raise that keeps the foot solids apart
 //!   where the spline would pass too low beside or over the support foot ([`FootRaise`]);

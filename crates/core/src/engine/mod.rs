@@ -6,8 +6,10 @@
 //!    ([`crate::dynamics`]);
 //! 2. advances the phase when the current one has ended ([`phase`]): the weight shift ends when the
 //!    estimated ZMP has settled *and* the kick foot's FSRs (if the plant has them) carry at most
-//!    [`HandoverParams::unload_load`] of the weight, raising the kick foot millimetre by millimetre
-//!    until they do; the lowering ends when the kick foot's FSRs feel the ground
+//!    [`HandoverParams::unload_load`] of the weight — during the shift the kick foot's height is
+//!    servoed on its load so that the load falls with the ZMP ramp
+//!    ([`HandoverParams::unload_gain`]), after it the foot is raised a fraction of a millimetre per
+//!    cycle until they do; the lowering ends when the kick foot's FSRs feel the ground
 //!    ([`HandoverParams::touchdown_load`]), or after its nominal duration without FSRs;
 //! 3. evaluates the kick-foot pose for the next cycle (`foot_path`: the unloading lift, the
 //!    spline, the lowering to just above the ground, the slow touchdown; after the touchdown the
