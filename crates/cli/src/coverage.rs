@@ -24,6 +24,7 @@ use kick_physics::PhysicsPlant;
 use nalgebra::Vector2;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use std::io::IsTerminal as _;
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -559,6 +560,8 @@ pub fn run(args: &CoverageArgs) -> Result<()> {
     let results: Mutex<Vec<Option<Outcome>>> = Mutex::new(vec![None; requests.len()]);
     let done = AtomicUsize::new(0);
     let total = requests.len();
+    // The count goes to a terminal only: piped or redirected, stderr stays for errors.
+    let progress = std::io::stderr().is_terminal();
     std::thread::scope(|scope| {
         for _ in 0..threads {
             scope.spawn(|| {
@@ -572,14 +575,16 @@ pub fn run(args: &CoverageArgs) -> Result<()> {
                         r[i] = Some(outcome);
                     }
                     let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if k.is_multiple_of(100) || k == total {
+                    if progress && (k.is_multiple_of(100) || k == total) {
                         eprint!("\r{k} / {total} requests");
                     }
                 }
             });
         }
     });
-    eprintln!();
+    if progress {
+        eprintln!();
+    }
     let results = results
         .into_inner()
         .map_err(|_| anyhow::anyhow!("a worker thread panicked"))?;
