@@ -127,8 +127,11 @@ fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
         let mut samples = Vec::new();
         // Cycle by cycle until the first cycle of the strike-out.
         loop {
-            assert!(!sim.step(1).unwrap(), "the kick ended before its strike-out");
-            let s = sim.samples().last().unwrap().clone();
+            assert!(
+                !sim.step(1).unwrap(),
+                "the kick ended before its strike-out"
+            );
+            let s = *sim.samples().last().unwrap();
             let lifted = s.phase != Phase::ShiftToSupport;
             samples.push(s);
             if lifted {
@@ -151,7 +154,11 @@ fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
     };
     let (jump, load) = shift(KickParams::default().handover.unload_gain);
     assert!(jump < 0.010, "CoP jump {:.1} mm", jump * 1e3);
-    assert!(load <= 0.05, "kick-foot load at lift-off {:.1} %", load * 100.0);
+    assert!(
+        load <= 0.05,
+        "kick-foot load at lift-off {:.1} %",
+        load * 100.0
+    );
     let (jump_after_ramp, _) = shift(0.0);
     assert!(jump_after_ramp > 0.010, "{:.1} mm", jump_after_ramp * 1e3);
 }
