@@ -349,3 +349,17 @@ fn leaning_forward_moves_a_given_planner_geometry_with_the_lean() {
     assert!((a.plan().hip - b.plan().hip).norm() < 1e-12);
     assert_eq!(a.plan().reference_points, b.plan().reference_points);
 }
+
+#[test]
+fn an_unstable_or_non_finite_unload_gain_is_refused_by_name() {
+    for bad in [-0.01, 0.2, f64::NAN, f64::INFINITY] {
+        let mut params = KickParams::default();
+        params.handover.unload_gain = bad;
+        let e = params.validate().unwrap_err();
+        assert_eq!(e.name, "handover.unload_gain", "{bad}");
+        assert!(e.to_string().contains("unstable"), "{e}");
+    }
+    let mut params = KickParams::default();
+    params.handover.unload_gain = 0.0;
+    assert!(params.validate().is_ok(), "0 is the lift after the ramp alone");
+}
