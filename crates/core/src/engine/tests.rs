@@ -361,5 +361,8 @@ fn an_unstable_or_non_finite_unload_gain_is_refused_by_name() {
     }
     let mut params = KickParams::default();
     params.handover.unload_gain = 0.0;
-    assert!(params.validate().is_ok(), "0 is the lift after the ramp alone");
+    assert!(
+        params.validate().is_ok(),
+        "0 is the lift after the ramp alone"
+    );
 }
