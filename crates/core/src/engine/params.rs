@@ -173,8 +173,9 @@ pub struct HandoverParams {
     /// support leg takes the weight as the ZMP moves over, the kick foot carries almost nothing
     /// when the ramp ends, and no step of the lift pulls the last newtons off at once (measured on
     /// the physics plant, default kick: the largest jump of the centre of pressure from one cycle
-    /// to the next during the unloading 16 mm with the lift after the ramp alone, 1.5 mm with
-    /// it). 0: no lift during the ramp. Default 0.03: the support sole's contact and leg
+    /// to the next in the second half of the shift 24 mm with the lift after the ramp alone;
+    /// with it 1.4 mm during the ramp and 6.5 mm after it, while the last newtons come off).
+    /// 0: no lift during the ramp. Default 0.03: the support sole's contact and leg
     /// stiffness, about 0.76 of the weight per millimetre, make the loop unstable above
     /// g ≈ 1/(ΔT · 760 m⁻¹) = 0.11 at ΔT = 12 ms; 0.03–0.05 give the same kicks.
     pub unload_gain: f64,
