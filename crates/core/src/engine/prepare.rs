@@ -1,0 +1,334 @@
+//! From a kick request to the plan the engine executes, before any cycle runs: the lean over the
+//! support foot, the kick-foot plan and the checks that the kick leg can follow it (joint limits,
+//! reach, clearance from the support foot, the ball clear of the soles), and the adaptations that
+//! make a refused request executable (issue "Kicks a real NAO can execute", items 3, 5 and 6).
+
+use super::adapt::{self, Adaptation};
+use super::collision;
+use super::feasibility::{LegCheck, PeakJointSpeed, check_kick_leg};
+use super::foot_path::FootRaise;
+use super::{EngineError, KickParams};
+use crate::Foot;
+use crate::geometry::convex_margin;
+use crate::robot::model::RobotModel;
+use crate::robot::posture::{Stance, lean_posture, stand_posture};
+use crate::trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};
+use nalgebra::Vector2;
+
+/// The plan and postures of a kick, before any cycle runs.
+pub(super) struct Prepared {
+    pub(super) stand: Stance,
+    pub(super) plan: KickPlan,
+    pub(super) raise: FootRaise,
+    pub(super) clearance: collision::FootClearance,
+    pub(super) adaptations: Vec<Adaptation>,
+    pub(super) peak_speed: PeakJointSpeed,
+    /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
+    /// own, or further forward: [`Adaptation::LeanedForward`]).
+    pub(super) zmp_target_forward: f64,
+}
+
+/// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
+/// limits, reach, clearance from the support foot).
+fn attempt(
+    model: &RobotModel,
+    params: &KickParams,
+    lean: &Stance,
+    solids: &collision::Feet,
+    planner: &PlannerParams,
+    request: &KickRequest,
+) -> Result<(KickPlan, FootRaise, LegCheck, collision::FootClearance), EngineError> {
+    let kick_plan = plan(request, planner)?;
+    let support = request.kick_foot.other();
+    let raise = collision::raise_with(solids, params, &kick_plan);
+    let check = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
+    let feet = collision::clearance_with(solids, params, &kick_plan, &raise);
+    if feet.clearance < params.foot_clearance {
+        return Err(EngineError::FeetCollide {
+            time: feet.time,
+            phase: feet.phase.name(),
+            clearance_mm: feet.clearance * 1e3,
+            required_mm: params.foot_clearance * 1e3,
+            x_mm: feet.kick_sole.x * 1e3,
+            y_mm: feet.kick_sole.y * 1e3,
+            z_mm: feet.kick_sole.z * 1e3,
+        });
+    }
+    Ok((kick_plan, raise, check, feet))
+}
+
+/// The adaptation that names an airborne ankle held at its limit, if the check found one.
+fn held_ankle(check: &LegCheck) -> Option<Adaptation> {
+    check.held.map(|h| Adaptation::AnkleHeldAtLimit {
+        joint: h.joint,
+        tilt: h.excess,
+        time: h.time,
+    })
+}
+
+/// Refuses a ball lying on either foot's sole in the start pose, judged with the whole foot
+/// outline seen from above ([`RobotModel::foot_outline`]: the support polygon and the front
+/// contour), not only the front contour the planner knows: the ball circle (centre p_ball,
+/// radius r) overlaps a foot when the signed distance of p_ball to its outline (positive inside,
+/// [`convex_margin`]) exceeds −r. The kick foot stands at the planner's start r₀ (mirrored for a
+/// left kick), the support foot at the origin. Checked before any planning, so that a ball
+/// dropped on a foot is told so, not that it is out of reach.
+///
+/// # Errors
+/// [`PlanError::BallOverlapsFoot`] with the clearance −margin − r (m, negative).
+fn check_ball_on_soles(
+    model: &RobotModel,
+    planner: &PlannerParams,
+    request: &KickRequest,
+) -> Result<(), EngineError> {
+    // The planner's start is given for a right kick (canonical frame): mirrored for the left.
+    let kick_origin = match request.kick_foot {
+        Foot::Right => planner.start.xy(),
+        Foot::Left => Vector2::new(planner.start.x, -planner.start.y),
+    };
+    let r = planner.ball_radius;
+    for (foot, which, origin) in [
+        (request.kick_foot, "kick", kick_origin),
+        (request.kick_foot.other(), "support", Vector2::zeros()),
+    ] {
+        let margin = convex_margin(&model.foot_outline(foot), &(request.ball - origin));
+        if margin > -r {
+            return Err(EngineError::Plan(PlanError::BallOverlapsFoot {
+                x: request.ball.x,
+                y: request.ball.y,
+                foot: which,
+                clearance: -margin - r,
+                radius: r,
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
+/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
+/// as given in the forward lean, then the candidates in the default lean, then in the forward lean.
+pub(super) fn prepare(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<Prepared, EngineError> {
+    let nominal = Lean::new(model, params, request)?;
+    let refusal = match nominal.attempt(model, &nominal.planner, request) {
+        Ok(prepared) => return Ok(prepared),
+        Err(e) if params.adapt && adapt::adaptable(&e) => e,
+        Err(e) => return Err(e),
+    };
+    let forward_params = KickParams {
+        zmp_target_forward: params.zmp_target_forward + adapt::LEAN_FORWARD,
+        ..*params
+    };
+    // Leaning forward only helps where the target stays on the sole (and its lean exists).
+    let forward = if forward_params.validate().is_ok() {
+        Lean::new(model, &forward_params, request)
+            .ok()
+            .map(|lean| lean.with_hip_of(model, params))
+    } else {
+        None
+    };
+    let leaned = Adaptation::LeanedForward {
+        from: params.zmp_target_forward,
+        to: forward_params.zmp_target_forward,
+    };
+    // The request as given, like the nominal attempt (an early contact is reported, not
+    // refused: it is what was asked for).
+    if let Some(f) = &forward
+        && let Ok(mut prepared) = f.attempt(model, &f.planner, request)
+    {
+        prepared.adaptations.insert(0, leaned);
+        return Ok(prepared);
+    }
+    let leans = std::iter::once((&nominal, false)).chain(forward.as_ref().map(|f| (f, true)));
+    for (lean, leaning) in leans {
+        for candidate in adapt::candidates(&lean.planner, request) {
+            // A kick whose foot meets the ball before its contact segment (on the way back, or
+            // from the side) would not kick where it was asked to: not a nearby kick (checked
+            // first, it is the cheapest).
+            if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
+                continue;
+            }
+            if let Ok(mut prepared) = lean.attempt(model, &candidate.planner, &candidate.request)
+                && !prepared.plan.early_contact
+            {
+                let held = std::mem::take(&mut prepared.adaptations);
+                let mut adaptations = Vec::new();
+                if leaning {
+                    adaptations.push(leaned);
+                }
+                adaptations.extend(candidate.changes);
+                adaptations.extend(held);
+                prepared.adaptations = adaptations;
+                // The plan answers the user's request: a lowered speed shows as a reduction.
+                let plan = &mut prepared.plan;
+                plan.request.speed = request.speed;
+                plan.requested_speed = request.speed;
+                plan.speed_reduced = plan.speed < request.speed;
+                return Ok(prepared);
+            }
+        }
+    }
+    Err(refusal)
+}
+
+/// The parameters with one ZMP target, and the stand, the planner geometry and the lean they
+/// give ([`prepare`]).
+struct Lean {
+    params: KickParams,
+    stand: Stance,
+    planner: PlannerParams,
+    posture: Stance,
+    solids: collision::Feet,
+}
+
+impl Lean {
+    fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+    ) -> Result<Self, EngineError> {
+        let (stand, planner) = stand_and_planner(model, params)?;
+        check_ball_on_soles(model, &planner, request)?;
+        let support = request.kick_foot.other();
+        let side = support.lateral_sign();
+        let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
+        let posture = lean_posture(model, &stand, support, &target)?;
+        let solids = collision::Feet::new(model, params, support);
+        Ok(Self {
+            params: *params,
+            stand,
+            planner,
+            posture,
+            solids,
+        })
+    }
+
+    /// This lean with the kick hip of its own posture where the planner geometry was given
+    /// rather than derived (`derive_planner_geometry` false, as in the app, whose design holds
+    /// the geometry derived once for `nominal`'s target): the kick hip and the strike-out
+    /// circle's centre move by as much as the lean moves them; the user's other planner values
+    /// are kept.
+    fn with_hip_of(mut self, model: &RobotModel, nominal: &KickParams) -> Self {
+        if self.params.derive_planner_geometry {
+            return self;
+        }
+        let derived = |p: &KickParams| {
+            stand_and_planner(
+                model,
+                &KickParams {
+                    derive_planner_geometry: true,
+                    ..*p
+                },
+            )
+            .map(|(_, planner)| planner)
+        };
+        if let (Ok(here), Ok(there)) = (derived(&self.params), derived(nominal)) {
+            self.planner.hip += here.hip - there.hip;
+            self.planner.circle_centre += here.circle_centre - there.circle_centre;
+        }
+        self
+    }
+
+    /// [`attempt`] in this lean; the adaptations hold only the ankle held at its limit.
+    fn attempt(
+        &self,
+        model: &RobotModel,
+        planner: &PlannerParams,
+        request: &KickRequest,
+    ) -> Result<Prepared, EngineError> {
+        let (plan, raise, check, clearance) = attempt(
+            model,
+            &self.params,
+            &self.posture,
+            &self.solids,
+            planner,
+            request,
+        )?;
+        Ok(Prepared {
+            stand: self.stand,
+            plan,
+            raise,
+            clearance,
+            adaptations: held_ankle(&check).into_iter().collect(),
+            peak_speed: check.peak_speed,
+            zmp_target_forward: self.params.zmp_target_forward,
+        })
+    }
+}
+
+/// The kick the engine executes for a request, before any cycle runs ([`plan_kick`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExecutablePlan {
+    /// The kick-foot plan.
+    pub plan: KickPlan,
+    /// What the engine changed of the request to make it executable, and how it executes it
+    /// (empty: the request as given, the sole flat).
+    pub adaptations: Vec<Adaptation>,
+    /// The fastest kick-leg joint along the planned path relative to its velocity limit (with
+    /// the torso held in the lean over the support foot; the balancer's torso motion adds to it).
+    pub peak_joint_speed: PeakJointSpeed,
+    /// The raise of the kick-foot path that keeps it clear of the support foot
+    /// ([`collision::raise_for_clearance`]; none when the spline clears it as planned).
+    pub raise: FootRaise,
+    /// The smallest clearance between the foot solids along the commanded path, raised
+    /// ([`collision::path_clearance`]; at least [`KickParams::foot_clearance`]).
+    pub clearance: collision::FootClearance,
+}
+
+/// The kick-foot plan the engine executes for `request`, its adaptations and its fastest
+/// kick-leg joint: what [`KickEngine::new`] plans and checks, without designing the balancer.
+///
+/// # Errors
+/// Invalid parameters, an unreachable stand posture, or a request that cannot be executed even
+/// adapted (the refusal of the requested kick).
+pub fn plan_kick(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<ExecutablePlan, EngineError> {
+    let p = prepare(model, params, request)?;
+    Ok(ExecutablePlan {
+        plan: p.plan,
+        adaptations: p.adaptations,
+        peak_joint_speed: p.peak_speed,
+        raise: p.raise,
+        clearance: p.clearance,
+    })
+}
+
+/// The planner parameters the engine plans with for `params`: `params.planner`, with its start
+/// pose, kick hip and strike-out circle centre derived from the stand posture (and its lean over
+/// the support foot) when `derive_planner_geometry` is set.
+///
+/// # Errors
+/// Invalid parameters or an unreachable stand posture.
+pub fn planner_params(
+    model: &RobotModel,
+    params: &KickParams,
+) -> Result<PlannerParams, EngineError> {
+    Ok(stand_and_planner(model, params)?.1)
+}
+
+pub(super) fn stand_and_planner(
+    model: &RobotModel,
+    params: &KickParams,
+) -> Result<(Stance, PlannerParams), EngineError> {
+    params.validate()?;
+    let stand = stand_posture(model, &params.stand)?;
+    let mut planner = params.planner;
+    if params.derive_planner_geometry {
+        // The planner works for a right kick over the left foot; the plan is mirrored for left kicks.
+        let target = Vector2::new(params.zmp_target_forward, -params.zmp_target_inward);
+        let lean = lean_posture(model, &stand, Foot::Left, &target)?;
+        let derived = PlannerParams::from_model(model, &stand, &lean);
+        planner.start = derived.start;
+        planner.hip = derived.hip;
+        planner.circle_centre = derived.circle_centre;
+        planner.foot_height = derived.foot_height;
+    }
+    Ok((stand, planner))
+}
