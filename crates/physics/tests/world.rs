@@ -162,3 +162,55 @@ fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
     let (jump_after_ramp, _) = shift(0.0);
     assert!(jump_after_ramp > 0.010, "{:.1} mm", jump_after_ramp * 1e3);
 }
+
+/// After the touchdown the kick foot is pressed down and turned flat on its FSRs until it carries
+/// the share of the weight the ZMP reference gives it (`HandoverParams::load_gain`,
+/// `flatten_gain`): the weight shifts back onto a flat foot and the shift ends balanced, not by
+/// its timeout. Without either the foot stays a millimetre up on its outer edge and the LQR's
+/// shift back times out.
+#[test]
+fn the_weight_shifts_back_onto_the_flat_kick_foot() {
+    use kick_core::engine::{ControllerKind, PhaseEnd};
+    let model = RobotModel::nao_v6();
+    let weight = model.total_mass() * GRAVITY;
+    let request = KickRequest::default();
+    let kick = usize::from(request.kick_foot == Foot::Right);
+    let run = |controller: ControllerKind, gains: Option<(f64, f64)>| {
+        let mut params = KickParams {
+            controller,
+            ..KickParams::default()
+        };
+        if let Some((load, flatten)) = gains {
+            params.handover.load_gain = load;
+            params.handover.flatten_gain = flatten;
+        }
+        let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+        let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+        while !sim.step(50).unwrap() {}
+        let s = sim.into_simulation();
+        let back = *s
+            .summary
+            .phases
+            .iter()
+            .find(|p| p.phase == Phase::ShiftBack)
+            .unwrap();
+        let last = s.samples.last().unwrap();
+        let load = last.world.as_ref().unwrap().foot_force[kick] / weight;
+        (back, load, last.kick_foot_rotation)
+    };
+    let ramp = KickParams::default().shift_duration;
+    for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
+        let (back, load, rotation) = run(controller, None);
+        assert_eq!(back.end, PhaseEnd::Balanced, "{controller:?}: {back:?}");
+        assert!(back.duration < ramp + 0.5, "{controller:?}: {back:?}");
+        assert!((0.3..=0.7).contains(&load), "{controller:?}: load {load}");
+        assert!(
+            rotation.x.abs() < 0.3_f64.to_radians(),
+            "{controller:?}: kick foot rolled {:.2}°",
+            rotation.x.to_degrees()
+        );
+    }
+    let (back, _, rotation) = run(ControllerKind::Lqr, Some((0.0, 0.0)));
+    assert_eq!(back.end, PhaseEnd::Timeout, "{back:?}");
+    assert!(rotation.x.abs() > 0.5_f64.to_radians(), "{rotation}");
+}

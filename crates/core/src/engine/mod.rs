@@ -10,10 +10,13 @@
 //!    servoed on its load so that the load falls with the ZMP ramp
 //!    ([`HandoverParams::unload_gain`]), after it the foot is raised a fraction of a millimetre per
 //!    cycle until they do; the lowering ends when the kick foot's FSRs feel the ground
-//!    ([`HandoverParams::touchdown_load`]), or after its nominal duration without FSRs;
+//!    ([`HandoverParams::touchdown_load`]), or after its nominal duration without FSRs (all of
+//!    the FSR side in `handover`);
 //! 3. evaluates the kick-foot pose for the next cycle (`foot_path`: the unloading lift, the
 //!    spline, the lowering to just above the ground, the slow touchdown; after the touchdown the
-//!    foot stays where it touched down);
+//!    foot stays where it touched down — on a plant with FSRs pressed down until it carries the
+//!    share of the weight the ZMP reference gives it, [`HandoverParams::load_gain`], and turned
+//!    flat on its sole, [`HandoverParams::flatten_gain`]);
 //! 4. runs the balancer:
 //!    - **preview** (Section 3.3): the measured ZMP error enters the integral of the cart-table
 //!      preview controller, whose COM plan for the next cycle is turned into a torso position by
@@ -33,6 +36,7 @@ mod arms;
 pub mod collision;
 mod feasibility;
 mod foot_path;
+mod handover;
 pub mod params;
 pub mod phase;
 mod prepare;
@@ -59,7 +63,7 @@ use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{PostureError, Stance};
 use crate::trajectory::{KickPlan, KickRequest, PlanError};
-use nalgebra::{Matrix3, Rotation3, Translation3, Vector2, Vector3};
+use nalgebra::{Matrix3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 pub use adapt::Adaptation;
@@ -67,6 +71,7 @@ use arms::{ArmState, move_arms};
 pub use feasibility::PeakJointSpeed;
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
+use handover::Handover;
 pub use prepare::{ExecutablePlan, plan_kick, planner_params};
 use prepare::{Prepared, prepare};
 pub use torso::MultibodyCorrection;
@@ -285,14 +290,12 @@ pub struct KickEngine {
     smoothed_zmp: Option<Vector2<f64>>,
     arms: ArmState,
     ik_clamped_cycles: usize,
-    /// The unloading lift of the kick foot before the strike-out, m.
-    unload_height: f64,
+    /// The kick foot's unloading lift and flattening tilt.
+    handover: Handover,
     /// The kick foot's load of this cycle as a fraction of the weight, if the plant has FSRs.
     kick_load: Option<f64>,
     /// Kick-foot load when it lifted (the strike-out began), fraction of the weight.
     lift_load: Option<f64>,
-    /// The kick foot's load fraction at the first cycle of the shift to the support foot.
-    shift_start_load: Option<f64>,
     /// The kick sole's commanded position of the last cycle, support frame, m.
     kick_sole: Vector3<f64>,
     /// The raise of the kick-foot path that keeps it clear of the support foot.
@@ -407,10 +410,9 @@ impl KickEngine {
             smoothed_zmp: None,
             arms: ArmState::default(),
             ik_clamped_cycles: 0,
-            unload_height: 0.0,
+            handover: Handover::default(),
             kick_load: None,
             lift_load: None,
-            shift_start_load: None,
             kick_sole: start_sole,
             raise,
             adaptations,
@@ -494,7 +496,14 @@ impl KickEngine {
     /// How far the kick foot was raised to unload it before the strike-out, m.
     #[must_use]
     pub const fn unload_height(&self) -> f64 {
-        self.unload_height
+        self.handover.unload_height
+    }
+
+    /// The kick sole's commanded roll and pitch from its flattening on the ground after the
+    /// touchdown ([`HandoverParams::flatten_gain`]), rad; zero before it or without FSRs.
+    #[must_use]
+    pub const fn kick_sole_tilt(&self) -> Vector2<f64> {
+        self.handover.tilt()
     }
 
     /// The kick foot's FSR load when the strike-out began, as a fraction of the weight (`None`
@@ -504,23 +513,24 @@ impl KickEngine {
         self.lift_load
     }
 
-    /// During the shift ramp (length `ramp`, s): moves the unloading lift so that the kick foot's
-    /// load follows L₀·(1 − smoothstep(s)) ([`HandoverParams::unload_gain`]); nothing without FSRs
-    /// or with a zero gain.
-    fn follow_unload_schedule(&mut self, ramp: f64) {
-        let h = &self.params.handover;
-        let Some(load) = self.kick_load else {
-            return;
+    /// The share of the weight the kick foot carries when the ZMP is at `p_ref` (support frame,
+    /// m) and both feet are on the ground: the position of `p_ref` along the line from the centre
+    /// of the support foot's four FSRs to that of the kick foot's, clamped to [0, 1] (the static
+    /// split of the weight between two supports).
+    fn reference_load_share(&self, p_ref: &Vector2<f64>) -> f64 {
+        let centre = |foot: Foot| {
+            crate::robot::fsr::fsr_positions(foot)
+                .iter()
+                .fold(Vector2::zeros(), |c, p| c + Vector2::new(p[0], p[1]) * 0.25)
         };
-        if h.unload_gain <= 0.0 {
-            return;
+        let support = centre(self.support);
+        let kick = self.kick_sole.xy() + centre(self.support.other());
+        let span = kick - support;
+        let length2 = span.norm_squared();
+        if !(length2 > 1e-6) {
+            return 0.0;
         }
-        let dt = self.params.cycle_time;
-        let start = *self.shift_start_load.get_or_insert(load);
-        let wanted = start * (1.0 - smoothstep(self.phase_time / ramp));
-        let step =
-            (h.unload_gain * (load - wanted) * dt).clamp(-h.unload_speed * dt, h.unload_speed * dt);
-        self.unload_height = (self.unload_height + step).clamp(0.0, h.unload_max_height);
+        ((p_ref - support).dot(&span) / length2).clamp(0.0, 1.0)
     }
 
     fn end_phase(&mut self, end: PhaseEnd, carry: f64) {
@@ -545,7 +555,12 @@ impl KickEngine {
                     let ramp = self.phases.durations[self.phase.index()];
                     if self.phase_time + 1e-9 < ramp {
                         if self.phase == Phase::ShiftToSupport {
-                            self.follow_unload_schedule(ramp);
+                            self.handover.follow_unload_schedule(
+                                &self.params.handover,
+                                self.kick_load,
+                                self.phase_time / ramp,
+                                dt,
+                            );
                         }
                         break;
                     }
@@ -564,14 +579,8 @@ impl KickEngine {
                         // Unload, then lift: raise the kick foot a little more each cycle until the
                         // support leg carries the robot.
                         settled = false;
-                        let h = &self.params.handover;
-                        let speed = if h.unload_gain > 0.0 {
-                            (h.unload_gain * load).clamp(0.25 * h.unload_speed, h.unload_speed)
-                        } else {
-                            h.unload_speed
-                        };
-                        self.unload_height =
-                            (self.unload_height + speed * dt).min(h.unload_max_height);
+                        self.handover
+                            .unload_after_ramp(&self.params.handover, load, dt);
                     }
                     if settled {
                         self.end_phase(PhaseEnd::Balanced, 0.0);
@@ -715,10 +724,25 @@ impl KickEngine {
             &self.params,
             &self.raise,
             next_clock,
-            self.unload_height,
+            self.handover.unload_height,
         );
+        let mut foot = foot;
+        if matches!(phase, Phase::ShiftBack | Phase::Done)
+            && let Some(fsr) = &reading.fsr
+        {
+            if phase == Phase::ShiftBack
+                && let Some(load) = self.kick_load
+            {
+                let wanted = self.reference_load_share(&p_ref);
+                self.handover
+                    .follow_load_schedule(&self.params.handover, load, wanted, dt);
+            }
+            foot.z += self.handover.load_height;
+            self.handover
+                .flatten(&self.params.handover, fsr, self.support.other(), weight, dt);
+        }
         let support_from_kick_sole =
-            Pose::from_parts(Translation3::from(foot), Rotation3::identity());
+            Pose::from_parts(Translation3::from(foot), self.handover.sole_rotation());
         // 4. Balancer.
         let mut q = self.q_cmd;
         let mut com_plan = None;

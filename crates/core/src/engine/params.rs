@@ -191,6 +191,36 @@ pub struct HandoverParams {
     /// The commanded sole goes at most this far below the ground while waiting for the touchdown,
     /// m; there the lowering ends whatever the FSRs say. Default 0.003.
     pub touchdown_press: f64,
+    /// Gain g of the load-following touchdown during the shift back, m/s per unit of load
+    /// fraction: the kick sole's commanded height d (from where the touchdown was sensed) moves as
+    /// d ← clamp(d − clamp(g·(L* − L)·ΔT, ±v·ΔT), ±h_max) ([`Self::unload_speed`],
+    /// [`Self::unload_max_height`]), so that its load L follows L*, the share of the weight the
+    /// ZMP reference gives it (the reference's position on the line between the centres of the
+    /// two feet's FSRs). Without it the kick foot stays at the height where it was sensed on the
+    /// ground, a millimetre or two above a flat contact, and the weight moves onto it only as the
+    /// whole robot rolls towards it: on the physics plant (default and paper T 0.9 s kicks at 0°
+    /// and ±25°) the shift back ended by its timeout, 1.0 s past its ramp, in every LQR kick and
+    /// 0.43–0.55 s past its ramp with the preview balancer; with it and [`Self::flatten_gain`]
+    /// 0.44–0.45 s (LQR) and 0.19–0.25 s (preview) past it. The same stability bound as
+    /// [`Self::unload_gain`]. Nothing without FSRs (the servo plant). 0: off. Default 0.03.
+    pub load_gain: f64,
+    /// Gain k of the kick sole's flattening after the touchdown, rad/s per m: while the kick foot
+    /// carries at least [`Self::touchdown_load`], its commanded roll φ and pitch θ follow
+    /// φ̇ = k·e_y, θ̇ = −k·e_x (e = the kick foot's FSR centre of pressure minus the centre of its
+    /// four FSRs, its sole frame), so a foot that is pressed on one edge is turned until it
+    /// stands on its whole sole (Kajita et al. 2010, "foot damping control", driven by the
+    /// centre of pressure instead of the ankle torque). Loaded by [`Self::load_gain`] alone, the
+    /// compliant kick leg (the servos' position gain under the load it takes) holds the foot
+    /// rolled by 0.5–1° on its outer edge, both feet's centres of pressure sit at their outer
+    /// edges, and the LQR's shift back still ends by its timeout in the ±25° kicks (the preview's
+    /// ends with its ramp). Flattened, the foot stands on its whole sole (rolled < 0.1°), the feet
+    /// share the weight and every shift back ends balanced; the preview's 0.2 s later than
+    /// without (measured on the physics plant, the kicks of [`Self::load_gain`]). Nothing without
+    /// FSRs (the servo plant). 0: off. Default 1 (2–8 make the preview's shift back slower, 8 lets
+    /// it rock).
+    pub flatten_gain: f64,
+    /// The largest roll or pitch the flattening may command, rad. Default 0.1 (5.7°).
+    pub flatten_max_tilt: f64,
 }
 
 impl Default for HandoverParams {
@@ -204,6 +234,9 @@ impl Default for HandoverParams {
             touchdown_speed: 0.02,
             touchdown_load: 0.10,
             touchdown_press: 0.003,
+            load_gain: 0.03,
+            flatten_gain: 1.0,
+            flatten_max_tilt: 0.1,
         }
     }
 }
@@ -214,7 +247,7 @@ impl HandoverParams {
     /// # Errors
     /// The first bad field: (name, value, what would be valid).
     pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
-        let checks: [(&'static str, f64, bool, &'static str); 8] = [
+        let checks: [(&'static str, f64, bool, &'static str); 11] = [
             (
                 "handover.unload_load",
                 self.unload_load,
@@ -262,6 +295,24 @@ impl HandoverParams {
                 self.touchdown_press,
                 (0.0..=0.02).contains(&self.touchdown_press),
                 "0 ≤ depth ≤ 0.02 m",
+            ),
+            (
+                "handover.load_gain",
+                self.load_gain,
+                (0.0..=0.1).contains(&self.load_gain),
+                "0 ≤ g ≤ 0.1 m/s per unit of load fraction (the loop is unstable above about 0.11)",
+            ),
+            (
+                "handover.flatten_gain",
+                self.flatten_gain,
+                (0.0..=20.0).contains(&self.flatten_gain),
+                "0 ≤ k ≤ 20 rad/s per m of centre-of-pressure offset",
+            ),
+            (
+                "handover.flatten_max_tilt",
+                self.flatten_max_tilt,
+                (0.0..=0.3).contains(&self.flatten_max_tilt),
+                "0 ≤ tilt ≤ 0.3 rad",
             ),
         ];
         for (name, value, ok, expected) in checks {
