@@ -177,9 +177,10 @@ fn the_physics_agrees_with_mujoco() {
     }
     for c in &results {
         // Where the kick foot strikes the support foot, the engines' contacts between the two
-        // rigid feet (velocity constraints here, soft penalties in MuJoCo) part: in the 80° kick
-        // at a ball before the gap both lift the sole (neither calls the kick balanced), and
-        // rapier's robot then tips over while MuJoCo's recovers (ARCHITECTURE.md, "Physics").
+        // rigid feet (velocity constraints here, soft penalties in MuJoCo) part: once both have
+        // lifted the sole (neither calls the kick balanced), one robot may tip over while the
+        // other recovers — as in the 80° kick at a ball before the gap until 2026-12-22
+        // (ARCHITECTURE.md, "Physics").
         if c.feet_touched && c.lifted.0 && c.lifted.1 {
             continue;
         }
