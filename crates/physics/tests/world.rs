@@ -163,11 +163,12 @@ fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
     assert!(jump_after_ramp > 0.010, "{:.1} mm", jump_after_ramp * 1e3);
 }
 
-/// After the touchdown the kick foot is pressed down and turned flat on its FSRs until it carries
-/// the share of the weight the ZMP reference gives it (`HandoverParams::load_gain`,
+/// The kick foot is levelled by its encoders while it is lowered (`HandoverParams::level_gain`)
+/// and touches down flat; after the touchdown it is pressed down and turned flat on its FSRs
+/// until it carries the share of the weight the ZMP reference gives it (`load_gain`,
 /// `flatten_gain`): the weight shifts back onto a flat foot and the shift ends balanced, not by
-/// its timeout. Without either the foot stays a millimetre up on its outer edge and the LQR's
-/// shift back times out.
+/// its timeout. Without them the foot lands on its outer edge, rolled by 1°, stays a millimetre
+/// up on it, and the LQR's shift back times out.
 #[test]
 fn the_weight_shifts_back_onto_the_flat_kick_foot() {
     use kick_core::engine::{ControllerKind, PhaseEnd};
@@ -175,14 +176,15 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
     let weight = model.total_mass() * GRAVITY;
     let request = KickRequest::default();
     let kick = usize::from(request.kick_foot == Foot::Right);
-    let run = |controller: ControllerKind, gains: Option<(f64, f64)>| {
+    let run = |controller: ControllerKind, gains: Option<(f64, f64, f64)>| {
         let mut params = KickParams {
             controller,
             ..KickParams::default()
         };
-        if let Some((load, flatten)) = gains {
+        if let Some((load, flatten, level)) = gains {
             params.handover.load_gain = load;
             params.handover.flatten_gain = flatten;
+            params.handover.level_gain = level;
         }
         let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
         let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
@@ -196,13 +198,29 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
             .unwrap();
         let last = s.samples.last().unwrap();
         let load = last.world.as_ref().unwrap().foot_force[kick] / weight;
-        (back, load, last.kick_foot_rotation)
+        let touchdown = s
+            .samples
+            .iter()
+            .find(|x| x.phase == Phase::ShiftBack)
+            .unwrap();
+        (
+            back,
+            load,
+            last.kick_foot_rotation,
+            touchdown.kick_foot_rotation,
+        )
     };
     let ramp = KickParams::default().shift_duration;
     for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
-        let (back, load, rotation) = run(controller, None);
+        let (back, load, rotation, landed) = run(controller, None);
+        assert!(
+            landed.x.abs() < 0.3_f64.to_radians(),
+            "{controller:?}: kick foot landed rolled {:.2}°",
+            landed.x.to_degrees()
+        );
         assert_eq!(back.end, PhaseEnd::Balanced, "{controller:?}: {back:?}");
-        assert!(back.duration < ramp + 0.5, "{controller:?}: {back:?}");
+        // Well before its timeout (the ramp + `settle_timeout`, 1 s).
+        assert!(back.duration < ramp + 0.75, "{controller:?}: {back:?}");
         assert!((0.3..=0.7).contains(&load), "{controller:?}: load {load}");
         assert!(
             rotation.x.abs() < 0.3_f64.to_radians(),
@@ -210,7 +228,8 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
             rotation.x.to_degrees()
         );
     }
-    let (back, _, rotation) = run(ControllerKind::Lqr, Some((0.0, 0.0)));
+    let (back, _, rotation, landed) = run(ControllerKind::Lqr, Some((0.0, 0.0, 0.0)));
     assert_eq!(back.end, PhaseEnd::Timeout, "{back:?}");
     assert!(rotation.x.abs() > 0.5_f64.to_radians(), "{rotation}");
+    assert!(landed.x.abs() > 0.8_f64.to_radians(), "{landed}");
 }

@@ -86,6 +86,19 @@ impl Handover {
             (self.load_height - step).clamp(-h.unload_max_height, h.unload_max_height);
     }
 
+    /// One cycle of the kick sole's levelling in the air while it is lowered
+    /// ([`HandoverParams::level_gain`]): with (φₘ, θₘ) its roll and pitch in the support frame
+    /// measured by the encoders (forward kinematics of the estimated joint angles, `measured`,
+    /// rad), φ ← clamp(φ − k·φₘ·ΔT, ±φ_max) and alike θ, so that the foot meets the ground flat
+    /// although the loaded, compliant legs hold it rolled.
+    pub(super) fn level(&mut self, h: &HandoverParams, measured: &Vector2<f64>, dt: f64) {
+        if h.level_gain <= 0.0 {
+            return;
+        }
+        let max = h.flatten_max_tilt;
+        self.tilt = (self.tilt - measured * (h.level_gain * dt)).map(|a| a.clamp(-max, max));
+    }
+
     /// One cycle of the kick sole's flattening on the ground ([`HandoverParams::flatten_gain`]):
     /// with e the centre of pressure of the kick foot's four FSRs (`fsr`, N, left foot first)
     /// minus their centre, both in its sole frame, m, φ ← clamp(φ + k·e_y·ΔT, ±φ_max),
@@ -178,6 +191,27 @@ mod tests {
         let mut s = Handover::default();
         s.follow_load_schedule(&off, 0.0, 1.0, dt);
         assert_eq!(s.load_height, 0.0);
+    }
+
+    #[test]
+    fn levelling_turns_the_command_against_the_measured_tilt_and_settles_where_it_cancels() {
+        let h = HandoverParams::default();
+        let dt = 0.012;
+        let mut s = Handover::default();
+        // A leg that holds the sole rolled 1° and pitched −0.5° more than commanded.
+        let deflection = Vector2::new(1f64.to_radians(), -0.5f64.to_radians());
+        for _ in 0..200 {
+            let measured = s.tilt() + deflection;
+            s.level(&h, &measured, dt);
+        }
+        assert!((s.tilt() + deflection).norm() < 1e-6, "{}", s.tilt());
+        let off = HandoverParams {
+            level_gain: 0.0,
+            ..h
+        };
+        let mut s = Handover::default();
+        s.level(&off, &deflection, dt);
+        assert_eq!(s.tilt(), Vector2::zeros());
     }
 
     #[test]

@@ -14,7 +14,8 @@
 //!    the FSR side in `handover`);
 //! 3. evaluates the kick-foot pose for the next cycle (`foot_path`: the unloading lift, the
 //!    spline, the lowering to just above the ground, the slow touchdown; after the touchdown the
-//!    foot stays where it touched down — on a plant with FSRs pressed down until it carries the
+//!    foot stays where it touched down — on a plant with FSRs levelled by its encoders while it is
+//!    lowered, [`HandoverParams::level_gain`], and after the touchdown pressed down until it carries the
 //!    share of the weight the ZMP reference gives it, [`HandoverParams::load_gain`], and turned
 //!    flat on its sole, [`HandoverParams::flatten_gain`]);
 //! 4. runs the balancer:
@@ -281,6 +282,8 @@ pub struct KickEngine {
     zmp_ws: ZmpWorkspace,
     derivatives: ZmpDerivatives,
     kin: KinematicsData,
+    /// Forward kinematics of the estimate for the kick sole's levelling.
+    kin_level: KinematicsData,
     /// Joint angles of the previous cycle's estimate (where the gyro Jacobian is taken).
     last_estimate_q: Joints,
     balancer: Balancer,
@@ -403,6 +406,7 @@ impl KickEngine {
             zmp_ws: ZmpWorkspace::new(model),
             derivatives: ZmpDerivatives::default(),
             kin: KinematicsData::new(),
+            kin_level: KinematicsData::new(),
             last_estimate_q: stand.q,
             balancer,
             q_cmd: stand.q,
@@ -727,6 +731,23 @@ impl KickEngine {
             self.handover.unload_height,
         );
         let mut foot = foot;
+        if phase == Phase::LowerFoot && reading.fsr.is_some() {
+            // The kick sole's roll and pitch as the encoders see it.
+            leg_forward_kinematics(&self.model, &estimate.q, self.support, &mut self.kin_level);
+            leg_forward_kinematics(
+                &self.model,
+                &estimate.q,
+                self.support.other(),
+                &mut self.kin_level,
+            );
+            let sole = self.kin_level.support_from_torso(&self.model, self.support)
+                * self
+                    .kin_level
+                    .torso_from_sole(&self.model, self.support.other());
+            let rpy = crate::math::rpy(&sole.rotation);
+            self.handover
+                .level(&self.params.handover, &Vector2::new(rpy.x, rpy.y), dt);
+        }
         if matches!(phase, Phase::ShiftBack | Phase::Done)
             && let Some(fsr) = &reading.fsr
         {

@@ -200,8 +200,9 @@ pub struct HandoverParams {
     /// ground, a millimetre or two above a flat contact, and the weight moves onto it only as the
     /// whole robot rolls towards it: on the physics plant (default and paper T 0.9 s kicks at 0°
     /// and ±25°) the shift back ended by its timeout, 1.0 s past its ramp, in every LQR kick and
-    /// 0.43–0.55 s past its ramp with the preview balancer; with it and [`Self::flatten_gain`]
-    /// 0.44–0.45 s (LQR) and 0.19–0.25 s (preview) past it. The same stability bound as
+    /// 0.43–0.55 s past its ramp with the preview balancer; with it, [`Self::flatten_gain`] and
+    /// [`Self::level_gain`] 0.50–0.51 s (LQR) and 0.01–0.22 s (preview) past it. The same
+    /// stability bound as
     /// [`Self::unload_gain`]. Nothing without FSRs (the servo plant). 0: off. Default 0.03.
     pub load_gain: f64,
     /// Gain k of the kick sole's flattening after the touchdown, rad/s per m: while the kick foot
@@ -209,16 +210,27 @@ pub struct HandoverParams {
     /// φ̇ = k·e_y, θ̇ = −k·e_x (e = the kick foot's FSR centre of pressure minus the centre of its
     /// four FSRs, its sole frame), so a foot that is pressed on one edge is turned until it
     /// stands on its whole sole (Kajita et al. 2010, "foot damping control", driven by the
-    /// centre of pressure instead of the ankle torque). Loaded by [`Self::load_gain`] alone, the
-    /// compliant kick leg (the servos' position gain under the load it takes) holds the foot
-    /// rolled by 0.5–1° on its outer edge, both feet's centres of pressure sit at their outer
-    /// edges, and the LQR's shift back still ends by its timeout in the ±25° kicks (the preview's
-    /// ends with its ramp). Flattened, the foot stands on its whole sole (rolled < 0.1°), the feet
-    /// share the weight and every shift back ends balanced; the preview's 0.2 s later than
-    /// without (measured on the physics plant, the kicks of [`Self::load_gain`]). Nothing without
-    /// FSRs (the servo plant). 0: off. Default 1 (2–8 make the preview's shift back slower, 8 lets
-    /// it rock).
+    /// centre of pressure instead of the ankle torque). Loaded by [`Self::load_gain`] alone,
+    /// without the levelling ([`Self::level_gain`]), the compliant kick leg (the servos' position
+    /// gain under the load it takes) holds the foot rolled by 0.5–1° on its outer edge, both feet's
+    /// centres of pressure sit at their outer edges, and the LQR's shift back still ended by its
+    /// timeout in the ±25° kicks; flattened, the foot stands on its whole sole (rolled < 0.1°) and
+    /// the feet share the weight. With the levelling as well the shifts back end 0.01–0.22 s
+    /// (preview) and 0.50–0.51 s (LQR) past their ramp, without the flattening 0.08–0.36 s and
+    /// 0.46–0.54 s (physics plant, the kicks of [`Self::load_gain`]). Nothing without FSRs (the
+    /// servo plant). 0: off. Default 1 (2–8 make the preview's shift back slower, 8 lets it rock).
     pub flatten_gain: f64,
+    /// Gain k of the kick sole's levelling while it is lowered to the ground, 1/s: its commanded
+    /// roll φ and pitch θ follow φ̇ = −k·φₘ, θ̇ = −k·θₘ with (φₘ, θₘ) its roll and pitch measured by
+    /// the encoders (forward kinematics of the estimated joint angles), so that it meets the ground
+    /// flat. Commanded flat, the NAO's loaded, compliant legs hold the airborne kick foot rolled by
+    /// about 1° (outer edge down): it touched down on that edge, the contact rolled the robot
+    /// towards the support foot and the kick foot bounced off for about 0.15 s before the weight
+    /// could shift back (physics plant, default kick). Only on a plant with FSRs, like the other
+    /// loops here: the servo plant has no load deflection (its joints reach their commands after
+    /// the delay) and would only integrate the encoders' noise. 0: off. Default 10 (a time
+    /// constant of 0.1 s, four times the servo delay).
+    pub level_gain: f64,
     /// The largest roll or pitch the flattening may command, rad. Default 0.1 (5.7°).
     pub flatten_max_tilt: f64,
 }
@@ -236,6 +248,7 @@ impl Default for HandoverParams {
             touchdown_press: 0.003,
             load_gain: 0.03,
             flatten_gain: 1.0,
+            level_gain: 10.0,
             flatten_max_tilt: 0.1,
         }
     }
@@ -247,7 +260,7 @@ impl HandoverParams {
     /// # Errors
     /// The first bad field: (name, value, what would be valid).
     pub fn validate(&self) -> Result<(), (&'static str, f64, &'static str)> {
-        let checks: [(&'static str, f64, bool, &'static str); 11] = [
+        let checks: [(&'static str, f64, bool, &'static str); 12] = [
             (
                 "handover.unload_load",
                 self.unload_load,
@@ -307,6 +320,12 @@ impl HandoverParams {
                 self.flatten_gain,
                 (0.0..=20.0).contains(&self.flatten_gain),
                 "0 ≤ k ≤ 20 rad/s per m of centre-of-pressure offset",
+            ),
+            (
+                "handover.level_gain",
+                self.level_gain,
+                (0.0..=40.0).contains(&self.level_gain),
+                "0 ≤ k ≤ 40 1/s (the servo delay makes the loop oscillate above about 40)",
             ),
             (
                 "handover.flatten_max_tilt",
