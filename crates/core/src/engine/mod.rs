@@ -562,7 +562,7 @@ impl KickEngine {
                             self.handover.follow_unload_schedule(
                                 &self.params.handover,
                                 self.kick_load,
-                                self.phase_time / ramp,
+                                self.phases.ramp_progress(self.phase, self.phase_time),
                                 dt,
                             );
                         }

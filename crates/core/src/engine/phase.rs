@@ -168,13 +168,21 @@ pub fn smoothstep(u: f64) -> f64 {
 }
 
 impl PhasePlan {
+    /// How far through its nominal duration `phase` is at time `t` after it began, t / Δ (a shift
+    /// phase: its ramp; past its end > 1, unclamped). The ZMP reference of a shift phase is
+    /// smoothstep of it, and the kick foot's unloading follows the same progress.
+    #[must_use]
+    pub fn ramp_progress(&self, phase: Phase, t: f64) -> f64 {
+        t / self.durations[phase.index()]
+    }
+
     /// The demanded ZMP in `phase` at time `t` after the phase began.
     #[must_use]
     pub fn reference(&self, phase: Phase, t: f64) -> Vector2<f64> {
         let (s, g) = (self.stand_zmp, self.target_zmp);
         match phase {
-            Phase::ShiftToSupport => s + (g - s) * smoothstep(t / self.durations[0]),
-            Phase::ShiftBack => g + (s - g) * smoothstep(t / self.durations[7]),
+            Phase::ShiftToSupport => s + (g - s) * smoothstep(self.ramp_progress(phase, t)),
+            Phase::ShiftBack => g + (s - g) * smoothstep(self.ramp_progress(phase, t)),
             Phase::Done => s,
             _ => g,
         }
