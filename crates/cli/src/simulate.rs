@@ -464,7 +464,15 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
             }
         ),
         format!(
-            "kick foot touched the ground during the swing: {}",
+            "kick foot: {}; touched the ground again during the swing: {}",
+            match (p.kick_foot_lift_start, p.kick_foot_off_ground_time) {
+                (Some(start), Some(off)) => format!(
+                    "off the ground at t = {off:.3} s, {:.0} ms after the engine began lifting it",
+                    (off - start) * 1e3
+                ),
+                (Some(_), None) => "NEVER left the ground".to_owned(),
+                (None, _) => "not lifted (the kick did not get that far)".to_owned(),
+            },
             if p.kick_foot_ground_contact {
                 "YES"
             } else {

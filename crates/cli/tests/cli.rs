@@ -187,6 +187,8 @@ fn simulate_on_the_physics_plant_reports_its_verdicts_and_exports_the_world() {
         "min_cop_margin_time",
         "kick_foot_load_at_lift_off",
         "min_foot_clearance",
+        "kick_foot_lift_start",
+        "kick_foot_off_ground_time",
         "kick_foot_ground_contact",
         "peak_torque_ratio",
     ] {

@@ -65,7 +65,12 @@ pub(crate) struct Verdicts {
     pub kick_foot_load_at_lift_off: Option<f64>,
     /// Smallest clearance between the feet, m.
     pub min_foot_clearance: Extreme,
-    /// The kick foot touched the ground during the swing.
+    /// When the engine began lifting the kick foot (the first cycle of the strike-out), s.
+    pub kick_foot_lift_start: Option<f64>,
+    /// The first substep of the swing in which none of the kick sole's points touched the
+    /// ground, s.
+    pub kick_foot_off_ground: Option<f64>,
+    /// The kick foot touched the ground during the swing after it had left it.
     pub kick_foot_ground_contact: bool,
     /// Largest |τ| / effort limit.
     pub peak_torque: Extreme,
@@ -87,6 +92,8 @@ impl Verdicts {
             min_cop_margin: Extreme::min(),
             kick_foot_load_at_lift_off: None,
             min_foot_clearance: Extreme::min(),
+            kick_foot_lift_start: None,
+            kick_foot_off_ground: None,
             kick_foot_ground_contact: false,
             peak_torque: Extreme::max(),
             peak_torque_joint: JointId::LHipYawPitch,

@@ -233,3 +233,36 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
     assert!(rotation.x.abs() > 0.5_f64.to_radians(), "{rotation}");
     assert!(landed.x.abs() > 0.8_f64.to_radians(), "{landed}");
 }
+
+/// The kick foot's lift-off and the swing's ground contact are told apart: the default kick's
+/// sole leaves the ground a few substeps after the engine begins lifting it (its last newtons
+/// coming off its inner edge) and does not touch the ground again until it is lowered; a spline
+/// that ends on the ground (no end raise) sets the retracting sole down during the swing.
+#[test]
+fn the_kick_foot_lifts_off_and_swings_clear_of_the_ground() {
+    let model = RobotModel::nao_v6();
+    let request = KickRequest::default();
+    let run = |end_raise: Option<f64>| {
+        let mut params = KickParams::default();
+        if let Some(h) = end_raise {
+            params.planner.end_raise = h;
+        }
+        let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+        let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+        while !sim.step(50).unwrap() {}
+        sim.into_simulation().summary.physics.unwrap()
+    };
+    let p = run(None);
+    let start = p.kick_foot_lift_start.unwrap();
+    let off = p.kick_foot_off_ground_time.unwrap();
+    assert!(
+        off >= start && off - start < 0.1,
+        "lift-off {start} → {off}"
+    );
+    assert!(!p.kick_foot_ground_contact, "{p:?}");
+    let low = run(Some(0.0));
+    assert!(
+        low.kick_foot_off_ground_time.is_some() && low.kick_foot_ground_contact,
+        "{low:?}"
+    );
+}

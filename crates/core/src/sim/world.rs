@@ -428,7 +428,15 @@ pub struct PhysicsSummary {
     pub min_foot_clearance: f64,
     /// When it occurred, s.
     pub min_foot_clearance_time: f64,
-    /// The kick foot touched the ground during the swing (strike-out to swing-out).
+    /// When the engine began lifting the kick foot (the first cycle of the strike-out), s
+    /// (`None`: the kick did not get that far).
+    pub kick_foot_lift_start: Option<f64>,
+    /// When the kick sole left the ground: the first substep of the swing in which none of its
+    /// points touched it, s (`None`: it never left the ground). The lift-off takes a few
+    /// substeps after `kick_foot_lift_start`, while the sole's last load comes off.
+    pub kick_foot_off_ground_time: Option<f64>,
+    /// The kick foot touched the ground during the swing (strike-out to retraction) after it had
+    /// left it, or never left it.
     pub kick_foot_ground_contact: bool,
     /// Largest |τ| / effort limit over joints and substeps (τ the motor torque; the effort limit
     /// the model's, i.e. the URDF's).

@@ -118,10 +118,16 @@ impl PhysicsPlant {
         if v.lift_time.is_none() && (highest > LIFT_HEIGHT || sole_tilt > LIFT_TILT) {
             v.lift_time = Some(t);
         }
-        // Kick foot on the ground during the swing.
+        // Kick foot on the ground during the swing: it leaves the ground in the first substeps
+        // of the strike-out (the lift-off, recorded as such); a touch after that is a contact.
         let kick = foot_index(self.support.other());
-        if phase.spline_segment().is_some() && self.reading.points[kick] > 0 {
-            v.kick_foot_ground_contact = true;
+        if phase.spline_segment().is_some() {
+            let touching = self.reading.points[kick] > 0;
+            match v.kick_foot_off_ground {
+                None if !touching => v.kick_foot_off_ground = Some(t),
+                Some(_) if touching => v.kick_foot_ground_contact = true,
+                _ => {}
+            }
         }
         // Feet clearance.
         let (l, r) = (&robot.feet[0], &robot.feet[1]);

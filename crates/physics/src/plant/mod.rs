@@ -741,6 +741,7 @@ impl Plant for PhysicsPlant {
         if phase == Phase::StrikeOut && self.verdicts.kick_foot_load_at_lift_off.is_none() {
             let kick = foot_index(self.support.other());
             self.verdicts.kick_foot_load_at_lift_off = Some(self.reading.force[kick]);
+            self.verdicts.kick_foot_lift_start = Some(self.time);
         }
         let qd_start = self.state.qd;
         for k in 0..self.substeps {
@@ -804,7 +805,11 @@ impl Plant for PhysicsPlant {
                 1.0
             },
             min_foot_clearance_time: v.min_foot_clearance.time,
-            kick_foot_ground_contact: v.kick_foot_ground_contact,
+            kick_foot_lift_start: v.kick_foot_lift_start,
+            kick_foot_off_ground_time: v.kick_foot_off_ground,
+            // A swing whose foot never left the ground touched it all along.
+            kick_foot_ground_contact: v.kick_foot_ground_contact
+                || (v.kick_foot_lift_start.is_some() && v.kick_foot_off_ground.is_none()),
             peak_torque_ratio: v.peak_torque.value,
             peak_torque_joint: v.peak_torque_joint,
             peak_torque_time: v.peak_torque.time,

@@ -432,9 +432,15 @@ pub fn physics_note(
             b.distance
         )
     });
+    let scuff = match (p.kick_foot_off_ground_time, p.kick_foot_ground_contact) {
+        (None, true) => " and NEVER left the ground",
+        (Some(_), true) => " and TOUCHED the ground again during the swing",
+        _ => "",
+    };
     format!(
-        "{}, physics: {outcome}; kick foot carried {:.1} N at lift-off; feet {:.1} mm apart at \
-         least; peak torque {:.1}× the effort limit; {ball}; {clamped} of {cycles} cycles clamped",
+        "{}, physics: {outcome}; kick foot carried {:.1} N at lift-off{scuff}; feet {:.1} mm apart \
+         at least; peak torque {:.1}× the effort limit; {ball}; {clamped} of {cycles} cycles \
+         clamped",
         controller.label(),
         p.kick_foot_load_at_lift_off,
         p.min_foot_clearance * 1e3,
