@@ -10,6 +10,7 @@ pub mod model;
 pub mod output;
 pub mod plan;
 pub mod plot;
+pub mod refusal;
 pub mod schema;
 pub mod simulate;
 pub mod study;

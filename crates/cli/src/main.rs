@@ -6,8 +6,10 @@
 //! Exit status: 0 done; 1 the input was refused (out of range, infeasible, an unreadable or
 //! invalid file) or an output could not be written; 2 the command line cannot be parsed. Errors go
 //! to standard error as `error: …`; with `--json` (and always for `zmp` and `defaults`) also to
-//! standard output as `{"error": "…", "kind": "refused" | "usage"}`.
+//! standard output as `{"error": "…", "kind": "refused" | "usage"}`. A refused kick adds
+//! `hint: …` (where the ball could be instead) and `"suggested_ball": [x, y]`.
 
+use kick_cli::refusal::Refusal;
 use kick_cli::{coverage, model, output, plan, schema, simulate, study, zmp};
 
 use anyhow::Result;
@@ -93,10 +95,22 @@ fn wants_json_errors(args: &[std::ffi::OsString]) -> bool {
 /// Reports an error: `error: …` on standard error and, for JSON output,
 /// `{"error": message, "kind": "usage"|"refused"}` on standard output.
 fn report(message: &str, kind: &str, json: bool) {
+    report_refusal(message, kind, None, json);
+}
+
+/// [`report`], with a refused kick's hint (`hint: …` on standard error) and suggested ball
+/// (`"suggested_ball": [x, y]` in the JSON).
+fn report_refusal(message: &str, kind: &str, refusal: Option<&Refusal>, json: bool) {
     let message = kick_core::display::clip(message.trim(), MAX_MESSAGE_CHARS);
     eprintln!("error: {message}");
+    if let Some(hint) = refusal.and_then(|r| r.hint.as_ref()) {
+        eprintln!("hint: {hint}");
+    }
     if json {
-        let doc = serde_json::json!({ "error": message, "kind": kind });
+        let mut doc = serde_json::json!({ "error": message, "kind": kind });
+        if let Some(b) = refusal.and_then(|r| r.suggested_ball) {
+            doc["suggested_ball"] = serde_json::json!([b.x, b.y]);
+        }
         // Nothing more can be reported if standard output is gone.
         let _ = output::line(&doc.to_string());
     }
@@ -135,7 +149,7 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            report(&format!("{e:#}"), "refused", json);
+            report_refusal(&format!("{e:#}"), "refused", e.downcast_ref(), json);
             ExitCode::from(EXIT_REFUSED)
         }
     }

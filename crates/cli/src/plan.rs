@@ -396,7 +396,8 @@ pub fn run(args: &PlanArgs) -> Result<()> {
     } else {
         let params = crate::simulate::load_params(args.params.as_ref(), args.robot)?;
         let model = kick_core::robot::RobotModel::nao(args.robot);
-        let x = kick_core::engine::plan_kick(&model, &params, &request)?;
+        let x = kick_core::engine::plan_kick(&model, &params, &request)
+            .map_err(|e| crate::refusal::Refusal::new(&model, &params, &request, &e))?;
         (x.plan, x.adaptations, Some(x.peak_joint_speed))
     };
     if args.json {

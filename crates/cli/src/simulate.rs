@@ -729,6 +729,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         mjcf: args.mjcf.as_ref(),
         ctrl_csv: args.ctrl_csv.as_ref(),
     };
+    // A refused kick is told with where the ball could be instead.
+    crate::refusal::check(&model, &params, &request)?;
     if args.json {
         let sim = simulate_on(&model, &params, &request, args.seed, args.plant, exports)?;
         let mut doc = json!({

@@ -457,3 +457,60 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("TO ≥ FROM"));
 }
+
+/// A refused kick says where the ball could be instead: the paper's 50° kick with the ball in
+/// front of the kick foot is out of the leg's reach, and a ball 30 mm further inwards is kicked
+/// as requested — the suggestion, run, is accepted without a change of the request.
+#[test]
+fn a_refused_kick_suggests_a_ball_position_that_works() {
+    let request = [
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "50",
+        "--duration",
+        "0.9",
+        "--speed",
+        "1",
+    ];
+    let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("hint: with the ball at (0.170, -0.070) m"),
+        "{stderr}"
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["kind"], "refused");
+    let b = v["suggested_ball"].as_array().unwrap();
+    let ball = format!("{},{}", b[0].as_f64().unwrap(), b[1].as_f64().unwrap());
+    let mut moved = request;
+    moved[1] = &ball;
+    let ok = kick(&[&["plan"], &moved[..]].concat());
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let text = String::from_utf8_lossy(&ok.stdout);
+    assert!(!text.contains("ADAPTED"), "{text}");
+    // simulate refuses the same way, and a ball far out of reach has no position nearby.
+    let sim = kick(&[&["simulate"], &request[..], &["--plant", "servo"]].concat());
+    assert_eq!(sim.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&sim.stderr).contains("hint: with the ball at"));
+    let far = kick(&[
+        "plan",
+        "--ball",
+        "0.4,-0.1",
+        "--direction",
+        "0",
+        "--duration",
+        "0.9",
+        "--speed",
+        "1",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&far.stdout).unwrap();
+    assert!(v.get("suggested_ball").is_none());
+    assert!(String::from_utf8_lossy(&far.stderr).contains("hint: no ball within 80 mm"));
+}

@@ -41,6 +41,7 @@ mod handover;
 pub mod params;
 pub mod phase;
 mod prepare;
+pub mod suggest;
 mod torso;
 
 pub use params::{

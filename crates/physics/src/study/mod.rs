@@ -16,7 +16,8 @@ pub use variation::{Draw, Source, Variation, VariationError};
 
 use crate::PhysicsPlant;
 use kick_core::Foot;
-use kick_core::engine::{ControllerKind, KickParams, plan_kick};
+use kick_core::engine::suggest::nearest_executable_ball;
+use kick_core::engine::{ControllerKind, KickParams};
 use kick_core::robot::model::RobotModel;
 use kick_core::sim::Simulator;
 use kick_core::sim::plant::Plant as _;
@@ -251,10 +252,11 @@ impl KickRun {
 }
 
 /// Where to put the ball for a cell: the point nearest to `preferred` on a 10 mm grid (out to
-/// 80 mm from it) whose kick the engine executes as requested (`plan_kick` succeeds without
-/// adapting the trajectory) — what a robot's behaviour does when it walks up to the ball for a
-/// kick in that direction. Candidates are tried in order of distance (ties: the lower x, then
-/// the lower y), so the choice is deterministic.
+/// 80 mm from it) whose kick the engine executes as requested
+/// ([`nearest_executable_ball`]: `plan_kick` succeeds without adapting the trajectory) — what a
+/// robot's behaviour does when it walks up to the ball for a kick in that direction. Candidates
+/// are tried in order of distance (ties: the lower x, then the lower y), so the choice is
+/// deterministic.
 ///
 /// # Errors
 /// The engine's reason for the preferred point when no candidate is executable.
@@ -264,30 +266,17 @@ pub fn place_ball(
     cell: &Cell,
     preferred: Vector2<f64>,
 ) -> Result<Vector2<f64>, String> {
-    let mut candidates = Vec::new();
-    for i in -8_i32..=8 {
-        for j in -8_i32..=8 {
-            if i * i + j * j <= 64 {
-                candidates.push((i * i + j * j, i, j));
-            }
-        }
+    let request = Cell {
+        ball: preferred,
+        ..*cell
     }
-    candidates.sort_unstable();
-    let mut first_error = None;
-    for (_, i, j) in candidates {
-        let ball = preferred + Vector2::new(f64::from(i), f64::from(j)) * 0.01;
-        let request = Cell { ball, ..*cell }.request();
-        match plan_kick(model, params, &request) {
-            Ok(p) if p.adaptations.iter().all(|a| !a.changes_request()) => return Ok(ball),
-            Ok(_) => {}
-            Err(e) => {
-                first_error.get_or_insert_with(|| e.to_string());
-            }
-        }
-    }
-    Err(first_error.unwrap_or_else(|| {
-        "every ball position near the preferred one needs an adapted trajectory".to_owned()
-    }))
+    .request();
+    nearest_executable_ball(model, params, &request).map_err(|e| {
+        e.first_error.map_or_else(
+            || "every ball position near the preferred one needs an adapted trajectory".to_owned(),
+            |e| e.to_string(),
+        )
+    })
 }
 
 /// The statistics of one cell over its kicks (degrees, metres).

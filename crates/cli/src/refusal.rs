@@ -1,0 +1,95 @@
+//! A kick the engine refuses, with where the ball could be instead: the nearest ball position
+//! from which the engine executes the same kick as requested
+//! ([`kick_core::engine::suggest::nearest_executable_ball`]).
+
+use kick_core::engine::suggest::{BALL_SEARCH_RADIUS, nearest_executable_ball};
+use kick_core::engine::{EngineError, KickParams, adapt, plan_kick};
+use kick_core::robot::model::RobotModel;
+use kick_core::trajectory::KickRequest;
+use nalgebra::Vector2;
+
+/// A refused kick request: the engine's reason and, where one exists, a ball position nearby
+/// whose kick the engine executes as requested.
+#[derive(Debug)]
+pub struct Refusal {
+    /// The engine's reason.
+    pub reason: String,
+    /// The nearest ball position (support-foot frame, m) from which the engine executes the
+    /// requested kick as requested, if one lies within [`BALL_SEARCH_RADIUS`].
+    pub suggested_ball: Option<Vector2<f64>>,
+    /// What to tell the user besides the reason: where the ball could be, or that no ball nearby
+    /// helps (`None` when the refusal is not about the kick's geometry).
+    pub hint: Option<String>,
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.reason)
+    }
+}
+
+impl std::error::Error for Refusal {}
+
+impl Refusal {
+    /// The refusal `error` of `request`, with the search for a ball position nearby.
+    #[must_use]
+    pub fn new(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+        error: &EngineError,
+    ) -> Self {
+        // Invalid parameters or an unreachable stand are not cured by moving the ball.
+        let geometric = adapt::adaptable(error)
+            || matches!(
+                error,
+                EngineError::Plan(kick_core::trajectory::PlanError::BallOverlapsFoot { .. })
+            );
+        let suggested_ball = if geometric {
+            nearest_executable_ball(model, params, request).ok()
+        } else {
+            None
+        };
+        let kick = format!(
+            "toward {:.1}° as requested (T {:.2} s, v {:.2} m/s, {} foot)",
+            request.direction.to_degrees(),
+            request.duration,
+            request.speed,
+            request.kick_foot.name()
+        );
+        let hint = match suggested_ball {
+            Some(b) => Some(format!(
+                "with the ball at ({:.3}, {:.3}) m, {:.0} mm from the one given, the engine kicks \
+                 {kick}",
+                b.x,
+                b.y,
+                (b - request.ball).norm() * 1e3
+            )),
+            None if geometric => Some(format!(
+                "no ball within {:.0} mm of the one given can be kicked {kick}: move the ball \
+                 further, or change the direction, the duration or the speed",
+                BALL_SEARCH_RADIUS * 1e3
+            )),
+            None => None,
+        };
+        Self {
+            reason: error.to_string(),
+            suggested_ball,
+            hint,
+        }
+    }
+}
+
+/// Checks that the engine executes `request` (adapted or not).
+///
+/// # Errors
+/// The [`Refusal`], with a ball position nearby where one helps.
+pub fn check(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<(), Refusal> {
+    plan_kick(model, params, request)
+        .map(|_| ())
+        .map_err(|e| Refusal::new(model, params, request, &e))
+}
