@@ -2,8 +2,8 @@
 //! from which the engine executes the same kick as requested
 //! ([`kick_core::engine::suggest::nearest_executable_ball`]).
 
-use kick_core::engine::suggest::{BALL_SEARCH_RADIUS, nearest_executable_ball};
-use kick_core::engine::{EngineError, KickParams, adapt, plan_kick};
+use kick_core::engine::suggest::{BALL_SEARCH_RADIUS, ball_may_help, nearest_executable_ball};
+use kick_core::engine::{EngineError, KickParams, plan_kick};
 use kick_core::robot::model::RobotModel;
 use kick_core::trajectory::KickRequest;
 use nalgebra::Vector2;
@@ -40,11 +40,7 @@ impl Refusal {
         error: &EngineError,
     ) -> Self {
         // Invalid parameters or an unreachable stand are not cured by moving the ball.
-        let geometric = adapt::adaptable(error)
-            || matches!(
-                error,
-                EngineError::Plan(kick_core::trajectory::PlanError::BallOverlapsFoot { .. })
-            );
+        let geometric = ball_may_help(error);
         let suggested_ball = if geometric {
             nearest_executable_ball(model, params, request).ok()
         } else {

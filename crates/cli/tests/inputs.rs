@@ -25,12 +25,15 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
-/// A refusal: exit 1, one short `error: …` line naming `needle`; with `json`, the same message as
+/// A refusal: exit 1, one short `error: …` line naming `needle` (a refused kick may add one
+/// `hint: …` line: where the ball could be); with `json`, the same message as
 /// `{"error": …, "kind": "refused"}` on stdout.
 fn assert_refused(out: &Output, needle: &str, json: bool) -> String {
     let err = stderr(out);
     assert_eq!(out.status.code(), Some(1), "{err}");
-    let message = err
+    let (first, hint) = err.split_once("\nhint: ").unwrap_or((&err, ""));
+    assert!(!hint.trim_end().contains('\n'), "{err}");
+    let message = first
         .strip_prefix("error: ")
         .unwrap_or_else(|| panic!("{err}"))
         .trim_end();
@@ -611,6 +614,23 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             None,
         ),
         ("error", with(&PLAN, &["--dt", "-1", "--json"]), None),
+        // A refused kick with a ball position nearby that works.
+        (
+            "error",
+            vec![
+                "plan",
+                "--ball",
+                "0.17,-0.1",
+                "--direction",
+                "50",
+                "--duration",
+                "0.9",
+                "--speed",
+                "1",
+                "--json",
+            ],
+            None,
+        ),
         (
             "zmp",
             vec!["zmp"],

@@ -9,7 +9,8 @@
 //! - [`designer`]: the top-view designer (paper Section 2, Fig. 1–2);
 //! - [`view3d`], [`robot3d`], [`render3d`]: the 3D view, the robot's primitives from the model,
 //!   and the egui-independent wgpu renderer;
-//! - [`history`]: undo and redo of design changes;
+//! - [`history`]: undo and redo of design changes; [`ball_search`]: where the ball of a refused
+//!   design could be;
 //! - [`messages`]: the message list (severity, UI units, proposed values); [`theme`]: text
 //!   colours with AA contrast;
 //! - [`plots`]: time plots; [`stats`]: measured frame costs; [`platform`]: native/web differences;
@@ -18,6 +19,7 @@
 //! SI units inside (m, s, rad); millimetres and degrees only in the UI.
 
 pub mod app;
+pub mod ball_search;
 pub mod design;
 pub mod designer;
 pub mod edits;

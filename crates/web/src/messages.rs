@@ -31,6 +31,9 @@ pub enum Fix {
     Duration(f64),
     /// Set the requested kick-foot speed v, m/s.
     Speed(f64),
+    /// Move the ball here (support-foot frame, m): the nearest position from which the engine
+    /// executes the kick as designed ([`crate::ball_search`]).
+    Ball(nalgebra::Vector2<f64>),
 }
 
 impl Fix {
@@ -40,6 +43,7 @@ impl Fix {
         match self {
             Self::Duration(t) => format!("use T = {t:.2} s"),
             Self::Speed(v) => format!("use v = {v:.2} m/s"),
+            Self::Ball(b) => format!("move the ball to ({:.0}, {:.0}) mm", b.x * 1e3, b.y * 1e3),
         }
     }
 
@@ -50,6 +54,7 @@ impl Fix {
         match self {
             Self::Duration(t) => d.request.duration = t,
             Self::Speed(v) => d.request.speed = v,
+            Self::Ball(b) => d.request.ball = b,
         }
         d
     }

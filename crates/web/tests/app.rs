@@ -6,6 +6,7 @@ mod support;
 
 use egui_kittest::kittest::Queryable as _;
 use kick_core::Foot;
+use kick_studio::ball_search::SearchState;
 use kick_studio::design::Design;
 use kick_studio::plots::PlotKind;
 use kick_studio::run::{Controller, RunSource};
@@ -726,4 +727,62 @@ fn the_robustness_panel_runs_a_study_in_frame_slices_that_can_be_stopped() {
     harness.step();
     harness.get_by_label_contains("for an earlier design");
     harness.get_by_label("Run 30 kicks");
+}
+
+/// A refused design proposes where the ball could be: the paper's 50° kick with the ball in
+/// front of the kick foot is out of the leg's reach; the refusal's button moves the ball to the
+/// nearest position from which the engine kicks as designed — searched a few points per frame
+/// with a budget, the same answer as without — and the moved design is planned as requested.
+#[test]
+fn a_refused_design_offers_the_nearest_ball_that_works() {
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let mut design = Design::default();
+    design.request.ball = Vector2::new(0.17, -0.10);
+    design.request.direction = 50f64.to_radians();
+    design.request.duration = 0.9;
+    let params = design.kick_params(kick_core::engine::ControllerKind::Preview);
+    assert!(kick_core::engine::plan_kick(&setup.model, &params, &design.request).is_err());
+    let expected =
+        kick_core::engine::suggest::nearest_executable_ball(&setup.model, &params, &design.request)
+            .unwrap();
+    assert_ne!(expected, design.request.ball);
+
+    let mut harness = support::app(0.0);
+    harness.state_mut().simulation_budget = Some(std::time::Duration::from_micros(1));
+    harness.state_mut().design = design;
+    harness.step();
+    // One point per frame at this budget: still searching after the first frame.
+    assert_eq!(
+        harness.state().ball_search().unwrap().state(),
+        SearchState::Searching
+    );
+    let mut frames = 1;
+    while harness.state().ball_search().unwrap().state() == SearchState::Searching {
+        harness.step();
+        frames += 1;
+        assert!(frames < 300, "the search does not finish");
+    }
+    assert!(frames > 2, "{frames} frames: the budget was not applied");
+    assert_eq!(
+        harness.state().ball_search().unwrap().state(),
+        SearchState::Found(expected)
+    );
+    harness.step();
+    support::pause(&mut harness, 0.0);
+    harness.snapshot_options("app_ball_suggestion", &support::snapshot_options());
+    let label = format!(
+        "move the ball to ({:.0}, {:.0}) mm",
+        expected.x * 1e3,
+        expected.y * 1e3
+    );
+    harness.get_by_label(&label).click();
+    // The click is applied in the next frame and planned in the one after (the simulation runs
+    // on in budgeted frames).
+    harness.step();
+    harness.step();
+    let app = harness.state();
+    assert_eq!(app.design.request.ball, expected);
+    assert!(app.outcome.plan().is_some());
+    assert!(app.outcome.adaptations.iter().all(|a| !a.changes_request()));
+    assert!(app.ball_search().is_none());
 }

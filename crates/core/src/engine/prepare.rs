@@ -105,17 +105,37 @@ fn check_ball_on_soles(
     Ok(())
 }
 
-/// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
-/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
-/// as given in the forward lean, then the candidates in the default lean, then in the forward lean.
-pub(super) fn prepare(
+/// What [`as_requested`] found: the kick as requested, or why not and the two leans the
+/// adaptations are tried in.
+enum AsRequested {
+    /// The request as given is executable (in the default lean or leaning forward).
+    Executable(Box<Prepared>),
+    /// It is not, for a reason an adaptation may cure.
+    Refused(Box<Refused>),
+}
+
+/// A request refused as given, and what its adaptations are tried in.
+struct Refused {
+    /// The refusal of the request in the default lean.
+    refusal: EngineError,
+    /// The default lean.
+    nominal: Lean,
+    /// The forward lean, where it exists.
+    forward: Option<Lean>,
+    /// The adaptation that names the forward lean.
+    leaned: Adaptation,
+}
+
+/// The request as given, in the default lean, and, if it is refused for a reason an adaptation
+/// may cure and [`KickParams::adapt`] is set, leaning forward.
+fn as_requested(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
-) -> Result<Prepared, EngineError> {
+) -> Result<AsRequested, EngineError> {
     let nominal = Lean::new(model, params, request)?;
     let refusal = match nominal.attempt(model, &nominal.planner, request) {
-        Ok(prepared) => return Ok(prepared),
+        Ok(prepared) => return Ok(AsRequested::Executable(Box::new(prepared))),
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
@@ -141,8 +161,33 @@ pub(super) fn prepare(
         && let Ok(mut prepared) = f.attempt(model, &f.planner, request)
     {
         prepared.adaptations.insert(0, leaned);
-        return Ok(prepared);
+        return Ok(AsRequested::Executable(Box::new(prepared)));
     }
+    Ok(AsRequested::Refused(Box::new(Refused {
+        refusal,
+        nominal,
+        forward,
+        leaned,
+    })))
+}
+
+/// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
+/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
+/// as given in the forward lean, then the candidates in the default lean, then in the forward lean.
+pub(super) fn prepare(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<Prepared, EngineError> {
+    let Refused {
+        refusal,
+        nominal,
+        forward,
+        leaned,
+    } = match as_requested(model, params, request)? {
+        AsRequested::Executable(prepared) => return Ok(*prepared),
+        AsRequested::Refused(refused) => *refused,
+    };
     let leans = std::iter::once((&nominal, false)).chain(forward.as_ref().map(|f| (f, true)));
     for (lean, leaning) in leans {
         for candidate in adapt::candidates(&lean.planner, request) {
@@ -298,6 +343,31 @@ pub fn plan_kick(
         raise: p.raise,
         clearance: p.clearance,
     })
+}
+
+/// The kick-foot plan of `request` as requested: what [`plan_kick`] gives when it needs no change
+/// of the request — in the default lean or leaning forward, with an airborne ankle perhaps held
+/// at its limit — without searching the adaptations when it does (two attempts at most, where
+/// [`plan_kick`] may try a few hundred).
+///
+/// # Errors
+/// Invalid parameters, an unreachable stand posture, or the refusal of the request as given
+/// (the same as [`plan_kick`]'s when no adaptation helps).
+pub fn plan_as_requested(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Result<ExecutablePlan, EngineError> {
+    match as_requested(model, params, request)? {
+        AsRequested::Executable(p) => Ok(ExecutablePlan {
+            plan: p.plan,
+            adaptations: p.adaptations,
+            peak_joint_speed: p.peak_speed,
+            raise: p.raise,
+            clearance: p.clearance,
+        }),
+        AsRequested::Refused(refused) => Err(refused.refusal),
+    }
 }
 
 /// The planner parameters the engine plans with for `params`: `params.planner`, with its start

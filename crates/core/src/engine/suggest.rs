@@ -5,14 +5,15 @@
 //! The search: the points p = p_ball + (i, j)·[`BALL_SEARCH_STEP`] with i² + j² ≤ n² for
 //! n = ⌊[`BALL_SEARCH_RADIUS`] / step⌋ (i along x, j along y, support-foot frame), tried in order
 //! of i² + j², ties by the lower i, then the lower j, so the answer is deterministic; the first
-//! whose kick [`plan_kick`] accepts without changing the request (leaning forward and an ankle
-//! held at its limit are allowed: they change how the kick is executed, not the kick) is the
-//! answer. The default grid has 197 points; each costs one [`plan_kick`] (0.1–30 ms natively, the
-//! refused ones after trying the adaptations).
+//! whose kick the engine executes without changing the request ([`plan_as_requested`]: leaning
+//! forward and an ankle held at its limit are allowed — they change how the kick is executed, not
+//! the kick) is the answer. The default grid has 197 points; each costs at most two attempts of
+//! the request (0.1–1 ms natively), not the search of the adaptations.
 
-use super::{EngineError, KickParams, plan_kick};
+use super::{EngineError, KickParams, adapt, plan_as_requested};
 use crate::robot::model::RobotModel;
 use crate::trajectory::KickRequest;
+use crate::trajectory::PlanError;
 use nalgebra::Vector2;
 
 /// Grid step of the search, m (10 mm: about the spread of a robot's ball perception at 0.2 m).
@@ -44,24 +45,29 @@ pub fn offset_ball(request: &KickRequest, (i, j): (i32, i32)) -> Vector2<f64> {
     request.ball + Vector2::new(f64::from(i), f64::from(j)) * BALL_SEARCH_STEP
 }
 
-/// Whether the engine executes `request` as requested: [`plan_kick`] accepts it and none of its
-/// adaptations changes the request.
+/// Whether the engine executes `request` as requested ([`plan_as_requested`]).
 #[must_use]
 pub fn executable_as_requested(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
 ) -> bool {
-    plan_kick(model, params, request)
-        .is_ok_and(|p| p.adaptations.iter().all(|a| !a.changes_request()))
+    plan_as_requested(model, params, request).is_ok()
+}
+
+/// Whether moving the ball may cure `error`: a refusal of the kick's geometry (reach, kick-leg
+/// limits, the feet too close, no feasible speed, the ball on a foot), not invalid parameters.
+#[must_use]
+pub fn ball_may_help(error: &EngineError) -> bool {
+    adapt::adaptable(error)
+        || matches!(error, EngineError::Plan(PlanError::BallOverlapsFoot { .. }))
 }
 
 /// The nearest ball position (module documentation) from which the engine executes the kick of
 /// `request` as requested; `request.ball` itself when it does.
 ///
 /// # Errors
-/// When no point of the grid works: the engine's reason for the requested ball (or, if the
-/// requested ball is accepted only adapted, for the first refused point).
+/// When no point of the grid works, with the engine's reason for the requested ball.
 pub fn nearest_executable_ball(
     model: &RobotModel,
     params: &KickParams,
@@ -70,10 +76,8 @@ pub fn nearest_executable_ball(
     let mut first_error = None;
     for offset in ball_search_offsets() {
         let ball = offset_ball(request, offset);
-        let candidate = KickRequest { ball, ..*request };
-        match plan_kick(model, params, &candidate) {
-            Ok(p) if p.adaptations.iter().all(|a| !a.changes_request()) => return Ok(ball),
-            Ok(_) => {}
+        match plan_as_requested(model, params, &KickRequest { ball, ..*request }) {
+            Ok(_) => return Ok(ball),
             Err(e) => {
                 first_error.get_or_insert(e);
             }
@@ -91,8 +95,7 @@ pub fn nearest_executable_ball(
     radius_mm = BALL_SEARCH_RADIUS * 1e3
 )]
 pub struct NoBallPosition {
-    /// The engine's reason for the first point refused (the requested ball, unless it was
-    /// accepted only adapted).
+    /// The engine's reason for the requested ball.
     pub first_error: Option<EngineError>,
 }
 

@@ -10,6 +10,7 @@ use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, View3d};
 use egui::RichText;
 use kick_core::engine::collision::{self, FootClearance};
+use kick_core::engine::suggest::ball_may_help;
 use kick_core::engine::{Adaptation, ControllerKind, EngineError, FootRaise, plan_kick};
 use kick_core::{KickPlan, plan};
 use web_time::{Duration, Instant};
@@ -242,6 +243,8 @@ pub struct KickStudio {
     pub simulation_budget: Option<Duration>,
     /// The design when the pointer button held now was pressed (`None`: none is held).
     pressed_on: Option<Design>,
+    /// The search for a ball position from which a refused design is executed as designed.
+    ball_search: Option<crate::ball_search::BallSearch>,
 }
 
 impl KickStudio {
@@ -326,6 +329,7 @@ impl KickStudio {
             robustness: None,
             simulation_budget: None,
             pressed_on: None,
+            ball_search: None,
         };
         // The first design is simulated to the end, so that the first frame shows it.
         app.replan();
@@ -357,6 +361,31 @@ impl KickStudio {
         }
         self.run_simulation();
         self.run_robustness();
+        self.run_ball_search();
+    }
+
+    /// Advances the search for a ball position of a refused design in what the frame leaves
+    /// (to the end where there is no budget: tests); once found, the refusal proposes the move.
+    fn run_ball_search(&mut self) {
+        let budget = self.simulation_budget.map(|b| self.frame_share(b));
+        let (Ok(setup), Some(search)) = (&self.setup, &mut self.ball_search) else {
+            return;
+        };
+        if *search.design() != self.outcome.design {
+            self.ball_search = None;
+            return;
+        }
+        if search.advance(setup, budget)
+            && let Some(ball) = search.state().ball()
+        {
+            self.outcome.fix = Some(crate::messages::Fix::Ball(ball));
+        }
+    }
+
+    /// The search for a ball position of the refused design, if one runs or ran.
+    #[must_use]
+    pub const fn ball_search(&self) -> Option<&crate::ball_search::BallSearch> {
+        self.ball_search.as_ref()
     }
 
     /// Starts a robustness study of the current design with the chosen balancer (replacing any
@@ -409,6 +438,16 @@ impl KickStudio {
         self.outcome.request = request;
         self.outcome.fix = match (&plan, &refusal) {
             (Err(e), _) | (Ok(_), Some(e)) => crate::messages::Fix::for_error(e, &self.design),
+            _ => None,
+        };
+        // A refusal of the kick's geometry with no value to propose: look for a ball position
+        // nearby, a few points per frame ([`KickStudio::run_ball_search`]).
+        self.ball_search = match (&plan, &refusal) {
+            (Err(e), _) | (Ok(_), Some(e))
+                if self.outcome.fix.is_none() && ball_may_help(e) && self.setup.is_ok() =>
+            {
+                Some(crate::ball_search::BallSearch::new(&self.design))
+            }
             _ => None,
         };
         self.outcome.clearance = clearance;
@@ -685,6 +724,10 @@ impl KickStudio {
                 .robustness
                 .as_ref()
                 .is_some_and(crate::robustness::Robustness::running)
+            || self
+                .ball_search
+                .as_ref()
+                .is_some_and(|b| b.state() == crate::ball_search::SearchState::Searching)
         {
             // The next frame simulates on.
             ctx.request_repaint();

@@ -14,6 +14,18 @@ impl KickStudio {
     #[must_use]
     pub fn messages(&self) -> Vec<Message> {
         let mut out = Vec::new();
+        if let Some(search) = &self.ball_search
+            && search.state() == crate::ball_search::SearchState::NoneNearby
+        {
+            out.push(Message::new(
+                Severity::Info,
+                &format!(
+                    "No ball within {:.0} mm of this one can be kicked as designed: move it \
+                     further, or change the direction, T or v.",
+                    kick_core::engine::suggest::BALL_SEARCH_RADIUS * 1e3
+                ),
+            ));
+        }
         match &self.outcome.plan {
             Err(e) => {
                 out.push(
@@ -429,6 +441,11 @@ impl KickStudio {
                     refusal: self.outcome.refusal.as_ref(),
                     predicted_direction,
                     study_rests: &study_rests,
+                    suggested_ball: self
+                        .ball_search
+                        .as_ref()
+                        .filter(|s| *s.design() == self.design)
+                        .and_then(|s| s.state().ball()),
                 },
             );
         });

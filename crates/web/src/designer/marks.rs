@@ -1,8 +1,8 @@
 //! What the designer marks on the plan besides the design: where a refused kick breaks a rule,
-//! the physics plant's launch and the ball's rest, the plan's predicted launch, and the rest
-//! positions of a robustness study's balls.
+//! the physics plant's launch and the ball's rest, the plan's predicted launch, the rest
+//! positions of a robustness study's balls, and where the ball of a refused kick could be.
 
-use super::draw::polygon;
+use super::draw::{circle_points, dashed_closed, polygon};
 use super::{Transform, sole_outline};
 use crate::view3d::palette;
 use egui::{Align2, FontId, Shape, Stroke, Vec2};
@@ -224,6 +224,37 @@ pub(super) fn draw_study(painter: &egui::Painter, t: &Transform, rests: &[Vector
         format!("{} balls at rest (robustness study)", rests.len()),
         FontId::proportional(10.0),
         palette::STUDY,
+    );
+}
+
+/// Where the ball of a refused kick could be ([`crate::ball_search`]): the ball's outline there,
+/// dashed, an arrow from the ball to it and what it means; `dark` picks the text colour.
+pub(super) fn draw_suggested_ball(
+    painter: &egui::Painter,
+    t: &Transform,
+    from: &Vector2<f64>,
+    to: &Vector2<f64>,
+    radius: f64,
+    dark: bool,
+) {
+    let colour = if dark {
+        palette::EDITED
+    } else {
+        palette::EDITED_ON_LIGHT
+    };
+    let stroke = Stroke::new(1.5, colour);
+    dashed_closed(painter, circle_points(t, to, radius), stroke);
+    let (a, b) = (t.to_screen(from), t.to_screen(to));
+    if a.distance(b) > 4.0 {
+        painter.arrow(a, b - a, Stroke::new(1.0, colour));
+    }
+    text_inside(
+        painter,
+        b + Vec2::new(0.0, t.len(radius) + 4.0),
+        Align2::CENTER_TOP,
+        "the kick as designed works from here".to_owned(),
+        11.0,
+        colour,
     );
 }
 

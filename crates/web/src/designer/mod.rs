@@ -216,6 +216,8 @@ pub struct Marks<'a> {
     pub predicted_direction: Option<f64>,
     /// Where a robustness study's balls came to rest, support-foot frame, m.
     pub study_rests: &'a [Vector2<f64>],
+    /// Where the ball of a refused kick could be ([`crate::ball_search`]), support-foot frame, m.
+    pub suggested_ball: Option<Vector2<f64>>,
 }
 
 /// The sole outline of `foot` in its sole frame (from the model's left outline).
@@ -311,6 +313,7 @@ impl Designer {
             refusal,
             predicted_direction,
             study_rests,
+            suggested_ball,
         } = *marks;
         let (rect, response) = canvas(ui, Vec2::new(64.0, 64.0), "designer top view");
         self.rect = rect;
@@ -365,6 +368,9 @@ impl Designer {
         };
         painter.arrow(ball, handle - ball, arrow);
         draw_study(&painter, &t, study_rests);
+        if let Some(to) = suggested_ball {
+            marks::draw_suggested_ball(&painter, &t, &r.ball, &to, design.params.ball_radius, dark);
+        }
         if let Some(direction) = predicted_direction {
             predicted_mark(&painter, &t, r.ball, direction, handle.distance(ball));
         }
