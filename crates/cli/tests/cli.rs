@@ -2,7 +2,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{REQUEST, kick, kick_stdin};
+use support::{REFUSED_50, REQUEST, kick, kick_stdin};
 
 use serde_json::Value;
 
@@ -463,16 +463,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
 /// as requested — the suggestion, run, is accepted without a change of the request.
 #[test]
 fn a_refused_kick_suggests_a_ball_position_that_works() {
-    let request = [
-        "--ball",
-        "0.17,-0.1",
-        "--direction",
-        "50",
-        "--duration",
-        "0.9",
-        "--speed",
-        "1",
-    ];
+    let request = REFUSED_50;
     let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);

@@ -5,7 +5,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{kick, kick_stdin};
+use support::{REFUSED_50, kick, kick_stdin};
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -617,18 +617,7 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
         // A refused kick with a ball position nearby that works.
         (
             "error",
-            vec![
-                "plan",
-                "--ball",
-                "0.17,-0.1",
-                "--direction",
-                "50",
-                "--duration",
-                "0.9",
-                "--speed",
-                "1",
-                "--json",
-            ],
+            [&["plan"], &REFUSED_50[..], &["--json"]].concat(),
             None,
         ),
         (
