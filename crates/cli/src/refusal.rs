@@ -3,7 +3,7 @@
 //! ([`kick_core::engine::suggest::nearest_executable_ball`]).
 
 use kick_core::engine::suggest::{BALL_SEARCH_RADIUS, ball_may_help, nearest_executable_ball};
-use kick_core::engine::{EngineError, KickParams, plan_kick};
+use kick_core::engine::{EngineError, KickParams};
 use kick_core::robot::model::RobotModel;
 use kick_core::trajectory::KickRequest;
 use nalgebra::Vector2;
@@ -74,18 +74,4 @@ impl Refusal {
             hint,
         }
     }
-}
-
-/// Checks that the engine executes `request` (adapted or not).
-///
-/// # Errors
-/// The [`Refusal`], with a ball position nearby where one helps.
-pub fn check(
-    model: &RobotModel,
-    params: &KickParams,
-    request: &KickRequest,
-) -> Result<(), Refusal> {
-    plan_kick(model, params, request)
-        .map(|_| ())
-        .map_err(|e| Refusal::new(model, params, request, &e))
 }

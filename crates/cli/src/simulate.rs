@@ -1,6 +1,7 @@
 //! `kick simulate`: the whole balanced kick against the simulated robot.
 
 use crate::plot;
+use crate::refusal::Refusal;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use kick_core::KickRequest;
@@ -664,12 +665,15 @@ fn simulate_on(
     plant: PlantKind,
     exports: Exports<'_>,
 ) -> Result<Simulation> {
+    // A refused kick is told with where the ball could be instead.
+    let refusal = |e: kick_core::engine::EngineError| Refusal::new(model, params, request, &e);
     match plant {
-        PlantKind::Servo => Ok(simulate(model, params, request, seed)?),
+        PlantKind::Servo => Ok(simulate(model, params, request, seed).map_err(refusal)?),
         PlantKind::Physics => {
             let mut plant = PhysicsPlant::new(model, params, request, seed)?;
             plant.record_controls(exports.ctrl_csv.is_some());
-            let mut simulator = Simulator::with_plant(model, params, request, plant)?;
+            let mut simulator =
+                Simulator::with_plant(model, params, request, plant).map_err(refusal)?;
             while !simulator.step(usize::MAX)? {}
             let (sim, plant) = simulator.into_parts();
             if let Some(path) = exports.mjcf {
@@ -729,8 +733,6 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         mjcf: args.mjcf.as_ref(),
         ctrl_csv: args.ctrl_csv.as_ref(),
     };
-    // A refused kick is told with where the ball could be instead.
-    crate::refusal::check(&model, &params, &request)?;
     if args.json {
         let sim = simulate_on(&model, &params, &request, args.seed, args.plant, exports)?;
         let mut doc = json!({

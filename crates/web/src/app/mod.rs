@@ -365,8 +365,12 @@ impl KickStudio {
     }
 
     /// Advances the search for a ball position of a refused design in what the frame leaves
-    /// (to the end where there is no budget: tests); once found, the refusal proposes the move.
+    /// (to the end where there is no budget: tests), not while the design is being edited (a
+    /// drag's frames stay the drag's); once found, the refusal proposes the move.
     fn run_ball_search(&mut self) {
+        if self.editing() && self.simulation_budget.is_some() {
+            return;
+        }
         let budget = self.simulation_budget.map(|b| self.frame_share(b));
         let (Ok(setup), Some(search)) = (&self.setup, &mut self.ball_search) else {
             return;
