@@ -335,14 +335,19 @@ pub fn plan_kick(
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<ExecutablePlan, EngineError> {
-    let p = prepare(model, params, request)?;
-    Ok(ExecutablePlan {
-        plan: p.plan,
-        adaptations: p.adaptations,
-        peak_joint_speed: p.peak_speed,
-        raise: p.raise,
-        clearance: p.clearance,
-    })
+    prepare(model, params, request).map(ExecutablePlan::from)
+}
+
+impl From<Prepared> for ExecutablePlan {
+    fn from(p: Prepared) -> Self {
+        Self {
+            plan: p.plan,
+            adaptations: p.adaptations,
+            peak_joint_speed: p.peak_speed,
+            raise: p.raise,
+            clearance: p.clearance,
+        }
+    }
 }
 
 /// The kick-foot plan of `request` as requested: what [`plan_kick`] gives when it needs no change
@@ -359,13 +364,7 @@ pub fn plan_as_requested(
     request: &KickRequest,
 ) -> Result<ExecutablePlan, EngineError> {
     match as_requested(model, params, request)? {
-        AsRequested::Executable(p) => Ok(ExecutablePlan {
-            plan: p.plan,
-            adaptations: p.adaptations,
-            peak_joint_speed: p.peak_speed,
-            raise: p.raise,
-            clearance: p.clearance,
-        }),
+        AsRequested::Executable(p) => Ok((*p).into()),
         AsRequested::Refused(refused) => Err(refused.refusal),
     }
 }
