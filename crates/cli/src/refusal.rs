@@ -63,7 +63,7 @@ impl Refusal {
             )),
             None if geometric => Some(format!(
                 "no ball within {:.0} mm of the one given can be kicked {kick}: move the ball \
-                 further, or change the direction, the duration or the speed",
+                 by more than that, or change the direction, the duration or the speed",
                 BALL_SEARCH_RADIUS * 1e3
             )),
             None => None,

@@ -786,3 +786,24 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
     assert!(app.outcome.adaptations.iter().all(|a| !a.changes_request()));
     assert!(app.ball_search().is_none());
 }
+
+/// A design whose ball no nearby position helps says so instead of proposing a move.
+#[test]
+fn a_ball_far_out_of_reach_has_no_position_to_propose() {
+    let mut harness = support::app(0.0);
+    harness.state_mut().simulation_budget = None;
+    let mut design = Design::default();
+    design.request.ball = Vector2::new(0.4, -0.1);
+    harness.state_mut().design = design;
+    harness.run();
+    assert_eq!(
+        harness.state().ball_search().unwrap().state(),
+        SearchState::NoneNearby
+    );
+    harness.get_by_label_contains("No ball within 80 mm of this one can be kicked as designed");
+    assert!(
+        harness
+            .query_by_label_contains("move the ball to (")
+            .is_none()
+    );
+}

@@ -20,8 +20,8 @@ impl KickStudio {
             out.push(Message::new(
                 Severity::Info,
                 &format!(
-                    "No ball within {:.0} mm of this one can be kicked as designed: move it \
-                     further, or change the direction, T or v.",
+                    "No ball within {:.0} mm of this one can be kicked as designed: move it by \
+                     more than that, or change the direction, T or v.",
                     kick_core::engine::suggest::BALL_SEARCH_RADIUS * 1e3
                 ),
             ));
