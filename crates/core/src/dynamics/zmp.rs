@@ -1029,6 +1029,9 @@ pub fn zmp_with_derivatives_of(
     Ok(result)
 }
 
+mod torque;
+pub use torque::{joint_torques, motor_torques};
+
 #[cfg(test)]
 #[allow(
     clippy::float_cmp,
