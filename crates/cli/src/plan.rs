@@ -195,6 +195,10 @@ struct PlanOut {
     /// The fastest kick-leg joint along the path (absent with `--planner-only`).
     #[serde(skip_serializing_if = "Option::is_none")]
     peak_joint_speed: Option<kick_core::engine::PeakJointSpeed>,
+    /// The hardest-working motor while the kick foot is in the air (absent with
+    /// `--planner-only`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    peak_joint_torque: Option<kick_core::engine::PeakJointTorque>,
     samples: Vec<SampleOut>,
 }
 
@@ -215,6 +219,7 @@ fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
     PlanOut {
         adaptations: adaptations.to_vec(),
         peak_joint_speed: None,
+        peak_joint_torque: None,
         kick_foot: p.request.kick_foot,
         support_foot: p.request.kick_foot.other(),
         ball: [p.request.ball.x, p.request.ball.y],
@@ -398,17 +403,22 @@ pub fn run(args: &PlanArgs) -> Result<()> {
         let model = kick_core::robot::RobotModel::nao(args.robot);
         let x = kick_core::engine::plan_kick(&model, &params, &request)
             .map_err(|e| crate::refusal::Refusal::new(&model, &params, &request, &e))?;
-        (x.plan, x.adaptations, Some(x.peak_joint_speed))
+        (
+            x.plan,
+            x.adaptations,
+            Some((x.peak_joint_speed, x.peak_joint_torque)),
+        )
     };
     if args.json {
         let mut out = plan_out(&p, &adaptations, args.dt);
-        out.peak_joint_speed = peak;
+        out.peak_joint_speed = peak.map(|p| p.0);
+        out.peak_joint_torque = peak.map(|p| p.1);
         crate::output::line(&crate::output::json_line(&out)?)?;
     } else if args.csv {
         crate::output::stdout(&csv(&p, args.dt))?;
     } else {
         let mut text = summary(&p, &adaptations);
-        if let Some(peak) = peak {
+        if let Some((peak, torque)) = peak {
             let _ = writeln!(
                 text,
                 "fastest kick-leg joint: {} at {:.2} × its velocity limit (t = {:.3} s; \
@@ -416,6 +426,15 @@ pub fn run(args: &PlanArgs) -> Result<()> {
                 peak.joint.name(),
                 peak.ratio,
                 peak.time
+            );
+            let _ = writeln!(
+                text,
+                "hardest-working motor in the air: {} at {:.2} N·m, {:.2} × its effort limit \
+                 (t = {:.3} s; inverse dynamics, the torso held in the lean)",
+                torque.joint.name(),
+                torque.torque.abs(),
+                torque.ratio,
+                torque.time
             );
         }
         crate::output::stdout(&text)?;

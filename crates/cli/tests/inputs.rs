@@ -172,6 +172,7 @@ fn a_coarse_cycle_gives_finite_numbers_in_every_output() {
             assert!(
                 [
                     ".parameters.max_joint_speed_ratio",
+                    ".parameters.max_torque_ratio",
                     ".summary.vertical_force_vanished",
                     ".series[].zmp_true",
                     ".series[].zmp_est",

@@ -192,6 +192,7 @@ pub fn adaptable(error: &EngineError) -> bool {
         ),
         EngineError::KickLegLimit { .. }
         | EngineError::KickLegTooFast { .. }
+        | EngineError::KickTooStrong { .. }
         | EngineError::KickLegReach { .. }
         | EngineError::FeetCollide { .. } => true,
         _ => false,

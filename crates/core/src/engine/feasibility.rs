@@ -1,11 +1,11 @@
 //! Whether the kick leg can follow the planned foot path within its joint limits, checked before
-//! the kick starts.
+//! the kick starts, and how fast and how hard its joints must work for it.
 
 use super::foot_path::{FootRaise, kick_sole_target, lowering_times};
 use super::{EngineError, KickParams, Phase};
 use crate::Foot;
 use crate::robot::ik::{IkError, IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
-use crate::robot::joint::JointId;
+use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::Pose;
 use crate::robot::model::RobotModel;
 use crate::robot::posture::Stance;
@@ -43,6 +43,19 @@ pub struct PeakJointSpeed {
     pub time: f64,
 }
 
+/// The joint whose motor works hardest along the planned path, relative to its effort limit.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PeakJointTorque {
+    /// The joint (LHipYawPitch for the HipYawPitch motor of both legs).
+    pub joint: JointId,
+    /// Its motor torque τ, N·m (signed, about the joint axis).
+    pub torque: f64,
+    /// |τ| over the joint's effort limit (1: at the limit).
+    pub ratio: f64,
+    /// Where, time since the kick foot started moving, s.
+    pub time: f64,
+}
+
 /// What the check of the kick leg found, besides a refusal.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct LegCheck {
@@ -50,6 +63,87 @@ pub(super) struct LegCheck {
     pub(super) held: Option<AnkleHeld>,
     /// The fastest joint of the kick leg (with the torso held in the lean).
     pub(super) peak_speed: PeakJointSpeed,
+    /// The hardest-working motor of the whole robot while the kick foot is in the air (with the
+    /// torso held in the lean).
+    pub(super) peak_torque: PeakJointTorque,
+}
+
+/// The motor torques along the commanded path while the kick foot is in the air: the whole
+/// robot in the lean over the support foot with the kick leg at the commanded angles q(t),
+/// q̇ and q̈ by central differences over three consecutive cycles,
+/// q̇ₖ = (qₖ₊₁ − qₖ₋₁)/2ΔT, q̈ₖ = (qₖ₊₁ − 2qₖ + qₖ₋₁)/ΔT², and the torques by inverse dynamics
+/// on the support foot ([`crate::dynamics::motor_torques`]). The balancer's torso motion is not
+/// in it (it is not planned yet); on the ground the kick foot would carry part of the weight,
+/// so only airborne cycles count.
+struct TorqueTrack {
+    ws: crate::dynamics::ZmpWorkspace,
+    /// The last three whole-body commands (oldest first), their kick times and whether the kick
+    /// foot was in the air.
+    q: [Joints; 3],
+    time: [f64; 3],
+    airborne: [bool; 3],
+    filled: usize,
+    peak: PeakJointTorque,
+}
+
+impl TorqueTrack {
+    fn new(model: &RobotModel) -> Self {
+        Self {
+            ws: crate::dynamics::ZmpWorkspace::new(model),
+            q: [Joints::ZERO; 3],
+            time: [0.0; 3],
+            airborne: [false; 3],
+            filled: 0,
+            peak: PeakJointTorque {
+                joint: JointId::LHipYawPitch,
+                torque: 0.0,
+                ratio: 0.0,
+                time: 0.0,
+            },
+        }
+    }
+
+    /// Adds the command of the next cycle; evaluates the middle one of the last three.
+    fn push(
+        &mut self,
+        model: &RobotModel,
+        support: Foot,
+        dt: f64,
+        q: Joints,
+        time: f64,
+        airborne: bool,
+    ) -> Result<(), EngineError> {
+        self.q.rotate_left(1);
+        self.time.rotate_left(1);
+        self.airborne.rotate_left(1);
+        self.q[2] = q;
+        self.time[2] = time;
+        self.airborne[2] = airborne;
+        self.filled = (self.filled + 1).min(3);
+        if self.filled < 3 || !self.airborne[1] {
+            return Ok(());
+        }
+        let mut state = crate::dynamics::JointState::at_rest(self.q[1]);
+        for i in 0..crate::robot::joint::JOINT_COUNT {
+            let (a, b, c) = (self.q[0].0[i], self.q[1].0[i], self.q[2].0[i]);
+            state.qd.0[i] = (c - a) / (2.0 * dt);
+            state.qdd.0[i] = (c - 2.0 * b + a) / (dt * dt);
+        }
+        let mut tau = Joints::ZERO;
+        crate::dynamics::motor_torques(model, &mut self.ws, support, &state, &mut tau)?;
+        for (id, t) in tau.iter() {
+            let ratio = t.abs() / model.joint(id).effort;
+            if ratio > self.peak.ratio {
+                self.peak = PeakJointTorque {
+                    joint: id,
+                    torque: t,
+                    ratio,
+                    time: self.time[1],
+                };
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Checks that the kick leg can follow the whole foot path (spline and lowering, sampled every
@@ -68,6 +162,7 @@ pub(super) fn check_kick_leg(
     let mut held: Option<AnkleHeld> = None;
     let leg = JointId::leg(support.other());
     let mut previous: Option<[f64; 6]> = None;
+    let mut torques = TorqueTrack::new(model);
     let mut peak = PeakJointSpeed {
         joint: leg[0],
         ratio: 0.0,
@@ -186,6 +281,11 @@ pub(super) fn check_kick_leg(
             }
         }
         previous = Some(angles);
+        let mut q = lean.q;
+        for (a, id) in angles.iter().zip(leg) {
+            q[id] = *a;
+        }
+        torques.push(model, support, dt, q, s, p.z > 0.0)?;
     }
     if let Some(limit) = params.max_joint_speed_ratio
         && peak.ratio > limit
@@ -198,8 +298,22 @@ pub(super) fn check_kick_leg(
             limit,
         });
     }
+    let peak_torque = torques.peak;
+    if let Some(limit) = params.max_torque_ratio
+        && peak_torque.ratio > limit
+    {
+        return Err(EngineError::KickTooStrong {
+            time: peak_torque.time,
+            phase: phase_at(plan, peak_torque.time).name(),
+            joint: peak_torque.joint,
+            torque: peak_torque.torque,
+            ratio: peak_torque.ratio,
+            limit,
+        });
+    }
     Ok(LegCheck {
         held,
         peak_speed: peak,
+        peak_torque,
     })
 }

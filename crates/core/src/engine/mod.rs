@@ -70,7 +70,7 @@ use serde::{Deserialize, Serialize};
 
 pub use adapt::Adaptation;
 use arms::{ArmState, move_arms};
-pub use feasibility::PeakJointSpeed;
+pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 use handover::Handover;
@@ -171,6 +171,27 @@ pub enum EngineError {
         /// The largest ratio allowed.
         limit: f64,
     },
+    /// A motor would need more torque along the planned path than
+    /// [`KickParams::max_torque_ratio`] allows.
+    #[error(
+        "the kick would need too much torque: at t = {time:.3} s ({phase}) {joint} would need \
+         {torque:.2} N·m, {ratio:.2} × its effort limit, more than the {limit:.2} × allowed; lower \
+         the speed or lengthen T"
+    )]
+    KickTooStrong {
+        /// Time since the kick foot started moving, s.
+        time: f64,
+        /// Phase name.
+        phase: &'static str,
+        /// The joint.
+        joint: JointId,
+        /// Its motor torque, N·m.
+        torque: f64,
+        /// |τ| over its effort limit.
+        ratio: f64,
+        /// The largest ratio allowed.
+        limit: f64,
+    },
     /// The kick foot path is out of the leg's reach from the leaning torso.
     #[error(
         "the kick leg cannot reach the planned foot position at t = {time:.3} s ({phase}): {reason}"
@@ -204,6 +225,9 @@ impl EngineError {
             Self::KickLegReach { .. } => "kick leg cannot reach its path".to_owned(),
             Self::KickLegTooFast { joint, .. } => {
                 format!("kick-leg joint too fast ({})", joint.name())
+            }
+            Self::KickTooStrong { joint, .. } => {
+                format!("joint torque beyond its effort limit ({})", joint.name())
             }
         }
     }

@@ -415,6 +415,11 @@ pub struct KickParams {
     /// paper's kick speeds ask the NAO's ankles for up to 1.4 × their URDF velocity limits
     /// (no-load speeds), which the servos' velocity and torque limits then cut.
     pub max_joint_speed_ratio: Option<f64>,
+    /// The largest motor torque along the planned path while the kick foot is in the air, as a
+    /// multiple of the joint's effort limit (URDF, `nao-model.md` §4), by inverse dynamics with
+    /// the torso held in the lean, before the kick is refused or adapted (lower speed, shorter
+    /// strike-out …). `None`: not enforced, only reported.
+    pub max_torque_ratio: Option<f64>,
     /// The measured ZMP fed back to the balancer. Default FSR (falls back to the estimate on a
     /// plant without FSRs, such as the servo plant).
     pub zmp_feedback: ZmpFeedback,
@@ -482,6 +487,7 @@ impl Default for KickParams {
             joint_limit_tolerance: 0.0,
             airborne_sole_tilt: 0.35,
             max_joint_speed_ratio: None,
+            max_torque_ratio: None,
             zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),
             multibody_passes: 1,
@@ -572,7 +578,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 29] = [
+        let checks: [(&'static str, f64, bool, &'static str); 30] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -649,6 +655,13 @@ impl KickParams {
                 "max_joint_speed_ratio",
                 self.max_joint_speed_ratio.unwrap_or(1.0),
                 self.max_joint_speed_ratio
+                    .is_none_or(|r| r.is_finite() && (0.1..=10.0).contains(&r)),
+                "0.1 ≤ ratio ≤ 10, or null (not enforced)",
+            ),
+            (
+                "max_torque_ratio",
+                self.max_torque_ratio.unwrap_or(1.0),
+                self.max_torque_ratio
                     .is_none_or(|r| r.is_finite() && (0.1..=10.0).contains(&r)),
                 "0.1 ≤ ratio ≤ 10, or null (not enforced)",
             ),

@@ -5,7 +5,7 @@
 
 use super::adapt::{self, Adaptation};
 use super::collision;
-use super::feasibility::{LegCheck, PeakJointSpeed, check_kick_leg};
+use super::feasibility::{LegCheck, PeakJointSpeed, PeakJointTorque, check_kick_leg};
 use super::foot_path::FootRaise;
 use super::{EngineError, KickParams};
 use crate::Foot;
@@ -23,6 +23,7 @@ pub(super) struct Prepared {
     pub(super) clearance: collision::FootClearance,
     pub(super) adaptations: Vec<Adaptation>,
     pub(super) peak_speed: PeakJointSpeed,
+    pub(super) peak_torque: PeakJointTorque,
     /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
     /// own, or further forward: [`Adaptation::LeanedForward`]).
     pub(super) zmp_target_forward: f64,
@@ -300,6 +301,7 @@ impl Lean {
             clearance,
             adaptations: held_ankle(&check).into_iter().collect(),
             peak_speed: check.peak_speed,
+            peak_torque: check.peak_torque,
             zmp_target_forward: self.params.zmp_target_forward,
         })
     }
@@ -316,6 +318,10 @@ pub struct ExecutablePlan {
     /// The fastest kick-leg joint along the planned path relative to its velocity limit (with
     /// the torso held in the lean over the support foot; the balancer's torso motion adds to it).
     pub peak_joint_speed: PeakJointSpeed,
+    /// The hardest-working motor while the kick foot is in the air, by inverse dynamics along
+    /// the planned path relative to its effort limit (the torso held in the lean; the
+    /// balancer's torso motion adds to it).
+    pub peak_joint_torque: PeakJointTorque,
     /// The raise of the kick-foot path that keeps it clear of the support foot
     /// ([`collision::raise_for_clearance`]; none when the spline clears it as planned).
     pub raise: FootRaise,
@@ -344,6 +350,7 @@ impl From<Prepared> for ExecutablePlan {
             plan: p.plan,
             adaptations: p.adaptations,
             peak_joint_speed: p.peak_speed,
+            peak_joint_torque: p.peak_torque,
             raise: p.raise,
             clearance: p.clearance,
         }

@@ -134,10 +134,12 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         plan,
         adaptations,
         peak_joint_speed,
+        peak_joint_torque,
         raise,
         clearance,
     } = plan_kick(&model, &params, &r).unwrap();
     assert!(peak_joint_speed.ratio > 0.0 && peak_joint_speed.ratio.is_finite());
+    assert!(peak_joint_torque.ratio > 0.0 && peak_joint_torque.ratio.is_finite());
     // The raise and the clearance are those of the plan it returns, and the feet clear.
     let support = r.kick_foot.other();
     assert_eq!(
@@ -274,6 +276,66 @@ fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
         ..KickParams::default()
     };
     assert!(plan_kick(&model, &bad, &KickRequest::default()).is_err());
+}
+
+#[test]
+fn a_torque_limit_lowers_the_speed_or_refuses() {
+    let model = RobotModel::nao_v6();
+    let free = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    let peak = free.peak_joint_torque;
+    // The support leg's HipRoll holds the body in the lean over the support foot, near its
+    // effort limit; the kick leg's swing adds to it.
+    assert_eq!(peak.joint, JointId::LHipRoll, "{peak:?}");
+    assert!(peak.ratio > 0.8 && peak.ratio < 1.2, "{peak:?}");
+    assert!((peak.torque.abs() - peak.ratio * model.joint(JointId::LHipRoll).effort).abs() < 1e-12);
+    // Just below the planned peak the engine lowers the speed until it is within the limit.
+    let limit = 0.99 * peak.ratio;
+    let params = KickParams {
+        max_torque_ratio: Some(limit),
+        ..KickParams::default()
+    };
+    let limited = plan_kick(&model, &params, &KickRequest::default()).unwrap();
+    assert!(limited.peak_joint_torque.ratio <= limit, "{limited:?}");
+    assert!(limited.plan.speed < free.plan.speed);
+    assert!(
+        limited.adaptations.iter().any(Adaptation::changes_request),
+        "{:?}",
+        limited.adaptations
+    );
+    // Holding the lean alone needs more than 0.8 × the effort limit: nothing helps, the kick is
+    // refused naming the joint, its torque and the limit.
+    let params = KickParams {
+        max_torque_ratio: Some(0.8),
+        ..KickParams::default()
+    };
+    let e = plan_kick(&model, &params, &KickRequest::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            EngineError::KickTooStrong {
+                joint: JointId::LHipRoll,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("effort limit"), "{e}");
+    // A generous limit changes nothing.
+    let params = KickParams {
+        max_torque_ratio: Some(2.0),
+        ..KickParams::default()
+    };
+    assert_eq!(
+        plan_kick(&model, &params, &KickRequest::default()).unwrap(),
+        free
+    );
+    for bad in [f64::NAN, 0.0, 11.0] {
+        let params = KickParams {
+            max_torque_ratio: Some(bad),
+            ..KickParams::default()
+        };
+        assert!(plan_kick(&model, &params, &KickRequest::default()).is_err());
+    }
 }
 
 /// 19 cm ahead, 15° inwards: beyond the leg's reach in the default lean (ZMP target 17.5 mm
