@@ -57,15 +57,15 @@ pub struct PeakJointTorque {
 }
 
 /// What the check of the kick leg found, besides a refusal.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub(super) struct LegCheck {
     /// The airborne ankle held furthest beyond its limit, if any.
     pub(super) held: Option<AnkleHeld>,
     /// The fastest joint of the kick leg (with the torso held in the lean).
     pub(super) peak_speed: PeakJointSpeed,
-    /// The hardest-working motor of the whole robot while the kick foot is in the air (with the
-    /// torso held in the lean).
-    pub(super) peak_torque: PeakJointTorque,
+    /// The commanded kick-leg angles of every cycle (time since the kick foot started moving,
+    /// angles, kick foot in the air), for [`peak_torque`].
+    pub(super) path: Vec<(f64, [f64; 6], bool)>,
 }
 
 /// The motor torques along the commanded path while the kick foot is in the air: the whole
@@ -162,7 +162,6 @@ pub(super) fn check_kick_leg(
     let mut held: Option<AnkleHeld> = None;
     let leg = JointId::leg(support.other());
     let mut previous: Option<[f64; 6]> = None;
-    let mut torques = TorqueTrack::new(model);
     let mut peak = PeakJointSpeed {
         joint: leg[0],
         ratio: 0.0,
@@ -178,6 +177,7 @@ pub(super) fn check_kick_leg(
     let unload = params.handover.unload_max_height;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (total / dt).ceil() as usize;
+    let mut path = Vec::with_capacity(n + 2);
     for k in 0..=n + 1 {
         #[allow(clippy::cast_precision_loss)]
         let s = k.checked_sub(1).map(|k| (k as f64 * dt).min(total));
@@ -281,11 +281,7 @@ pub(super) fn check_kick_leg(
             }
         }
         previous = Some(angles);
-        let mut q = lean.q;
-        for (a, id) in angles.iter().zip(leg) {
-            q[id] = *a;
-        }
-        torques.push(model, support, dt, q, s, p.z > 0.0)?;
+        path.push((s, angles, p.z > 0.0));
     }
     if let Some(limit) = params.max_joint_speed_ratio
         && peak.ratio > limit
@@ -298,22 +294,44 @@ pub(super) fn check_kick_leg(
             limit,
         });
     }
-    let peak_torque = torques.peak;
-    if let Some(limit) = params.max_torque_ratio
-        && peak_torque.ratio > limit
-    {
-        return Err(EngineError::KickTooStrong {
-            time: peak_torque.time,
-            phase: phase_at(plan, peak_torque.time).name(),
-            joint: peak_torque.joint,
-            torque: peak_torque.torque,
-            ratio: peak_torque.ratio,
-            limit,
-        });
-    }
     Ok(LegCheck {
         held,
         peak_speed: peak,
-        peak_torque,
+        path,
     })
+}
+
+/// The hardest-working motor along the commanded path of `check` ([`TorqueTrack`]), refused
+/// beyond [`KickParams::max_torque_ratio`].
+pub(super) fn peak_torque(
+    model: &RobotModel,
+    lean: &Stance,
+    support: Foot,
+    plan: &KickPlan,
+    check: &LegCheck,
+    params: &KickParams,
+) -> Result<PeakJointTorque, EngineError> {
+    let leg = JointId::leg(support.other());
+    let mut torques = TorqueTrack::new(model);
+    for (time, angles, airborne) in &check.path {
+        let mut q = lean.q;
+        for (a, id) in angles.iter().zip(leg) {
+            q[id] = *a;
+        }
+        torques.push(model, support, params.cycle_time, q, *time, *airborne)?;
+    }
+    let peak = torques.peak;
+    if let Some(limit) = params.max_torque_ratio
+        && peak.ratio > limit
+    {
+        return Err(EngineError::KickTooStrong {
+            time: peak.time,
+            phase: phase_at(plan, peak.time).name(),
+            joint: peak.joint,
+            torque: peak.torque,
+            ratio: peak.ratio,
+            limit,
+        });
+    }
+    Ok(peak)
 }

@@ -5,7 +5,7 @@
 
 use super::adapt::{self, Adaptation};
 use super::collision;
-use super::feasibility::{LegCheck, PeakJointSpeed, PeakJointTorque, check_kick_leg};
+use super::feasibility::{LegCheck, PeakJointSpeed, PeakJointTorque, check_kick_leg, peak_torque};
 use super::foot_path::FootRaise;
 use super::{EngineError, KickParams};
 use crate::Foot;
@@ -30,7 +30,8 @@ pub(super) struct Prepared {
 }
 
 /// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
-/// limits, reach, clearance from the support foot).
+/// limits, reach, clearance from the support foot, then — the dearest, on a kick that passed the
+/// others — the motor torques).
 fn attempt(
     model: &RobotModel,
     params: &KickParams,
@@ -38,7 +39,16 @@ fn attempt(
     solids: &collision::Feet,
     planner: &PlannerParams,
     request: &KickRequest,
-) -> Result<(KickPlan, FootRaise, LegCheck, collision::FootClearance), EngineError> {
+) -> Result<
+    (
+        KickPlan,
+        FootRaise,
+        LegCheck,
+        PeakJointTorque,
+        collision::FootClearance,
+    ),
+    EngineError,
+> {
     let kick_plan = plan(request, planner)?;
     let support = request.kick_foot.other();
     let raise = collision::raise_with(solids, params, &kick_plan);
@@ -55,7 +65,8 @@ fn attempt(
             z_mm: feet.kick_sole.z * 1e3,
         });
     }
-    Ok((kick_plan, raise, check, feet))
+    let torque = peak_torque(model, lean, support, &kick_plan, &check, params)?;
+    Ok((kick_plan, raise, check, torque, feet))
 }
 
 /// The adaptation that names an airborne ankle held at its limit, if the check found one.
@@ -286,7 +297,7 @@ impl Lean {
         planner: &PlannerParams,
         request: &KickRequest,
     ) -> Result<Prepared, EngineError> {
-        let (plan, raise, check, clearance) = attempt(
+        let (plan, raise, check, torque, clearance) = attempt(
             model,
             &self.params,
             &self.posture,
@@ -301,7 +312,7 @@ impl Lean {
             clearance,
             adaptations: held_ankle(&check).into_iter().collect(),
             peak_speed: check.peak_speed,
-            peak_torque: check.peak_torque,
+            peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
         })
     }
