@@ -1,10 +1,13 @@
-//! Benchmarks of the inverse-dynamics ZMP (paper Section 3.1): alone and with all derivatives.
+//! Benchmarks of the inverse-dynamics ZMP (paper Section 3.1): alone and with all derivatives;
+//! and the joint torques of the same pass.
 #![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use kick_core::Foot;
-use kick_core::dynamics::{JointState, ZmpDerivatives, ZmpWorkspace, zmp, zmp_with_derivatives};
-use kick_core::robot::{JointId, RobotModel, StandParams, stand_posture};
+use kick_core::dynamics::{
+    JointState, ZmpDerivatives, ZmpWorkspace, joint_torques, zmp, zmp_with_derivatives,
+};
+use kick_core::robot::{JointId, Joints, RobotModel, StandParams, stand_posture};
 
 fn bench_dynamics(c: &mut Criterion) {
     let model = RobotModel::nao_v6();
@@ -21,6 +24,18 @@ fn bench_dynamics(c: &mut Criterion) {
     let mut d = ZmpDerivatives::default();
     c.bench_function("zmp/alone", |b| {
         b.iter(|| zmp(black_box(&model), &mut ws, Foot::Left, black_box(&state)));
+    });
+    let mut tau = Joints::ZERO;
+    c.bench_function("zmp/joint_torques", |b| {
+        b.iter(|| {
+            joint_torques(
+                black_box(&model),
+                &mut ws,
+                Foot::Left,
+                black_box(&state),
+                &mut tau,
+            )
+        });
     });
     c.bench_function("zmp/with_all_derivatives", |b| {
         b.iter(|| {

@@ -1,9 +1,11 @@
 //! Property tests: the kick engine and the simulation never panic, whatever the request and the
-//! parameters; they give a finite result or an error.
+//! parameters; they give a finite result or an error. So do the joint torques, whatever the state.
 #![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
+use kick_core::dynamics::{JointState, ZmpWorkspace, motor_torques};
 use kick_core::engine::{ArmMode, ControllerKind, KickParams};
-use kick_core::robot::RobotModel;
+use kick_core::robot::joint::JOINT_COUNT;
+use kick_core::robot::{Joints, RobotModel};
 use kick_core::sim::simulate;
 use kick_core::{Foot, KickRequest};
 use nalgebra::Vector2;
@@ -43,9 +45,11 @@ proptest! {
         x in 0.12..0.25f64, y in -0.15..0.15f64, deg in -100.0..100.0f64,
         t in 0.6..2.5f64, v in 0.2..3.0f64, left in any::<bool>(), lqr in any::<bool>(),
         counter in any::<bool>(), dt in prop_oneof![Just(0.010), Just(0.012)],
+        torque_limit in prop_oneof![Just(None), (0.5..2.0f64).prop_map(Some)],
     ) {
         let mut params = KickParams {
             cycle_time: dt,
+            max_torque_ratio: torque_limit,
             controller: if lqr { ControllerKind::Lqr } else { ControllerKind::Preview },
             ..KickParams::default()
         };
@@ -82,6 +86,42 @@ proptest! {
         params.plant.delay_cycles = delay;
         params.estimator.delay_cycles = delay;
         params.controller = if horizon % 2 == 0 { ControllerKind::Lqr } else { ControllerKind::Preview };
+        if horizon % 3 == 0 {
+            params.max_torque_ratio = Some(e * 3.0);
+        }
         check(&params, &KickRequest::default());
+    }
+
+    #[test]
+    fn joint_torques_are_finite_or_refused(
+        q in proptest::collection::vec(any_f64(), JOINT_COUNT),
+        qd in proptest::collection::vec(-20.0..20.0f64, JOINT_COUNT),
+        qdd in proptest::collection::vec(-500.0..500.0f64, JOINT_COUNT),
+        left in any::<bool>(),
+    ) {
+        let model = RobotModel::nao_v6();
+        let mut ws = ZmpWorkspace::new(&model);
+        let mut state = JointState::default();
+        for i in 0..JOINT_COUNT {
+            state.q.0[i] = q[i];
+            state.qd.0[i] = qd[i];
+            state.qdd.0[i] = qdd[i];
+        }
+        for v in [&mut state.q, &mut state.qd, &mut state.qdd] {
+            v.couple_hip_yaw_pitch();
+        }
+        let mut tau = Joints::ZERO;
+        let support = if left { Foot::Left } else { Foot::Right };
+        match motor_torques(&model, &mut ws, support, &state, &mut tau) {
+            Ok(r) => {
+                prop_assert!(state.q.is_finite());
+                prop_assert!(tau.is_finite(), "{tau:?}");
+                prop_assert!(r.force.iter().all(|f| f.is_finite()));
+            }
+            Err(e) => {
+                prop_assert!(!state.q.is_finite());
+                prop_assert!(!e.to_string().is_empty());
+            }
+        }
     }
 }
