@@ -102,11 +102,9 @@ proptest! {
         let model = RobotModel::nao_v6();
         let mut ws = ZmpWorkspace::new(&model);
         let mut state = JointState::default();
-        for i in 0..JOINT_COUNT {
-            state.q.0[i] = q[i];
-            state.qd.0[i] = qd[i];
-            state.qdd.0[i] = qdd[i];
-        }
+        state.q.0.copy_from_slice(&q);
+        state.qd.0.copy_from_slice(&qd);
+        state.qdd.0.copy_from_slice(&qdd);
         for v in [&mut state.q, &mut state.qd, &mut state.qdd] {
             v.couple_hip_yaw_pitch();
         }
