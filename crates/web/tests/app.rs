@@ -44,6 +44,19 @@ fn starts_with_the_default_design_and_its_simulation() {
     harness.get_by_label("Kick request");
     harness.get_by_label("designer top view");
     harness.get_by_label("3D view");
+    // The plan's effort: the fastest joint and the hardest-working motor, as the engine found them.
+    let (speed, torque) = harness.state().outcome.effort.expect("an executed plan");
+    harness.get_by_label(&format!(
+        "{} {:.2}× its speed limit",
+        speed.joint.name(),
+        speed.ratio
+    ));
+    harness.get_by_label_contains(&format!(
+        "{} {:.2} N·m",
+        torque.joint.name(),
+        torque.torque.abs()
+    ));
+    assert!(torque.ratio > 0.5 && torque.ratio < 2.0, "{torque:?}");
 }
 
 #[test]

@@ -9,13 +9,15 @@ use crate::run::{Controller, PlantChoice, RobotSetup, RunRequest, SimulatedKick,
 use crate::stats::FrameStats;
 use crate::view3d::{OrbitCamera, Overlays, View3d};
 use egui::RichText;
-use kick_core::engine::collision::{self, FootClearance};
+use kick_core::KickPlan;
+use kick_core::engine::collision::FootClearance;
 use kick_core::engine::suggest::ball_may_help;
-use kick_core::engine::{Adaptation, ControllerKind, EngineError, FootRaise, plan_kick};
-use kick_core::{KickPlan, plan};
+use kick_core::engine::{Adaptation, EngineError, FootRaise, PeakJointSpeed, PeakJointTorque};
+use planning::{Planned, plan_design};
 use web_time::{Duration, Instant};
 
 mod menu;
+mod planning;
 mod shortcuts;
 mod side_panel;
 mod views;
@@ -135,6 +137,9 @@ pub struct Outcome {
     /// The engine's raise of the kick foot for foot clearance and the lowest clearance along
     /// the commanded path (the side view draws both; `None` without a plan).
     pub clearance: Option<(FootRaise, FootClearance)>,
+    /// The fastest kick-leg joint and the hardest-working motor along the executed plan (`None`
+    /// without one).
+    pub effort: Option<(PeakJointSpeed, PeakJointTorque)>,
 }
 
 impl Outcome {
@@ -291,13 +296,14 @@ impl KickStudio {
         let outcome = Outcome {
             design,
             request,
-            plan: plan(&design.request, &design.params).map_err(EngineError::from),
+            plan: kick_core::plan(&design.request, &design.params).map_err(EngineError::from),
             adaptations: Vec::new(),
             refusal: None,
             fix: None,
             runs: Ok(Vec::new()),
             runs_for: None,
             clearance: None,
+            effort: None,
         };
         let mut app = Self {
             design,
@@ -435,7 +441,13 @@ impl KickStudio {
     fn replan(&mut self) {
         let request = self.run_request();
         let t0 = Instant::now();
-        let (plan, adaptations, refusal, clearance) = plan_design(&self.setup, &self.design);
+        let Planned {
+            plan,
+            adaptations,
+            refusal,
+            clearance,
+            effort,
+        } = plan_design(&self.setup, &self.design);
         self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
         let feasible = plan.is_ok();
         self.outcome.design = self.design;
@@ -455,6 +467,7 @@ impl KickStudio {
             _ => None,
         };
         self.outcome.clearance = clearance;
+        self.outcome.effort = effort;
         self.outcome.plan = plan;
         self.outcome.adaptations = adaptations;
         self.outcome.refusal = refusal;
@@ -882,53 +895,6 @@ impl eframe::App for KickStudio {
 
 /// What [`plan_design`] gives: the plan (or why there is none), the adaptations, the engine's
 /// refusal of the planner's plan, and the feet's raise and clearance along it.
-type Planned = (
-    Result<KickPlan, EngineError>,
-    Vec<Adaptation>,
-    Option<EngineError>,
-    Option<(FootRaise, FootClearance)>,
-);
-
-/// The plan the engine executes for `design`, its adaptations ([`plan_kick`]) and the feet's
-/// clearance along it (the engine's raise of the kick foot and the smallest clearance): the
-/// paper's planner, the kick-leg and clearance checks, and the search for a nearby executable
-/// kick. When the engine refuses what the planner accepts, the planner's plan, the engine's
-/// refusal and the clearance of the planner's plan (what the side view shows). Without a robot
-/// (setup failed) only the paper's planner runs.
-fn plan_design(setup: &Result<RobotSetup, String>, design: &Design) -> Planned {
-    let Ok(setup) = setup else {
-        return (
-            plan(&design.request, &design.params).map_err(EngineError::from),
-            Vec::new(),
-            None,
-            None,
-        );
-    };
-    let params = design.kick_params(ControllerKind::Preview);
-    match plan_kick(&setup.model, &params, &design.request) {
-        Ok(x) => (
-            Ok(x.plan),
-            x.adaptations,
-            None,
-            Some((x.raise, x.clearance)),
-        ),
-        // The planner's own refusal (reach, contour, timing): nothing to show.
-        Err(e @ EngineError::Plan(_)) => (Err(e), Vec::new(), None, None),
-        // The engine refuses what the planner accepts (the kick leg cannot follow it, the
-        // feet would collide): the designer shows the planner's curve with the violation,
-        // the simulation the kinematic preview with the engine's reason.
-        Err(e) => match plan(&design.request, &design.params) {
-            Ok(p) => {
-                let support = design.request.kick_foot.other();
-                let raise = collision::raise_for_clearance(&setup.model, &params, &p, support);
-                let lowest = collision::path_clearance(&setup.model, &params, &p, &raise, support);
-                (Ok(p), Vec::new(), Some(e), Some((raise, lowest)))
-            }
-            Err(_) => (Err(e), Vec::new(), None, None),
-        },
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -242,9 +242,10 @@ impl KickStudio {
             Ok(p) => {
                 egui::Grid::new("plan").num_columns(2).show(ui, |ui| {
                     let row = |ui: &mut egui::Ui, k: &str, v: String| {
-                        ui.label(k);
+                        let r = ui.label(k);
                         ui.label(v);
                         ui.end_row();
+                        r
                     };
                     row(
                         ui,
@@ -269,6 +270,32 @@ impl KickStudio {
                     row(ui, "lowest sole", format!("{:.1} mm", p.min_height * 1e3));
                     let d = p.durations.map(|x| format!("{x:.3}")).join(", ");
                     row(ui, "Δ0 … Δ4", format!("{d} s"));
+                    if let Some((speed, torque)) = self.outcome.effort {
+                        row(
+                            ui,
+                            "fastest joint",
+                            format!("{} {:.2}× its speed limit", speed.joint.name(), speed.ratio),
+                        )
+                        .on_hover_text(
+                            "the kick leg's fastest joint along the planned path over its \
+                             velocity limit (the torso held in the lean)",
+                        );
+                        row(
+                            ui,
+                            "hardest motor",
+                            format!(
+                                "{} {:.2} N·m, {:.2}× effort",
+                                torque.joint.name(),
+                                torque.torque.abs(),
+                                torque.ratio
+                            ),
+                        )
+                        .on_hover_text(
+                            "the largest motor torque over its effort limit while the kick foot \
+                             is in the air, by inverse dynamics along the planned path (the \
+                             torso held in the lean)",
+                        );
+                    }
                 });
             }
             Err(e) => {
