@@ -31,8 +31,8 @@ use nalgebra::{Matrix3, Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::prelude::{
     CoefficientCombineRule, ColliderBuilder, ColliderHandle, Group, InteractionGroups,
-    InteractionTestMode, MassProperties, MultibodyDofCoupling, MultibodyIndex, PhysicsWorld,
-    RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SharedShape,
+    InteractionTestMode, JointAxesMask, MassProperties, MultibodyDofCoupling, MultibodyIndex,
+    PhysicsWorld, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SharedShape,
 };
 
 /// Collision group of the ground.
@@ -102,6 +102,42 @@ pub(crate) struct RobotBodies {
     pub feet: [FootColliders; 2],
     /// The angles the welded joints are held at.
     pub welded: Joints,
+}
+
+/// How near its limit (rad) a joint's limit constraint is handed to the solver: far more than a
+/// joint turns in one substep (the fastest, 7.5 rad/s, turns 0.0075 rad in 1 ms).
+pub(crate) const LIMIT_GUARD: f64 = 0.05;
+
+/// Hands rapier a joint's limit constraint only while the joint is within [`LIMIT_GUARD`] of a
+/// limit. A limit constraint of a joint inside its range has zero impulse bounds and changes
+/// nothing, yet rapier builds and solves it every substep (a solve with the multibody's mass
+/// matrix, 7 % of a kick's time for the twelve leg joints); dropping it while the joint is away
+/// from its limits gives the same motion, bit for bit, in less time.
+pub(crate) fn guard_joint_limits(
+    world: &mut PhysicsWorld,
+    robot: &RobotBodies,
+    model: &RobotModel,
+) {
+    let Some(mb) = world.multibody_joints.get_multibody_mut(robot.multibody) else {
+        return;
+    };
+    for id in JointId::ALL {
+        let Some(j) = robot.joints[id.index()] else {
+            continue;
+        };
+        let joint = model.joint(id);
+        let Some(link) = mb.link_mut(j.link) else {
+            continue;
+        };
+        let q = link.joint.coords()[3];
+        let near = q < joint.lower + LIMIT_GUARD || q > joint.upper - LIMIT_GUARD;
+        let data = &mut link.joint.data;
+        if near {
+            data.limit_axes.insert(JointAxesMask::ANG_X);
+        } else {
+            data.limit_axes.remove(JointAxesMask::ANG_X);
+        }
+    }
 }
 
 /// Whether `id` is a leg joint.
@@ -400,8 +436,88 @@ pub(crate) fn build(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::float_cmp)]
 mod tests {
     use super::*;
+    use kick_core::robot::posture::{StandParams, stand_posture};
+
+    /// A robot floating in space with its knees and hip rolls driven hard against their stops:
+    /// the same motion, bit for bit, with every limit constraint always in the solver and with
+    /// them handed over only near a limit ([`guard_joint_limits`]).
+    #[test]
+    fn guarded_joint_limits_give_the_same_motion_bit_for_bit() {
+        let model = RobotModel::nao_v6();
+        let params = PhysicsParams::default();
+        let stand = stand_posture(&model, &StandParams::default()).unwrap();
+        let world_from_torso = Pose::identity();
+        let run = |guard: bool| {
+            let mut world = PhysicsWorld::new();
+            world.integration_parameters.dt = 0.001;
+            let robot = build(
+                &mut world,
+                &model,
+                &params,
+                &stand.q,
+                &world_from_torso,
+                false,
+            )
+            .unwrap();
+            let mut reached = 0;
+            for step in 0..1200 {
+                for j in robot.joints.iter().flatten() {
+                    world.bodies[j.body].reset_torques(false);
+                    world.bodies[j.parent].reset_torques(false);
+                }
+                for (id, torque) in [
+                    (JointId::LKneePitch, 8.0),
+                    (JointId::RKneePitch, -8.0),
+                    (JointId::LHipRoll, 10.0),
+                    (JointId::RAnkleRoll, 10.0),
+                ] {
+                    let j = robot.joints[id.index()].unwrap();
+                    let sign = if step < 600 { 1.0 } else { -1.0 };
+                    let axis = *world.bodies[j.parent].rotation() * j.axis * (sign * torque);
+                    world.bodies[j.body].add_torque(axis, false);
+                    world.bodies[j.parent].add_torque(-axis, false);
+                }
+                if guard {
+                    guard_joint_limits(&mut world, &robot, &model);
+                }
+                world.step();
+                let mb = world
+                    .multibody_joints
+                    .get_multibody(robot.multibody)
+                    .unwrap();
+                for id in JointId::ALL {
+                    if let Some(j) = robot.joints[id.index()] {
+                        let q = mb.link(j.link).unwrap().joint().coords()[3];
+                        let joint = model.joint(id);
+                        if q < joint.lower + 1e-3 || q > joint.upper - 1e-3 {
+                            reached += 1;
+                        }
+                    }
+                }
+            }
+            let poses: Vec<_> = robot
+                .joints
+                .iter()
+                .flatten()
+                .map(|j| {
+                    let b = &world.bodies[j.body];
+                    (b.translation(), *b.rotation())
+                })
+                .collect();
+            (poses, reached)
+        };
+        let (always, reached) = run(false);
+        let (guarded, reached_guarded) = run(true);
+        assert!(
+            reached > 100,
+            "the joints did not reach their limits ({reached} samples)"
+        );
+        assert_eq!(reached, reached_guarded);
+        assert_eq!(always, guarded);
+    }
 
     #[test]
     fn the_eigen_decomposition_reconstructs_every_link_inertia() {

@@ -547,6 +547,9 @@ impl PhysicsPlant {
                 &self.physics.ball,
             );
         }
+        if let Some(robot) = &self.robot {
+            crate::robot::guard_joint_limits(&mut self.world, robot, &self.model);
+        }
         self.world.step();
         self.read_state();
         self.read_ground();
