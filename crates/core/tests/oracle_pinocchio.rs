@@ -4,7 +4,9 @@
 #![allow(missing_docs, clippy::panic, clippy::unwrap_used, clippy::float_cmp)]
 
 use kick_core::Foot;
-use kick_core::dynamics::{GRAVITY, JointState, ZmpWorkspace, joint_torques, motor_torques, zmp};
+use kick_core::dynamics::{
+    GRAVITY, JointState, ZmpWorkspace, joint_torques, shared_hip_yaw_pitch, zmp,
+};
 use kick_core::robot::{JointId, Joints, RobotModel};
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -73,8 +75,8 @@ fn joint_torques_match_pinocchio() {
                 tau[id]
             );
         }
-        let mut motor = Joints::ZERO;
-        motor_torques(&model, &mut ws, case.support, &state, &mut motor).unwrap();
+        let mut motor = tau;
+        shared_hip_yaw_pitch(&mut motor);
         let shared = case.torque["LHipYawPitch"] + case.torque["RHipYawPitch"];
         assert!((motor[JointId::LHipYawPitch] - shared).abs() < 1e-9 * (1.0 + shared.abs()));
         assert_eq!(motor[JointId::RHipYawPitch], 0.0);

@@ -2,7 +2,7 @@
 //! parameters; they give a finite result or an error. So do the joint torques, whatever the state.
 #![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
-use kick_core::dynamics::{JointState, ZmpWorkspace, motor_torques};
+use kick_core::dynamics::{JointState, ZmpWorkspace, joint_torques, shared_hip_yaw_pitch};
 use kick_core::engine::{ArmMode, ControllerKind, KickParams};
 use kick_core::robot::joint::JOINT_COUNT;
 use kick_core::robot::{Joints, RobotModel};
@@ -110,8 +110,9 @@ proptest! {
         }
         let mut tau = Joints::ZERO;
         let support = if left { Foot::Left } else { Foot::Right };
-        match motor_torques(&model, &mut ws, support, &state, &mut tau) {
+        match joint_torques(&model, &mut ws, support, &state, &mut tau) {
             Ok(r) => {
+                shared_hip_yaw_pitch(&mut tau);
                 prop_assert!(state.q.is_finite());
                 prop_assert!(tau.is_finite(), "{tau:?}");
                 prop_assert!(r.force.iter().all(|f| f.is_finite()));

@@ -6,6 +6,6 @@ pub mod zmp;
 
 pub use zmp::{
     DOF_JOINTS, DofMask, DynamicsError, GRAVITY, JointState, ZmpDerivatives, ZmpResult,
-    ZmpWorkspace, dof_index, joint_torques, motor_torques, zmp, zmp_with_derivatives,
+    ZmpWorkspace, dof_index, joint_torques, shared_hip_yaw_pitch, zmp, zmp_with_derivatives,
     zmp_with_derivatives_of,
 };

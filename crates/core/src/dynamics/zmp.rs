@@ -604,6 +604,18 @@ pub fn zmp(
     support: Foot,
     state: &JointState,
 ) -> Result<ZmpResult, DynamicsError> {
+    newton_euler(model, ws, support, state)?;
+    Ok(ground_wrench(model, ws, support))
+}
+
+/// The three passes of [`zmp`] for `state` on `support`: afterwards `ws.local` holds every
+/// link's motion and its subtree's force and moment (each in the link's axes).
+fn newton_euler(
+    model: &RobotModel,
+    ws: &mut ZmpWorkspace,
+    support: Foot,
+    state: &JointState,
+) -> Result<(), DynamicsError> {
     state.validate()?;
     let tree = match support {
         Foot::Left => &ws.trees[0],
@@ -620,12 +632,19 @@ pub fn zmp(
     outward_pass(model, tree, l, state);
     body_terms(model, l);
     inward_pass(model, tree, l);
+    Ok(())
+}
+
+/// The ground wrench about the sole origin, the ZMP and the COM after [`newton_euler`].
+fn ground_wrench(model: &RobotModel, ws: &ZmpWorkspace, support: Foot) -> ZmpResult {
+    let l = &ws.local;
+    let root = ws.tree(support).order[0];
     // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
     let up = Vector3::new(0.0, 0.0, model.foot_height);
     let f = l.force[root];
     let n = l.moment[root] + up.cross(&f);
     let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
-    Ok(zmp_result(model, f, n, com))
+    zmp_result(model, f, n, com)
 }
 
 /// R A Rᵀ for a symmetric A, computing the six distinct entries only.
@@ -1030,7 +1049,7 @@ pub fn zmp_with_derivatives_of(
 }
 
 mod torque;
-pub use torque::{joint_torques, motor_torques};
+pub use torque::{joint_torques, shared_hip_yaw_pitch};
 
 #[cfg(test)]
 #[allow(

@@ -72,7 +72,8 @@ pub(super) struct LegCheck {
 /// robot in the lean over the support foot with the kick leg at the commanded angles q(t),
 /// q̇ and q̈ by central differences over three consecutive cycles,
 /// q̇ₖ = (qₖ₊₁ − qₖ₋₁)/2ΔT, q̈ₖ = (qₖ₊₁ − 2qₖ + qₖ₋₁)/ΔT², and the torques by inverse dynamics
-/// on the support foot ([`crate::dynamics::motor_torques`]). The balancer's torso motion is not
+/// on the support foot ([`crate::dynamics::joint_torques`], the HipYawPitch motor's
+/// by [`crate::dynamics::shared_hip_yaw_pitch`]). The balancer's torso motion is not
 /// in it (it is not planned yet); on the ground the kick foot would carry part of the weight,
 /// so only airborne cycles count.
 struct TorqueTrack {
@@ -130,7 +131,8 @@ impl TorqueTrack {
             state.qdd.0[i] = (c - 2.0 * b + a) / (dt * dt);
         }
         let mut tau = Joints::ZERO;
-        crate::dynamics::motor_torques(model, &mut self.ws, support, &state, &mut tau)?;
+        crate::dynamics::joint_torques(model, &mut self.ws, support, &state, &mut tau)?;
+        crate::dynamics::shared_hip_yaw_pitch(&mut tau);
         for (id, t) in tau.iter() {
             let ratio = t.abs() / model.joint(id).effort;
             if ratio > self.peak.ratio {

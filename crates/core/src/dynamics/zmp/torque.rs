@@ -19,21 +19,19 @@
 //! joint origin in k's axes, and the motor, acting on its child, pushes the subtree with −τⱼ).
 //!
 //! **HipYawPitch.** The two HipYawPitch joints are one motor with q_R = q_L ([`JointState`]);
-//! [`joint_torques`] gives the moment about each axis, [`motor_torques`] the motor's torque
-//! τ_L + τ_R (by virtual work, δW = τ_L δq_L + τ_R δq_R = (τ_L + τ_R) δq) at LHipYawPitch and 0
+//! [`joint_torques`] gives the moment about each axis, [`shared_hip_yaw_pitch`] turns them into
+//! the motor's torque τ_L + τ_R (by virtual work, δW = τ_L δq_L + τ_R δq_R = (τ_L + τ_R) δq) at LHipYawPitch and 0
 //! at RHipYawPitch.
 //!
 //! Tested against pinocchio's RNEA with the ground wrench as an external force
 //! (`scripts/fixtures/zmp_pinocchio.py`). Cost: O(n), no allocation.
 
 use super::{
-    DynamicsError, EdgeAxis, JointState, ZmpResult, ZmpWorkspace, body_terms, inward_pass,
-    outward_pass, zmp_result,
+    DynamicsError, EdgeAxis, JointState, ZmpResult, ZmpWorkspace, ground_wrench, newton_euler,
 };
 use crate::Foot;
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::model::RobotModel;
-use nalgebra::Vector3;
 
 /// The torque about each joint's axis (module documentation), N·m, written into `torques`, and
 /// the ground wrench and ZMP of the same state (as [`super::zmp`] returns them).
@@ -47,20 +45,9 @@ pub fn joint_torques(
     state: &JointState,
     torques: &mut Joints,
 ) -> Result<ZmpResult, DynamicsError> {
-    state.validate()?;
-    let tree = match support {
-        Foot::Left => &ws.trees[0],
-        Foot::Right => &ws.trees[1],
-    };
-    let l = &mut ws.local;
-    crate::math::sin_cos_array(&state.q.0, &mut l.sin, &mut l.cos);
-    let root = tree.order[0];
-    l.omega[root] = Vector3::zeros();
-    l.omega_dot[root] = Vector3::zeros();
-    l.accel[root] = Vector3::new(0.0, 0.0, super::GRAVITY);
-    outward_pass(model, tree, l, state);
-    body_terms(model, l);
-    inward_pass(model, tree, l);
+    newton_euler(model, ws, support, state)?;
+    let tree = ws.tree(support);
+    let l = &ws.local;
     for &k in &tree.order[1..] {
         let id = tree.joint[k];
         let j = model.joint(id);
@@ -75,29 +62,14 @@ pub fn joint_torques(
             EdgeAxis::General(tau) => tau * j.axis.dot(&n_axis),
         };
     }
-    let up = Vector3::new(0.0, 0.0, model.foot_height);
-    let f = l.force[root];
-    let n = l.moment[root] + up.cross(&f);
-    let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
-    Ok(zmp_result(model, f, n, com))
+    Ok(ground_wrench(model, ws, support))
 }
 
-/// The motors' torques (module documentation), N·m: [`joint_torques`] with the HipYawPitch
-/// motor's τ_L + τ_R at LHipYawPitch and 0 at RHipYawPitch.
-///
-/// # Errors
-/// As [`joint_torques`].
-pub fn motor_torques(
-    model: &RobotModel,
-    ws: &mut ZmpWorkspace,
-    support: Foot,
-    state: &JointState,
-    torques: &mut Joints,
-) -> Result<ZmpResult, DynamicsError> {
-    let r = joint_torques(model, ws, support, state, torques)?;
+/// The motors' torques from [`joint_torques`]' (module documentation): the HipYawPitch motor's
+/// τ_L + τ_R at LHipYawPitch and 0 at RHipYawPitch; every other joint has its own motor.
+pub fn shared_hip_yaw_pitch(torques: &mut Joints) {
     torques[JointId::LHipYawPitch] += torques[JointId::RHipYawPitch];
     torques[JointId::RHipYawPitch] = 0.0;
-    Ok(r)
 }
 
 #[cfg(test)]
@@ -145,15 +117,8 @@ mod tests {
                 );
             }
             // The HipYawPitch motor turns both joints: its torque is ∂U along q_L = q_R.
-            let mut motor = Joints::ZERO;
-            motor_torques(
-                &model,
-                &mut ws,
-                support,
-                &JointState::at_rest(q),
-                &mut motor,
-            )
-            .unwrap();
+            let mut motor = tau;
+            shared_hip_yaw_pitch(&mut motor);
             let (mut plus, mut minus) = (q, q);
             for id in [JointId::LHipYawPitch, JointId::RHipYawPitch] {
                 plus[id] += h;
