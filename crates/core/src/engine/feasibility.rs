@@ -68,86 +68,6 @@ pub(super) struct LegCheck {
     pub(super) path: Vec<(f64, [f64; 6], bool)>,
 }
 
-/// The motor torques along the commanded path while the kick foot is in the air: the whole
-/// robot in the lean over the support foot with the kick leg at the commanded angles q(t),
-/// q̇ and q̈ by central differences over three consecutive cycles,
-/// q̇ₖ = (qₖ₊₁ − qₖ₋₁)/2ΔT, q̈ₖ = (qₖ₊₁ − 2qₖ + qₖ₋₁)/ΔT², and the torques by inverse dynamics
-/// on the support foot ([`crate::dynamics::joint_torques`], the HipYawPitch motor's
-/// by [`crate::dynamics::shared_hip_yaw_pitch`]). The balancer's torso motion is not
-/// in it (it is not planned yet); on the ground the kick foot would carry part of the weight,
-/// so only airborne cycles count.
-struct TorqueTrack {
-    ws: crate::dynamics::ZmpWorkspace,
-    /// The last three whole-body commands (oldest first), their kick times and whether the kick
-    /// foot was in the air.
-    q: [Joints; 3],
-    time: [f64; 3],
-    airborne: [bool; 3],
-    filled: usize,
-    peak: PeakJointTorque,
-}
-
-impl TorqueTrack {
-    fn new(model: &RobotModel) -> Self {
-        Self {
-            ws: crate::dynamics::ZmpWorkspace::new(model),
-            q: [Joints::ZERO; 3],
-            time: [0.0; 3],
-            airborne: [false; 3],
-            filled: 0,
-            peak: PeakJointTorque {
-                joint: JointId::LHipYawPitch,
-                torque: 0.0,
-                ratio: 0.0,
-                time: 0.0,
-            },
-        }
-    }
-
-    /// Adds the command of the next cycle; evaluates the middle one of the last three.
-    fn push(
-        &mut self,
-        model: &RobotModel,
-        support: Foot,
-        dt: f64,
-        q: Joints,
-        time: f64,
-        airborne: bool,
-    ) -> Result<(), EngineError> {
-        self.q.rotate_left(1);
-        self.time.rotate_left(1);
-        self.airborne.rotate_left(1);
-        self.q[2] = q;
-        self.time[2] = time;
-        self.airborne[2] = airborne;
-        self.filled = (self.filled + 1).min(3);
-        if self.filled < 3 || !self.airborne[1] {
-            return Ok(());
-        }
-        let mut state = crate::dynamics::JointState::at_rest(self.q[1]);
-        for i in 0..crate::robot::joint::JOINT_COUNT {
-            let (a, b, c) = (self.q[0].0[i], self.q[1].0[i], self.q[2].0[i]);
-            state.qd.0[i] = (c - a) / (2.0 * dt);
-            state.qdd.0[i] = (c - 2.0 * b + a) / (dt * dt);
-        }
-        let mut tau = Joints::ZERO;
-        crate::dynamics::joint_torques(model, &mut self.ws, support, &state, &mut tau)?;
-        crate::dynamics::shared_hip_yaw_pitch(&mut tau);
-        for (id, t) in tau.iter() {
-            let ratio = t.abs() / model.joint(id).effort;
-            if ratio > self.peak.ratio {
-                self.peak = PeakJointTorque {
-                    joint: id,
-                    torque: t,
-                    ratio,
-                    time: self.time[1],
-                };
-            }
-        }
-        Ok(())
-    }
-}
-
 /// Checks that the kick leg can follow the whole foot path (spline and lowering, sampled every
 /// cycle) within its joint limits, with the torso where the lean over the support foot puts it and
 /// the support leg's HipYawPitch angle. Returns the largest tolerated excess of an airborne ankle
@@ -303,8 +223,14 @@ pub(super) fn check_kick_leg(
     })
 }
 
-/// The hardest-working motor along the commanded path of `check` ([`TorqueTrack`]), refused
-/// beyond [`KickParams::max_torque_ratio`].
+/// The hardest-working motor along the commanded path of `check` while the kick foot is in the
+/// air, refused beyond [`KickParams::max_torque_ratio`]: the whole robot in the lean over the
+/// support foot with the kick leg at the commanded angles q(t), q̇ and q̈ by central differences
+/// over three consecutive cycles, q̇ₖ = (qₖ₊₁ − qₖ₋₁)/2ΔT, q̈ₖ = (qₖ₊₁ − 2qₖ + qₖ₋₁)/ΔT², and
+/// the torques by inverse dynamics on the support foot ([`crate::dynamics::joint_torques`], the
+/// HipYawPitch motor's by [`crate::dynamics::shared_hip_yaw_pitch`]). The balancer's torso
+/// motion is not in it (it is not planned yet); on the ground the kick foot would carry part of
+/// the weight, so only airborne cycles count.
 pub(super) fn peak_torque(
     model: &RobotModel,
     lean: &Stance,
@@ -314,15 +240,49 @@ pub(super) fn peak_torque(
     params: &KickParams,
 ) -> Result<PeakJointTorque, EngineError> {
     let leg = JointId::leg(support.other());
-    let mut torques = TorqueTrack::new(model);
-    for (time, angles, airborne) in &check.path {
+    let dt = params.cycle_time;
+    let whole_body = |angles: &[f64; 6]| {
         let mut q = lean.q;
         for (a, id) in angles.iter().zip(leg) {
             q[id] = *a;
         }
-        torques.push(model, support, params.cycle_time, q, *time, *airborne)?;
+        q
+    };
+    let mut ws = crate::dynamics::ZmpWorkspace::new(model);
+    let mut tau = Joints::ZERO;
+    let mut peak = PeakJointTorque {
+        joint: JointId::LHipYawPitch,
+        torque: 0.0,
+        ratio: 0.0,
+        time: 0.0,
+    };
+    for w in check.path.windows(3) {
+        let [(_, before, _), (time, now, airborne), (_, after, _)] = w else {
+            continue;
+        };
+        if !airborne {
+            continue;
+        }
+        let (a, b, c) = (whole_body(before), whole_body(now), whole_body(after));
+        let mut state = crate::dynamics::JointState::at_rest(b);
+        for i in 0..crate::robot::joint::JOINT_COUNT {
+            state.qd.0[i] = (c.0[i] - a.0[i]) / (2.0 * dt);
+            state.qdd.0[i] = (c.0[i] - 2.0 * b.0[i] + a.0[i]) / (dt * dt);
+        }
+        crate::dynamics::joint_torques(model, &mut ws, support, &state, &mut tau)?;
+        crate::dynamics::shared_hip_yaw_pitch(&mut tau);
+        for (id, t) in tau.iter() {
+            let ratio = t.abs() / model.joint(id).effort;
+            if ratio > peak.ratio {
+                peak = PeakJointTorque {
+                    joint: id,
+                    torque: t,
+                    ratio,
+                    time: *time,
+                };
+            }
+        }
     }
-    let peak = torques.peak;
     if let Some(limit) = params.max_torque_ratio
         && peak.ratio > limit
     {
