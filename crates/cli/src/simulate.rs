@@ -488,6 +488,17 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
             p.peak_torque_time,
             p.peak_velocity_ratio
         ),
+        format!(
+            "servo tracking: at most {:.1}° behind its target ({} at t = {:.3} s){}",
+            p.max_tracking_error.to_degrees(),
+            p.max_tracking_error_joint.name(),
+            p.max_tracking_error_time,
+            if p.max_tracking_error_saturated {
+                " — its servo saturated (full torque): the joint could not follow its command"
+            } else {
+                ""
+            }
+        ),
     ];
     v.push(match &p.ball {
         Some(b) => format!(

@@ -78,6 +78,10 @@ pub(crate) struct Verdicts {
     pub peak_torque_joint: JointId,
     /// Largest |θ̇| / no-load speed.
     pub peak_velocity: Extreme,
+    /// Largest |u − θ| (servo target against joint angle), rad.
+    pub max_tracking_error: Extreme,
+    /// Its joint.
+    pub max_tracking_error_joint: JointId,
 }
 
 impl Verdicts {
@@ -98,6 +102,8 @@ impl Verdicts {
             peak_torque: Extreme::max(),
             peak_torque_joint: JointId::LHipYawPitch,
             peak_velocity: Extreme::max(),
+            max_tracking_error: Extreme::max(),
+            max_tracking_error_joint: JointId::LHipYawPitch,
         }
     }
 }

@@ -87,7 +87,47 @@ fn standing_still_the_cop_is_below_the_com_and_the_ground_carries_the_weight() {
         let s = plant.physics_summary().unwrap();
         assert!(!s.fell && !s.support_sole_lifted, "{s:?}");
         assert!(s.min_cop_margin > 0.02, "{}", s.min_cop_margin);
+        // Holding the stance takes a fraction of a degree of servo deflection (the support
+        // knee's 1.5 N·m at 200 N·m/rad: 0.43°), far from saturating any servo.
+        assert!(
+            s.max_tracking_error < 0.5_f64.to_radians() && !s.max_tracking_error_saturated,
+            "{upper:?}: {}° at {}",
+            s.max_tracking_error.to_degrees(),
+            s.max_tracking_error_joint
+        );
     }
+}
+
+/// The servo tracking error names a joint commanded faster than its motor can turn: the default
+/// kick's ankle pitch, which keeps the kick sole flat while the leg swings through the ball at
+/// 1.3–1.5 × the joint's no-load speed (the plan's fastest joint), falls degrees behind and
+/// saturates its servo; the error is that of the joint at that time, and a saturated servo's
+/// error is at least τ_max / stiffness.
+#[test]
+fn a_joint_commanded_faster_than_its_motor_falls_behind() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let request = KickRequest::default();
+    let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+    let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+    while !sim.step(50).unwrap() {}
+    let simulation = sim.into_simulation();
+    let p = simulation.summary.physics.unwrap();
+    assert_eq!(p.max_tracking_error_joint, JointId::RAnklePitch, "{p:?}");
+    assert!(p.max_tracking_error_saturated, "{p:?}");
+    let saturation =
+        model.joint(JointId::RAnklePitch).stall_torque / params.physics.servo.stiffness;
+    assert!(p.max_tracking_error >= saturation, "{p:?}");
+    assert!(p.max_tracking_error < 0.5, "{p:?}");
+    // Behind its command while the kick foot swings (strike-out to retraction), not at rest.
+    let phase = simulation
+        .samples
+        .iter()
+        .rev()
+        .find(|s| s.t <= p.max_tracking_error_time)
+        .map(|s| s.phase)
+        .unwrap();
+    assert!(phase.spline_segment().is_some(), "{phase:?}");
 }
 
 /// The same seed gives the same bits; another seed other sensor noise.

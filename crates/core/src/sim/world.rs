@@ -447,6 +447,21 @@ pub struct PhysicsSummary {
     pub peak_torque_time: f64,
     /// Largest |θ̇| / no-load speed over joints and substeps.
     pub peak_velocity_ratio: f64,
+    /// Largest servo tracking error |u − θ| over joints and substeps, rad: u the target the
+    /// servo holds in that substep (the engine's command after the command delay), θ the joint
+    /// angle at its end. A few tenths of a degree hold a load against the servo's stiffness; a
+    /// joint whose command runs faster than its motor can turn (near its no-load speed the
+    /// motor's torque vanishes) falls behind by degrees, and the kick foot leaves its planned
+    /// path.
+    pub max_tracking_error: f64,
+    /// The joint where it occurred.
+    pub max_tracking_error_joint: JointId,
+    /// When, s.
+    pub max_tracking_error_time: f64,
+    /// Whether that error saturated its servo: |u − θ| ≥ τ_max / stiffness, the error at which
+    /// the controller commands the motor's full torque (for the default stiffness 2.4° at a pitch
+    /// joint, 3.8° at a roll joint), so the joint could not follow its command.
+    pub max_tracking_error_saturated: bool,
     /// The ball's flight (`None`: the kick foot never touched it).
     pub ball: Option<BallOutcome>,
     /// Substeps simulated (including the settling before the kick).

@@ -151,6 +151,13 @@ impl PhysicsPlant {
             }
             v.peak_velocity
                 .raise(self.state.qd[id].abs() / joint.velocity_limit, t);
+            // The motorless RHipYawPitch follows LHipYawPitch through the coupling.
+            if id != JointId::RHipYawPitch
+                && v.max_tracking_error
+                    .raise((self.last_target[id] - self.state.q[id]).abs(), t)
+            {
+                v.max_tracking_error_joint = id;
+            }
         }
         self.judge_ball(robot.feet[kick].solid, t);
         // Centre of pressure against the support polygon of the soles on the ground: the support

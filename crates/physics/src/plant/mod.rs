@@ -101,6 +101,8 @@ pub struct PhysicsPlant {
     reading: GroundReading,
     /// Torque and speed ratios of every joint in the last substep (diagnostics).
     last_torque: Joints,
+    /// The target each servo held in the last substep, rad (for the tracking error).
+    last_target: Joints,
     /// Velocity of the IMU point at the start of the cycle (world), m/s.
     imu_velocity: Vector3<f64>,
     /// Specific force at the IMU over the last cycle (torso frame), m/s².
@@ -194,6 +196,7 @@ impl PhysicsPlant {
             time: 0.0,
             reading: GroundReading::default(),
             last_torque: Joints::ZERO,
+            last_target: Joints::ZERO,
             imu_velocity: Vector3::zeros(),
             accelerometer: Vector3::new(0.0, 0.0, GRAVITY),
             verdicts: Verdicts::new(),
@@ -514,6 +517,7 @@ impl PhysicsPlant {
             let max = servo.torque_scale * joint.stall_torque;
             let u = self.commands.target(id, s).clamp(joint.lower, joint.upper);
             row.u[id] = u;
+            self.last_target[id] = u;
             let (explicit, total) = motor_torque(
                 servo.stiffness,
                 u,
@@ -817,6 +821,12 @@ impl Plant for PhysicsPlant {
             peak_torque_joint: v.peak_torque_joint,
             peak_torque_time: v.peak_torque.time,
             peak_velocity_ratio: v.peak_velocity.value,
+            max_tracking_error: v.max_tracking_error.value,
+            max_tracking_error_joint: v.max_tracking_error_joint,
+            max_tracking_error_time: v.max_tracking_error.time,
+            max_tracking_error_saturated: v.max_tracking_error.value * self.physics.servo.stiffness
+                >= self.physics.servo.torque_scale
+                    * self.model.joint(v.max_tracking_error_joint).stall_torque,
             ball,
             substeps: self.substeps_done,
             substep: self.h,
