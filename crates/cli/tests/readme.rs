@@ -445,7 +445,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 6.7–10.1 mm",
+        quoted: "physics plant is 6.7–9.8 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

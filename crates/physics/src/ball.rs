@@ -197,6 +197,8 @@ impl BallRoll {
         world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
         let ip = &mut world.integration_parameters;
         ip.dt = physics.substep;
+        // As in the robot's world (`PhysicsPlant::build_world`): a fresh narrow phase every step.
+        ip.contact_recycling = false;
         ip.static_contact_softness.natural_frequency = physics.contact.natural_frequency;
         ip.static_contact_softness.damping_ratio = physics.contact.damping_ratio;
         let ground_body =
@@ -306,6 +308,7 @@ mod tests {
         let mut world = PhysicsWorld::new();
         world.gravity = DVec3::new(0.0, 0.0, -crate::plant::GRAVITY);
         world.integration_parameters.dt = physics.substep;
+        world.integration_parameters.contact_recycling = false;
         let ground_body =
             world.insert_body(RigidBodyBuilder::fixed().translation(DVec3::new(0.0, 0.0, -0.5)));
         let ground = world.insert_collider(

@@ -453,6 +453,7 @@ mod tests {
         let run = |guard: bool| {
             let mut world = PhysicsWorld::new();
             world.integration_parameters.dt = 0.001;
+            world.integration_parameters.contact_recycling = false;
             let robot = build(
                 &mut world,
                 &model,

@@ -409,6 +409,15 @@ impl PhysicsPlant {
         let ip = &mut world.integration_parameters;
         ip.dt = self.h;
         ip.num_solver_iterations = self.physics.contact.solver_iterations;
+        // rapier's contact recycling (on by default) keeps a pair's contact points without a new
+        // narrow phase while the pair's relative pose has moved less than 5 cm
+        // (`contact_recycle_distance` at length unit 1 m), and the solver re-derives their
+        // separation from body-fixed anchors along the old normal. For two feet sliding past
+        // each other within the prediction distance (20 mm) that separation runs negative while
+        // the solids are apart: in the 50° kick at (0.17, −0.07) m a manifold point kept 18.0 mm
+        // for 12 substeps while 94–170 N pushed apart two feet 10.7 mm from each other, and the
+        // support sole lifted. So every pair gets a fresh narrow phase in every substep.
+        ip.contact_recycling = false;
         ip.static_contact_softness.natural_frequency = self.physics.contact.natural_frequency;
         ip.static_contact_softness.damping_ratio = self.physics.contact.damping_ratio;
         ip.contact_softness.natural_frequency = self.physics.contact.natural_frequency;
