@@ -437,10 +437,20 @@ pub fn physics_note(
         (Some(_), true) => " and TOUCHED the ground again during the swing",
         _ => "",
     };
+    let lag = format!(
+        "{} up to {:.1}° behind its command{}",
+        p.max_tracking_error_joint.name(),
+        p.max_tracking_error.to_degrees(),
+        if p.max_tracking_error_saturated {
+            " (servo saturated)"
+        } else {
+            ""
+        }
+    );
     format!(
         "{}, physics: {outcome}; kick foot carried {:.1} N at lift-off{scuff}; feet {:.1} mm apart \
-         at least; peak torque {:.1}× the effort limit; {ball}; {clamped} of {cycles} cycles \
-         clamped",
+         at least; peak torque {:.1}× the effort limit; {lag}; {ball}; {clamped} of {cycles} \
+         cycles clamped",
         controller.label(),
         p.kick_foot_load_at_lift_off,
         p.min_foot_clearance * 1e3,
