@@ -306,3 +306,30 @@ fn the_kick_foot_lifts_off_and_swings_clear_of_the_ground() {
         "{low:?}"
     );
 }
+
+/// A kick whose foot sweeps past the support foot within rapier's prediction distance keeps the
+/// support sole down: the 50° kick at (0.17, −0.07) m (the Fig. 5 study's placement), whose kick
+/// foot passes 10 mm from the support foot. With rapier's contact recycling on, the two feet's
+/// kept contact points pushed them apart with up to 170 N while they were 10.7 mm apart, and the
+/// support sole lifted in the retraction (ARCHITECTURE.md, "Physics").
+#[test]
+fn a_kick_foot_sweeping_past_the_support_foot_does_not_push_it() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let request = KickRequest {
+        ball: nalgebra::Vector2::new(0.17, -0.07),
+        direction: 50.0_f64.to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        ..KickRequest::default()
+    };
+    let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+    let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+    while !sim.step(50).unwrap() {}
+    let p = sim.into_simulation().summary.physics.unwrap();
+    assert!(p.min_foot_clearance > 0.005, "{p:?}");
+    assert!(!p.fell && !p.support_sole_lifted, "{p:?}");
+    assert!(p.max_support_sole_tilt < 1f64.to_radians(), "{p:?}");
+    let ball = p.ball.unwrap();
+    assert!(ball.direction_error.abs() < 3.0, "{ball:?}");
+}
