@@ -13,6 +13,7 @@ pub mod plot;
 pub mod refusal;
 pub mod schema;
 pub mod simulate;
+mod simulate_text;
 pub mod study;
 pub mod study_svg;
 pub mod zmp;
