@@ -306,6 +306,12 @@ macro_rules! with_edge_frame {
     };
 }
 
+mod edge;
+mod local;
+
+use edge::{CoordinateFrame, EdgeFrame, GeneralFrame};
+use local::{LocalFrames, ground_wrench, newton_euler};
+
 impl RootedTree {
     fn new(model: &RobotModel, support: Foot) -> Self {
         let root = RobotModel::ankle_link(support);
@@ -371,68 +377,6 @@ pub struct ZmpWorkspace {
     wrench: [Force; LINK_COUNT],
     cross: [VelocityProduct; LINK_COUNT],
     local: LocalFrames,
-}
-
-/// Per-link quantities of the body-frame Newton–Euler pass of [`zmp`], each in its own link's
-/// frame.
-#[derive(Clone, Debug)]
-struct LocalFrames {
-    sin: [f64; JOINT_COUNT],
-    cos: [f64; JOINT_COUNT],
-    /// Angular velocity ω, rad/s.
-    omega: [Vector3<f64>; LINK_COUNT],
-    /// Angular acceleration ω̇, rad/s².
-    omega_dot: [Vector3<f64>; LINK_COUNT],
-    /// Linear acceleration of the link origin (gravity included as a base acceleration), m/s².
-    accel: [Vector3<f64>; LINK_COUNT],
-    /// Origin of the link in its rooted parent's frame, m.
-    offset: [Vector3<f64>; LINK_COUNT],
-    /// Force on the link's subtree (its rate of change of momentum), N.
-    force: [Vector3<f64>; LINK_COUNT],
-    /// Moment about the link origin of the same, N·m.
-    moment: [Vector3<f64>; LINK_COUNT],
-    /// Σ m c of the subtree about the link origin, kg·m.
-    mass_moment: [Vector3<f64>; LINK_COUNT],
-    /// Mass of the subtree, kg.
-    mass: [f64; LINK_COUNT],
-}
-
-impl LocalFrames {
-    const fn new() -> Self {
-        let z = Vector3::new(0.0, 0.0, 0.0);
-        Self {
-            sin: [0.0; JOINT_COUNT],
-            cos: [0.0; JOINT_COUNT],
-            omega: [z; LINK_COUNT],
-            omega_dot: [z; LINK_COUNT],
-            accel: [z; LINK_COUNT],
-            offset: [z; LINK_COUNT],
-            force: [z; LINK_COUNT],
-            moment: [z; LINK_COUNT],
-            mass_moment: [z; LINK_COUNT],
-            mass: [0.0; LINK_COUNT],
-        }
-    }
-}
-
-/// R(eᵢ, φ)·v for (sin φ, cos φ).
-#[inline]
-fn rotate_axis(i: usize, (s, c): (f64, f64), v: &Vector3<f64>) -> Vector3<f64> {
-    match i {
-        0 => Vector3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z),
-        1 => Vector3::new(c * v.x + s * v.z, v.y, c * v.z - s * v.x),
-        _ => Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z),
-    }
-}
-
-/// v × eᵢ.
-#[inline]
-fn cross_axis(v: &Vector3<f64>, i: usize) -> Vector3<f64> {
-    match i {
-        0 => Vector3::new(0.0, v.z, -v.y),
-        1 => Vector3::new(-v.z, 0.0, v.x),
-        _ => Vector3::new(v.y, -v.x, 0.0),
-    }
 }
 
 impl ZmpWorkspace {
@@ -608,45 +552,6 @@ pub fn zmp(
     Ok(ground_wrench(model, ws, support))
 }
 
-/// The three passes of [`zmp`] for `state` on `support`: afterwards `ws.local` holds every
-/// link's motion and its subtree's force and moment (each in the link's axes).
-fn newton_euler(
-    model: &RobotModel,
-    ws: &mut ZmpWorkspace,
-    support: Foot,
-    state: &JointState,
-) -> Result<(), DynamicsError> {
-    state.validate()?;
-    let tree = match support {
-        Foot::Left => &ws.trees[0],
-        Foot::Right => &ws.trees[1],
-    };
-    let l = &mut ws.local;
-    crate::math::sin_cos_array(&state.q.0, &mut l.sin, &mut l.cos);
-    // Root: the support ankle link, at rest, its axes those of the sole frame; gravity as the
-    // base acceleration (0, 0, g).
-    let root = tree.order[0];
-    l.omega[root] = Vector3::zeros();
-    l.omega_dot[root] = Vector3::zeros();
-    l.accel[root] = Vector3::new(0.0, 0.0, GRAVITY);
-    outward_pass(model, tree, l, state);
-    body_terms(model, l);
-    inward_pass(model, tree, l);
-    Ok(())
-}
-
-/// The ground wrench about the sole origin, the ZMP and the COM after [`newton_euler`].
-fn ground_wrench(model: &RobotModel, ws: &ZmpWorkspace, support: Foot) -> ZmpResult {
-    let l = &ws.local;
-    let root = ws.tree(support).order[0];
-    // From the ankle origin to the sole origin, `foot_height` below it on the ankle's z axis.
-    let up = Vector3::new(0.0, 0.0, model.foot_height);
-    let f = l.force[root];
-    let n = l.moment[root] + up.cross(&f);
-    let com = l.mass_moment[root] * (1.0 / l.mass[root]) + up;
-    zmp_result(model, f, n, com)
-}
-
 /// R A Rᵀ for a symmetric A, computing the six distinct entries only.
 #[inline]
 fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
@@ -655,29 +560,6 @@ fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
         |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
     let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
     Matrix3::new(e(0, 0), xy, xz, xy, e(1, 1), yz, xz, yz, e(2, 2))
-}
-
-// The three passes of [`zmp`] are separate functions: inlined into one body they compile to
-// about 3 % more instructions (register pressure), as measured with callgrind.
-
-/// [`zmp`]'s outward pass: ω, ω̇ and the origin acceleration of every link in its own axes.
-#[inline(never)]
-fn outward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames, state: &JointState) {
-    // Outwards, for the edge P → C with x_P = d + E x_C, E = R(a, τθ) and τ = ±1 (reversed on
-    // the support leg), in P's axes: ω_C = ω_P + τ a θ̇, ω̇_C = ω̇_P + τ a θ̈ + ω_P × τ a θ̇. The
-    // joint axis passes through C's origin (d = o) when τ = +1, so that point moves with P:
-    // a_C = a_P + ω̇_P × d + ω_P × (ω_P × d); when τ = −1 it passes through P's origin
-    // (d = −E o), which then moves with C: a_C = a_P + ω̇_C × d + ω_C × (ω_C × d). Then into C's
-    // axes by Eᵀ. Each edge runs code specialised for its axis ([`EdgeFrame`]).
-    for &k in &tree.order[1..] {
-        let id = tree.joint[k];
-        let j = model.joint(id);
-        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
-        let (qd, qdd) = (state.qd[id], state.qdd[id]);
-        with_edge_frame!(tree.axis[k], j, s, c, |e| outward_edge(
-            e, tree, l, k, j, qd, qdd
-        ));
-    }
 }
 
 /// The pose of the child of one edge in the support frame from its parent's (R_P, o_P):
@@ -701,241 +583,6 @@ fn edge_pose<E: EdgeFrame>(
         (o_p - r_c * j.origin, o_p)
     };
     (r_c, o_c, u, through)
-}
-
-/// One edge of [`outward_pass`] into link `k`.
-#[inline]
-fn outward_edge<E: EdgeFrame>(
-    e: &E,
-    tree: &RootedTree,
-    l: &mut LocalFrames,
-    k: usize,
-    j: &Joint,
-    qd: f64,
-    qdd: f64,
-) {
-    let p = tree.parent[k];
-    let (wp, wdp, ap) = (l.omega[p], l.omega_dot[p], l.accel[p]);
-    let (w, wd) = e.add_joint_motion(&wp, &wdp, qd, qdd);
-    let (d, a) = if tree.at_origin[k] {
-        (Vector3::zeros(), ap)
-    } else if tree.sign[k] > 0.0 {
-        let d = j.origin;
-        (d, ap + wdp.cross(&d) + wp.cross(&wp.cross(&d)))
-    } else {
-        let d = -e.apply(&j.origin);
-        (d, ap + wd.cross(&d) + w.cross(&w.cross(&d)))
-    };
-    l.omega[k] = e.apply_transpose(&w);
-    l.omega_dot[k] = e.apply_transpose(&wd);
-    l.accel[k] = e.apply_transpose(&a);
-    l.offset[k] = d;
-}
-
-/// [`zmp`]'s body terms: each link's force and moment about its origin, in its own axes.
-#[inline(never)]
-fn body_terms(model: &RobotModel, l: &mut LocalFrames) {
-    // Body terms in each link's axes, about its origin: a_c = a + ω̇ × c + ω × (ω × c),
-    // f = m a_c, n = Ī ω̇ + ω × Ī ω + c × f.
-    for (i, link) in model.links.iter().enumerate() {
-        let (w, wd) = (&l.omega[i], &l.omega_dot[i]);
-        let c = &link.com;
-        let a_c = l.accel[i] + wd.cross(c) + w.cross(&w.cross(c));
-        let f = a_c * link.mass;
-        l.force[i] = f;
-        l.moment[i] = link.inertia * wd + w.cross(&(link.inertia * w)) + c.cross(&f);
-        l.mass_moment[i] = c * link.mass;
-        l.mass[i] = link.mass;
-    }
-}
-
-/// [`zmp`]'s inward pass: the subtree forces, moments and mass moments summed into the root.
-#[inline(never)]
-fn inward_pass(model: &RobotModel, tree: &RootedTree, l: &mut LocalFrames) {
-    // Inwards: f_P += E f_C, n_P += E n_C + d × E f_C, (Σmc)_P += E (Σmc)_C + d m_C,
-    // m_P += m_C.
-    for &k in tree.order[1..].iter().rev() {
-        let id = tree.joint[k];
-        let (s, c) = (l.sin[id.index()], l.cos[id.index()]);
-        let j = model.joint(id);
-        with_edge_frame!(tree.axis[k], j, s, c, |e| inward_edge(e, tree, l, k));
-    }
-}
-
-/// One edge of [`inward_pass`] from link `k` into its parent.
-#[inline]
-fn inward_edge<E: EdgeFrame>(e: &E, tree: &RootedTree, l: &mut LocalFrames, k: usize) {
-    let p = tree.parent[k];
-    let d = l.offset[k];
-    let f = e.apply(&l.force[k]);
-    let n = e.apply(&l.moment[k]);
-    let mc = e.apply(&l.mass_moment[k]);
-    l.force[p] += f;
-    l.mass[p] += l.mass[k];
-    if tree.at_origin[k] {
-        l.moment[p] += n;
-        l.mass_moment[p] += mc;
-    } else {
-        l.moment[p] += n + d.cross(&f);
-        l.mass_moment[p] += mc + d * l.mass[k];
-    }
-}
-
-/// The rotation E = R(a, τθ) of one rooted-tree edge (x_P = d + E x_C) and the joint's
-/// contribution to the angular motion, as code specialised for the axis: [`CoordinateFrame`] for
-/// a ±eᵢ axis, [`GeneralFrame`] for any other.
-trait EdgeFrame {
-    /// E v.
-    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64>;
-    /// Eᵀ v.
-    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64>;
-    /// R E, column by column: (R E) e_k = R (E e_k).
-    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64>;
-    /// R τ a (the joint axis in the frame of R, the parent's rotation).
-    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64>;
-    /// (ω_P + τ a θ̇, ω̇_P + τ a θ̈ + ω_P × τ a θ̇) in P's axes.
-    fn add_joint_motion(
-        &self,
-        w: &Vector3<f64>,
-        wd: &Vector3<f64>,
-        qd: f64,
-        qdd: f64,
-    ) -> (Vector3<f64>, Vector3<f64>);
-}
-
-/// An edge about τ a = κ e_I: E turns the two other components by κθ.
-struct CoordinateFrame<const I: usize> {
-    kappa: f64,
-    /// sin κθ.
-    s: f64,
-    /// cos θ.
-    c: f64,
-}
-
-impl<const I: usize> CoordinateFrame<I> {
-    #[inline]
-    const fn new(kappa: f64, sin: f64, cos: f64) -> Self {
-        Self {
-            kappa,
-            s: kappa * sin,
-            c: cos,
-        }
-    }
-}
-
-impl<const I: usize> EdgeFrame for CoordinateFrame<I> {
-    #[inline]
-    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        rotate_axis(I, (self.s, self.c), v)
-    }
-
-    #[inline]
-    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        rotate_axis(I, (-self.s, self.c), v)
-    }
-
-    #[inline]
-    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
-        // E turns the plane of the two other axes (n, m) = (I + 1, I + 2) mod 3:
-        // E e_n = c e_n + s e_m, E e_m = −s e_n + c e_m.
-        let turn = |n: usize, m: usize| {
-            let (rn, rm) = (r.column(n), r.column(m));
-            (rn * self.c + rm * self.s, rm * self.c - rn * self.s)
-        };
-        match I {
-            0 => {
-                let (y, z) = turn(1, 2);
-                Matrix3::from_columns(&[r.column(0).into_owned(), y, z])
-            }
-            1 => {
-                let (z, x) = turn(2, 0);
-                Matrix3::from_columns(&[x, r.column(1).into_owned(), z])
-            }
-            _ => {
-                let (x, y) = turn(0, 1);
-                Matrix3::from_columns(&[x, y, r.column(2).into_owned()])
-            }
-        }
-    }
-
-    #[inline]
-    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64> {
-        r.column(I) * self.kappa
-    }
-
-    #[inline]
-    fn add_joint_motion(
-        &self,
-        w: &Vector3<f64>,
-        wd: &Vector3<f64>,
-        qd: f64,
-        qdd: f64,
-    ) -> (Vector3<f64>, Vector3<f64>) {
-        // Only component I of τ a θ̇ = κ θ̇ e_I is non-zero.
-        let r = self.kappa * qd;
-        let mut w_c = *w;
-        w_c[I] += r;
-        let mut wd_c = wd + cross_axis(w, I) * r;
-        wd_c[I] += self.kappa * qdd;
-        (w_c, wd_c)
-    }
-}
-
-/// An edge about any unit axis τ a (Rodrigues' formula for R(τa, θ) = R(a, τθ)).
-struct GeneralFrame {
-    /// τ a.
-    axis: Vector3<f64>,
-    /// sin θ.
-    s: f64,
-    /// cos θ.
-    c: f64,
-}
-
-impl GeneralFrame {
-    #[inline]
-    const fn new(axis: Vector3<f64>, s: f64, c: f64) -> Self {
-        Self { axis, s, c }
-    }
-}
-
-impl EdgeFrame for GeneralFrame {
-    #[inline]
-    fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        let a = &self.axis;
-        v * self.c + a.cross(v) * self.s + a * (a.dot(v) * (1.0 - self.c))
-    }
-
-    #[inline]
-    fn apply_transpose(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        let a = &self.axis;
-        v * self.c - a.cross(v) * self.s + a * (a.dot(v) * (1.0 - self.c))
-    }
-
-    #[inline]
-    fn right_multiply(&self, r: &Matrix3<f64>) -> Matrix3<f64> {
-        r * Matrix3::from_columns(&[
-            self.apply(&Vector3::x()),
-            self.apply(&Vector3::y()),
-            self.apply(&Vector3::z()),
-        ])
-    }
-
-    #[inline]
-    fn axis_in(&self, r: &Matrix3<f64>) -> Vector3<f64> {
-        r * self.axis
-    }
-
-    #[inline]
-    fn add_joint_motion(
-        &self,
-        w: &Vector3<f64>,
-        wd: &Vector3<f64>,
-        qd: f64,
-        qdd: f64,
-    ) -> (Vector3<f64>, Vector3<f64>) {
-        let rel = self.axis * qd;
-        (w + rel, wd + self.axis * qdd + w.cross(&rel))
-    }
 }
 
 /// The result for the ground wrench (f, n) about the sole origin and the COM `com`, all in the
