@@ -1,5 +1,6 @@
 use super::*;
 use crate::estimation::SensorReading;
+use crate::trajectory::PlanError;
 
 #[test]
 fn engine_starts_in_the_stand_posture() {
