@@ -16,4 +16,5 @@ pub mod simulate;
 mod simulate_text;
 pub mod study;
 pub mod study_svg;
+mod study_text;
 pub mod zmp;
