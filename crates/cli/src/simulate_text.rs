@@ -63,9 +63,18 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
             p.max_support_sole_yaw.to_degrees()
         ),
         format!(
-            "min CoP margin (measured): {:.1} mm at t = {:.3} s",
+            "min CoP margin (measured): {:.1} mm at t = {:.3} s{}",
             p.min_cop_margin * 1e3,
-            p.min_cop_margin_time
+            p.min_cop_margin_time,
+            match p.vertical_force_vanished {
+                Some(t) => format!(
+                    " — the ground force VANISHED (first at t = {t:.3} s: the ground carried \
+                     less than 1 % of the weight, the robot bounced or jumped off it); such \
+                     substeps have no centre of pressure and count as the support polygon's \
+                     size outside it"
+                ),
+                None => String::new(),
+            }
         ),
         format!(
             "kick-foot load at lift-off: {:.1} N ({:.0} % of the weight)",
@@ -155,9 +164,13 @@ pub(crate) fn summary_lines(s: &SimSummary) -> Vec<String> {
                 (Some(p), false) if p.support_sole_lifted => {
                     "NO — the support sole lifted".to_owned()
                 }
-                (Some(_), false) => {
-                    "NO — the centre of pressure left the support polygon".to_owned()
-                }
+                (Some(p), false) => match p.vertical_force_vanished {
+                    Some(t) => format!(
+                        "NO — the ground force vanished at t = {t:.3} s (the robot bounced or \
+                         jumped off the ground)"
+                    ),
+                    None => "NO — the centre of pressure left the support polygon".to_owned(),
+                },
                 (None, false) => match s.vertical_force_vanished {
                     Some(t) => format!(
                         "NO — the vertical ground force vanished at t = {t:.3} s (the motion \

@@ -61,6 +61,8 @@ pub(crate) struct Verdicts {
     pub max_yaw: Extreme,
     /// Smallest CoP margin, m.
     pub min_cop_margin: Extreme,
+    /// When the ground first carried less than 1 % of the weight, s.
+    pub vertical_force_vanished: Option<f64>,
     /// The kick foot's FSR sum at lift-off, N.
     pub kick_foot_load_at_lift_off: Option<f64>,
     /// Smallest clearance between the feet, m.
@@ -94,6 +96,7 @@ impl Verdicts {
             max_slip: Extreme::max(),
             max_yaw: Extreme::max(),
             min_cop_margin: Extreme::min(),
+            vertical_force_vanished: None,
             kick_foot_load_at_lift_off: None,
             min_foot_clearance: Extreme::min(),
             kick_foot_lift_start: None,

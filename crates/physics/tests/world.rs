@@ -333,3 +333,35 @@ fn a_kick_foot_sweeping_past_the_support_foot_does_not_push_it() {
     let ball = p.ball.unwrap();
     assert!(ball.direction_error.abs() < 3.0, "{ball:?}");
 }
+
+/// Servos far too stiff for the 1 ms substep (5000 N·m/rad, 25 times the NAO's) make the legs
+/// ring until the robot bounces off the ground. The summary says that the ground force vanished
+/// and when — there is no centre of pressure then, so no margin to report — instead of a margin
+/// that was never measured; the default kick, which stays on the ground, has no such instant.
+#[test]
+fn a_robot_that_bounces_off_the_ground_is_told_so() {
+    let model = RobotModel::nao_v6();
+    let request = KickRequest::default();
+    let run = |params: &KickParams| {
+        let plant = PhysicsPlant::new(&model, params, &request, 1).unwrap();
+        Simulator::with_plant(&model, params, &request, plant)
+            .unwrap()
+            .run_to_end()
+            .unwrap()
+            .summary
+    };
+    let nominal = run(&KickParams::default());
+    let p = nominal.physics.unwrap();
+    assert_eq!(p.vertical_force_vanished, None, "{p:?}");
+    let mut params = KickParams::default();
+    params.physics.servo.stiffness = 5000.0;
+    let ringing = run(&params);
+    let p = ringing.physics.unwrap();
+    let t = p
+        .vertical_force_vanished
+        .expect("the ground force vanished");
+    assert!(t > 0.0 && t <= ringing.total_time, "{p:?}");
+    assert!(!p.stable() && !ringing.balanced, "{p:?}");
+    // Such substeps count as the support polygon's size outside it (the sole is ~0.1 m long).
+    assert!(p.min_cop_margin < -0.05, "{p:?}");
+}

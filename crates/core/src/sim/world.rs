@@ -419,6 +419,11 @@ pub struct PhysicsSummary {
     pub min_cop_margin: f64,
     /// When it occurred, s.
     pub min_cop_margin_time: f64,
+    /// When the ground first carried less than 1 % of the robot's weight during the kick (the
+    /// robot bounced or jumped off the ground: there is no centre of pressure, and such substeps
+    /// count as −(support-polygon size) in `min_cop_margin`), s; `None` if it never did.
+    #[serde(default)]
+    pub vertical_force_vanished: Option<f64>,
     /// The kick foot's FSR sum when the engine starts lifting it (the first cycle of the
     /// strike-out), N.
     pub kick_foot_load_at_lift_off: f64,

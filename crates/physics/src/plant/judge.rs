@@ -169,10 +169,13 @@ impl PhysicsPlant {
         let weight = self.model.total_mass() * GRAVITY;
         let kick_on_ground = self.reading.force[kick] >= KICK_SOLE_ON_GROUND * weight;
         self.support_polygon(kick_on_ground);
-        let margin = match self.reading.cop(0.01 * weight) {
-            Some(cop) => convex_margin(&self.hull, &cop),
-            // No ground force: as far out as the polygon is large.
-            None => -polygon_size(&self.hull),
+        let margin = if let Some(cop) = self.reading.cop(0.01 * weight) {
+            convex_margin(&self.hull, &cop)
+        } else {
+            // No ground force (the robot bounced or jumped off the ground): no centre of
+            // pressure; as far out as the polygon is large, and said so.
+            self.verdicts.vertical_force_vanished.get_or_insert(t);
+            -polygon_size(&self.hull)
         };
         self.verdicts.min_cop_margin.lower(margin, t);
     }

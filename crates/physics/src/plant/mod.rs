@@ -695,6 +695,7 @@ impl Plant for PhysicsPlant {
                 0.0
             },
             min_cop_margin_time: v.min_cop_margin.time,
+            vertical_force_vanished: v.vertical_force_vanished,
             kick_foot_load_at_lift_off: v.kick_foot_load_at_lift_off.unwrap_or(0.0),
             weight: self.model.total_mass() * GRAVITY,
             min_foot_clearance: if v.min_foot_clearance.value.is_finite() {

@@ -401,6 +401,10 @@ pub fn physics_note(
             "the support sole LIFTED at {t:.2} s (tilt up to {:.1}°)",
             p.max_support_sole_tilt.to_degrees()
         )
+    } else if let Some(t) = p.vertical_force_vanished {
+        format!(
+            "the ground force VANISHED at {t:.2} s (the robot bounced or jumped off the ground)"
+        )
     } else if p.min_cop_margin < 0.0 {
         format!(
             "the centre of pressure LEFT the support polygon ({:.1} mm at {:.2} s)",
