@@ -76,11 +76,15 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
                 None => String::new(),
             }
         ),
-        format!(
-            "kick-foot load at lift-off: {:.1} N ({:.0} % of the weight)",
-            p.kick_foot_load_at_lift_off,
-            100.0 * p.kick_foot_load_at_lift_off / p.weight
-        ),
+        match p.kick_foot_load_at_lift_off {
+            Some(load) => format!(
+                "kick-foot load at lift-off: {load:.1} N ({:.0} % of the weight)",
+                100.0 * load / p.weight
+            ),
+            None => "kick-foot load at lift-off: — (the engine never began lifting it before \
+                     the robot fell)"
+                .to_owned(),
+        },
         format!(
             "min foot clearance: {:.1} mm at t = {:.3} s{}",
             p.min_foot_clearance * 1e3,

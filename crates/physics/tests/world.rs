@@ -365,3 +365,32 @@ fn a_robot_that_bounces_off_the_ground_is_told_so() {
     // Such substeps count as the support polygon's size outside it (the sole is ~0.1 m long).
     assert!(p.min_cop_margin < -0.05, "{p:?}");
 }
+
+/// A robot whose servos cannot hold it (1 mN·m/rad) collapses during the weight shift: its
+/// verdicts are those up to the fall, and a lift-off that never happened has no load — not the
+/// load of a foot lying on the floor when the engine, unaware, begins the strike-out.
+#[test]
+fn a_robot_that_falls_before_the_kick_has_no_lift_off() {
+    let model = RobotModel::nao_v6();
+    let request = KickRequest::default();
+    let mut params = KickParams::default();
+    params.physics.servo.stiffness = 0.001;
+    let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
+    let summary = Simulator::with_plant(&model, &params, &request, plant)
+        .unwrap()
+        .run_to_end()
+        .unwrap()
+        .summary;
+    let p = summary.physics.unwrap();
+    let fall = p.fall_time.expect("it falls");
+    let strike_out = summary
+        .phases
+        .iter()
+        .find(|r| r.phase == Phase::StrikeOut)
+        .map(|r| r.start)
+        .unwrap();
+    assert!(fall < strike_out, "{fall} {strike_out}");
+    assert_eq!(p.kick_foot_load_at_lift_off, None, "{p:?}");
+    assert_eq!(p.kick_foot_lift_start, None, "{p:?}");
+    assert!(!p.kick_foot_ground_contact, "{p:?}");
+}

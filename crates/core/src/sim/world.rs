@@ -425,8 +425,8 @@ pub struct PhysicsSummary {
     #[serde(default)]
     pub vertical_force_vanished: Option<f64>,
     /// The kick foot's FSR sum when the engine starts lifting it (the first cycle of the
-    /// strike-out), N.
-    pub kick_foot_load_at_lift_off: f64,
+    /// strike-out), N; `None` if it never did before the robot fell (or the run ended).
+    pub kick_foot_load_at_lift_off: Option<f64>,
     /// The robot's weight m·g, N (for the share of it that `kick_foot_load_at_lift_off` is).
     pub weight: f64,
     /// Smallest distance between the two feet's solids, m; negative when they touched.

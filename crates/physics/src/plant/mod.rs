@@ -636,7 +636,11 @@ impl Plant for PhysicsPlant {
             return;
         }
         self.settle(usize::MAX);
-        if phase == Phase::StrikeOut && self.verdicts.kick_foot_load_at_lift_off.is_none() {
+        // The lift-off load of a robot lying on the floor says nothing about the kick.
+        if phase == Phase::StrikeOut
+            && self.verdicts.kick_foot_load_at_lift_off.is_none()
+            && self.verdicts.fall_time.is_none()
+        {
             let kick = foot_index(self.support.other());
             self.verdicts.kick_foot_load_at_lift_off = Some(self.reading.force[kick]);
             self.verdicts.kick_foot_lift_start = Some(self.time);
@@ -696,7 +700,7 @@ impl Plant for PhysicsPlant {
             },
             min_cop_margin_time: v.min_cop_margin.time,
             vertical_force_vanished: v.vertical_force_vanished,
-            kick_foot_load_at_lift_off: v.kick_foot_load_at_lift_off.unwrap_or(0.0),
+            kick_foot_load_at_lift_off: v.kick_foot_load_at_lift_off,
             weight: self.model.total_mass() * GRAVITY,
             min_foot_clearance: if v.min_foot_clearance.value.is_finite() {
                 v.min_foot_clearance.value

@@ -451,12 +451,14 @@ pub fn physics_note(
             ""
         }
     );
+    let lift = p.kick_foot_load_at_lift_off.map_or_else(
+        || "the kick foot was never lifted".to_owned(),
+        |load| format!("kick foot carried {load:.1} N at lift-off"),
+    );
     format!(
-        "{}, physics: {outcome}; kick foot carried {:.1} N at lift-off{scuff}; feet {:.1} mm apart \
-         at least; peak torque {:.1}× the effort limit; {lag}; {ball}; {clamped} of {cycles} \
-         cycles clamped",
+        "{}, physics: {outcome}; {lift}{scuff}; feet {:.1} mm apart at least; peak torque {:.1}× \
+         the effort limit; {lag}; {ball}; {clamped} of {cycles} cycles clamped",
         controller.label(),
-        p.kick_foot_load_at_lift_off,
         p.min_foot_clearance * 1e3,
         p.peak_torque_ratio
     )
