@@ -34,10 +34,10 @@ fn bench_plan_kick(c: &mut Criterion) {
     c.bench_function("plan_kick/as_requested", |b| {
         b.iter(|| plan_kick(&model, black_box(&params), black_box(&feasible)));
     });
+    // A ball 35 mm further ahead and 55 mm further in, as in a drag of the ball in the app: the
+    // robot leans forward and the kick plane is raised.
     let adapted = KickRequest {
-        ball: Vector2::new(0.17, -0.08),
-        direction: (-30f64).to_radians(),
-        duration: 0.9,
+        ball: Vector2::new(0.205, -0.045),
         ..feasible
     };
     assert!(

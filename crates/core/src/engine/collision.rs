@@ -181,7 +181,10 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
             }
         })
         .collect();
-    if needed.iter().all(|v| *v == 0.0) {
+    // The samples that need a raise (usually a few dozen of the path's hundreds): only they
+    // contribute to the envelope (the others give 0, its floor).
+    let raised: Vec<usize> = (0..=n).filter(|&j| needed[j] > 0.0).collect();
+    if raised.is_empty() {
         return FootRaise::none();
     }
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
@@ -190,8 +193,11 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
         .map(|k| {
             let lo = k.saturating_sub(reach);
             let hi = (k + reach).min(n);
-            let envelope = (lo..=hi)
-                .map(|j| {
+            let first = raised.partition_point(|&j| j < lo);
+            let envelope = raised[first..]
+                .iter()
+                .take_while(|&&j| j <= hi)
+                .map(|&j| {
                     #[allow(clippy::cast_precision_loss)]
                     let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
                     needed[j] * (1.0 - smoothstep(u))

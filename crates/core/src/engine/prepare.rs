@@ -29,6 +29,16 @@ pub(super) struct Prepared {
     pub(super) zmp_target_forward: f64,
 }
 
+/// A plan that passed the checks: the plan, the raise of its kick-foot path, the kick leg along
+/// it, the hardest-working motor and the smallest clearance of the feet.
+type Checked = (
+    KickPlan,
+    FootRaise,
+    LegCheck,
+    PeakJointTorque,
+    collision::FootClearance,
+);
+
 /// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
 /// limits, reach, clearance from the support foot, then — the dearest, on a kick that passed the
 /// others — the motor torques).
@@ -39,21 +49,24 @@ fn attempt(
     solids: &collision::Feet,
     planner: &PlannerParams,
     request: &KickRequest,
-) -> Result<
-    (
-        KickPlan,
-        FootRaise,
-        LegCheck,
-        PeakJointTorque,
-        collision::FootClearance,
-    ),
-    EngineError,
-> {
+) -> Result<Checked, EngineError> {
     let kick_plan = plan(request, planner)?;
+    check_plan(model, params, lean, solids, &kick_plan, request)
+}
+
+/// [`attempt`]'s checks of `kick_plan`, the plan of `request` (made already).
+fn check_plan(
+    model: &RobotModel,
+    params: &KickParams,
+    lean: &Stance,
+    solids: &collision::Feet,
+    kick_plan: &KickPlan,
+    request: &KickRequest,
+) -> Result<Checked, EngineError> {
     let support = request.kick_foot.other();
-    let raise = collision::raise_with(solids, params, &kick_plan);
-    let check = check_kick_leg(model, lean, support, &kick_plan, &raise, params)?;
-    let feet = collision::clearance_with(solids, params, &kick_plan, &raise);
+    let raise = collision::raise_with(solids, params, kick_plan);
+    let check = check_kick_leg(model, lean, support, kick_plan, &raise, params)?;
+    let feet = collision::clearance_with(solids, params, kick_plan, &raise);
     if feet.clearance < params.foot_clearance {
         return Err(EngineError::FeetCollide {
             time: feet.time,
@@ -65,8 +78,8 @@ fn attempt(
             z_mm: feet.kick_sole.z * 1e3,
         });
     }
-    let torque = peak_torque(model, lean, support, &kick_plan, &check, params)?;
-    Ok((kick_plan, raise, check, torque, feet))
+    let torque = peak_torque(model, lean, support, kick_plan, &check, params)?;
+    Ok((*kick_plan, raise, check, torque, feet))
 }
 
 /// The adaptation that names an airborne ankle held at its limit, if the check found one.
@@ -205,12 +218,15 @@ pub(super) fn prepare(
         for candidate in adapt::candidates(&lean.planner, request) {
             // A kick whose foot meets the ball before its contact segment (on the way back, or
             // from the side) would not kick where it was asked to: not a nearby kick (checked
-            // first, it is the cheapest).
-            if plan(&candidate.request, &candidate.planner).is_ok_and(|p| p.early_contact) {
+            // first, it is the cheapest). The plan is made once and then checked.
+            let Ok(candidate_plan) = plan(&candidate.request, &candidate.planner) else {
+                continue;
+            };
+            if candidate_plan.early_contact {
                 continue;
             }
-            if let Ok(mut prepared) = lean.attempt(model, &candidate.planner, &candidate.request)
-                && !prepared.plan.early_contact
+            if let Ok(mut prepared) =
+                lean.attempt_planned(model, &candidate_plan, &candidate.request)
             {
                 let held = std::mem::take(&mut prepared.adaptations);
                 let mut adaptations = Vec::new();
@@ -297,15 +313,38 @@ impl Lean {
         planner: &PlannerParams,
         request: &KickRequest,
     ) -> Result<Prepared, EngineError> {
-        let (plan, raise, check, torque, clearance) = attempt(
+        attempt(
             model,
             &self.params,
             &self.posture,
             &self.solids,
             planner,
             request,
-        )?;
-        Ok(Prepared {
+        )
+        .map(|checked| self.prepared(checked))
+    }
+
+    /// [`Lean::attempt`] with the plan of `request` made already.
+    fn attempt_planned(
+        &self,
+        model: &RobotModel,
+        kick_plan: &KickPlan,
+        request: &KickRequest,
+    ) -> Result<Prepared, EngineError> {
+        check_plan(
+            model,
+            &self.params,
+            &self.posture,
+            &self.solids,
+            kick_plan,
+            request,
+        )
+        .map(|checked| self.prepared(checked))
+    }
+
+    /// The prepared kick from what the checks gave.
+    fn prepared(&self, (plan, raise, check, torque, clearance): Checked) -> Prepared {
+        Prepared {
             stand: self.stand,
             plan,
             raise,
@@ -314,7 +353,7 @@ impl Lean {
             peak_speed: check.peak_speed,
             peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
-        })
+        }
     }
 }
 
