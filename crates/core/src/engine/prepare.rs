@@ -39,22 +39,9 @@ type Checked = (
     collision::FootClearance,
 );
 
-/// The plan of `request` with `planner` and the checks that the kick leg can follow it (joint
-/// limits, reach, clearance from the support foot, then — the dearest, on a kick that passed the
-/// others — the motor torques).
-fn attempt(
-    model: &RobotModel,
-    params: &KickParams,
-    lean: &Stance,
-    solids: &collision::Feet,
-    planner: &PlannerParams,
-    request: &KickRequest,
-) -> Result<Checked, EngineError> {
-    let kick_plan = plan(request, planner)?;
-    check_plan(model, params, lean, solids, &kick_plan, request)
-}
-
-/// [`attempt`]'s checks of `kick_plan`, the plan of `request` (made already).
+/// The checks that the kick leg can follow `kick_plan`, the plan of `request` (joint limits,
+/// reach, clearance from the support foot, then — the dearest, on a kick that passed the others —
+/// the motor torques).
 fn check_plan(
     model: &RobotModel,
     params: &KickParams,
@@ -306,22 +293,15 @@ impl Lean {
         self
     }
 
-    /// [`attempt`] in this lean; the adaptations hold only the ankle held at its limit.
+    /// The plan of `request` with `planner` in this lean and its checks ([`check_plan`]); the
+    /// adaptations hold only the ankle held at its limit.
     fn attempt(
         &self,
         model: &RobotModel,
         planner: &PlannerParams,
         request: &KickRequest,
     ) -> Result<Prepared, EngineError> {
-        attempt(
-            model,
-            &self.params,
-            &self.posture,
-            &self.solids,
-            planner,
-            request,
-        )
-        .map(|checked| self.prepared(checked))
+        self.attempt_planned(model, &plan(request, planner)?, request)
     }
 
     /// [`Lean::attempt`] with the plan of `request` made already.
