@@ -263,11 +263,16 @@ pub(crate) fn summary_lines(s: &SimSummary) -> Vec<String> {
             2..2,
             [
                 format!(
-                    "min ZMP margin: {:.1} mm at t = {:.3} s (checked every {:.1} ms); min \
+                    "min ZMP margin: {:.1} mm at t = {:.3} s (checked every {:.1} ms{}); min \
                      vertical ground force {:.1} N",
                     s.min_margin * 1e3,
                     s.min_margin_time,
                     s.margin_interval * 1e3,
+                    if s.vertical_force_vanished.is_some() {
+                        ", where the ground carried at least 1 % of the weight"
+                    } else {
+                        ""
+                    },
                     s.min_vertical_force
                 ),
                 format!(

@@ -7,7 +7,8 @@
 //! over its states at the end of every substep (at most 1 ms apart), and the true ZMP and the
 //! vertical ground force are checked there too: "balanced" holds at every instant, not only at the
 //! cycles. Where the vertical force f_z ≤ 0 no ZMP exists — the motion would pull the support foot
-//! off the ground — and the kick is not balanced, whatever the margins elsewhere. The run ends
+//! off the ground — and the kick is not balanced, whatever the margins elsewhere; below 1 % of the
+//! weight ([`VANISHED_FORCE_SHARE`]) the ZMP runs off towards infinity and counts alike. The run ends
 //! when the engine reaches [`Phase::Done`] (or after `max_time`).
 
 pub mod noise;
@@ -15,7 +16,7 @@ pub mod plant;
 pub mod world;
 
 use crate::Foot;
-use crate::dynamics::{JointState, ZmpWorkspace, zmp};
+use crate::dynamics::{GRAVITY, JointState, ZmpWorkspace, zmp};
 use crate::engine::{
     ControllerKind, EngineError, KickEngine, KickParams, Phase, PhaseEnd, PhaseRecord,
 };
@@ -110,8 +111,9 @@ pub struct SimSummary {
     pub margin_interval: f64,
     /// Smallest vertical ground force of the welded-sole inverse dynamics, N.
     pub min_vertical_force: f64,
-    /// When the vertical ground force first vanished (f_z ≤ 0: the motion would lift the robot
-    /// off its support foot), s; `None` if it never did.
+    /// When the vertical ground force first vanished (f_z below [`VANISHED_FORCE_SHARE`] of the
+    /// weight: the motion would lift the robot off its support foot), s; `None` if it never
+    /// did.
     pub vertical_force_vanished: Option<f64>,
     /// RMS of |ZMP_true − ZMP_ref|, m.
     pub rms_tracking_error: f64,
@@ -278,6 +280,10 @@ pub struct Simulator<P: Plant> {
     instants: InstantChecks,
 }
 
+/// The share of the robot's weight below which the vertical ground force counts as vanished
+/// (1 %, about 0.5 N on the NAO; the physics plant's threshold for its centre of pressure alike).
+pub const VANISHED_FORCE_SHARE: f64 = 0.01;
+
 /// The balance checks at every instant (cycles and substeps).
 #[derive(Clone, Copy, Debug)]
 struct InstantChecks {
@@ -287,6 +293,9 @@ struct InstantChecks {
     force: (f64, f64),
     /// First instant without a ZMP, s.
     vanished: Option<f64>,
+    /// The vertical ground force below which the ZMP is not taken, N: [`VANISHED_FORCE_SHARE`]
+    /// of the robot's weight.
+    least_force: f64,
     /// Longest interval between two checks, s.
     interval: f64,
     /// (largest tilt of the commanded kick sole while the kick foot is off the ground, when),
@@ -295,14 +304,21 @@ struct InstantChecks {
 }
 
 impl InstantChecks {
+    /// Checks the instant `t` with vertical ground force `force` (N) and ZMP margin `margin`
+    /// (m; `None` without a ZMP). Below `least_force` the ZMP p = (moment ⨯ ẑ)/f_z is not a
+    /// point the sole can carry: it runs off to ±∞ as f_z → 0 (a margin of −9·10⁷ mm was
+    /// reported as a kick's smallest), so that instant counts as the force having vanished.
     fn check(&mut self, t: f64, force: f64, margin: Option<f64>) {
         if force < self.force.0 {
             self.force = (force, t);
         }
         match margin {
-            Some(m) if m < self.margin.0 => self.margin = (m, t),
-            Some(_) => {}
-            None => {
+            Some(m) if force >= self.least_force => {
+                if m < self.margin.0 {
+                    self.margin = (m, t);
+                }
+            }
+            _ => {
                 self.vanished.get_or_insert(t);
             }
         }
@@ -367,6 +383,7 @@ impl<P: Plant> Simulator<P> {
                 margin: (f64::INFINITY, 0.0),
                 force: (f64::INFINITY, 0.0),
                 vanished: None,
+                least_force: VANISHED_FORCE_SHARE * model.total_mass() * GRAVITY,
                 interval: dt,
                 tilt: (0.0, 0.0),
             },

@@ -466,14 +466,17 @@ fn a_vanished_ground_force_is_named_not_a_margin() {
         margin: (f64::INFINITY, 0.0),
         force: (f64::INFINITY, 0.0),
         vanished: None,
+        least_force: 0.5,
         interval: 0.001,
         tilt: (0.0, 0.0),
     };
     checks.check(0.5, 50.0, Some(0.02));
+    // A nearly unloaded sole: its "ZMP" lies far outside, which is not a margin.
+    checks.check(0.55, 0.01, Some(-9.2e4));
     checks.check(0.6, -3.0, None);
     checks.check(0.7, -1.0, None);
     checks.check(0.8, 40.0, Some(0.01));
-    assert_eq!(checks.vanished, Some(0.6));
+    assert_eq!(checks.vanished, Some(0.55));
     assert_eq!(checks.force, (-3.0, 0.6));
     assert_eq!(checks.margin, (0.01, 0.8));
 }
