@@ -820,3 +820,60 @@ fn a_ball_far_out_of_reach_has_no_position_to_propose() {
             .is_none()
     );
 }
+
+/// Once nobody has touched the app for a while the simulation of the design let go of gets most
+/// of each frame (what the UI leaves of 30 ms instead of 13 ms), so that its result comes sooner;
+/// the first input gives the frames back to the UI. The runs are the same either way.
+#[test]
+fn an_idle_app_gives_the_simulation_most_of_each_frame() {
+    use kick_studio::app::{
+        IDLE_AFTER_FRAMES, IDLE_FRAME_TARGET, IDLE_SIMULATION_BUDGET, MIN_SIMULATION_BUDGET,
+        SIMULATION_BUDGET,
+    };
+    let mut harness = support::app(0.0);
+    harness.state_mut().simulation_budget = Some(SIMULATION_BUDGET);
+    assert_eq!(harness.state().idle_budget, Some(IDLE_SIMULATION_BUDGET));
+    let mut design = harness.state().design;
+    design.request.ball.x -= 0.01;
+    harness.state_mut().design = design;
+    // The edit's frame has input (in the app an edit always comes with some).
+    harness.event(egui::Event::PointerMoved(egui::pos2(300.0, 300.0)));
+    harness.step();
+    let mut frames = 0_u32;
+    assert!(harness.state().outcome.runs_are_stale());
+    assert!(!harness.state().is_idle());
+    while harness.state().outcome.runs_are_stale() {
+        harness.step();
+        frames += 1;
+        let app = harness.state();
+        assert_eq!(app.is_idle(), frames >= IDLE_AFTER_FRAMES, "frame {frames}");
+        if app.is_idle() {
+            let rest = std::time::Duration::from_secs_f64(app.stats.ui_avg_ms.max(0.0) / 1e3);
+            assert_eq!(
+                app.frame_share(SIMULATION_BUDGET),
+                IDLE_FRAME_TARGET
+                    .saturating_sub(rest)
+                    .clamp(MIN_SIMULATION_BUDGET, IDLE_SIMULATION_BUDGET)
+            );
+        }
+        assert!(frames < 5000, "the simulation does not finish");
+    }
+    assert!(
+        frames > IDLE_AFTER_FRAMES,
+        "{frames} frames: finished before the app was idle"
+    );
+    let app = harness.state();
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let expected = kick_studio::run::simulate(
+        &setup,
+        &app.design,
+        app.outcome.plan().unwrap(),
+        &app.outcome.request,
+    )
+    .unwrap();
+    assert!(same(app.outcome.runs(), expected.as_slice()));
+    // A pointer move: in use again.
+    harness.event(egui::Event::PointerMoved(egui::pos2(300.0, 300.0)));
+    harness.step();
+    assert!(!harness.state().is_idle());
+}

@@ -22,7 +22,10 @@ mod views;
 mod work;
 
 pub use shortcuts::SHORTCUTS;
-pub use work::{FRAME_TARGET, MIN_SIMULATION_BUDGET, SIMULATION_BUDGET, simulation_share};
+pub use work::{
+    FRAME_TARGET, IDLE_AFTER_FRAMES, IDLE_FRAME_TARGET, IDLE_SIMULATION_BUDGET,
+    MIN_SIMULATION_BUDGET, SIMULATION_BUDGET, simulation_share,
+};
 
 /// Storage key of the persisted state.
 pub const STORAGE_KEY: &str = "kick-studio";
@@ -218,6 +221,12 @@ pub struct KickStudio {
     /// needs it, see [`FRAME_TARGET`]); `None` simulates each design to the end in the frame
     /// that changed it (tests).
     pub simulation_budget: Option<Duration>,
+    /// The most engine time per frame while the app is idle ([`IDLE_SIMULATION_BUDGET`]; less
+    /// when the rest of the frame needs it, see [`IDLE_FRAME_TARGET`]); `None`: the same as
+    /// while it is used.
+    pub idle_budget: Option<Duration>,
+    /// Frames in a row without any input (pointer, keys, wheel, focus), saturating.
+    quiet_frames: u32,
     /// The design when the pointer button held now was pressed (`None`: none is held).
     pressed_on: Option<Design>,
     /// The search for a ball position from which a refused design is executed as designed.
@@ -306,6 +315,8 @@ impl KickStudio {
             field_refusal: None,
             robustness: None,
             simulation_budget: None,
+            idle_budget: None,
+            quiet_frames: 0,
             pressed_on: None,
             ball_search: None,
         };
@@ -313,6 +324,7 @@ impl KickStudio {
         app.replan();
         app.run_simulation();
         app.simulation_budget = Some(SIMULATION_BUDGET);
+        app.idle_budget = Some(IDLE_SIMULATION_BUDGET);
         app
     }
 
@@ -456,6 +468,15 @@ impl KickStudio {
         }
         self.poll_files(&ctx);
         self.shortcuts(&ctx);
+        // Counted once per frame (egui may run a frame's UI twice, for a sizing pass).
+        if ctx.current_pass_index() == 0 {
+            let input = ctx.input(|i| !i.events.is_empty() || i.pointer.any_down());
+            self.quiet_frames = if input {
+                0
+            } else {
+                self.quiet_frames.saturating_add(1)
+            };
+        }
         self.pressed_on = if ctx.input(|i| i.pointer.any_down()) {
             self.pressed_on.or(Some(self.design))
         } else {

@@ -22,16 +22,37 @@ pub const FRAME_TARGET: Duration = Duration::from_millis(13);
 /// The least time the simulation gets per frame, so that it finishes on a slow machine too.
 pub const MIN_SIMULATION_BUDGET: Duration = Duration::from_millis(2);
 
+/// The CPU time a frame may take while the app is idle ([`IDLE_AFTER_FRAMES`] frames without
+/// input): two 60 Hz frames less what the browser or the driver needs. At [`FRAME_TARGET`] a
+/// frame's simulation share is at most 8 ms of each 16.7 ms, so the physics plant's ~3 s of work
+/// for one design takes ~6.5 s of wall time after the user lets go of it; at this target it gets
+/// three quarters of the time and is done in ~4 s, while a playing animation runs at 30 frames
+/// per second. The first input is answered within one such frame; from the next one the frame
+/// target is [`FRAME_TARGET`] again.
+pub const IDLE_FRAME_TARGET: Duration = Duration::from_millis(30);
+
+/// The most time the simulation may take per frame while the app is idle.
+pub const IDLE_SIMULATION_BUDGET: Duration = Duration::from_millis(26);
+
+/// Frames in a row without input after which the app counts as idle (about 0.3 s at 60 Hz).
+pub const IDLE_AFTER_FRAMES: u32 = 20;
+
 /// The simulation's share of a frame whose other work takes `rest_ms` (ms):
 /// [`FRAME_TARGET`] − rest, within [`MIN_SIMULATION_BUDGET`]…`most` (never above `most`).
 #[must_use]
 pub fn simulation_share(rest_ms: f64, most: Duration) -> Duration {
+    share_of(FRAME_TARGET, rest_ms, most)
+}
+
+/// `target` − rest (rest = `rest_ms`, ms; nonsense counts as nothing), within
+/// [`MIN_SIMULATION_BUDGET`]…`most`.
+fn share_of(target: Duration, rest_ms: f64, most: Duration) -> Duration {
     let rest = if rest_ms.is_finite() && rest_ms > 0.0 {
         Duration::from_secs_f64(rest_ms / 1e3)
     } else {
         Duration::ZERO
     };
-    FRAME_TARGET
+    target
         .saturating_sub(rest)
         .clamp(MIN_SIMULATION_BUDGET.min(most), most)
 }
@@ -205,6 +226,14 @@ impl KickStudio {
         self.animation.time = self.animation.time.min(duration);
     }
 
+    /// Whether nobody has touched the app (pointer, keys, wheel, focus) for the last
+    /// [`IDLE_AFTER_FRAMES`] frames: the simulation then gets most of each frame
+    /// ([`KickStudio::frame_share`]).
+    #[must_use]
+    pub const fn is_idle(&self) -> bool {
+        self.quiet_frames >= IDLE_AFTER_FRAMES
+    }
+
     /// Whether the design is being edited: the last frame re-planned, or a button is held that
     /// has changed the design since it was pressed (a drag, which may pause between moves; not
     /// an orbit of the 3D view or a scrub of the time slider).
@@ -217,10 +246,17 @@ impl KickStudio {
     /// ([`MIN_SIMULATION_BUDGET`]) while the design is being edited ([`KickStudio::editing`]),
     /// so that a drag stays within a 60 Hz frame. The results
     /// of a design the pointer has already left are worth little; the simulation of the design
-    /// let go of then gets the whole share.
-    pub(super) fn frame_share(&self, most: Duration) -> Duration {
+    /// let go of then gets the whole share, and once nobody has touched the app for
+    /// [`IDLE_AFTER_FRAMES`] frames what the UI leaves of [`IDLE_FRAME_TARGET`], up to
+    /// [`KickStudio::idle_budget`] (at least `most`).
+    #[must_use]
+    pub fn frame_share(&self, most: Duration) -> Duration {
         if self.editing() {
             MIN_SIMULATION_BUDGET.min(most)
+        } else if let Some(idle) = self.idle_budget
+            && self.is_idle()
+        {
+            share_of(IDLE_FRAME_TARGET, self.stats.ui_avg_ms, idle.max(most))
         } else {
             simulation_share(self.stats.ui_avg_ms, most)
         }
@@ -277,5 +313,33 @@ mod tests {
         moved.request.ball.x += 0.01;
         app.pressed_on = Some(moved);
         assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
+    }
+
+    #[test]
+    fn an_idle_app_gives_the_simulation_most_of_the_frame() {
+        let ms = Duration::from_millis;
+        let mut app = KickStudio::with_design(Design::default(), UiSettings::default());
+        app.idle_budget = Some(IDLE_SIMULATION_BUDGET);
+        app.stats.ui_avg_ms = 3.0;
+        app.stats.last_frame_replanned = false;
+        // Just used: the 60 Hz share.
+        app.quiet_frames = IDLE_AFTER_FRAMES - 1;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), ms(8));
+        // Idle: what the UI leaves of the idle target, within the idle budget.
+        app.quiet_frames = IDLE_AFTER_FRAMES;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), ms(26));
+        app.stats.ui_avg_ms = 10.0;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), ms(20));
+        // A heavy UI: never less than the least share.
+        app.stats.ui_avg_ms = 40.0;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
+        // Editing wins over idle (a drag that pauses between moves), and without an idle
+        // budget (tests) the share is the one of an app in use.
+        app.stats.ui_avg_ms = 3.0;
+        app.stats.last_frame_replanned = true;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), MIN_SIMULATION_BUDGET);
+        app.stats.last_frame_replanned = false;
+        app.idle_budget = None;
+        assert_eq!(app.frame_share(SIMULATION_BUDGET), ms(8));
     }
 }
