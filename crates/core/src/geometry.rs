@@ -108,6 +108,70 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
     if inside { min_edge } else { -min_dist }
 }
 
+/// A counter-clockwise convex polygon prepared for many [`convex_margin`] queries (the feet's
+/// Minkowski difference at every sample of a kick-foot path): each edge's start, direction and
+/// length are computed once, and the distance to the boundary outside is taken as one square
+/// root of the least squared distance. [`PreparedPolygon::margin`] gives the same bits as
+/// [`convex_margin`] (the same operations on the same values; √ is monotonic and correctly
+/// rounded, so √(min dᵢ²) = min √dᵢ²).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PreparedPolygon {
+    /// The vertices, m (for the one-point case).
+    vertices: Vec<Vector2<f64>>,
+    /// Per edge of non-zero length: start a, direction e = b − a, ‖e‖ and ‖e‖·‖e‖.
+    edges: Vec<(Vector2<f64>, Vector2<f64>, f64, f64)>,
+}
+
+impl PreparedPolygon {
+    /// Prepares `polygon` (counter-clockwise, convex).
+    #[must_use]
+    pub fn new(polygon: &[Vector2<f64>]) -> Self {
+        let n = polygon.len();
+        let edges = (0..n)
+            .filter_map(|i| {
+                let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+                let e = b - a;
+                let len = e.norm();
+                (len != 0.0).then_some((a, e, len, len * len))
+            })
+            .collect();
+        Self {
+            vertices: polygon.to_vec(),
+            edges,
+        }
+    }
+
+    /// [`convex_margin`] of `p`, m: positive inside, negative outside, −∞ for no vertices.
+    #[must_use]
+    pub fn margin(&self, p: &Vector2<f64>) -> f64 {
+        match self.vertices.len() {
+            0 => return f64::NEG_INFINITY,
+            1 => return -(p - self.vertices[0]).norm(),
+            _ => {}
+        }
+        let mut inside = true;
+        let mut min_edge = f64::INFINITY;
+        for (a, e, len, _) in &self.edges {
+            let side = e.perp(&(p - a)) / len;
+            if side < 0.0 {
+                // Outside: the nearest edge's distance is not needed.
+                inside = false;
+                break;
+            }
+            min_edge = min_edge.min(side);
+        }
+        if inside {
+            return min_edge;
+        }
+        let mut min_dist2 = f64::INFINITY;
+        for (a, e, _, len2) in &self.edges {
+            let t = ((p - a).dot(e) / len2).clamp(0.0, 1.0);
+            min_dist2 = min_dist2.min((p - (a + e * t)).norm_squared());
+        }
+        -min_dist2.sqrt()
+    }
+}
+
 /// Signed distance between two counter-clockwise convex polygons `a` and `b` offset by `shift`
 /// (b's points are b + shift), m: positive when they are apart (the shortest distance between
 /// them), negative when they overlap (minus the penetration depth: the shortest translation that
@@ -244,6 +308,33 @@ mod tests {
             .iter()
             .map(|(x, y)| c + Vector2::new(*x, *y))
             .collect()
+    }
+
+    #[test]
+    fn a_prepared_polygon_gives_the_same_bits_as_convex_margin() {
+        // A regular 40-gon with a degenerate (repeated) vertex, a triangle, a point, nothing.
+        let mut round: Vec<Vector2<f64>> = (0..40)
+            .map(|k| {
+                let a = f64::from(k) * std::f64::consts::TAU / 40.0;
+                Vector2::new(0.031 + 0.07 * a.cos(), -0.012 + 0.05 * a.sin())
+            })
+            .collect();
+        round.insert(7, round[7]);
+        let triangle = vec![
+            Vector2::new(0.0, 0.0),
+            Vector2::new(0.1, 0.01),
+            Vector2::new(0.02, 0.09),
+        ];
+        for polygon in [round, triangle, vec![Vector2::new(0.3, -0.2)], Vec::new()] {
+            let prepared = PreparedPolygon::new(&polygon);
+            for i in -30..=30 {
+                for j in -30..=30 {
+                    let p = Vector2::new(f64::from(i) * 0.0071, f64::from(j) * 0.0053);
+                    let (a, b) = (convex_margin(&polygon, &p), prepared.margin(&p));
+                    assert!(a.to_bits() == b.to_bits(), "{p:?}: {a} vs {b}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -10,9 +10,16 @@
 //!    sphere and away from the AnklePitch limit of the swing-back;
 //! 2. **follow-through shortened** (cost 1): the largest ‖s₂ − r₃‖ scaled by 0.6, 0.3 — pulls
 //!    r₄ in;
-//! 3. **contact segment shortened** (cost 1.5): λ₁ and λ₂ scaled by 0.7, 0.45 — pulls r₂ and r₃
-//!    towards the ball contact b, into the reach sphere (the foot still meets the ball at b, at
-//!    the planned speed, over a shorter straight run);
+//! 3. **push after the ball shortened, then the contact segment** (cost 1.5 per level): λ₂
+//!    scaled by 0.45, then 0.25 (the straight run past the ball contact b: 25 and 14 mm of the
+//!    default 55 mm), then λ₁ and λ₂ both by 0.45 — pulls r₃ (and r₄ behind it) towards b, into
+//!    the reach sphere: the foot still meets the ball at b at the planned speed, but brakes
+//!    sooner after it. That is what makes balls beyond the default kick's reach kickable (a
+//!    straight kick at x = 0.20 m needs r₃ 0.2015 m from the kick hip with λ₂ = 55 mm, the reach
+//!    is 0.1928 m). λ₂ goes first because shortening the run-up λ₁ makes the spline overshoot
+//!    into the ball before r₂ (an early contact, not counted); the push it costs is the foot's
+//!    second touch of the ball it launched, so the ball rolls less far (README, "Push or
+//!    brake");
 //! 4. **kick plane raised** (cost 1.5): r₁ … r₄ 5 or 10 mm higher (the toe bumpers then meet the
 //!    ball up to 10 mm above its equator) — brings the contact segment nearer the hip;
 //! 5. **speed lowered** (cost 2): v scaled by 0.85, 0.7 — a gentler curve with less overshoot
@@ -57,6 +64,14 @@ pub enum Adaptation {
         /// The planner's value, m.
         from: f64,
         /// The value used, m.
+        to: f64,
+    },
+    /// The push after the ball was shortened: λ₂, the straight run past the ball contact b, m
+    /// (λ₁ unchanged).
+    PushShortened {
+        /// λ₂ of the planner, m.
+        from: f64,
+        /// λ₂ used, m.
         to: f64,
     },
     /// The contact segment was shortened: λ₁ and λ₂ (before and after the ball contact b) scaled
@@ -105,8 +120,8 @@ pub enum Adaptation {
 }
 
 impl Adaptation {
-    /// Whether this changes the request (strike-out, follow-through, contact segment, kick plane,
-    /// speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`],
+    /// Whether this changes the request (strike-out, follow-through, push, contact segment, kick
+    /// plane, speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`],
     /// [`Adaptation::LeanedForward`]).
     #[must_use]
     pub const fn changes_request(&self) -> bool {
@@ -129,6 +144,13 @@ impl std::fmt::Display for Adaptation {
             Self::FollowThroughShortened { from, to } => write!(
                 f,
                 "follow-through shortened: at most {:.0} mm instead of {:.0} mm",
+                to * 1e3,
+                from * 1e3
+            ),
+            Self::PushShortened { from, to } => write!(
+                f,
+                "push after the ball shortened: λ₂ = {:.0} mm instead of {:.0} mm (the foot \
+                 brakes sooner after the ball)",
                 to * 1e3,
                 from * 1e3
             ),
@@ -173,8 +195,9 @@ pub const LEAN_FORWARD: f64 = 0.0075;
 const STRIKE_OUT: [f64; 3] = [1.0, 0.6, 0.3];
 /// Scale factors of the follow-through levels.
 const FOLLOW_THROUGH: [f64; 3] = [1.0, 0.6, 0.3];
-/// Scale factors of λ₁ and λ₂.
-const CONTACT: [f64; 3] = [1.0, 0.7, 0.45];
+/// Scale factors (λ₁, λ₂) of the contact-segment levels: the push after the ball alone, then
+/// both.
+const CONTACT: [(f64, f64); 4] = [(1.0, 1.0), (1.0, 0.45), (1.0, 0.25), (0.45, 0.45)];
 /// Raises of the kick plane, m.
 const RAISE: [f64; 3] = [0.0, 0.005, 0.010];
 /// Scale factors of the speed.
@@ -252,11 +275,19 @@ pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<
                 });
             }
             if l > 0 {
-                p.lambda_before = planner.lambda_before * CONTACT[l];
-                p.lambda_after = planner.lambda_after * CONTACT[l];
-                changes.push(Adaptation::ContactSegmentShortened {
-                    from: planner.lambda_before + planner.lambda_after,
-                    to: p.lambda_before + p.lambda_after,
+                let (before, after) = CONTACT[l];
+                p.lambda_before = planner.lambda_before * before;
+                p.lambda_after = planner.lambda_after * after;
+                changes.push(if before < 1.0 {
+                    Adaptation::ContactSegmentShortened {
+                        from: planner.lambda_before + planner.lambda_after,
+                        to: p.lambda_before + p.lambda_after,
+                    }
+                } else {
+                    Adaptation::PushShortened {
+                        from: planner.lambda_after,
+                        to: p.lambda_after,
+                    }
                 });
             }
             if c > 0 {
@@ -293,7 +324,7 @@ mod tests {
         let planner = PlannerParams::default();
         let request = KickRequest::default();
         let c = candidates(&planner, &request);
-        assert_eq!(c.len(), 3 * 3 * 3 * 3 * 3 - 1);
+        assert_eq!(c.len(), 3 * 3 * CONTACT.len() * 3 * 3 - 1);
         // The cheapest change is one level of one geometric knob, never the speed.
         assert_eq!(c[0].changes.len(), 1);
         assert!(!matches!(c[0].changes[0], Adaptation::SpeedLowered { .. }));
@@ -307,6 +338,10 @@ mod tests {
                     }
                     Adaptation::FollowThroughShortened { to, .. } => {
                         assert!((cand.planner.follow_through_max - to).abs() < 1e-15);
+                    }
+                    Adaptation::PushShortened { from, to } => {
+                        assert!(to < from && (cand.planner.lambda_after - to).abs() < 1e-15);
+                        assert!((cand.planner.lambda_before - planner.lambda_before).abs() < 1e-15);
                     }
                     Adaptation::ContactSegmentShortened { from, to } => {
                         let sum = cand.planner.lambda_before + cand.planner.lambda_after;

@@ -28,7 +28,7 @@ use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
 use super::phase::Phase;
 use super::phase::smoothstep;
 use crate::Foot;
-use crate::geometry::{convex_distance, convex_distance_from_difference, minkowski_difference};
+use crate::geometry::{PreparedPolygon, convex_distance, minkowski_difference};
 use crate::robot::model::RobotModel;
 use crate::trajectory::KickPlan;
 use nalgebra::{Vector2, Vector3};
@@ -77,8 +77,9 @@ fn combine(d_xy: f64, d_z: f64) -> f64 {
 /// Minkowski difference seen from above (support ⊖ kick, [`minkowski_difference`]: O(n + m) per
 /// query instead of the O(n·m) of [`convex_distance`]), their bounding boxes and height.
 pub(super) struct Feet {
-    /// Support outline ⊖ kick outline (support-foot frame), counter-clockwise, m.
-    difference: Vec<Vector2<f64>>,
+    /// Support outline ⊖ kick outline (support-foot frame), counter-clockwise, m, prepared for
+    /// its distance queries.
+    difference: PreparedPolygon,
     /// Bounding boxes of the support and the kick outline.
     support_box: (Vector2<f64>, Vector2<f64>),
     kick_box: (Vector2<f64>, Vector2<f64>),
@@ -92,7 +93,10 @@ impl Feet {
         let support_outline = model.foot_outline(support);
         let kick_outline = model.foot_outline(support.other());
         Self {
-            difference: minkowski_difference(&support_outline, &kick_outline),
+            difference: PreparedPolygon::new(&minkowski_difference(
+                &support_outline,
+                &kick_outline,
+            )),
             support_box: bounding_box(&support_outline),
             kick_box: bounding_box(&kick_outline),
             height: params.physics.foot.solid_height,
@@ -101,7 +105,8 @@ impl Feet {
 
     /// The signed distance seen from above with the kick sole at `kick_xy`, m.
     fn distance_xy(&self, kick_xy: &Vector2<f64>) -> f64 {
-        convex_distance_from_difference(&self.difference, kick_xy)
+        // [`crate::geometry::convex_distance_from_difference`], bit for bit.
+        -self.difference.margin(kick_xy)
     }
 
     /// [`feet_clearance`] with the kick sole at `kick_sole`, m.

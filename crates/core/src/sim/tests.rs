@@ -73,9 +73,12 @@ fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
 
 #[test]
 fn grid_of_kicks_stays_balanced() {
-    // Measured on this grid (208 accepted kicks): RATCHETS, lower them as the engine improves.
-    const TOO_CLOSE: usize = 16;
-    const OFF_SPEED: usize = 82;
+    // Measured on this grid (280 accepted kicks; 208 before the push after the ball could be
+    // shortened, with 16 and 82): RATCHETS, lower them as the engine improves. The kicks it
+    // added are the far balls (x = 0.20 m) and the balls in front of the support foot, whose
+    // true motion passes over the support foot's toe.
+    const TOO_CLOSE: usize = 22;
+    const OFF_SPEED: usize = 96;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
@@ -230,9 +233,10 @@ fn grid_of_kicks_stays_balanced() {
     // Checked every millisecond, 4 of the 130 kicks accepted as requested (some of them leaning
     // forward to reach the ball) leave the support polygon for a few milliseconds, right after a
     // kick-leg joint runs into or comes off its limit or as the kick foot lifts; at the 12 ms
-    // cycles all of them were inside. Of the 78 the engine adapts (without adaptation refused), 9
-    // do (by up to 116 mm). Until the engine keeps the kick leg off its limits, this bounds how
-    // many may fail.
+    // cycles all of them were inside. Of the 150 the engine adapts (without adaptation refused), 6
+    // do (by up to 31 mm; 9 of 78 by up to 116 mm before the push after the ball could be
+    // shortened). Until the engine keeps the kick leg off its limits, this bounds how many may
+    // fail.
     assert!(
         unbalanced.len() - adapted_unbalanced <= 4,
         "{} of {} kicks as requested not balanced at every instant",
@@ -240,7 +244,7 @@ fn grid_of_kicks_stays_balanced() {
         feasible
     );
     assert!(
-        adapted_unbalanced <= 9,
+        adapted_unbalanced <= 6,
         "{adapted_unbalanced} of {adapted} adapted kicks not balanced at every instant"
     );
     // Every kick is clamped somewhere: the balancer's torso motion pushes the kick leg beyond the

@@ -10,6 +10,7 @@ use kick_core::engine::Phase;
 use kick_core::geometry::{convex_hull_into, convex_margin};
 use kick_core::math::{acos, rpy};
 use kick_core::robot::joint::JointId;
+use kick_core::sim::VANISHED_FORCE_SHARE;
 use nalgebra::{Vector2, Vector3};
 use rapier3d_f64::glamx::DVec3;
 use rapier3d_f64::parry::query;
@@ -169,7 +170,7 @@ impl PhysicsPlant {
         let weight = self.model.total_mass() * GRAVITY;
         let kick_on_ground = self.reading.force[kick] >= KICK_SOLE_ON_GROUND * weight;
         self.support_polygon(kick_on_ground);
-        let margin = if let Some(cop) = self.reading.cop(0.01 * weight) {
+        let margin = if let Some(cop) = self.reading.cop(VANISHED_FORCE_SHARE * weight) {
             convex_margin(&self.hull, &cop)
         } else {
             // No ground force (the robot bounced or jumped off the ground): no centre of

@@ -9,6 +9,7 @@ use crate::robot::RobotBodies;
 use kick_core::Foot;
 use kick_core::math::rpy;
 use kick_core::robot::joint::JointId;
+use kick_core::sim::VANISHED_FORCE_SHARE;
 use kick_core::sim::world::{BallPathPoint, WorldSample};
 use nalgebra::{Vector2, Vector3};
 
@@ -78,7 +79,7 @@ impl PhysicsPlant {
         let sole = self.sole_pose(robot, self.support);
         Some(WorldSample {
             ball_position: na_vec3(self.world.bodies[ball].translation()),
-            cop: self.reading.cop(0.01 * weight),
+            cop: self.reading.cop(VANISHED_FORCE_SHARE * weight),
             foot_cop: [self.reading.foot_cop(0), self.reading.foot_cop(1)],
             foot_force: self.reading.force,
             fsr: self.fsr(robot),
