@@ -623,6 +623,33 @@ fn an_adapted_kick_says_what_the_engine_changed() {
 }
 
 #[test]
+fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
+    // 30 mm further ahead than the default ball: with the paper's push of λ₂ = 55 mm past the
+    // ball, r₃ would be 0.2015 m from the kick hip (the reach is 0.1928 m); the engine shortens
+    // the push instead of refusing, and the notice line says so.
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.20, -0.10);
+    d.request.duration = 0.9;
+    harness.state_mut().propose(d, "test");
+    support::pause(&mut harness, 0.0);
+    let app = harness.state();
+    assert!(app.outcome.refusal.is_none());
+    assert!(
+        app.outcome.adaptations.iter().any(|a| matches!(
+            a,
+            kick_core::engine::Adaptation::PushShortened { from, to } if to < from
+        )),
+        "{:?}",
+        app.outcome.adaptations
+    );
+    harness.get_by_label_contains("Adapted: the request as given cannot be executed");
+    harness.get_by_label_contains("push after the ball shortened");
+    support::pause(&mut harness, 1.3);
+    harness.snapshot_options("app_push_shortened", &support::snapshot_options());
+}
+
+#[test]
 fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept() {
     let mut harness = support::app(0.0);
     let design = harness.state().design;
