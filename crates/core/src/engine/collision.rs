@@ -171,14 +171,26 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
     let n = (total / STEP).ceil() as usize;
     #[allow(clippy::cast_precision_loss)]
     let at = |k: usize| (k as f64 * STEP).min(total);
+    let near = params.foot_clearance + 0.002;
+    // The distance seen from above is 1-Lipschitz in the kick sole's position (a signed
+    // distance to a convex set), so the last one computed, less how far the sole has moved
+    // since, bounds it from below; where that bound clears `near` by far more than rounding
+    // (1 nm) the sample needs no raise, as the exact distance would say.
+    let mut last: Option<(Vector2<f64>, f64)> = None;
     let needed: Vec<f64> = (0..=n)
         .map(|k| {
             let p = plan.evaluate(at(k)).position;
-            let near = params.foot_clearance + 0.002;
-            if feet.gap(&p.xy()) >= near {
+            let xy = p.xy();
+            if feet.gap(&xy) >= near {
                 return 0.0;
             }
-            let d_xy = feet.distance_xy(&p.xy());
+            if let Some((q, d)) = last
+                && d - (xy - q).norm() >= near + 1e-9
+            {
+                return 0.0;
+            }
+            let d_xy = feet.distance_xy(&xy);
+            last = Some((xy, d_xy));
             if d_xy < near {
                 (target - p.z).max(0.0)
             } else {
@@ -199,15 +211,20 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
             let lo = k.saturating_sub(reach);
             let hi = (k + reach).min(n);
             let first = raised.partition_point(|&j| j < lo);
-            let envelope = raised[first..]
-                .iter()
-                .take_while(|&&j| j <= hi)
-                .map(|&j| {
-                    #[allow(clippy::cast_precision_loss)]
-                    let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
-                    needed[j] * (1.0 - smoothstep(u))
-                })
-                .fold(0.0, f64::max);
+            // A term is needed[j] times a factor in [0, 1], so it cannot beat an envelope of at
+            // least needed[j]: skipped, the maximum is the same.
+            let envelope =
+                raised[first..]
+                    .iter()
+                    .take_while(|&&j| j <= hi)
+                    .fold(0.0, |envelope: f64, &j| {
+                        if needed[j] <= envelope {
+                            return envelope;
+                        }
+                        #[allow(clippy::cast_precision_loss)]
+                        let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
+                        envelope.max(needed[j] * (1.0 - smoothstep(u)))
+                    });
             let s = at(k);
             envelope * smoothstep(s / FADE) * smoothstep((total - s) / FADE)
         })
@@ -339,6 +356,84 @@ mod tests {
                 assert!(gap <= exact.max(0.0) + 1e-12, "{gap} > {exact}");
             }
         }
+    }
+
+    /// The raise as the module documentation states it, every sample's exact distance and
+    /// every term of the envelope evaluated: [`raise_with`]'s shortcuts must give its bits.
+    #[allow(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        clippy::cast_precision_loss
+    )]
+    fn raise_evaluated_everywhere(feet: &Feet, params: &KickParams, plan: &KickPlan) -> Vec<f64> {
+        const STEP: f64 = 0.002;
+        const WIDTH: f64 = 0.12;
+        const FADE: f64 = 0.06;
+        let target = feet.height + params.foot_clearance + 0.002;
+        let near = params.foot_clearance + 0.002;
+        let total = plan.duration();
+        let n = (total / STEP).ceil() as usize;
+        let at = |k: usize| (k as f64 * STEP).min(total);
+        let needed: Vec<f64> = (0..=n)
+            .map(|k| {
+                let p = plan.evaluate(at(k)).position;
+                if feet.distance_xy(&p.xy()) < near {
+                    (target - p.z).max(0.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        if needed.iter().all(|&v| v == 0.0) {
+            return FootRaise::none().lift;
+        }
+        let reach = (WIDTH / STEP).ceil() as usize;
+        (0..=n)
+            .map(|k| {
+                let envelope = (k.saturating_sub(reach)..=(k + reach).min(n))
+                    .map(|j| {
+                        let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
+                        needed[j] * (1.0 - smoothstep(u))
+                    })
+                    .fold(0.0, f64::max);
+                let s = at(k);
+                envelope * smoothstep(s / FADE) * smoothstep((total - s) / FADE)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_raise_skips_only_what_cannot_change_it() {
+        let model = RobotModel::nao_v6();
+        let params = paper_timing();
+        let planner = crate::engine::planner_params(&model, &params).unwrap();
+        let feet = Feet::new(&model, &params, Foot::Left);
+        let mut raised = 0;
+        for (x, y, deg) in [
+            (0.17, -0.05, 0.0),
+            (0.17, -0.02, 30.0),
+            (0.19, -0.04, -30.0),
+            (0.16, -0.03, 60.0),
+            (0.17, -0.10, 0.0),
+        ] {
+            let request = KickRequest {
+                ball: Vector2::new(x, y),
+                direction: f64::to_radians(deg),
+                duration: 0.9,
+                ..KickRequest::default()
+            };
+            let Ok(p) = plan(&request, &planner) else {
+                continue;
+            };
+            let fast = raise_with(&feet, &params, &p).lift;
+            let every = raise_evaluated_everywhere(&feet, &params, &p);
+            assert_eq!(fast.len(), every.len(), "{x} {y} {deg}");
+            for (a, b) in fast.iter().zip(&every) {
+                assert!(a.to_bits() == b.to_bits(), "{x} {y} {deg}: {a} vs {b}");
+            }
+            raised += usize::from(fast.iter().any(|&v| v > 0.0));
+        }
+        assert!(raised >= 3, "{raised} of the kicks need a raise");
     }
 
     #[test]
