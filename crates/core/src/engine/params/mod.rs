@@ -168,7 +168,8 @@ pub struct KickParams {
     pub derive_planner_geometry: bool,
     /// When the requested kick cannot be executed (out of reach, a kick-leg joint beyond its
     /// limit, the feet too close), build the nearest one that can — strike-out or
-    /// follow-through shortened, kick plane raised, speed lowered — and report each change
+    /// follow-through shortened, the push after the ball or the contact segment shortened, kick
+    /// plane raised, speed lowered — and report each change
     /// ([`crate::engine::adapt`]). Default true; false refuses instead.
     pub adapt: bool,
     /// Stand posture at the start and end; its COM height is the cart-table c_z.
