@@ -2,7 +2,7 @@
 #![allow(clippy::panic, missing_docs, clippy::unwrap_used)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use kick_core::engine::{KickParams, plan_kick};
+use kick_core::engine::{KickParams, PlanProgress, PlanSearch, plan_kick};
 use kick_core::robot::RobotModel;
 use kick_core::{KickRequest, PlannerParams, plan};
 use nalgebra::Vector2;
@@ -58,6 +58,15 @@ fn bench_plan_kick(c: &mut Criterion) {
     assert!(plan_kick(&model, &params, &refused).is_err());
     c.bench_function("plan_kick/refused_after_search", |b| {
         b.iter(|| plan_kick(&model, black_box(&params), black_box(&refused)));
+    });
+    // What the app's frame pays for that refused request before the search goes on in the
+    // frame's share: the request as given (two attempts), the search set up.
+    assert!(matches!(
+        PlanSearch::start(&model, &params, &refused),
+        PlanProgress::Pending(_)
+    ));
+    c.bench_function("plan_kick/refused_as_requested", |b| {
+        b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&refused)));
     });
 }
 

@@ -412,6 +412,60 @@ fn the_physics_waits_while_the_ball_is_dragged_and_simulates_the_design_let_go_o
 }
 
 #[test]
+fn a_drag_over_refused_designs_searches_for_a_nearby_kick_in_frame_slices() {
+    // 50° at the default ball is refused after the whole search of the adaptations (646
+    // candidates, 18–26 ms natively, about 3 × that in the browser): a drag frame must not run it.
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.direction = 50f64.to_radians();
+    d.request.duration = 0.9;
+    harness.state_mut().propose(d, "test");
+    support::pause(&mut harness, 0.0);
+    harness.state_mut().simulation_budget = Some(kick_studio::app::SIMULATION_BUDGET);
+    let from = {
+        let app = harness.state();
+        assert!(app.outcome.plan().is_none());
+        app.designer.transform().to_screen(&app.design.request.ball)
+    };
+    // 2 points inward (+y) and 2 back, held: refused at every position on the way, after
+    // the whole search (a ball 30 mm inward is the nearest that works).
+    let to = from + egui::vec2(-2.0, 2.0);
+    support::drag_held(&mut harness, from, to, 5);
+    {
+        let app = harness.state();
+        let (tried, all) = app.plan_search_progress().expect("the search still runs");
+        assert!(
+            tried < all,
+            "{tried} of {all} candidates in the drag's frame"
+        );
+        assert!(app.ball_search().is_none());
+        assert!(app.simulation_progress().is_none());
+        harness.get_by_label_contains("Looking for a nearby kick the engine can execute");
+    }
+    harness.event(egui::Event::PointerButton {
+        pos: to,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    let mut frames = 0;
+    while harness.state().plan_search_progress().is_some() {
+        harness.step();
+        frames += 1;
+        assert!(frames < 100, "the search does not finish");
+    }
+    let app = harness.state();
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let params = app
+        .design
+        .kick_params(kick_core::engine::ControllerKind::Preview);
+    let expected = kick_core::engine::plan_kick(&setup.model, &params, &app.design.request);
+    assert!(expected.is_err(), "{:?}", app.design.request.ball);
+    assert_eq!(app.outcome.plan.as_ref().err(), expected.as_ref().err());
+    harness.get_by_label_contains("Infeasible request");
+}
+
+#[test]
 fn the_kick_foot_switch_mirrors_the_design() {
     let mut harness = support::app(0.0);
     harness.get_by_label("left").click();
@@ -789,8 +843,31 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
 
     let mut harness = support::app(0.0);
     harness.state_mut().simulation_budget = Some(std::time::Duration::from_micros(1));
+    // The same budget when the app falls idle (no input for 20 frames) as while it is used.
+    harness.state_mut().idle_budget = None;
     harness.state_mut().design = design;
     harness.step();
+    // First the engine's search for a nearby executable kick, a few candidates per frame at
+    // this budget; it finds none, so its answer is the refusal of the request as given.
+    let mut frames = 1;
+    while let Some((tried, all)) = harness.state().plan_search_progress() {
+        assert!(tried < all && all == 646, "{tried} of {all}");
+        assert!(harness.state().ball_search().is_none());
+        harness.get_by_label_contains("Looking for a nearby kick the engine can execute");
+        harness.step();
+        frames += 1;
+        assert!(frames < 300, "the plan search does not finish");
+    }
+    assert!(
+        frames > 2,
+        "{frames} frames: the plan search's budget was not applied"
+    );
+    assert_eq!(
+        harness.state().outcome.plan.as_ref().err(),
+        kick_core::engine::plan_kick(&setup.model, &params, &design.request)
+            .err()
+            .as_ref()
+    );
     // One point per frame at this budget: still searching after the first frame.
     assert_eq!(
         harness.state().ball_search().unwrap().state(),

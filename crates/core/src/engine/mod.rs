@@ -74,7 +74,9 @@ pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 use handover::Handover;
-pub use prepare::{ExecutablePlan, plan_as_requested, plan_kick, planner_params};
+pub use prepare::{
+    ExecutablePlan, PlanProgress, PlanSearch, plan_as_requested, plan_kick, planner_params,
+};
 use prepare::{Prepared, prepare};
 pub use torso::MultibodyCorrection;
 use torso::{PreviewState, TorsoTrack, com_jacobian_inverse, place_torso, rehearse};

@@ -191,48 +191,142 @@ pub(super) fn prepare(
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<Prepared, EngineError> {
-    let Refused {
-        refusal,
-        nominal,
-        forward,
-        leaned,
-    } = match as_requested(model, params, request)? {
-        AsRequested::Executable(prepared) => return Ok(*prepared),
-        AsRequested::Refused(refused) => *refused,
-    };
-    let leans = std::iter::once((&nominal, false)).chain(forward.as_ref().map(|f| (f, true)));
-    for (lean, leaning) in leans {
-        for candidate in adapt::candidates(&lean.planner, request) {
-            // A kick whose foot meets the ball before its contact segment (on the way back, or
-            // from the side) would not kick where it was asked to: not a nearby kick (checked
-            // first, it is the cheapest). The plan is made once and then checked.
-            let Ok(candidate_plan) = plan(&candidate.request, &candidate.planner) else {
-                continue;
-            };
-            if candidate_plan.early_contact {
-                continue;
-            }
-            if let Ok(mut prepared) =
-                lean.attempt_planned(model, &candidate_plan, &candidate.request)
-            {
-                let held = std::mem::take(&mut prepared.adaptations);
-                let mut adaptations = Vec::new();
-                if leaning {
-                    adaptations.push(leaned);
-                }
-                adaptations.extend(candidate.changes);
-                adaptations.extend(held);
-                prepared.adaptations = adaptations;
-                // The plan answers the user's request: a lowered speed shows as a reduction.
-                let plan = &mut prepared.plan;
-                plan.request.speed = request.speed;
-                plan.requested_speed = request.speed;
-                plan.speed_reduced = plan.speed < request.speed;
-                return Ok(prepared);
-            }
+    let mut progress = Search::start(model, params, request);
+    loop {
+        match progress {
+            Progress::Done(result) => return result,
+            Progress::Pending(search) => progress = search.advance(model, usize::MAX),
         }
     }
-    Err(refusal)
+}
+
+/// Where a [`Search`] is after a step.
+// A step's answer, moved once to its caller and never stored: boxing the plan would allocate.
+#[allow(clippy::large_enum_variant)]
+pub(super) enum Progress {
+    /// Finished: the kick, or the refusal of the request as given.
+    Done(Result<Prepared, EngineError>),
+    /// Candidates remain to be tried.
+    Pending(Search),
+}
+
+/// [`prepare`] in steps: the request as given at once ([`Search::start`]), then the candidates of
+/// the adaptations a few at a time ([`Search::advance`]) in [`prepare`]'s order, so that it ends
+/// with the same result.
+pub(super) struct Search {
+    /// The request searched for.
+    request: KickRequest,
+    /// Its refusal as given, and the leans the candidates are tried in.
+    refused: Box<Refused>,
+    /// The lean whose candidates are tried: 0 the default lean, 1 the forward lean.
+    lean: usize,
+    /// That lean's candidates ([`adapt::candidates`]).
+    candidates: Vec<adapt::Candidate>,
+    /// The next of them to try.
+    next: usize,
+}
+
+impl Search {
+    /// The request as given: done when it is executable or cannot be adapted, else the search of
+    /// its adaptations, not yet begun.
+    pub(super) fn start(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+    ) -> Progress {
+        match as_requested(model, params, request) {
+            Ok(AsRequested::Executable(prepared)) => Progress::Done(Ok(*prepared)),
+            Ok(AsRequested::Refused(refused)) => Progress::Pending(Self {
+                request: *request,
+                candidates: adapt::candidates(&refused.nominal.planner, request),
+                refused,
+                lean: 0,
+                next: 0,
+            }),
+            Err(e) => Progress::Done(Err(e)),
+        }
+    }
+
+    /// Tries up to `candidates` more candidates (at least one) with `model`, the robot the search
+    /// was started with.
+    pub(super) fn advance(mut self, model: &RobotModel, candidates: usize) -> Progress {
+        let mut budget = candidates.max(1);
+        loop {
+            let lean = if self.lean == 0 {
+                Some(&self.refused.nominal)
+            } else {
+                self.refused.forward.as_ref().filter(|_| self.lean == 1)
+            };
+            let Some(lean) = lean else {
+                return Progress::Done(Err(self.refused.refusal));
+            };
+            let leaned = (self.lean == 1).then_some(self.refused.leaned);
+            while let Some(candidate) = self.candidates.get(self.next) {
+                if budget == 0 {
+                    return Progress::Pending(self);
+                }
+                budget -= 1;
+                self.next += 1;
+                if let Some(prepared) = try_candidate(model, lean, leaned, candidate, &self.request)
+                {
+                    return Progress::Done(Ok(prepared));
+                }
+            }
+            // This lean's candidates are spent: the forward lean's next, if it exists.
+            self.lean += 1;
+            self.next = 0;
+            self.candidates = match (&self.refused.forward, self.lean) {
+                (Some(f), 1) => adapt::candidates(&f.planner, &self.request),
+                _ => Vec::new(),
+            };
+        }
+    }
+
+    /// (candidates tried, candidates in all).
+    pub(super) fn progress(&self) -> (usize, usize) {
+        let leans = if self.refused.forward.is_some() { 2 } else { 1 };
+        (
+            self.lean * self.candidates.len() + self.next,
+            leans * self.candidates.len(),
+        )
+    }
+
+    /// The refusal of the request as given (the search's result if no candidate is executed).
+    pub(super) fn refusal(&self) -> &EngineError {
+        &self.refused.refusal
+    }
+}
+
+/// `candidate` in `lean` (leaning forward: `leaned` names it): the prepared kick if the engine
+/// executes it, with every change listed.
+fn try_candidate(
+    model: &RobotModel,
+    lean: &Lean,
+    leaned: Option<Adaptation>,
+    candidate: &adapt::Candidate,
+    request: &KickRequest,
+) -> Option<Prepared> {
+    // A kick whose foot meets the ball before its contact segment (on the way back, or from the
+    // side) would not kick where it was asked to: not a nearby kick (checked first, it is the
+    // cheapest). The plan is made once and then checked.
+    let candidate_plan = plan(&candidate.request, &candidate.planner).ok()?;
+    if candidate_plan.early_contact {
+        return None;
+    }
+    let mut prepared = lean
+        .attempt_planned(model, &candidate_plan, &candidate.request)
+        .ok()?;
+    let held = std::mem::take(&mut prepared.adaptations);
+    let mut adaptations: Vec<Adaptation> = leaned.into_iter().collect();
+    adaptations.extend(candidate.changes.iter().copied());
+    adaptations.extend(held);
+    prepared.adaptations = adaptations;
+    // The plan answers the user's request: a lowered speed shows as a reduction.
+    let plan = &mut prepared.plan;
+    plan.request.speed = request.speed;
+    plan.requested_speed = request.speed;
+    plan.speed_reduced = plan.speed < request.speed;
+    Some(prepared)
 }
 
 /// The parameters with one ZMP target, and the stand, the planner geometry and the lean they
@@ -387,6 +481,63 @@ impl From<Prepared> for ExecutablePlan {
     }
 }
 
+/// [`plan_kick`] in steps, for a caller that must not wait for the whole search of the
+/// adaptations (the app, in the share of a frame it has): the request as given at once
+/// ([`PlanSearch::start`]: two attempts at most, 0.1–1 ms natively), then a few candidates at a
+/// time ([`PlanSearch::advance`]; the search of a refused request tries 646 of them, 18–26 ms
+/// natively). The candidates are tried in [`plan_kick`]'s order, so the search ends with exactly
+/// its result, however it was divided.
+pub struct PlanSearch(Search);
+
+/// Where a [`PlanSearch`] is after a step.
+// A step's answer, moved once to its caller (who keeps the search, or the result): boxing the
+// plan would allocate.
+#[allow(clippy::large_enum_variant)]
+pub enum PlanProgress {
+    /// Finished: what [`plan_kick`] returns.
+    Done(Result<ExecutablePlan, EngineError>),
+    /// Candidates remain to be tried.
+    Pending(PlanSearch),
+}
+
+impl From<Progress> for PlanProgress {
+    fn from(p: Progress) -> Self {
+        match p {
+            Progress::Done(result) => Self::Done(result.map(ExecutablePlan::from)),
+            Progress::Pending(search) => Self::Pending(PlanSearch(search)),
+        }
+    }
+}
+
+impl PlanSearch {
+    /// The request as given ([`plan_as_requested`]): done when the engine executes it as given or
+    /// no adaptation can cure its refusal (or [`KickParams::adapt`] is off), else pending with no
+    /// candidate tried.
+    #[must_use]
+    pub fn start(model: &RobotModel, params: &KickParams, request: &KickRequest) -> PlanProgress {
+        Search::start(model, params, request).into()
+    }
+
+    /// Tries up to `candidates` more candidates (at least one) with `model`, the robot the search
+    /// was started with.
+    #[must_use]
+    pub fn advance(self, model: &RobotModel, candidates: usize) -> PlanProgress {
+        self.0.advance(model, candidates).into()
+    }
+
+    /// (candidates tried, candidates in all).
+    #[must_use]
+    pub fn progress(&self) -> (usize, usize) {
+        self.0.progress()
+    }
+
+    /// The refusal of the request as given: the search's result if no candidate is executable.
+    #[must_use]
+    pub fn refusal(&self) -> &EngineError {
+        self.0.refusal()
+    }
+}
+
 /// The kick-foot plan of `request` as requested: what [`plan_kick`] gives when it needs no change
 /// of the request — in the default lean or leaning forward, with an airborne ankle perhaps held
 /// at its limit — without searching the adaptations when it does (two attempts at most, where
@@ -437,4 +588,99 @@ pub(super) fn stand_and_planner(
         planner.foot_height = derived.foot_height;
     }
     Ok((stand, planner))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::model::RobotModel;
+
+    /// The search run to its end in steps of `step` candidates.
+    fn in_steps(
+        model: &RobotModel,
+        params: &KickParams,
+        request: &KickRequest,
+        step: usize,
+    ) -> (Result<ExecutablePlan, EngineError>, usize) {
+        let mut progress = PlanSearch::start(model, params, request);
+        let mut steps = 0;
+        loop {
+            match progress {
+                PlanProgress::Done(result) => return (result, steps),
+                PlanProgress::Pending(search) => {
+                    let (tried, all) = search.progress();
+                    assert!(tried < all, "{tried} of {all}");
+                    // The refusal of the request as given, and as planned alone.
+                    assert_eq!(
+                        Some(search.refusal()),
+                        plan_as_requested(model, params, request).err().as_ref()
+                    );
+                    steps += 1;
+                    progress = search.advance(model, step);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_search_in_steps_ends_with_plan_kicks_result() {
+        let model = RobotModel::nao_v6();
+        let params = KickParams::default();
+        let default = KickRequest::default();
+        let requests = [
+            // As requested: done at the start.
+            (default, 0),
+            // Adapted: a ball 35 mm further ahead and 55 mm further in.
+            (
+                KickRequest {
+                    ball: Vector2::new(0.205, -0.045),
+                    ..default
+                },
+                1,
+            ),
+            // A push shortened: a ball 30 mm further ahead.
+            (
+                KickRequest {
+                    ball: Vector2::new(0.20, -0.10),
+                    ..default
+                },
+                1,
+            ),
+            // Refused after the whole search: 50° at the default ball.
+            (
+                KickRequest {
+                    direction: 50f64.to_radians(),
+                    duration: 0.9,
+                    ..default
+                },
+                2,
+            ),
+        ];
+        for (request, kind) in requests {
+            let whole = plan_kick(&model, &params, &request);
+            match kind {
+                0 => assert!(
+                    whole
+                        .as_ref()
+                        .is_ok_and(|p| !p.adaptations.iter().any(Adaptation::changes_request))
+                ),
+                1 => assert!(
+                    whole
+                        .as_ref()
+                        .is_ok_and(|p| p.adaptations.iter().any(Adaptation::changes_request))
+                ),
+                _ => assert!(whole.is_err()),
+            }
+            for step in [1, 7, 100, usize::MAX] {
+                let (stepped, steps) = in_steps(&model, &params, &request, step);
+                assert_eq!(stepped, whole, "{request:?} in steps of {step}");
+                if kind == 0 {
+                    assert_eq!(steps, 0);
+                } else if step == 1 {
+                    // A refused request tries every candidate of both leans, one per step.
+                    assert!(steps > 1, "{steps} steps");
+                }
+            }
+        }
+    }
 }

@@ -231,6 +231,8 @@ pub struct KickStudio {
     pressed_on: Option<Design>,
     /// The search for a ball position from which a refused design is executed as designed.
     ball_search: Option<crate::ball_search::BallSearch>,
+    /// The search for a nearby executable kick of the design (refused as given), while it runs.
+    plan_search: Option<(Design, kick_core::engine::PlanSearch)>,
 }
 
 impl KickStudio {
@@ -319,6 +321,7 @@ impl KickStudio {
             quiet_frames: 0,
             pressed_on: None,
             ball_search: None,
+            plan_search: None,
         };
         // The first design is simulated to the end, so that the first frame shows it.
         app.replan();
@@ -348,6 +351,8 @@ impl KickStudio {
         let request = self.run_request();
         if self.outcome.design != self.design || self.outcome.request != request {
             self.replan();
+        } else {
+            self.run_plan_search();
         }
         self.run_simulation();
         self.run_robustness();
@@ -539,6 +544,7 @@ impl KickStudio {
         self.stats
             .record_engine_time(engine_time.as_secs_f64() * 1e3);
         if self.outcome.design != self.design
+            || self.plan_search.is_some()
             || self.job.is_some()
             || self.outcome.runs_are_stale()
             || self

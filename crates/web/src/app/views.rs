@@ -26,7 +26,22 @@ impl KickStudio {
                 ),
             ));
         }
+        // While the engine looks for a nearby kick it can execute, its refusal of the request as
+        // given is not yet the answer.
+        let searching = self.plan_search_progress();
+        if let Some((tried, all)) = searching
+            && let (Err(e), _) | (Ok(_), Some(e)) = (&self.outcome.plan, &self.outcome.refusal)
+        {
+            out.push(Message::new(
+                Severity::Info,
+                &format!(
+                    "Looking for a nearby kick the engine can execute ({tried} of {all} \
+                     candidates tried); as requested: {e}"
+                ),
+            ));
+        }
         match &self.outcome.plan {
+            Err(_) if searching.is_some() => {}
             Err(e) => {
                 out.push(
                     Message::new(Severity::Error, &format!("Infeasible request: {e}"))
@@ -34,7 +49,9 @@ impl KickStudio {
                 );
             }
             Ok(p) => {
-                if let Some(e) = &self.outcome.refusal {
+                if let Some(e) = &self.outcome.refusal
+                    && searching.is_none()
+                {
                     out.push(
                         Message::new(
                             Severity::Error,

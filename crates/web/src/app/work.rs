@@ -2,9 +2,10 @@
 //! simulations in frame slices, the robustness study and the search for a ball position that
 //! works.
 
-use super::planning::{Planned, plan_design};
+use super::planning::{self, Planned};
 use super::{Job, KickStudio};
 use crate::run::{PlantChoice, SimulationJob};
+use kick_core::engine::PlanProgress;
 use kick_core::engine::suggest::ball_may_help;
 use web_time::{Duration, Instant};
 
@@ -18,6 +19,10 @@ pub const SIMULATION_BUDGET: Duration = Duration::from_millis(8);
 /// frame (UI, designer, scene, plots; its moving average) leaves of it, between
 /// [`MIN_SIMULATION_BUDGET`] and [`SIMULATION_BUDGET`].
 pub const FRAME_TARGET: Duration = Duration::from_millis(13);
+
+/// Candidates of the search for a nearby executable kick tried between two looks at the clock
+/// (about 0.2 ms natively, 0.6 ms in the browser).
+pub const SEARCH_STEP: usize = 8;
 
 /// The least time the simulation gets per frame, so that it finishes on a slow machine too.
 pub const MIN_SIMULATION_BUDGET: Duration = Duration::from_millis(2);
@@ -123,32 +128,104 @@ impl KickStudio {
         study.advance(setup, budget);
     }
 
-    /// Plans the current design at once (microseconds); its simulation starts when no other is
-    /// running. An infeasible plan (or no robot) ends any simulation in progress: there is
-    /// nothing to simulate.
+    /// Plans the current design: the request as given at once (0.1–1 ms natively); when the
+    /// engine refuses it and an adaptation may cure that, the search for a nearby executable kick
+    /// ([`PlanSearch`], up to 646 candidates, 18–26 ms natively when none works) runs in this
+    /// frame's share and goes on in the next frames' ([`KickStudio::run_plan_search`]) — in the
+    /// meantime the outcome is the refusal of the request as given, and nothing is simulated.
+    /// Its simulation starts when no other is running. An infeasible plan (or no robot) ends any
+    /// simulation in progress: there is nothing to simulate.
     pub(super) fn replan(&mut self) {
-        let request = self.run_request();
         let t0 = Instant::now();
+        self.plan_search = None;
+        match planning::start(&self.setup, &self.design) {
+            Ok(planned) => self.apply_planned(planned),
+            Err(search) => {
+                if let Ok(setup) = &self.setup {
+                    let interim =
+                        planning::planned(setup, &self.design, Err(search.refusal().clone()));
+                    self.plan_search = Some((self.design, search));
+                    self.apply_planned(interim);
+                }
+                self.run_plan_search();
+            }
+        }
+        self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
+    }
+
+    /// Advances the search for a nearby executable kick of the current design (started by
+    /// [`KickStudio::replan`]) in this frame's share ([`KickStudio::frame_share`]; to the end
+    /// where there is no budget: tests), [`SEARCH_STEP`] candidates at a time; once it has
+    /// finished, its result replaces the outcome.
+    pub(super) fn run_plan_search(&mut self) {
+        let Some((design, mut search)) = self.plan_search.take() else {
+            return;
+        };
+        let Ok(setup) = &self.setup else {
+            return;
+        };
+        if design != self.design {
+            return;
+        }
+        let budget = self.simulation_budget.map(|b| self.frame_share(b));
+        let start = Instant::now();
+        let step = if budget.is_some() {
+            SEARCH_STEP
+        } else {
+            usize::MAX
+        };
+        let result = loop {
+            match search.advance(&setup.model, step) {
+                PlanProgress::Done(result) => break result,
+                PlanProgress::Pending(pending) => {
+                    if budget.is_some_and(|b| start.elapsed() >= b) {
+                        self.plan_search = Some((design, pending));
+                        return;
+                    }
+                    search = pending;
+                }
+            }
+        };
+        let planned = planning::planned(setup, &self.design, result);
+        self.apply_planned(planned);
+    }
+
+    /// The search for a nearby executable kick of the current design, while it runs: (candidates
+    /// tried, candidates in all).
+    #[must_use]
+    pub fn plan_search_progress(&self) -> Option<(usize, usize)> {
+        self.plan_search.as_ref().map(|(_, s)| s.progress())
+    }
+
+    /// Makes `planned` the outcome of the current design (the refusal of the request as given
+    /// while the search for a nearby kick runs).
+    fn apply_planned(&mut self, planned: Planned) {
+        let request = self.run_request();
         let Planned {
             plan,
             adaptations,
             refusal,
             clearance,
             effort,
-        } = plan_design(&self.setup, &self.design);
-        self.stats.record_replan(t0.elapsed().as_secs_f64() * 1e3);
+        } = planned;
         let feasible = plan.is_ok();
+        let searching = self.plan_search.is_some();
         self.outcome.design = self.design;
         self.outcome.request = request;
         self.outcome.fix = match (&plan, &refusal) {
-            (Err(e), _) | (Ok(_), Some(e)) => crate::messages::Fix::for_error(e, &self.design),
+            (Err(e), _) | (Ok(_), Some(e)) if !searching => {
+                crate::messages::Fix::for_error(e, &self.design)
+            }
             _ => None,
         };
         // A refusal of the kick's geometry with no value to propose: look for a ball position
         // nearby, a few points per frame ([`KickStudio::run_ball_search`]).
         self.ball_search = match (&plan, &refusal) {
             (Err(e), _) | (Ok(_), Some(e))
-                if self.outcome.fix.is_none() && ball_may_help(e) && self.setup.is_ok() =>
+                if !searching
+                    && self.outcome.fix.is_none()
+                    && ball_may_help(e)
+                    && self.setup.is_ok() =>
             {
                 Some(crate::ball_search::BallSearch::new(&self.design))
             }
@@ -165,7 +242,9 @@ impl KickStudio {
                 Ok(_) => Ok(Vec::new()),
                 Err(e) => Err(e.clone()),
             };
-            self.outcome.runs_for = Some((self.design, request));
+            // While the search runs, the refusal of the request as given is not yet the answer:
+            // no series, and none for this design yet.
+            self.outcome.runs_for = (!searching).then_some((self.design, request));
             let duration = self.duration();
             self.animation.time = self.animation.time.min(duration);
         }
@@ -184,6 +263,10 @@ impl KickStudio {
         let Ok(setup) = &self.setup else {
             return;
         };
+        // The outcome is the refusal of the request as given until the search has finished.
+        if self.plan_search.is_some() {
+            return;
+        }
         let editing = self.editing() && self.simulation_budget.is_some();
         if editing && self.outcome.request.plant == PlantChoice::Physics {
             return;
