@@ -337,6 +337,42 @@ try {
   );
   await page.screenshot({ path: join(outDir, "pasted-link.png") });
 
+  // A drag over designs the engine refuses after searching its adaptations (50° at the default
+  // ball: every position of this drag is refused): the search runs in the frames' share, so a
+  // re-planning frame pays only for the request as given.
+  await page.evaluate(() => {
+    location.hash = "#v=1&foot=right&ball=170,-100&dir=50&T=0.9&speed=1";
+  });
+  await page
+    .waitForFunction(() => window.__kickStudio.kickFootLeft === 0 && Math.abs(window.__kickStudio.ballYmm + 100) < 1e-6 && window.__kickStudio.feasible === 0, null, { timeout: 30000 })
+    .catch(() => {});
+  await page.waitForTimeout(500);
+  const refusedStart = await page.evaluate(() => ({ ...window.__kickStudio }));
+  const refusedFrameMs = [], refusedEngineMs = [];
+  await page.mouse.move(refusedStart.ballX, refusedStart.ballY);
+  await page.mouse.down();
+  let refusedReplans = refusedStart.replans;
+  for (let k = 1; k <= 20; k++) {
+    // 3 px inward and 3 px back at most: refused all the way (30 mm inward is the nearest ball that works).
+    const f = k % 2 ? k / 20 : 1 - k / 20;
+    await page.mouse.move(refusedStart.ballX - 3 * f, refusedStart.ballY + 3 * f);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const s = await page.evaluate(() => ({ ...window.__kickStudio }));
+    if (s.replans > refusedReplans) {
+      refusedFrameMs.push(s.editFrameMs);
+      refusedEngineMs.push(s.editEngineMs);
+      refusedReplans = s.replans;
+    }
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(500);
+  const refusedEnd = await page.evaluate(() => ({ ...window.__kickStudio }));
+  check(
+    refusedStart.feasible === 0 && refusedEnd.feasible === 0 && refusedFrameMs.length > 5,
+    `a drag over refused designs re-planned ${refusedFrameMs.length} times, refused before and after (feasible ${refusedStart.feasible}, ${refusedEnd.feasible})`,
+  );
+  await page.screenshot({ path: join(outDir, "refused-drag.png") });
+
   const unexpected = consoleErrors.filter((e) => !e.includes("favicon"));
   check(unexpected.length === 0, `no console errors${unexpected.length ? ": " + unexpected.join(" | ") : ""}`);
 
@@ -366,12 +402,14 @@ try {
   console.log(`    engine: plan, sim slice       ${fmt(stats(engineMs))}`);
   console.log(`    the rest: UI, views           ${fmt(stats(uiMs))}`);
   console.log(`  app frame interval (incl. GPU)  ${fmt(stats(appIntervals))}`);
+  console.log(`  whole frame with re-plan, refused designs (50°, the search in slices) ${fmt(stats(refusedFrameMs))}`);
+  console.log(`    engine: request as given, search slice                       ${fmt(stats(refusedEngineMs))}`);
   console.log(`  rAF interval during the drag    ${fmt(stats(intervals))}`);
   console.log(`  rAF interval, playing, no input ${fmt(stats(idle))}`);
   for (const line of dragLogs) console.log(`  app log: ${line}`);
   writeFileSync(
     join(outDir, "drag-costs.json"),
-    JSON.stringify({ wasmPhysicsMs, planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, editEngineMs, appIntervals, intervals, idle }, null, 1),
+    JSON.stringify({ wasmPhysicsMs, refusedFrameMs, refusedEngineMs, planMs, simulateMs, editFrameMs, frameMs, engineMs, uiMs, editEngineMs, appIntervals, intervals, idle }, null, 1),
   );
 } finally {
   await browser.close();

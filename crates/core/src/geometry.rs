@@ -116,8 +116,10 @@ pub fn convex_margin(polygon: &[Vector2<f64>], p: &Vector2<f64>) -> f64 {
 /// rounded, so √(min dᵢ²) = min √dᵢ²).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PreparedPolygon {
-    /// The vertices, m (for the one-point case).
-    vertices: Vec<Vector2<f64>>,
+    /// How many vertices the polygon has.
+    vertices: usize,
+    /// Its first vertex, m (the polygon of one vertex is that point; zero when it has none).
+    first: Vector2<f64>,
     /// Per edge of non-zero length: start a, direction e = b − a, ‖e‖ and ‖e‖·‖e‖.
     edges: Vec<(Vector2<f64>, Vector2<f64>, f64, f64)>,
 }
@@ -136,7 +138,8 @@ impl PreparedPolygon {
             })
             .collect();
         Self {
-            vertices: polygon.to_vec(),
+            vertices: n,
+            first: polygon.first().copied().unwrap_or_else(Vector2::zeros),
             edges,
         }
     }
@@ -144,9 +147,9 @@ impl PreparedPolygon {
     /// [`convex_margin`] of `p`, m: positive inside, negative outside, −∞ for no vertices.
     #[must_use]
     pub fn margin(&self, p: &Vector2<f64>) -> f64 {
-        match self.vertices.len() {
+        match self.vertices {
             0 => return f64::NEG_INFINITY,
-            1 => return -(p - self.vertices[0]).norm(),
+            1 => return -(p - self.first).norm(),
             _ => {}
         }
         let mut inside = true;

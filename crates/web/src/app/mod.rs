@@ -351,7 +351,9 @@ impl KickStudio {
         let request = self.run_request();
         if self.outcome.design != self.design || self.outcome.request != request {
             self.replan();
-        } else {
+        } else if !self.stats.last_frame_replanned {
+            // A frame after a re-plan is most likely the next of a drag, whose edit replaces the
+            // design (and its search) at the end of the frame: its slice would be spent in vain.
             self.run_plan_search();
         }
         self.run_simulation();
@@ -603,6 +605,15 @@ impl KickStudio {
                 "kickFootLeft",
                 f64::from(u8::from(
                     self.design.request.kick_foot == kick_core::Foot::Left,
+                )),
+            ),
+            // The engine executes the design (its search for a nearby kick finished).
+            (
+                "feasible",
+                f64::from(u8::from(
+                    self.outcome.plan.is_ok()
+                        && self.outcome.refusal.is_none()
+                        && self.plan_search.is_none(),
                 )),
             ),
         ]);
