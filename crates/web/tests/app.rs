@@ -856,7 +856,7 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
         harness.get_by_label_contains("Looking for a nearby kick the engine can execute");
         harness.step();
         frames += 1;
-        assert!(frames < 300, "the plan search does not finish");
+        assert!(frames < 2000, "the plan search does not finish");
     }
     assert!(
         frames > 2,

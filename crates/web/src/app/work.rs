@@ -20,9 +20,11 @@ pub const SIMULATION_BUDGET: Duration = Duration::from_millis(8);
 /// [`MIN_SIMULATION_BUDGET`] and [`SIMULATION_BUDGET`].
 pub const FRAME_TARGET: Duration = Duration::from_millis(13);
 
-/// Candidates of the search for a nearby executable kick tried between two looks at the clock
-/// (about 0.2 ms natively, 0.6 ms in the browser).
-pub const SEARCH_STEP: usize = 8;
+/// Candidates of the search for a nearby executable kick tried between two looks at the clock:
+/// one, because a candidate that passes the planner costs up to about 1 ms in the browser (the
+/// kick leg along the path, the feet's clearance, the torques), and a look at the clock is
+/// microseconds.
+pub const SEARCH_STEP: usize = 1;
 
 /// The least time the simulation gets per frame, so that it finishes on a slow machine too.
 pub const MIN_SIMULATION_BUDGET: Duration = Duration::from_millis(2);
@@ -155,7 +157,7 @@ impl KickStudio {
 
     /// Advances the search for a nearby executable kick of the current design (started by
     /// [`KickStudio::replan`]) in this frame's share ([`KickStudio::frame_share`]; to the end
-    /// where there is no budget: tests), [`SEARCH_STEP`] candidates at a time; once it has
+    /// where there is no budget: tests), [`SEARCH_STEP`] candidate at a time; once it has
     /// finished, its result replaces the outcome.
     pub(super) fn run_plan_search(&mut self) {
         let Some((design, mut search)) = self.plan_search.take() else {
