@@ -62,9 +62,21 @@ impl Refusal {
                 (b - request.ball).norm() * 1e3
             )),
             None if geometric => Some(format!(
-                "no ball within {:.0} mm of the one given can be kicked {kick}: move the ball \
-                 by more than that, or change the direction, the duration or the speed",
-                BALL_SEARCH_RADIUS * 1e3
+                "no ball within {:.0} mm of the one given can be kicked {kick}: {}",
+                BALL_SEARCH_RADIUS * 1e3,
+                other_side(model, params, request).map_or_else(
+                    || "move the ball by more than that, or change the direction, the duration \
+                        or the speed"
+                        .to_owned(),
+                    |b| format!(
+                        "the ball is on the support foot's side; y is measured from the {} \
+                         (support) ankle, positive to the left: with the ball at ({:.3}, {:.3}) \
+                         m the engine kicks as requested",
+                        request.kick_foot.other().name(),
+                        b.x,
+                        b.y
+                    )
+                )
             )),
             None => None,
         };
@@ -74,4 +86,23 @@ impl Refusal {
             hint,
         }
     }
+}
+
+/// The ball of `request` mirrored to the kick foot's side (y negated) when it lies on the support
+/// foot's side (y of the support foot's sign: a ball meant for the other foot, or a sign
+/// slipped) and the engine executes the request from there as requested.
+fn other_side(
+    model: &RobotModel,
+    params: &KickParams,
+    request: &KickRequest,
+) -> Option<Vector2<f64>> {
+    let on_support_side = request.ball.y * request.kick_foot.lateral_sign() < 0.0;
+    let ball = Vector2::new(request.ball.x, -request.ball.y);
+    (on_support_side
+        && kick_core::engine::suggest::executable_as_requested(
+            model,
+            params,
+            &KickRequest { ball, ..*request },
+        ))
+    .then_some(ball)
 }

@@ -504,4 +504,27 @@ fn a_refused_kick_suggests_a_ball_position_that_works() {
     let v: Value = serde_json::from_slice(&far.stdout).unwrap();
     assert!(v.get("suggested_ball").is_none());
     assert!(String::from_utf8_lossy(&far.stderr).contains("hint: no ball within 80 mm"));
+    // The default ball with the left foot: in front of the support foot; its mirror image is
+    // the default ball of a left kick.
+    let wrong_side = kick(&[
+        "plan",
+        "--ball",
+        "0.17,-0.1",
+        "--direction",
+        "0",
+        "--duration",
+        "1.2",
+        "--speed",
+        "1",
+        "--foot",
+        "left",
+    ]);
+    assert_eq!(wrong_side.status.code(), Some(1));
+    let hint = String::from_utf8_lossy(&wrong_side.stderr);
+    assert!(
+        hint.contains("the ball is on the support foot's side")
+            && hint.contains("with the ball at (0.170, 0.100) m the engine kicks as requested"),
+        "{hint}"
+    );
+    assert!(!String::from_utf8_lossy(&far.stderr).contains("support foot's side"));
 }
