@@ -307,7 +307,8 @@ fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
     if adaptations.iter().any(Adaptation::changes_request) {
         let _ = writeln!(
             s,
-            "ADAPTED: the request as given cannot be executed; the engine changed:"
+            "ADAPTED: {}; the engine changed:",
+            kick_core::engine::adapt::why_changed(adaptations)
         );
         for a in adaptations.iter().filter(|a| a.changes_request()) {
             let _ = writeln!(s, "  {a}");

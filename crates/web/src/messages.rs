@@ -152,7 +152,8 @@ pub fn adaptation_messages(adaptations: &[Adaptation]) -> Vec<Message> {
         out.push(Message::new(
             Severity::Warning,
             &format!(
-                "Adapted: the request as given cannot be executed; the engine changed: {}.",
+                "Adapted: {}; the engine changed: {}.",
+                kick_core::engine::adapt::why_changed(adaptations),
                 changes.join("; ")
             ),
         ));

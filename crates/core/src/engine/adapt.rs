@@ -38,6 +38,21 @@
 //! ball on the contact segment (no early contact: otherwise it would not kick where it was
 //! asked to).
 //!
+//! **Duration stretched.** A kick that passes every check — as requested or adapted — whose
+//! fastest kick-leg joint outside the ball contact moves faster than
+//! [`super::KickParams::stretch_joint_speed_ratio`] = ρ_max × its velocity limit is planned again
+//! with a longer T: Tₖ₊₁ = Tₖ · max(1.1, ρₖ/ρ_max) (ρ the joint's speed over its limit, which falls
+//! about as 1/T in the strike-out and the retraction), at most [`STRETCH_TRIES`] times and up to
+//! [`STRETCH_MAX`] × T, until ρₖ ≤ ρ_max. Of the longer kicks that pass every check the one with
+//! the smallest ρ is executed (if it is smaller than at the requested T), otherwise the kick as
+//! it was. The contact segment Δ₂ = (λ₁ + λ₂)/v stays; the speed at the ball may fall, because
+//! the longer curve bulges out of the leg's reach and eq. 7 lowers it — down to [`SLOWEST`] of
+//! the planned speed, the floor of the speed adaptation; a longer T stops the stretch there.
+//! Measured (coverage benchmark, right foot, T 0.9 s, servo plant, both balancers): 32.2 % of the
+//! counted requests balanced without the stretch, 38.1 % with it (ρ_max 1.5); keeping the speed
+//! at the ball exactly, 32.9 %: most of the gain is the slower foot at the ball that the stretch
+//! brings along.
+//!
 //! Only refusals a change of these can cure are adapted (reach, kick-leg limits and reach, feet
 //! too close, no feasible speed); a ball overlapping a foot, a direction the contour cannot kick
 //! in or invalid input are refused as they are. When no candidate works the refusal of the
@@ -96,6 +111,25 @@ pub enum Adaptation {
         /// The speed planned with, m/s.
         to: f64,
     },
+    /// The kick-foot trajectory's duration T was stretched, s: its fastest joint outside the
+    /// ball contact moved faster than [`super::KickParams::stretch_joint_speed_ratio`] × its
+    /// velocity limit. The contact segment is unchanged; the speed at the ball may be lower
+    /// (eq. 7 on the longer curve, at least [`SLOWEST`] of it).
+    DurationStretched {
+        /// The requested duration, s.
+        from: f64,
+        /// The duration planned with, s.
+        to: f64,
+        /// The fastest joint outside the contact at the requested duration, as a multiple of its
+        /// velocity limit.
+        ratio_from: f64,
+        /// The same at the duration planned with.
+        ratio_to: f64,
+        /// The speed at the ball planned at the requested duration, m/s.
+        speed_from: f64,
+        /// The speed at the ball planned at the stretched duration, m/s.
+        speed_to: f64,
+    },
     /// Not a change of the request but of its execution: the robot leans further forward over
     /// the support foot (the target ZMP moved forward along the sole, m), bringing the kick hip
     /// nearer the ball, with less margin to the toe edge.
@@ -129,6 +163,22 @@ impl Adaptation {
             self,
             Self::AnkleHeldAtLimit { .. } | Self::LeanedForward { .. }
         )
+    }
+}
+
+/// Why the engine changed the request, for the line before the list of `adaptations`: the request
+/// as given cannot be executed, or — when the only change is a longer duration — it can, but its
+/// kick leg would move faster than the servos follow.
+#[must_use]
+pub fn why_changed(adaptations: &[Adaptation]) -> &'static str {
+    if adaptations
+        .iter()
+        .filter(|a| a.changes_request())
+        .all(|a| matches!(a, Adaptation::DurationStretched { .. }))
+    {
+        "as requested the kick leg would move faster than its servos follow"
+    } else {
+        "the request as given cannot be executed"
     }
 }
 
@@ -169,6 +219,30 @@ impl std::fmt::Display for Adaptation {
             Self::SpeedLowered { from, to } => {
                 write!(f, "speed lowered: {to:.2} m/s instead of {from:.2} m/s")
             }
+            Self::DurationStretched {
+                from,
+                to,
+                ratio_from,
+                ratio_to,
+                speed_from,
+                speed_to,
+            } => {
+                write!(
+                    f,
+                    "duration stretched: T = {to:.2} s instead of {from:.2} s (the fastest \
+                     kick-leg joint outside the ball contact at {ratio_to:.2} × its velocity \
+                     limit instead of {ratio_from:.2} ×; "
+                )?;
+                if speed_to < speed_from - 5e-4 {
+                    write!(
+                        f,
+                        "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: \
+                         eq. 7 on the longer curve)"
+                    )
+                } else {
+                    write!(f, "the speed at the ball unchanged)")
+                }
+            }
             Self::LeanedForward { from, to } => write!(
                 f,
                 "leaned forward to reach the ball: the ZMP target {:.1} mm instead of {:.1} mm \
@@ -191,6 +265,13 @@ impl std::fmt::Display for Adaptation {
 /// ball, m: 7.5 mm, back to the middle of the sole's x range (24.4 mm with the default target).
 pub const LEAN_FORWARD: f64 = 0.0075;
 
+/// The longest stretch of the duration T ([`super::KickParams::stretch_joint_speed_ratio`]), as
+/// a multiple of the requested T.
+pub const STRETCH_MAX: f64 = 2.5;
+
+/// How many longer durations a stretch tries ([`STRETCH_MAX`]).
+pub const STRETCH_TRIES: usize = 4;
+
 /// Scale factors of the strike-out levels (level 0 = unchanged).
 const STRIKE_OUT: [f64; 3] = [1.0, 0.6, 0.3];
 /// Scale factors of the follow-through levels.
@@ -201,7 +282,11 @@ const CONTACT: [(f64, f64); 4] = [(1.0, 1.0), (1.0, 0.45), (1.0, 0.25), (0.45, 0
 /// Raises of the kick plane, m.
 const RAISE: [f64; 3] = [0.0, 0.005, 0.010];
 /// Scale factors of the speed.
-const SPEED: [f64; 3] = [1.0, 0.85, 0.7];
+const SPEED: [f64; 3] = [1.0, 0.85, SLOWEST];
+
+/// The lowest share of the requested speed an adaptation plans with: the last speed level, and
+/// the least a duration stretch may leave of the planned speed through eq. 7.
+pub const SLOWEST: f64 = 0.7;
 
 /// Whether a change of the knobs may cure `error`.
 #[must_use]
@@ -355,6 +440,9 @@ mod tests {
                     }
                     Adaptation::AnkleHeldAtLimit { .. } | Adaptation::LeanedForward { .. } => {
                         panic!("a candidate changes the request, not its execution");
+                    }
+                    Adaptation::DurationStretched { .. } => {
+                        panic!("a stretch follows a candidate that passed, it is not one");
                     }
                 }
             }

@@ -63,6 +63,9 @@ pub(super) struct LegCheck {
     pub(super) held: Option<AnkleHeld>,
     /// The fastest joint of the kick leg (with the torso held in the lean).
     pub(super) peak_speed: PeakJointSpeed,
+    /// The same outside the ball contact (Δ₂, whose speed the request sets), which a longer
+    /// duration T slows ([`KickParams::stretch_joint_speed_ratio`]).
+    pub(super) peak_speed_outside_contact: PeakJointSpeed,
     /// The commanded kick-leg angles of every cycle (time since the kick foot started moving,
     /// angles, kick foot in the air), for [`peak_torque`].
     pub(super) path: Vec<(f64, [f64; 6], bool)>,
@@ -89,6 +92,7 @@ pub(super) fn check_kick_leg(
         ratio: 0.0,
         time: 0.0,
     };
+    let mut peak_outside_contact = peak;
     let kick = support.other();
     let torso_from_support = lean.support_from_torso(support).inverse();
     let hyp = lean.q[JointId::leg(support)[0]];
@@ -107,6 +111,7 @@ pub(super) fn check_kick_leg(
         let s = s.unwrap_or(0.0);
         let sole = Pose::from_parts(Translation3::from(p), Rotation3::identity());
         let target = ankle_from_sole(model, &(torso_from_support * sole));
+        let in_contact = phase_at(plan, s) == Phase::BallContact;
         let phase = phase_at(plan, s).name();
         let airborne = p.z > 0.01;
         let is_ankle = |joint: JointId| {
@@ -193,12 +198,16 @@ pub(super) fn check_kick_leg(
         {
             for (i, id) in leg.iter().enumerate() {
                 let ratio = (angles[i] - prev[i]).abs() / dt / model.joint(*id).velocity_limit;
+                let here = PeakJointSpeed {
+                    joint: *id,
+                    ratio,
+                    time: s,
+                };
                 if ratio > peak.ratio {
-                    peak = PeakJointSpeed {
-                        joint: *id,
-                        ratio,
-                        time: s,
-                    };
+                    peak = here;
+                }
+                if !in_contact && ratio > peak_outside_contact.ratio {
+                    peak_outside_contact = here;
                 }
             }
         }
@@ -219,6 +228,7 @@ pub(super) fn check_kick_leg(
     Ok(LegCheck {
         held,
         peak_speed: peak,
+        peak_speed_outside_contact: peak_outside_contact,
         path,
     })
 }

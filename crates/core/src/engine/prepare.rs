@@ -23,6 +23,8 @@ pub(super) struct Prepared {
     pub(super) clearance: collision::FootClearance,
     pub(super) adaptations: Vec<Adaptation>,
     pub(super) peak_speed: PeakJointSpeed,
+    /// The fastest kick-leg joint outside the ball contact (what a stretch of T slows).
+    pub(super) peak_speed_outside_contact: PeakJointSpeed,
     pub(super) peak_torque: PeakJointTorque,
     /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
     /// own, or further forward: [`Adaptation::LeanedForward`]).
@@ -139,15 +141,29 @@ struct Refused {
 }
 
 /// The request as given, in the default lean, and, if it is refused for a reason an adaptation
-/// may cure and [`KickParams::adapt`] is set, leaning forward.
+/// may cure and [`KickParams::adapt`] is set, leaning forward; an executable kick with its
+/// duration stretched where its joints would be too fast, if `stretch` is set
+/// ([`Lean::stretched`]).
 fn as_requested(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
+    stretch: bool,
 ) -> Result<AsRequested, EngineError> {
     let nominal = Lean::new(model, params, request)?;
+    let stretched = |lean: &Lean, prepared: Prepared| {
+        if stretch {
+            lean.stretched(model, &lean.planner, request, prepared)
+        } else {
+            prepared
+        }
+    };
     let refusal = match nominal.attempt(model, &nominal.planner, request) {
-        Ok(prepared) => return Ok(AsRequested::Executable(Box::new(prepared))),
+        Ok(prepared) => {
+            return Ok(AsRequested::Executable(Box::new(stretched(
+                &nominal, prepared,
+            ))));
+        }
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
@@ -170,8 +186,9 @@ fn as_requested(
     // The request as given, like the nominal attempt (an early contact is reported, not
     // refused: it is what was asked for).
     if let Some(f) = &forward
-        && let Ok(mut prepared) = f.attempt(model, &f.planner, request)
+        && let Ok(prepared) = f.attempt(model, &f.planner, request)
     {
+        let mut prepared = stretched(f, prepared);
         prepared.adaptations.insert(0, leaned);
         return Ok(AsRequested::Executable(Box::new(prepared)));
     }
@@ -234,7 +251,7 @@ impl Search {
         params: &KickParams,
         request: &KickRequest,
     ) -> Progress {
-        match as_requested(model, params, request) {
+        match as_requested(model, params, request, true) {
             Ok(AsRequested::Executable(prepared)) => Progress::Done(Ok(*prepared)),
             Ok(AsRequested::Refused(refused)) => Progress::Pending(Self {
                 request: *request,
@@ -313,9 +330,10 @@ fn try_candidate(
     if candidate_plan.early_contact {
         return None;
     }
-    let mut prepared = lean
+    let prepared = lean
         .attempt_planned(model, &candidate_plan, &candidate.request)
         .ok()?;
+    let mut prepared = lean.stretched(model, &candidate.planner, &candidate.request, prepared);
     let held = std::mem::take(&mut prepared.adaptations);
     let mut adaptations: Vec<Adaptation> = leaned.into_iter().collect();
     adaptations.extend(candidate.changes.iter().copied());
@@ -416,6 +434,85 @@ impl Lean {
         .map(|checked| self.prepared(checked))
     }
 
+    /// `prepared`, the kick of `request` planned with `planner` in this lean, or, if its fastest
+    /// kick-leg joint outside the ball contact moves faster than
+    /// [`KickParams::stretch_joint_speed_ratio`] × its velocity limit, the same kick with a
+    /// longer duration T ([`adapt`], "Duration stretched": Tₖ₊₁ = Tₖ · max(1.1, ρₖ/ρ_max), at
+    /// most [`adapt::STRETCH_TRIES`] tries up to [`adapt::STRETCH_MAX`] × T, the speed at the
+    /// ball at least [`adapt::SLOWEST`] of `prepared`'s): of those that pass every check, the one
+    /// whose joint is slowest, named by [`Adaptation::DurationStretched`] at the front of its
+    /// adaptations; `prepared` itself when none is slower than it.
+    fn stretched(
+        &self,
+        model: &RobotModel,
+        planner: &PlannerParams,
+        request: &KickRequest,
+        prepared: Prepared,
+    ) -> Prepared {
+        let Some(bound) = self.params.stretch_joint_speed_ratio else {
+            return prepared;
+        };
+        let ratio_from = prepared.peak_speed_outside_contact.ratio;
+        let from = request.duration;
+        let longest = (from * adapt::STRETCH_MAX).min(crate::trajectory::MAX_DURATION);
+        let (mut duration, mut ratio) = (from, ratio_from);
+        let mut best: Option<(Prepared, f64)> = None;
+        for _ in 0..adapt::STRETCH_TRIES {
+            if ratio <= bound || duration >= longest {
+                break;
+            }
+            duration = (duration * (ratio / bound).max(1.1)).min(longest);
+            let longer = KickRequest {
+                duration,
+                ..*request
+            };
+            let Ok(longer_plan) = plan(&longer, planner) else {
+                continue;
+            };
+            // A longer T changes the spline's shape around the contact: where it would take the
+            // foot out of the leg's reach, eq. 7 lowers the speed at the ball. Down to the
+            // lowest speed the adaptations would try (`adapt::SLOWEST`) that is the issue's
+            // remedy for a too fast command, and reported; below it the kick is too weak, and a
+            // longer T only bends the curve further.
+            if longer_plan.speed < prepared.plan.speed * adapt::SLOWEST * (1.0 - 1e-9) {
+                break;
+            }
+            if longer_plan.early_contact {
+                continue;
+            }
+            let Ok(stretched) = self.attempt_planned(model, &longer_plan, &longer) else {
+                continue;
+            };
+            ratio = stretched.peak_speed_outside_contact.ratio;
+            if best
+                .as_ref()
+                .is_none_or(|(b, _)| ratio < b.peak_speed_outside_contact.ratio)
+            {
+                best = Some((stretched, duration));
+            }
+        }
+        match best {
+            Some((mut stretched, to))
+                if stretched.peak_speed_outside_contact.ratio < ratio_from =>
+            {
+                let ratio_to = stretched.peak_speed_outside_contact.ratio;
+                stretched.adaptations.insert(
+                    0,
+                    Adaptation::DurationStretched {
+                        from,
+                        to,
+                        ratio_from,
+                        ratio_to,
+                        speed_from: prepared.plan.speed,
+                        speed_to: stretched.plan.speed,
+                    },
+                );
+                stretched
+            }
+            _ => prepared,
+        }
+    }
+
     /// The prepared kick from what the checks gave.
     fn prepared(&self, (plan, raise, check, torque, clearance): Checked) -> Prepared {
         Prepared {
@@ -425,6 +522,7 @@ impl Lean {
             clearance,
             adaptations: held_ankle(&check).into_iter().collect(),
             peak_speed: check.peak_speed,
+            peak_speed_outside_contact: check.peak_speed_outside_contact,
             peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
         }
@@ -551,7 +649,7 @@ pub fn plan_as_requested(
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<ExecutablePlan, EngineError> {
-    match as_requested(model, params, request)? {
+    match as_requested(model, params, request, false)? {
         AsRequested::Executable(p) => Ok((*p).into()),
         AsRequested::Refused(refused) => Err(refused.refusal),
     }

@@ -280,6 +280,134 @@ fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
 }
 
 #[test]
+fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
+    let model = RobotModel::nao_v6();
+    // An outward kick: the foot winds up beside the support foot, 95 mm inward of its start,
+    // within Δ₀ = 0.26 s; the knee would move at 2.3 × its velocity limit.
+    let request = KickRequest {
+        ball: Vector2::new(0.17, -0.10),
+        direction: (-45f64).to_radians(),
+        duration: 0.9,
+        ..KickRequest::default()
+    };
+    let never = KickParams {
+        stretch_joint_speed_ratio: None,
+        ..KickParams::default()
+    };
+    let fast = plan_kick(&model, &never, &request).unwrap();
+    assert!(
+        fast.peak_joint_speed.ratio > 2.0,
+        "{:?}",
+        fast.peak_joint_speed
+    );
+    assert!((fast.plan.duration() - 0.9).abs() < 1e-12);
+    let bound = KickParams::default().stretch_joint_speed_ratio.unwrap();
+    let kick = plan_kick(&model, &KickParams::default(), &request).unwrap();
+    let Some(&Adaptation::DurationStretched {
+        from,
+        to,
+        ratio_from,
+        ratio_to,
+        speed_from,
+        speed_to,
+    }) = kick
+        .adaptations
+        .iter()
+        .find(|a| matches!(a, Adaptation::DurationStretched { .. }))
+    else {
+        panic!("not stretched: {:?}", kick.adaptations);
+    };
+    assert!((from - 0.9).abs() < 1e-12 && to > from && to <= adapt::STRETCH_MAX * from);
+    assert!(
+        (kick.plan.duration() - to).abs() < 1e-9,
+        "{}",
+        kick.plan.duration()
+    );
+    assert!(
+        (ratio_from - fast.peak_joint_speed.ratio).abs() < 1e-12,
+        "{ratio_from}"
+    );
+    // Slower than as requested, still above the bound: the next longer T would take the speed
+    // at the ball below the floor (eq. 7).
+    assert!(ratio_to < ratio_from && ratio_to > bound, "{ratio_to}");
+    let p = kick.peak_joint_speed;
+    assert!(
+        p.ratio >= ratio_to && !is_in_contact(&kick.plan, p.time),
+        "{p:?}"
+    );
+    // Only T changed: the same points; the speed at the ball as eq. 7 gives it on the longer
+    // curve, no less than the floor, and the contact segment run at it.
+    for (a, b) in kick
+        .plan
+        .reference_points
+        .iter()
+        .zip(&fast.plan.reference_points)
+    {
+        assert!((a - b).norm() < 1e-9, "{a} {b}");
+    }
+    assert!(
+        (speed_from - fast.plan.speed).abs() < 1e-12 && (speed_to - kick.plan.speed).abs() < 1e-12
+    );
+    assert!(speed_to <= speed_from && speed_to >= adapt::SLOWEST * speed_from * (1.0 - 1e-9));
+    let contact = kick.plan.durations[2] * kick.plan.speed;
+    assert!(
+        (contact - fast.plan.durations[2] * fast.plan.speed).abs() < 1e-9,
+        "{contact}"
+    );
+    assert!(kick.plan.durations[0] > fast.plan.durations[0]);
+    // The change is reported as one of the request, and why.
+    assert!(Adaptation::changes_request(&kick.adaptations[0]));
+    assert!(adapt::why_changed(&kick.adaptations).contains("faster than its servos"));
+    // The request as requested (what the ball suggestion looks for) is not stretched.
+    let as_requested = plan_as_requested(&model, &KickParams::default(), &request).unwrap();
+    assert!((as_requested.plan.duration() - 0.9).abs() < 1e-12);
+    // A kick whose joints stay within the bound once slower: the 80° kick at the ball the
+    // engine suggests for it (RHipRoll, 1.64 × in the approach).
+    let side = KickRequest {
+        ball: Vector2::new(0.17, -0.05),
+        direction: 80f64.to_radians(),
+        duration: 0.9,
+        ..KickRequest::default()
+    };
+    let kick = plan_kick(&model, &KickParams::default(), &side).unwrap();
+    let Some(&Adaptation::DurationStretched { to, ratio_to, .. }) = kick
+        .adaptations
+        .iter()
+        .find(|a| matches!(a, Adaptation::DurationStretched { .. }))
+    else {
+        panic!("not stretched: {:?}", kick.adaptations);
+    };
+    assert!(ratio_to <= bound && to > 0.9, "{ratio_to} {to}");
+    // The default kick's fastest joint is in the contact (RAnklePitch, 1.35 ×): not stretched.
+    let default = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    assert!(
+        !default
+            .adaptations
+            .iter()
+            .any(|a| matches!(a, Adaptation::DurationStretched { .. })),
+        "{:?}",
+        default.adaptations
+    );
+    // Bounds below 1 (within the velocity limit is the least a stretch can promise) and
+    // non-finite ones are refused.
+    for bad in [0.5, f64::NAN, f64::INFINITY] {
+        let p = KickParams {
+            stretch_joint_speed_ratio: Some(bad),
+            ..KickParams::default()
+        };
+        let e = plan_kick(&model, &p, &request).unwrap_err();
+        assert!(e.to_string().contains("stretch_joint_speed_ratio"), "{e}");
+    }
+}
+
+/// Whether the kick clock `s` lies in the ball contact (Δ₂) of `plan`.
+fn is_in_contact(plan: &KickPlan, s: f64) -> bool {
+    // u₀ = 0, u₁ after the strike-out, u₂ after the approach, u₃ after the contact.
+    let u = plan.spline.breakpoints();
+    s >= u[2] && s < u[3]
+}
+
+#[test]
 fn a_torque_limit_lowers_the_speed_or_refuses() {
     let model = RobotModel::nao_v6();
     let free = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();

@@ -51,7 +51,7 @@ use points::check_ball_clear_of_feet;
 pub use points::{reference_points, strike_and_swing_points};
 pub use reach::max_reach_distance;
 use reach::min_height;
-pub use request::KickRequest;
+pub use request::{KickRequest, MAX_DURATION};
 pub use speed::SPEED_TOLERANCE;
 use speed::{Geometry, illinois, max_feasible_speed};
 use timing::durations_from_chords;

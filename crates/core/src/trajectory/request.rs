@@ -5,6 +5,9 @@ use crate::foot::Foot;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+/// The longest kick-foot trajectory duration T a request may ask for, s.
+pub const MAX_DURATION: f64 = 10.0;
+
 /// A kick request (support-foot frame of the support foot, SI units).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct KickRequest {
@@ -123,7 +126,7 @@ impl KickRequest {
             std::f64::consts::PI,
             "−π … π rad (−180° … 180°)",
         )?;
-        check("duration", self.duration, 0.0, 10.0, "0 < T ≤ 10 s")?;
+        check("duration", self.duration, 0.0, MAX_DURATION, "0 < T ≤ 10 s")?;
         check("speed", self.speed, 0.0, 10.0, "0 < v ≤ 10 m/s")?;
         Ok(())
     }

@@ -224,6 +224,20 @@ pub struct KickParams {
     /// paper's kick speeds ask the NAO's ankles for up to 1.4 × their URDF velocity limits
     /// (no-load speeds), which the servos' velocity and torque limits then cut.
     pub max_joint_speed_ratio: Option<f64>,
+    /// Where the kick leg's fastest joint outside the ball contact would move faster than this
+    /// multiple of its velocity limit, the engine stretches the kick-foot trajectory's duration
+    /// T (up to [`crate::engine::adapt::STRETCH_MAX`] × T) towards it
+    /// ([`crate::engine::Adaptation::DurationStretched`], [`crate::engine::adapt`]): the
+    /// strike-out, the approach, the swing-out and the retraction share T, the ball contact
+    /// Δ₂ = (λ₁ + λ₂)/v does not, so the stretch slows the wind-up and the return; the longer
+    /// curve may leave the leg's reach, and eq. 7 then lowers the speed at the ball (to no less
+    /// than [`crate::engine::adapt::SLOWEST`] of it). Default 1.5: on the coverage benchmark's
+    /// right-foot T 0.9 s kicks, 98 % of those whose fastest joint stays below 1.4 × its limit
+    /// are balanced on the servo plant with both balancers, 25 % of those above 2 × (the servos'
+    /// velocity limits cut such a command, and the motion lags it and the balancer's model);
+    /// with the stretch 38.1 % of the counted requests are balanced there instead of 32.2 %.
+    /// `None`: never stretched.
+    pub stretch_joint_speed_ratio: Option<f64>,
     /// The largest motor torque along the planned path while the kick foot is in the air, as a
     /// multiple of the joint's effort limit (URDF, `nao-model.md` §4), by inverse dynamics with
     /// the torso held in the lean, before the kick is refused or adapted (lower speed, shorter
@@ -296,6 +310,7 @@ impl Default for KickParams {
             joint_limit_tolerance: 0.0,
             airborne_sole_tilt: 0.35,
             max_joint_speed_ratio: None,
+            stretch_joint_speed_ratio: Some(1.5),
             max_torque_ratio: None,
             zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),
@@ -387,7 +402,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 30] = [
+        let checks: [(&'static str, f64, bool, &'static str); 31] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -466,6 +481,13 @@ impl KickParams {
                 self.max_joint_speed_ratio
                     .is_none_or(|r| r.is_finite() && (0.1..=10.0).contains(&r)),
                 "0.1 ≤ ratio ≤ 10, or null (not enforced)",
+            ),
+            (
+                "stretch_joint_speed_ratio",
+                self.stretch_joint_speed_ratio.unwrap_or(1.0),
+                self.stretch_joint_speed_ratio
+                    .is_none_or(|r| r.is_finite() && (1.0..=10.0).contains(&r)),
+                "1 ≤ ratio ≤ 10, or null (never stretched)",
             ),
             (
                 "max_torque_ratio",
