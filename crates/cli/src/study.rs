@@ -13,7 +13,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use kick_core::Foot;
 use kick_core::display::Num;
-use kick_core::engine::{ControllerKind, KickParams};
+use kick_core::engine::{ControllerKind, KickParams, plan_kick};
 use kick_core::robot::{NaoVersion, RobotModel};
 use kick_physics::study::{
     Cell, CellStats, Draw, KickOutcome, Source, Variation, cell_stats, kick_seed, place_ball,
@@ -187,6 +187,9 @@ pub struct CellReport {
     /// Why the cell could not be run: the engine's reason at the preferred ball position when no
     /// position near it is executable as requested.
     pub placement_refused: Option<String>,
+    /// What the engine changes of the cell's request to execute it (the kick of the planned ball,
+    /// the same for every kick of the cell), as `kick plan` words it; empty: as requested.
+    pub adapted: Vec<String>,
     /// The statistics over its kicks.
     #[serde(flatten)]
     pub stats: CellStats,
@@ -429,7 +432,7 @@ fn slope(points: &[(f64, f64)]) -> Option<f64> {
 
 /// The contour's radius of curvature at the planned contact point of `cell`, m.
 fn contour_radius(model: &RobotModel, params: &KickParams, cell: &Cell) -> Option<f64> {
-    let plan = kick_core::engine::plan_kick(model, params, &cell.request()).ok()?;
+    let plan = plan_kick(model, params, &cell.request()).ok()?;
     let planner = kick_core::engine::planner_params(model, params).ok()?;
     planner
         .contour
@@ -478,6 +481,24 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         .zip(&stats)
         .map(|((cell, refused), stats)| {
             let direction = cell.direction.to_degrees();
+            let cell_params = KickParams {
+                controller: cell.controller,
+                ..params
+            };
+            let adapted = if refused.is_none() {
+                plan_kick(&model, &cell_params, &cell.request()).map_or_else(
+                    |_| Vec::new(),
+                    |p| {
+                        p.adaptations
+                            .iter()
+                            .filter(|a| a.changes_request())
+                            .map(ToString::to_string)
+                            .collect()
+                    },
+                )
+            } else {
+                Vec::new()
+            };
             CellReport {
                 foot: cell.foot,
                 direction,
@@ -486,6 +507,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
                 controller: cell.controller,
                 ball: refused.is_none().then_some([cell.ball.x, cell.ball.y]),
                 placement_refused: refused.clone(),
+                adapted,
                 stats: *stats,
                 paper: paper(cell.foot, direction, cell.duration, cell.speed),
             }

@@ -91,6 +91,9 @@ pub(crate) fn text(report: &StudyReport) -> String {
                 .map_or_else(|| "–".to_owned(), |f| format!("{:.0}%", f * 100.0)),
             paper
         );
+        for a in &c.adapted {
+            let _ = writeln!(s, "       adapted: {a}");
+        }
         if let Some(reason) = &c.placement_refused {
             let _ = writeln!(
                 s,

@@ -51,10 +51,12 @@ fn assert_refused(out: &Output, needle: &str, json: bool) -> String {
     message.to_owned()
 }
 
+/// The paper's straight kick at T 0.9 s in front of the kick foot, planned as requested (its
+/// fastest joint is in the ball contact, so its T is not stretched).
 const PLAN: [&str; 9] = [
     "plan",
     "--ball",
-    "0.17,-0.05",
+    "0.17,-0.1",
     "--direction",
     "0",
     "--duration",
