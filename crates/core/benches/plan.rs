@@ -68,6 +68,27 @@ fn bench_plan_kick(c: &mut Criterion) {
     c.bench_function("plan_kick/refused_as_requested", |b| {
         b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&refused)));
     });
+    // An outward kick whose knee would move at 2.3 × its velocity limit as the foot winds up:
+    // executable as given, then stretched (the whole search, and what the app's frame pays
+    // before the longer durations are tried in the frame's share).
+    let too_fast = KickRequest {
+        direction: (-45f64).to_radians(),
+        duration: 0.9,
+        ..feasible
+    };
+    assert!(
+        plan_kick(&model, &params, &too_fast)
+            .unwrap()
+            .adaptations
+            .iter()
+            .any(|a| matches!(a, kick_core::engine::Adaptation::DurationStretched { .. }))
+    );
+    c.bench_function("plan_kick/stretched", |b| {
+        b.iter(|| plan_kick(&model, black_box(&params), black_box(&too_fast)));
+    });
+    c.bench_function("plan_kick/stretched_as_requested", |b| {
+        b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&too_fast)));
+    });
 }
 
 criterion_group!(benches, bench_plan, bench_plan_kick);

@@ -6,6 +6,7 @@ mod support;
 
 use egui_kittest::kittest::Queryable as _;
 use kick_core::Foot;
+use kick_core::engine::SearchStage;
 use kick_studio::ball_search::SearchState;
 use kick_studio::design::Design;
 use kick_studio::plots::PlotKind;
@@ -433,7 +434,9 @@ fn a_drag_over_refused_designs_searches_for_a_nearby_kick_in_frame_slices() {
     support::drag_held(&mut harness, from, to, 5);
     {
         let app = harness.state();
-        let (tried, all) = app.plan_search_progress().expect("the search still runs");
+        let Some(SearchStage::Adapting { tried, all }) = app.plan_search_progress() else {
+            panic!("the search of the adaptations still runs");
+        };
         assert!(
             tried < all,
             "{tried} of {all} candidates in the drag's frame"
@@ -703,6 +706,59 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
     harness.snapshot_options("app_push_shortened", &support::snapshot_options());
 }
 
+/// An outward kick whose foot winds up beside the support foot: executable as requested, but its
+/// knee would move at 2.3 × its velocity limit in the strike-out. The engine stretches T; the
+/// app tries the longer durations a frame slice at a time, showing the kick at its requested T
+/// and saying what it is looking for, then the stretched kick — the same as `plan_kick`'s — with
+/// the notice line's reason.
+#[test]
+fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.17, -0.10);
+    d.request.direction = (-45f64).to_radians();
+    d.request.duration = 0.9;
+    let params = d.kick_params(kick_core::engine::ControllerKind::Preview);
+    let expected = kick_core::engine::plan_kick(&setup.model, &params, &d.request).unwrap();
+    assert!(
+        expected.plan.duration() > 1.0,
+        "{}",
+        expected.plan.duration()
+    );
+    harness.state_mut().simulation_budget = Some(std::time::Duration::from_micros(1));
+    harness.state_mut().idle_budget = None;
+    harness.state_mut().design = d;
+    harness.step();
+    let mut frames = 1;
+    while let Some(stage) = harness.state().plan_search_progress() {
+        let SearchStage::Stretching { tried, all, .. } = stage else {
+            panic!("executable as requested: no adaptation is searched ({stage:?})");
+        };
+        assert!(tried < all, "{tried} of {all}");
+        // Meanwhile: the kick at its requested T, nothing simulated.
+        let app = harness.state();
+        let plan = app.outcome.plan.as_ref().unwrap();
+        assert!((plan.duration() - 0.9).abs() < 1e-12);
+        assert!(app.simulation_progress().is_none());
+        harness.get_by_label_contains("Looking for a longer T");
+        harness.step();
+        frames += 1;
+        assert!(frames < 50, "the stretch does not finish");
+    }
+    assert!(frames > 2, "{frames} frames: the budget was not applied");
+    let app = harness.state();
+    assert_eq!(app.outcome.plan.as_ref().ok(), Some(&expected.plan));
+    assert_eq!(app.outcome.adaptations, expected.adaptations);
+    harness.get_by_label_contains("Adapted: as requested the kick leg would move faster");
+    harness.get_by_label_contains("duration stretched");
+    // The stretched kick simulated, at the ball.
+    harness.state_mut().simulation_budget = None;
+    support::pause(&mut harness, 1.75);
+    assert!(harness.state().outcome.runs()[0].source.is_simulation());
+    harness.snapshot_options("app_duration_stretched", &support::snapshot_options());
+}
+
 #[test]
 fn links_and_design_files_are_refused_in_the_units_of_the_ui_and_the_design_kept() {
     let mut harness = support::app(0.0);
@@ -850,7 +906,7 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
     // First the engine's search for a nearby executable kick, a few candidates per frame at
     // this budget; it finds none, so its answer is the refusal of the request as given.
     let mut frames = 1;
-    while let Some((tried, all)) = harness.state().plan_search_progress() {
+    while let Some(SearchStage::Adapting { tried, all }) = harness.state().plan_search_progress() {
         assert!(tried < all && all == 646, "{tried} of {all}");
         assert!(harness.state().ball_search().is_none());
         harness.get_by_label_contains("Looking for a nearby kick the engine can execute");

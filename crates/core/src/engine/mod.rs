@@ -42,6 +42,8 @@ mod handover;
 pub mod params;
 pub mod phase;
 mod prepare;
+mod search;
+mod stretch;
 pub mod suggest;
 mod torso;
 
@@ -74,10 +76,10 @@ pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 use handover::Handover;
-pub use prepare::{
-    ExecutablePlan, PlanProgress, PlanSearch, plan_as_requested, plan_kick, planner_params,
-};
-use prepare::{Prepared, prepare};
+use prepare::Prepared;
+pub use prepare::{ExecutablePlan, plan_as_requested, plan_kick, planner_params};
+use search::prepare;
+pub use search::{PlanProgress, PlanSearch, SearchStage};
 pub use torso::MultibodyCorrection;
 use torso::{PreviewState, TorsoTrack, com_jacobian_inverse, place_torso, rehearse};
 

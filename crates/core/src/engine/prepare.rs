@@ -7,6 +7,7 @@ use super::adapt::{self, Adaptation};
 use super::collision;
 use super::feasibility::{LegCheck, PeakJointSpeed, PeakJointTorque, check_kick_leg, peak_torque};
 use super::foot_path::FootRaise;
+use super::search::prepare;
 use super::{EngineError, KickParams};
 use crate::Foot;
 use crate::geometry::convex_margin;
@@ -16,6 +17,7 @@ use crate::trajectory::{KickPlan, KickRequest, PlanError, PlannerParams, plan};
 use nalgebra::Vector2;
 
 /// The plan and postures of a kick, before any cycle runs.
+#[derive(Clone)]
 pub(super) struct Prepared {
     pub(super) stand: Stance,
     pub(super) plan: KickPlan,
@@ -121,48 +123,53 @@ fn check_ball_on_soles(
 
 /// What [`as_requested`] found: the kick as requested, or why not and the two leans the
 /// adaptations are tried in.
-enum AsRequested {
+pub(super) enum AsRequested {
     /// The request as given is executable (in the default lean or leaning forward).
-    Executable(Box<Prepared>),
+    Executable(Box<Executable>),
     /// It is not, for a reason an adaptation may cure.
     Refused(Box<Refused>),
 }
 
+/// A request executable as given: the kick (its duration as requested), the lean it is planned
+/// in, and the adaptation that names that lean when it is the forward one.
+pub(super) struct Executable {
+    /// The kick.
+    pub(super) prepared: Prepared,
+    /// Its lean.
+    pub(super) lean: Lean,
+    /// [`Adaptation::LeanedForward`] when the lean is the forward one; not yet among the kick's
+    /// adaptations.
+    pub(super) leaned: Option<Adaptation>,
+}
+
 /// A request refused as given, and what its adaptations are tried in.
-struct Refused {
+pub(super) struct Refused {
     /// The refusal of the request in the default lean.
-    refusal: EngineError,
+    pub(super) refusal: EngineError,
     /// The default lean.
-    nominal: Lean,
+    pub(super) nominal: Lean,
     /// The forward lean, where it exists.
-    forward: Option<Lean>,
+    pub(super) forward: Option<Lean>,
     /// The adaptation that names the forward lean.
-    leaned: Adaptation,
+    pub(super) leaned: Adaptation,
 }
 
 /// The request as given, in the default lean, and, if it is refused for a reason an adaptation
-/// may cure and [`KickParams::adapt`] is set, leaning forward; an executable kick with its
-/// duration stretched where its joints would be too fast, if `stretch` is set
-/// ([`Lean::stretched`]).
-fn as_requested(
+/// may cure and [`KickParams::adapt`] is set, leaning forward. The duration is the requested one
+/// (a stretch follows in the search, [`super::stretch`]).
+pub(super) fn as_requested(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
-    stretch: bool,
 ) -> Result<AsRequested, EngineError> {
     let nominal = Lean::new(model, params, request)?;
-    let stretched = |lean: &Lean, prepared: Prepared| {
-        if stretch {
-            lean.stretched(model, &lean.planner, request, prepared)
-        } else {
-            prepared
-        }
-    };
     let refusal = match nominal.attempt(model, &nominal.planner, request) {
         Ok(prepared) => {
-            return Ok(AsRequested::Executable(Box::new(stretched(
-                &nominal, prepared,
-            ))));
+            return Ok(AsRequested::Executable(Box::new(Executable {
+                prepared,
+                lean: nominal,
+                leaned: None,
+            })));
         }
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
@@ -172,7 +179,7 @@ fn as_requested(
         ..*params
     };
     // Leaning forward only helps where the target stays on the sole (and its lean exists).
-    let forward = if forward_params.validate().is_ok() {
+    let mut forward = if forward_params.validate().is_ok() {
         Lean::new(model, &forward_params, request)
             .ok()
             .map(|lean| lean.with_hip_of(model, params))
@@ -185,12 +192,17 @@ fn as_requested(
     };
     // The request as given, like the nominal attempt (an early contact is reported, not
     // refused: it is what was asked for).
-    if let Some(f) = &forward
-        && let Ok(prepared) = f.attempt(model, &f.planner, request)
+    let executable = forward
+        .as_ref()
+        .and_then(|f| f.attempt(model, &f.planner, request).ok());
+    if let Some(prepared) = executable
+        && let Some(lean) = forward.take()
     {
-        let mut prepared = stretched(f, prepared);
-        prepared.adaptations.insert(0, leaned);
-        return Ok(AsRequested::Executable(Box::new(prepared)));
+        return Ok(AsRequested::Executable(Box::new(Executable {
+            prepared,
+            lean,
+            leaned: Some(leaned),
+        })));
     }
     Ok(AsRequested::Refused(Box::new(Refused {
         refusal,
@@ -200,159 +212,14 @@ fn as_requested(
     })))
 }
 
-/// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
-/// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
-/// as given in the forward lean, then the candidates in the default lean, then in the forward lean.
-pub(super) fn prepare(
-    model: &RobotModel,
-    params: &KickParams,
-    request: &KickRequest,
-) -> Result<Prepared, EngineError> {
-    let mut progress = Search::start(model, params, request);
-    loop {
-        match progress {
-            Progress::Done(result) => return result,
-            Progress::Pending(search) => progress = search.advance(model, usize::MAX),
-        }
-    }
-}
-
-/// Where a [`Search`] is after a step.
-// A step's answer, moved once to its caller and never stored: boxing the plan would allocate.
-#[allow(clippy::large_enum_variant)]
-pub(super) enum Progress {
-    /// Finished: the kick, or the refusal of the request as given.
-    Done(Result<Prepared, EngineError>),
-    /// Candidates remain to be tried.
-    Pending(Search),
-}
-
-/// [`prepare`] in steps: the request as given at once ([`Search::start`]), then the candidates of
-/// the adaptations a few at a time ([`Search::advance`]) in [`prepare`]'s order, so that it ends
-/// with the same result.
-pub(super) struct Search {
-    /// The request searched for.
-    request: KickRequest,
-    /// Its refusal as given, and the leans the candidates are tried in.
-    refused: Box<Refused>,
-    /// The lean whose candidates are tried: 0 the default lean, 1 the forward lean.
-    lean: usize,
-    /// That lean's candidates ([`adapt::candidates`]).
-    candidates: Vec<adapt::Candidate>,
-    /// The next of them to try.
-    next: usize,
-}
-
-impl Search {
-    /// The request as given: done when it is executable or cannot be adapted, else the search of
-    /// its adaptations, not yet begun.
-    pub(super) fn start(
-        model: &RobotModel,
-        params: &KickParams,
-        request: &KickRequest,
-    ) -> Progress {
-        match as_requested(model, params, request, true) {
-            Ok(AsRequested::Executable(prepared)) => Progress::Done(Ok(*prepared)),
-            Ok(AsRequested::Refused(refused)) => Progress::Pending(Self {
-                request: *request,
-                candidates: adapt::candidates(&refused.nominal.planner, request),
-                refused,
-                lean: 0,
-                next: 0,
-            }),
-            Err(e) => Progress::Done(Err(e)),
-        }
-    }
-
-    /// Tries up to `candidates` more candidates (at least one) with `model`, the robot the search
-    /// was started with.
-    pub(super) fn advance(mut self, model: &RobotModel, candidates: usize) -> Progress {
-        let mut budget = candidates.max(1);
-        loop {
-            let lean = if self.lean == 0 {
-                Some(&self.refused.nominal)
-            } else {
-                self.refused.forward.as_ref().filter(|_| self.lean == 1)
-            };
-            let Some(lean) = lean else {
-                return Progress::Done(Err(self.refused.refusal));
-            };
-            let leaned = (self.lean == 1).then_some(self.refused.leaned);
-            while let Some(candidate) = self.candidates.get(self.next) {
-                if budget == 0 {
-                    return Progress::Pending(self);
-                }
-                budget -= 1;
-                self.next += 1;
-                if let Some(prepared) = try_candidate(model, lean, leaned, candidate, &self.request)
-                {
-                    return Progress::Done(Ok(prepared));
-                }
-            }
-            // This lean's candidates are spent: the forward lean's next, if it exists.
-            self.lean += 1;
-            self.next = 0;
-            self.candidates = match (&self.refused.forward, self.lean) {
-                (Some(f), 1) => adapt::candidates(&f.planner, &self.request),
-                _ => Vec::new(),
-            };
-        }
-    }
-
-    /// (candidates tried, candidates in all).
-    pub(super) fn progress(&self) -> (usize, usize) {
-        let leans = if self.refused.forward.is_some() { 2 } else { 1 };
-        (
-            self.lean * self.candidates.len() + self.next,
-            leans * self.candidates.len(),
-        )
-    }
-
-    /// The refusal of the request as given (the search's result if no candidate is executed).
-    pub(super) fn refusal(&self) -> &EngineError {
-        &self.refused.refusal
-    }
-}
-
-/// `candidate` in `lean` (leaning forward: `leaned` names it): the prepared kick if the engine
-/// executes it, with every change listed.
-fn try_candidate(
-    model: &RobotModel,
-    lean: &Lean,
-    leaned: Option<Adaptation>,
-    candidate: &adapt::Candidate,
-    request: &KickRequest,
-) -> Option<Prepared> {
-    // A kick whose foot meets the ball before its contact segment (on the way back, or from the
-    // side) would not kick where it was asked to: not a nearby kick (checked first, it is the
-    // cheapest). The plan is made once and then checked.
-    let candidate_plan = plan(&candidate.request, &candidate.planner).ok()?;
-    if candidate_plan.early_contact {
-        return None;
-    }
-    let prepared = lean
-        .attempt_planned(model, &candidate_plan, &candidate.request)
-        .ok()?;
-    let mut prepared = lean.stretched(model, &candidate.planner, &candidate.request, prepared);
-    let held = std::mem::take(&mut prepared.adaptations);
-    let mut adaptations: Vec<Adaptation> = leaned.into_iter().collect();
-    adaptations.extend(candidate.changes.iter().copied());
-    adaptations.extend(held);
-    prepared.adaptations = adaptations;
-    // The plan answers the user's request: a lowered speed shows as a reduction.
-    let plan = &mut prepared.plan;
-    plan.request.speed = request.speed;
-    plan.requested_speed = request.speed;
-    plan.speed_reduced = plan.speed < request.speed;
-    Some(prepared)
-}
-
 /// The parameters with one ZMP target, and the stand, the planner geometry and the lean they
-/// give ([`prepare`]).
-struct Lean {
-    params: KickParams,
+/// give ([`super::search::prepare`]).
+pub(super) struct Lean {
+    /// The kick parameters with this lean's ZMP target.
+    pub(super) params: KickParams,
     stand: Stance,
-    planner: PlannerParams,
+    /// The planner parameters in this lean.
+    pub(super) planner: PlannerParams,
     posture: Stance,
     solids: collision::Feet,
 }
@@ -417,7 +284,7 @@ impl Lean {
     }
 
     /// [`Lean::attempt`] with the plan of `request` made already.
-    fn attempt_planned(
+    pub(super) fn attempt_planned(
         &self,
         model: &RobotModel,
         kick_plan: &KickPlan,
@@ -432,85 +299,6 @@ impl Lean {
             request,
         )
         .map(|checked| self.prepared(checked))
-    }
-
-    /// `prepared`, the kick of `request` planned with `planner` in this lean, or, if its fastest
-    /// kick-leg joint outside the ball contact moves faster than
-    /// [`KickParams::stretch_joint_speed_ratio`] × its velocity limit, the same kick with a
-    /// longer duration T ([`adapt`], "Duration stretched": Tₖ₊₁ = Tₖ · max(1.1, ρₖ/ρ_max), at
-    /// most [`adapt::STRETCH_TRIES`] tries up to [`adapt::STRETCH_MAX`] × T, the speed at the
-    /// ball at least [`adapt::SLOWEST`] of `prepared`'s): of those that pass every check, the one
-    /// whose joint is slowest, named by [`Adaptation::DurationStretched`] at the front of its
-    /// adaptations; `prepared` itself when none is slower than it.
-    fn stretched(
-        &self,
-        model: &RobotModel,
-        planner: &PlannerParams,
-        request: &KickRequest,
-        prepared: Prepared,
-    ) -> Prepared {
-        let Some(bound) = self.params.stretch_joint_speed_ratio else {
-            return prepared;
-        };
-        let ratio_from = prepared.peak_speed_outside_contact.ratio;
-        let from = request.duration;
-        let longest = (from * adapt::STRETCH_MAX).min(crate::trajectory::MAX_DURATION);
-        let (mut duration, mut ratio) = (from, ratio_from);
-        let mut best: Option<(Prepared, f64)> = None;
-        for _ in 0..adapt::STRETCH_TRIES {
-            if ratio <= bound || duration >= longest {
-                break;
-            }
-            duration = (duration * (ratio / bound).max(1.1)).min(longest);
-            let longer = KickRequest {
-                duration,
-                ..*request
-            };
-            let Ok(longer_plan) = plan(&longer, planner) else {
-                continue;
-            };
-            // A longer T changes the spline's shape around the contact: where it would take the
-            // foot out of the leg's reach, eq. 7 lowers the speed at the ball. Down to the
-            // lowest speed the adaptations would try (`adapt::SLOWEST`) that is the issue's
-            // remedy for a too fast command, and reported; below it the kick is too weak, and a
-            // longer T only bends the curve further.
-            if longer_plan.speed < prepared.plan.speed * adapt::SLOWEST * (1.0 - 1e-9) {
-                break;
-            }
-            if longer_plan.early_contact {
-                continue;
-            }
-            let Ok(stretched) = self.attempt_planned(model, &longer_plan, &longer) else {
-                continue;
-            };
-            ratio = stretched.peak_speed_outside_contact.ratio;
-            if best
-                .as_ref()
-                .is_none_or(|(b, _)| ratio < b.peak_speed_outside_contact.ratio)
-            {
-                best = Some((stretched, duration));
-            }
-        }
-        match best {
-            Some((mut stretched, to))
-                if stretched.peak_speed_outside_contact.ratio < ratio_from =>
-            {
-                let ratio_to = stretched.peak_speed_outside_contact.ratio;
-                stretched.adaptations.insert(
-                    0,
-                    Adaptation::DurationStretched {
-                        from,
-                        to,
-                        ratio_from,
-                        ratio_to,
-                        speed_from: prepared.plan.speed,
-                        speed_to: stretched.plan.speed,
-                    },
-                );
-                stretched
-            }
-            _ => prepared,
-        }
     }
 
     /// The prepared kick from what the checks gave.
@@ -579,63 +367,6 @@ impl From<Prepared> for ExecutablePlan {
     }
 }
 
-/// [`plan_kick`] in steps, for a caller that must not wait for the whole search of the
-/// adaptations (the app, in the share of a frame it has): the request as given at once
-/// ([`PlanSearch::start`]: two attempts at most, 0.1–1 ms natively), then a few candidates at a
-/// time ([`PlanSearch::advance`]; the search of a refused request tries 646 of them, 18–26 ms
-/// natively). The candidates are tried in [`plan_kick`]'s order, so the search ends with exactly
-/// its result, however it was divided.
-pub struct PlanSearch(Search);
-
-/// Where a [`PlanSearch`] is after a step.
-// A step's answer, moved once to its caller (who keeps the search, or the result): boxing the
-// plan would allocate.
-#[allow(clippy::large_enum_variant)]
-pub enum PlanProgress {
-    /// Finished: what [`plan_kick`] returns.
-    Done(Result<ExecutablePlan, EngineError>),
-    /// Candidates remain to be tried.
-    Pending(PlanSearch),
-}
-
-impl From<Progress> for PlanProgress {
-    fn from(p: Progress) -> Self {
-        match p {
-            Progress::Done(result) => Self::Done(result.map(ExecutablePlan::from)),
-            Progress::Pending(search) => Self::Pending(PlanSearch(search)),
-        }
-    }
-}
-
-impl PlanSearch {
-    /// The request as given ([`plan_as_requested`]): done when the engine executes it as given or
-    /// no adaptation can cure its refusal (or [`KickParams::adapt`] is off), else pending with no
-    /// candidate tried.
-    #[must_use]
-    pub fn start(model: &RobotModel, params: &KickParams, request: &KickRequest) -> PlanProgress {
-        Search::start(model, params, request).into()
-    }
-
-    /// Tries up to `candidates` more candidates (at least one) with `model`, the robot the search
-    /// was started with.
-    #[must_use]
-    pub fn advance(self, model: &RobotModel, candidates: usize) -> PlanProgress {
-        self.0.advance(model, candidates).into()
-    }
-
-    /// (candidates tried, candidates in all).
-    #[must_use]
-    pub fn progress(&self) -> (usize, usize) {
-        self.0.progress()
-    }
-
-    /// The refusal of the request as given: the search's result if no candidate is executable.
-    #[must_use]
-    pub fn refusal(&self) -> &EngineError {
-        self.0.refusal()
-    }
-}
-
 /// The kick-foot plan of `request` as requested: what [`plan_kick`] gives when it needs no change
 /// of the request — in the default lean or leaning forward, with an airborne ankle perhaps held
 /// at its limit — without searching the adaptations when it does (two attempts at most, where
@@ -649,8 +380,18 @@ pub fn plan_as_requested(
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<ExecutablePlan, EngineError> {
-    match as_requested(model, params, request, false)? {
-        AsRequested::Executable(p) => Ok((*p).into()),
+    match as_requested(model, params, request)? {
+        AsRequested::Executable(x) => {
+            let Executable {
+                mut prepared,
+                leaned,
+                ..
+            } = *x;
+            if let Some(leaned) = leaned {
+                prepared.adaptations.insert(0, leaned);
+            }
+            Ok(prepared.into())
+        }
         AsRequested::Refused(refused) => Err(refused.refusal),
     }
 }
@@ -686,99 +427,4 @@ pub(super) fn stand_and_planner(
         planner.foot_height = derived.foot_height;
     }
     Ok((stand, planner))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::robot::model::RobotModel;
-
-    /// The search run to its end in steps of `step` candidates.
-    fn in_steps(
-        model: &RobotModel,
-        params: &KickParams,
-        request: &KickRequest,
-        step: usize,
-    ) -> (Result<ExecutablePlan, EngineError>, usize) {
-        let mut progress = PlanSearch::start(model, params, request);
-        let mut steps = 0;
-        loop {
-            match progress {
-                PlanProgress::Done(result) => return (result, steps),
-                PlanProgress::Pending(search) => {
-                    let (tried, all) = search.progress();
-                    assert!(tried < all, "{tried} of {all}");
-                    // The refusal of the request as given, and as planned alone.
-                    assert_eq!(
-                        Some(search.refusal()),
-                        plan_as_requested(model, params, request).err().as_ref()
-                    );
-                    steps += 1;
-                    progress = search.advance(model, step);
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_search_in_steps_ends_with_plan_kicks_result() {
-        let model = RobotModel::nao_v6();
-        let params = KickParams::default();
-        let default = KickRequest::default();
-        let requests = [
-            // As requested: done at the start.
-            (default, 0),
-            // Adapted: a ball 35 mm further ahead and 55 mm further in.
-            (
-                KickRequest {
-                    ball: Vector2::new(0.205, -0.045),
-                    ..default
-                },
-                1,
-            ),
-            // A push shortened: a ball 30 mm further ahead.
-            (
-                KickRequest {
-                    ball: Vector2::new(0.20, -0.10),
-                    ..default
-                },
-                1,
-            ),
-            // Refused after the whole search: 50° at the default ball.
-            (
-                KickRequest {
-                    direction: 50f64.to_radians(),
-                    duration: 0.9,
-                    ..default
-                },
-                2,
-            ),
-        ];
-        for (request, kind) in requests {
-            let whole = plan_kick(&model, &params, &request);
-            match kind {
-                0 => assert!(
-                    whole
-                        .as_ref()
-                        .is_ok_and(|p| !p.adaptations.iter().any(Adaptation::changes_request))
-                ),
-                1 => assert!(
-                    whole
-                        .as_ref()
-                        .is_ok_and(|p| p.adaptations.iter().any(Adaptation::changes_request))
-                ),
-                _ => assert!(whole.is_err()),
-            }
-            for step in [1, 7, 100, usize::MAX] {
-                let (stepped, steps) = in_steps(&model, &params, &request, step);
-                assert_eq!(stepped, whole, "{request:?} in steps of {step}");
-                if kind == 0 {
-                    assert_eq!(steps, 0);
-                } else if step == 1 {
-                    // A refused request tries every candidate of both leans, one per step.
-                    assert!(steps > 1, "{steps} steps");
-                }
-            }
-        }
-    }
 }

@@ -8,6 +8,7 @@ use crate::plots::{PlotInput, PlotKind, plots_ui};
 use crate::run::stand_sample;
 use crate::view3d::SceneInput;
 use egui::RichText;
+use kick_core::engine::SearchStage;
 
 impl KickStudio {
     /// Everything to say about the current design, sorted by severity ([`crate::messages`]).
@@ -29,16 +30,32 @@ impl KickStudio {
         // While the engine looks for a nearby kick it can execute, its refusal of the request as
         // given is not yet the answer.
         let searching = self.plan_search_progress();
-        if let Some((tried, all)) = searching
-            && let (Err(e), _) | (Ok(_), Some(e)) = (&self.outcome.plan, &self.outcome.refusal)
-        {
-            out.push(Message::new(
+        match searching {
+            Some(SearchStage::Adapting { tried, all }) => {
+                if let (Err(e), _) | (Ok(_), Some(e)) = (&self.outcome.plan, &self.outcome.refusal)
+                {
+                    out.push(Message::new(
+                        Severity::Info,
+                        &format!(
+                            "Looking for a nearby kick the engine can execute ({tried} of {all} \
+                             candidates tried); as requested: {e}"
+                        ),
+                    ));
+                }
+            }
+            Some(SearchStage::Stretching {
+                tried,
+                all,
+                duration,
+            }) => out.push(Message::new(
                 Severity::Info,
                 &format!(
-                    "Looking for a nearby kick the engine can execute ({tried} of {all} \
-                     candidates tried); as requested: {e}"
+                    "Looking for a longer T: the kick leg would move faster than its servos \
+                     follow away from the ball ({tried} of at most {all} durations tried, the \
+                     latest T = {duration:.2} s)"
                 ),
-            ));
+            )),
+            None => {}
         }
         match &self.outcome.plan {
             Err(_) if searching.is_some() => {}

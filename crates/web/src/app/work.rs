@@ -5,8 +5,8 @@
 use super::planning::{self, Planned};
 use super::{Job, KickStudio};
 use crate::run::{PlantChoice, SimulationJob};
-use kick_core::engine::PlanProgress;
 use kick_core::engine::suggest::ball_may_help;
+use kick_core::engine::{PlanProgress, SearchStage};
 use web_time::{Duration, Instant};
 
 /// The most time the engine's simulation may take per frame (building the engines of a new
@@ -132,9 +132,12 @@ impl KickStudio {
 
     /// Plans the current design: the request as given at once (0.1–1 ms natively); when the
     /// engine refuses it and an adaptation may cure that, the search for a nearby executable kick
-    /// ([`PlanSearch`], up to 646 candidates, 18–26 ms natively when none works) runs in this
-    /// frame's share and goes on in the next frames' ([`KickStudio::run_plan_search`]) — in the
-    /// meantime the outcome is the refusal of the request as given, and nothing is simulated.
+    /// ([`PlanSearch`], up to 646 candidates, 18–26 ms natively when none works), and when the
+    /// kick's joints would be too fast away from the ball the search of a longer duration (up to
+    /// four plans), run in this frame's share and go on in the next frames'
+    /// ([`KickStudio::run_plan_search`]) — in the meantime the outcome is what the search gives
+    /// if it finds nothing better ([`PlanSearch::interim`]: the refusal of the request as given,
+    /// or the kick found at its requested T), and nothing is simulated.
     /// Its simulation starts when no other is running. An infeasible plan (or no robot) ends any
     /// simulation in progress: there is nothing to simulate.
     pub(super) fn replan(&mut self) {
@@ -144,8 +147,7 @@ impl KickStudio {
             Ok(planned) => self.apply_planned(planned),
             Err(search) => {
                 if let Ok(setup) = &self.setup {
-                    let interim =
-                        planning::planned(setup, &self.design, Err(search.refusal().clone()));
+                    let interim = planning::planned(setup, &self.design, search.interim());
                     self.plan_search = Some((self.design, search));
                     self.apply_planned(interim);
                 }
@@ -157,8 +159,9 @@ impl KickStudio {
 
     /// Advances the search for a nearby executable kick of the current design (started by
     /// [`KickStudio::replan`]) in this frame's share ([`KickStudio::frame_share`]; to the end
-    /// where there is no budget: tests), [`SEARCH_STEP`] candidate at a time; once it has
-    /// finished, its result replaces the outcome.
+    /// where there is no budget: tests), [`SEARCH_STEP`] candidate or duration at a time; once
+    /// it has finished, its result replaces the outcome (and when it has found a kick whose
+    /// stretch it begins, that kick does, for the frames the stretch takes).
     pub(super) fn run_plan_search(&mut self) {
         let Some((design, mut search)) = self.plan_search.take() else {
             return;
@@ -176,10 +179,18 @@ impl KickStudio {
         } else {
             usize::MAX
         };
-        let result = loop {
+        let planned = loop {
+            let adapting = matches!(search.stage(), SearchStage::Adapting { .. });
             match search.advance(&setup.model, step) {
-                PlanProgress::Done(result) => break result,
+                PlanProgress::Done(result) => break planning::planned(setup, &self.design, result),
                 PlanProgress::Pending(pending) => {
+                    // A kick was found, and its duration stretch begins: the kick is shown
+                    // (at its requested T) while the longer ones are tried in the next frames.
+                    if adapting && matches!(pending.stage(), SearchStage::Stretching { .. }) {
+                        let found = planning::planned(setup, &self.design, pending.interim());
+                        self.plan_search = Some((design, pending));
+                        break found;
+                    }
                     if budget.is_some_and(|b| start.elapsed() >= b) {
                         self.plan_search = Some((design, pending));
                         return;
@@ -188,15 +199,14 @@ impl KickStudio {
                 }
             }
         };
-        let planned = planning::planned(setup, &self.design, result);
         self.apply_planned(planned);
     }
 
-    /// The search for a nearby executable kick of the current design, while it runs: (candidates
-    /// tried, candidates in all).
+    /// The engine's search for the kick it executes for the current design, while it runs: the
+    /// candidates of the adaptations tried, or the longer durations of a kick too fast.
     #[must_use]
-    pub fn plan_search_progress(&self) -> Option<(usize, usize)> {
-        self.plan_search.as_ref().map(|(_, s)| s.progress())
+    pub fn plan_search_progress(&self) -> Option<SearchStage> {
+        self.plan_search.as_ref().map(|(_, s)| s.stage())
     }
 
     /// Makes `planned` the outcome of the current design (the refusal of the request as given
@@ -265,7 +275,7 @@ impl KickStudio {
         let Ok(setup) = &self.setup else {
             return;
         };
-        // The outcome is the refusal of the request as given until the search has finished.
+        // The outcome is the search's interim answer until the search has finished.
         if self.plan_search.is_some() {
             return;
         }
