@@ -269,8 +269,10 @@ pub(super) fn clearance_with(
         let r = kick_sole_target(plan, params, raise, Some(s), 0.0);
         // The boxes' gap (with the height gap) bounds the clearance from below: a sample that
         // cannot be the new smallest is skipped.
+        // (Where the bound is 0 — the boxes overlap, the sole below the support foot's top — the
+        // clearance may be negative, below a negative smallest one: never skipped.)
         let bound = feet.gap(&r.xy()).hypot((r.z - feet.height).max(0.0));
-        if bound >= worst.clearance {
+        if bound > 0.0 && bound >= worst.clearance {
             continue;
         }
         let c = feet.clearance(&r);
@@ -326,6 +328,7 @@ mod tests {
             model.foot_outline(Foot::Right),
         );
         let height = params.physics.foot.solid_height;
+        let mut overlapped = false;
         for (y, deg) in [(-0.10, 0.0), (-0.05, 0.0), (-0.08, -30.0), (-0.12, 30.0)] {
             let request = KickRequest {
                 ball: Vector2::new(0.17, y),
@@ -334,20 +337,26 @@ mod tests {
                 ..KickRequest::default()
             };
             let p = plan(&request, &planner).unwrap();
-            let raise = raise_for_clearance(&model, &params, &p, Foot::Left);
-            let fast = path_clearance(&model, &params, &p, &raise, Foot::Left);
-            let total = p.duration() + nominal_lowering(&params);
-            let brute = (0..=(total / 0.001).ceil() as usize)
-                .map(|k| {
-                    let s = (k as f64 * 0.001).min(total);
-                    let r = kick_sole_target(&p, &params, &raise, Some(s), 0.0);
-                    feet_clearance(&support, &kick, height, &r)
-                })
-                .fold(f64::INFINITY, f64::min);
-            assert!(
-                (fast.clearance - brute).abs() < 1e-12,
-                "{y} {deg}: {fast:?} vs {brute}"
-            );
+            // Raised, and not raised (where the feet overlap: negative clearances).
+            for raise in [
+                raise_for_clearance(&model, &params, &p, Foot::Left),
+                FootRaise::none(),
+            ] {
+                let fast = path_clearance(&model, &params, &p, &raise, Foot::Left);
+                let total = p.duration() + nominal_lowering(&params);
+                let brute = (0..=(total / 0.001).ceil() as usize)
+                    .map(|k| {
+                        let s = (k as f64 * 0.001).min(total);
+                        let r = kick_sole_target(&p, &params, &raise, Some(s), 0.0);
+                        feet_clearance(&support, &kick, height, &r)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    (fast.clearance - brute).abs() < 1e-12,
+                    "{y} {deg}: {fast:?} vs {brute}"
+                );
+                overlapped |= brute < -0.005;
+            }
             // The box gap never exceeds the exact distance.
             for k in 0..200 {
                 let r = p.evaluate(p.duration() * f64::from(k) / 200.0).position;
@@ -356,6 +365,9 @@ mod tests {
                 assert!(gap <= exact.max(0.0) + 1e-12, "{gap} > {exact}");
             }
         }
+        // The unraised kick before the gap overlaps the support foot: the shortcut must not skip
+        // samples below a negative smallest clearance (it did until 2026-12-24).
+        assert!(overlapped);
     }
 
     /// The raise as the module documentation states it, every sample's exact distance and
