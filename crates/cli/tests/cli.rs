@@ -506,19 +506,11 @@ fn a_refused_kick_suggests_a_ball_position_that_works() {
     assert!(String::from_utf8_lossy(&far.stderr).contains("hint: no ball within 80 mm"));
     // The default ball with the left foot: in front of the support foot; its mirror image is
     // the default ball of a left kick.
-    let wrong_side = kick(&[
-        "plan",
-        "--ball",
-        "0.17,-0.1",
-        "--direction",
-        "0",
-        "--duration",
-        "1.2",
-        "--speed",
-        "1",
-        "--foot",
-        "left",
-    ]);
+    let args: Vec<&str> = std::iter::once("plan")
+        .chain(REQUEST)
+        .chain(["--foot", "left"])
+        .collect();
+    let wrong_side = kick(&args);
     assert_eq!(wrong_side.status.code(), Some(1));
     let hint = String::from_utf8_lossy(&wrong_side.stderr);
     assert!(
