@@ -752,6 +752,14 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
     assert_eq!(app.outcome.adaptations, expected.adaptations);
     harness.get_by_label_contains("Adapted: as requested the kick leg would move faster");
     harness.get_by_label_contains("duration stretched");
+    // The speed eq. 7 leaves on the longer curve is the stretch's (said there), not a reduction
+    // of the request to propose: at T 0.9 s the kick runs at 1 m/s.
+    assert!(expected.plan.speed < 0.75 && expected.plan.speed_reduced);
+    assert!(
+        harness
+            .query_by_label_contains("Speed reduced from")
+            .is_none()
+    );
     // The stretched kick simulated, at the ball.
     harness.state_mut().simulation_budget = None;
     support::pause(&mut harness, 1.75);

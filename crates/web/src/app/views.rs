@@ -94,16 +94,29 @@ impl KickStudio {
                     .adaptations
                     .iter()
                     .any(|a| matches!(a, kick_core::engine::Adaptation::SpeedLowered { .. }));
-                if p.speed_reduced && !lowered {
+                // Eq. 7's speed at the requested T: a stretched kick's own reduction on its
+                // longer curve is named with the stretch.
+                let at_requested_t = self
+                    .outcome
+                    .adaptations
+                    .iter()
+                    .find_map(|a| match *a {
+                        kick_core::engine::Adaptation::DurationStretched { speed_from, .. } => {
+                            Some(speed_from)
+                        }
+                        _ => None,
+                    })
+                    .unwrap_or(p.speed);
+                if at_requested_t < p.requested_speed - 5e-4 && !lowered {
                     out.push(
                         Message::new(
                             Severity::Warning,
                             &format!(
                                 "Speed reduced from {:.3} to {:.3} m/s: at the requested speed part of the trajectory leaves the reach of the leg (eq. 7).",
-                                p.requested_speed, p.speed
+                                p.requested_speed, at_requested_t
                             ),
                         )
-                        .with_fix(Some(Fix::Speed((p.speed * 100.0).floor() / 100.0))),
+                        .with_fix(Some(Fix::Speed((at_requested_t * 100.0).floor() / 100.0))),
                     );
                 }
                 if p.early_contact {
