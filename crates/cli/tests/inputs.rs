@@ -616,6 +616,23 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             ],
             None,
         ),
+        // Too fast for the servos at T 0.3 s: its duration stretched (ratio_from, ratio_to).
+        (
+            "plan",
+            vec![
+                "plan",
+                "--ball",
+                "0.17,-0.1",
+                "--direction",
+                "0",
+                "--duration",
+                "0.3",
+                "--speed",
+                "1",
+                "--json",
+            ],
+            None,
+        ),
         ("error", with(&PLAN, &["--dt", "-1", "--json"]), None),
         // A refused kick with a ball position nearby that works.
         (
@@ -653,6 +670,25 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             "-30",
             "--duration",
             "0.9",
+            "--speed",
+            "1",
+            "--json",
+            "--plant",
+            "servo",
+        ],
+        None,
+    ));
+    // The stretched kick on the servo plant (its adaptation's ratio_from, ratio_to).
+    runs.push((
+        "simulate",
+        vec![
+            "simulate",
+            "--ball",
+            "0.17,-0.1",
+            "--direction",
+            "0",
+            "--duration",
+            "0.3",
             "--speed",
             "1",
             "--json",

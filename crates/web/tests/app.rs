@@ -414,7 +414,7 @@ fn the_physics_waits_while_the_ball_is_dragged_and_simulates_the_design_let_go_o
 
 #[test]
 fn a_drag_over_refused_designs_searches_for_a_nearby_kick_in_frame_slices() {
-    // 50° at the default ball is refused after the whole search of the adaptations (646
+    // 50° at the default ball is refused after the whole search of the adaptations (648
     // candidates, 18–26 ms natively, about 3 × that in the browser): a drag frame must not run it.
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
@@ -706,23 +706,23 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
     harness.snapshot_options("app_push_shortened", &support::snapshot_options());
 }
 
-/// An outward kick whose foot winds up beside the support foot: executable as requested, but its
-/// knee would move at 2.3 × its velocity limit in the strike-out. The engine stretches T; the
-/// app tries the longer durations a frame slice at a time, showing the kick at its requested T
-/// and saying what it is looking for, then the stretched kick — the same as `plan_kick`'s — with
-/// the notice line's reason.
+/// A kick too short for the servos: T 0.4 s towards 30° at (0.17, −0.08) m is executable as
+/// requested, but its kick leg would move at 1.7 × its velocity limit away from the ball. The
+/// engine stretches T (two longer durations); the app tries them a frame slice at a time, showing the kick at its
+/// requested T and saying what it is looking for, then the stretched kick — the same as
+/// `plan_kick`'s — with the notice line's reason.
 #[test]
 fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
     let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
-    d.request.ball = Vector2::new(0.17, -0.10);
-    d.request.direction = (-45f64).to_radians();
-    d.request.duration = 0.9;
+    d.request.ball = Vector2::new(0.17, -0.08);
+    d.request.direction = 30f64.to_radians();
+    d.request.duration = 0.4;
     let params = d.kick_params(kick_core::engine::ControllerKind::Preview);
     let expected = kick_core::engine::plan_kick(&setup.model, &params, &d.request).unwrap();
     assert!(
-        expected.plan.duration() > 1.0,
+        expected.plan.duration() > 0.5,
         "{}",
         expected.plan.duration()
     );
@@ -739,22 +739,22 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
         // Meanwhile: the kick at its requested T, nothing simulated.
         let app = harness.state();
         let plan = app.outcome.plan.as_ref().unwrap();
-        assert!((plan.duration() - 0.9).abs() < 1e-12);
+        assert!((plan.duration() - 0.4).abs() < 1e-12);
         assert!(app.simulation_progress().is_none());
         harness.get_by_label_contains("Looking for a longer T");
         harness.step();
         frames += 1;
         assert!(frames < 50, "the stretch does not finish");
     }
-    assert!(frames > 2, "{frames} frames: the budget was not applied");
+    // The request and the first longer T in the first frame, the second in the next.
+    assert!(frames >= 2, "{frames} frames: the budget was not applied");
     let app = harness.state();
     assert_eq!(app.outcome.plan.as_ref().ok(), Some(&expected.plan));
     assert_eq!(app.outcome.adaptations, expected.adaptations);
     harness.get_by_label_contains("Adapted: as requested the kick leg would move faster");
     harness.get_by_label_contains("duration stretched");
-    // The speed eq. 7 leaves on the longer curve is the stretch's (said there), not a reduction
-    // of the request to propose: at T 0.9 s the kick runs at 1 m/s.
-    assert!(expected.plan.speed < 0.75 && expected.plan.speed_reduced);
+    // The speed at the ball is kept: no reduction to propose.
+    assert!((expected.plan.speed - 1.0).abs() < 1e-12 && !expected.plan.speed_reduced);
     assert!(
         harness
             .query_by_label_contains("Speed reduced from")
@@ -765,6 +765,42 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
     support::pause(&mut harness, 1.75);
     assert!(harness.state().outcome.runs()[0].source.is_simulation());
     harness.snapshot_options("app_duration_stretched", &support::snapshot_options());
+}
+
+/// An outward kick whose strike-out swings the kick foot in beside the support foot at once:
+/// the raise over it, no faster than `foot_raise_speed`, cannot lift the foot there in time at
+/// T 0.9 s, so the engine finds a nearby kick at a longer T and says so. Simulated on the
+/// physics plant, the ball leaves where it was asked to (with the former 60 ms fade-in the
+/// lagging knee met the ball in the wind-up and sent it at −0.4°).
+#[test]
+fn a_foot_that_cannot_rise_in_time_is_given_a_longer_duration_and_kicks_where_asked() {
+    let setup = kick_studio::run::RobotSetup::nao_v6().unwrap();
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.17, -0.10);
+    d.request.direction = (-45f64).to_radians();
+    d.request.duration = 0.9;
+    let params = d.kick_params(kick_core::engine::ControllerKind::Preview);
+    let expected = kick_core::engine::plan_kick(&setup.model, &params, &d.request).unwrap();
+    harness.state_mut().design = d;
+    support::pause(&mut harness, 3.0);
+    let app = harness.state();
+    assert_eq!(app.outcome.plan.as_ref().ok(), Some(&expected.plan));
+    assert_eq!(app.outcome.adaptations, expected.adaptations);
+    harness.get_by_label_contains("Adapted: the request as given cannot be executed");
+    harness.get_by_label_contains("duration stretched to rise clear of the support foot");
+    let runs = app.outcome.runs();
+    let ball = runs[0]
+        .physics
+        .as_ref()
+        .and_then(|p| p.ball.as_ref())
+        .expect("the physics plant kicked the ball");
+    assert!(
+        ball.direction_error.abs() < 5.0,
+        "launched toward {}°",
+        ball.launch_direction
+    );
+    harness.snapshot_options("app_raise_stretched", &support::snapshot_options());
 }
 
 #[test]
@@ -915,7 +951,7 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
     // this budget; it finds none, so its answer is the refusal of the request as given.
     let mut frames = 1;
     while let Some(SearchStage::Adapting { tried, all }) = harness.state().plan_search_progress() {
-        assert!(tried < all && all == 646, "{tried} of {all}");
+        assert!(tried < all && all == 648, "{tried} of {all}");
         assert!(harness.state().ball_search().is_none());
         harness.get_by_label_contains("Looking for a nearby kick the engine can execute");
         harness.step();

@@ -53,6 +53,16 @@
 //! at the ball exactly, 32.9 %: most of the gain is the slower foot at the ball that the stretch
 //! brings along.
 //!
+//! **Duration stretched for the raise.** A candidate (the nominal kick, the request as given,
+//! among them: it is the first) refused because the feet would come too close even with the
+//! clearance raise ([`super::collision`]) is planned again at [`RAISE_STRETCH`] × T, and the
+//! first of those longer kicks that passes every check is taken
+//! ([`Adaptation::DurationStretchedForRaise`]): the raise rises no faster than
+//! [`super::KickParams::foot_raise_speed`], and a kick foot that swings in beside the support foot
+//! within a few tens of milliseconds of the strike-out has no room to rise before it gets there;
+//! the longer T gives it that room. A longer kick whose foot meets the ball early, or whose speed
+//! at the ball eq. 7 lowers below [`SLOWEST`] of the candidate's, is not taken.
+//!
 //! Only refusals a change of these can cure are adapted (reach, kick-leg limits and reach, feet
 //! too close, no feasible speed); a ball overlapping a foot, a direction the contour cannot kick
 //! in or invalid input are refused as they are. When no candidate works the refusal of the
@@ -125,6 +135,21 @@ pub enum Adaptation {
         ratio_from: f64,
         /// The same at the duration planned with.
         ratio_to: f64,
+        /// The speed at the ball planned at the requested duration, m/s.
+        speed_from: f64,
+        /// The speed at the ball planned at the stretched duration, m/s.
+        speed_to: f64,
+    },
+    /// The kick-foot trajectory's duration T was stretched, s, so that the clearance raise,
+    /// which rises no faster than [`super::KickParams::foot_raise_speed`], lifts the kick foot
+    /// clear of the support foot before it passes beside it (at the requested T the feet came
+    /// too close). The contact segment is unchanged; the speed at the ball may be lower (eq. 7
+    /// on the longer curve, at least [`SLOWEST`] of it).
+    DurationStretchedForRaise {
+        /// The requested duration, s.
+        from: f64,
+        /// The duration planned with, s.
+        to: f64,
         /// The speed at the ball planned at the requested duration, m/s.
         speed_from: f64,
         /// The speed at the ball planned at the stretched duration, m/s.
@@ -243,6 +268,28 @@ impl std::fmt::Display for Adaptation {
                     write!(f, "the speed at the ball unchanged)")
                 }
             }
+            Self::DurationStretchedForRaise {
+                from,
+                to,
+                speed_from,
+                speed_to,
+            } => {
+                write!(
+                    f,
+                    "duration stretched to rise clear of the support foot: T = {to:.2} s \
+                     instead of {from:.2} s (the foot has the time to rise over it at its raise \
+                     speed; "
+                )?;
+                if speed_to < speed_from - 5e-4 {
+                    write!(
+                        f,
+                        "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: \
+                         eq. 7 on the longer curve)"
+                    )
+                } else {
+                    write!(f, "the speed at the ball unchanged)")
+                }
+            }
             Self::LeanedForward { from, to } => write!(
                 f,
                 "leaned forward to reach the ball: the ZMP target {:.1} mm instead of {:.1} mm \
@@ -271,6 +318,10 @@ pub const STRETCH_MAX: f64 = 2.5;
 
 /// How many longer durations a stretch tries ([`STRETCH_MAX`]).
 pub const STRETCH_TRIES: usize = 4;
+
+/// The longer durations, as multiples of the requested T, that a candidate whose feet come too
+/// close is tried at, in order ([`Adaptation::DurationStretchedForRaise`]).
+pub const RAISE_STRETCH: [f64; 3] = [1.3, 1.6, 2.0];
 
 /// Scale factors of the strike-out levels (level 0 = unchanged).
 const STRIKE_OUT: [f64; 3] = [1.0, 0.6, 0.3];
@@ -315,7 +366,8 @@ pub(super) struct Candidate {
     pub(super) changes: Vec<Adaptation>,
 }
 
-/// Every candidate but the nominal one, cheapest first (module documentation).
+/// Every candidate, cheapest first (module documentation): the nominal one (no change; tried for
+/// its [`Adaptation::DurationStretchedForRaise`]) first.
 pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<Candidate> {
     let mut levels = Vec::new();
     for a in 0..STRIKE_OUT.len() {
@@ -323,11 +375,9 @@ pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<
             for l in 0..CONTACT.len() {
                 for c in 0..RAISE.len() {
                     for d in 0..SPEED.len() {
-                        if a + b + l + c + d > 0 {
-                            #[allow(clippy::cast_precision_loss)]
-                            let cost = (a + b) as f64 + 1.5 * (l + c) as f64 + 2.0 * d as f64;
-                            levels.push((cost, [a, b, l, c, d]));
-                        }
+                        #[allow(clippy::cast_precision_loss)]
+                        let cost = (a + b) as f64 + 1.5 * (l + c) as f64 + 2.0 * d as f64;
+                        levels.push((cost, [a, b, l, c, d]));
                     }
                 }
             }
@@ -409,11 +459,14 @@ mod tests {
         let planner = PlannerParams::default();
         let request = KickRequest::default();
         let c = candidates(&planner, &request);
-        assert_eq!(c.len(), 3 * 3 * CONTACT.len() * 3 * 3 - 1);
-        // The cheapest change is one level of one geometric knob, never the speed.
-        assert_eq!(c[0].changes.len(), 1);
-        assert!(!matches!(c[0].changes[0], Adaptation::SpeedLowered { .. }));
-        for cand in &c {
+        assert_eq!(c.len(), 3 * 3 * CONTACT.len() * 3 * 3);
+        // The nominal kick first, then the cheapest change: one level of one geometric knob,
+        // never the speed.
+        assert!(c[0].changes.is_empty());
+        assert_eq!((c[0].planner, c[0].request), (planner, request));
+        assert_eq!(c[1].changes.len(), 1);
+        assert!(!matches!(c[1].changes[0], Adaptation::SpeedLowered { .. }));
+        for cand in &c[1..] {
             assert!(!cand.changes.is_empty());
             for ch in &cand.changes {
                 match *ch {
@@ -441,8 +494,9 @@ mod tests {
                     Adaptation::AnkleHeldAtLimit { .. } | Adaptation::LeanedForward { .. } => {
                         panic!("a candidate changes the request, not its execution");
                     }
-                    Adaptation::DurationStretched { .. } => {
-                        panic!("a stretch follows a candidate that passed, it is not one");
+                    Adaptation::DurationStretched { .. }
+                    | Adaptation::DurationStretchedForRaise { .. } => {
+                        panic!("a stretch follows a candidate's plan, it is not one");
                     }
                 }
             }

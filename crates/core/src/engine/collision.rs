@@ -17,11 +17,21 @@
 //! **Routing: raise.** Where the spline passes within the clearance c of the support foot seen
 //! from above (d_xy < c + 2 mm) lower than h + c + 2 mm, it must go higher: the needed raise is
 //! n(s) = h + c + 2 mm − z(s) there (0 elsewhere), and the raise applied is its smooth envelope
-//! L(s) = max_σ n(σ)·w((s − σ)/W), w(u) = 1 − σ(|u|) for |u| ≤ 1 (σ the smoothstep; W = 80 ms),
-//! faded in over the first 60 ms of the strike-out (the foot leaves the ground at rest) and out
-//! at the end of the spline. The top view, the contact segment (at the kick height, above
-//! h + c for the default 40 mm) and the timing are unchanged; the foot rises earlier and lands
-//! later. The clearance of the raised path is then checked.
+//! L(s) = min(E(s), N·σ(s/F)·σ((T − s)/F)), E(s) = max_σ n(σ)·w((s − σ)/W(n(σ))),
+//! w(u) = 1 − σ(|u|) for |u| ≤ 1 (σ the smoothstep, whose steepest slope is 1.5), with the
+//! flank's half-width W(n) = max(120 ms, 1.5·n/v_r): no flank rises faster than
+//! v_r = [`KickParams::foot_raise_speed`] (default 0.3 m/s), nor their maximum E. The cap, the
+//! highest need N = max n faded in at the strike-out (the foot leaves the ground at rest) and
+//! out at the end of the spline over F = max(60 ms, 1.5·N/v_r), rises no faster either, and
+//! neither does the smaller of the two (where T > 2F, the fades do not overlap). A raise that
+//! rises at once (formerly a fixed 60 ms fade-in: 42 mm at ~1 m/s) asks the knee for more than
+//! twice its velocity limit; the servos lag, the foot swings forward and down, and an outward kick met the
+//! ball in its wind-up (the −45° kick at (0.17, −0.10) m launched at −0.4°). The top view, the
+//! contact segment (at the kick height, above h + c for the default 40 mm) and the timing are
+//! unchanged; the foot rises earlier and lands later. The clearance of the raised path is then
+//! checked; where it fails, the search tries the kick at a longer duration T
+//! ([`super::Adaptation::DurationStretchedForRaise`]), whose slower wind-up leaves the slower
+//! raise the time it needs.
 
 use super::KickParams;
 use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
@@ -162,22 +172,93 @@ pub fn raise_for_clearance(
 
 /// [`raise_for_clearance`] with the feet prepared.
 pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> FootRaise {
-    const STEP: f64 = 0.002;
-    const WIDTH: f64 = 0.12;
-    const FADE: f64 = 0.06;
-    let target = feet.height + params.foot_clearance + 0.002;
     let total = plan.duration();
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let n = (total / STEP).ceil() as usize;
+    let n = (total / RAISE_STEP).ceil() as usize;
     #[allow(clippy::cast_precision_loss)]
-    let at = |k: usize| (k as f64 * STEP).min(total);
+    let at = |k: usize| (k as f64 * RAISE_STEP).min(total);
+    let needed = needed_raise(feet, params, plan, n, &at);
+    // The samples that need a raise (usually a few dozen of the path's hundreds): only they
+    // contribute to the envelope (the others give 0, its floor).
+    let raised: Vec<usize> = (0..=n).filter(|&j| needed[j] > 0.0).collect();
+    let highest = raised.iter().fold(0.0, |m: f64, &j| m.max(needed[j]));
+    if raised.is_empty() {
+        return FootRaise::none();
+    }
+    let speed = params.foot_raise_speed;
+    let fade = raise_fade(highest, speed);
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let reach = (raise_width(highest, speed) / RAISE_STEP).ceil() as usize;
+    let lift = (0..=n)
+        .map(|k| {
+            let lo = k.saturating_sub(reach);
+            let hi = (k + reach).min(n);
+            let first = raised.partition_point(|&j| j < lo);
+            // A term is needed[j] times a factor in [0, 1], so it cannot beat an envelope of at
+            // least needed[j]: skipped, the maximum is the same.
+            let envelope =
+                raised[first..]
+                    .iter()
+                    .take_while(|&&j| j <= hi)
+                    .fold(0.0, |envelope: f64, &j| {
+                        if needed[j] <= envelope {
+                            return envelope;
+                        }
+                        #[allow(clippy::cast_precision_loss)]
+                        let u = (k as f64 - j as f64).abs() * RAISE_STEP
+                            / raise_width(needed[j], speed);
+                        envelope.max(needed[j] * (1.0 - smoothstep(u)))
+                    });
+            let s = at(k);
+            envelope.min(highest * smoothstep(s / fade) * smoothstep((total - s) / fade))
+        })
+        .collect();
+    FootRaise {
+        step: RAISE_STEP,
+        lift,
+    }
+}
+
+/// The raise's sample interval, s.
+const RAISE_STEP: f64 = 0.002;
+/// The narrowest half-width W of a needed raise's flank, s.
+const RAISE_WIDTH: f64 = 0.12;
+/// The shortest fade-in and fade-out F of the raise, s.
+const RAISE_FADE: f64 = 0.06;
+
+/// The half-width of the flank of a needed raise of n m (module documentation): at least
+/// [`RAISE_WIDTH`], and wide enough that the flank n·(1 − σ(|u|)), whose steepest slope is
+/// 1.5·n/W (the smoothstep's 1.5 at u = ½), rises no faster than `speed` m/s: W = max(W₀,
+/// 1.5·n/v_r), s.
+fn raise_width(n: f64, speed: f64) -> f64 {
+    RAISE_WIDTH.max(1.5 * n / speed)
+}
+
+/// The fade-in and fade-out of a raise whose highest need is n m: F = max(F₀, 1.5·n/v_r), s
+/// (as [`raise_width`]: the ramp n·σ(s/F) that caps the raise rises from the ground no faster
+/// than v_r).
+fn raise_fade(n: f64, speed: f64) -> f64 {
+    RAISE_FADE.max(1.5 * n / speed)
+}
+
+/// The needed raise n(s) at the raise's samples s = k·[`RAISE_STEP`], k = 0 … `n` (`at` gives s),
+/// m: h + c + 2 mm − z(s) where the spline passes within c + 2 mm of the support foot seen from
+/// above, 0 elsewhere (module documentation).
+fn needed_raise(
+    feet: &Feet,
+    params: &KickParams,
+    plan: &KickPlan,
+    n: usize,
+    at: &impl Fn(usize) -> f64,
+) -> Vec<f64> {
+    let target = feet.height + params.foot_clearance + 0.002;
     let near = params.foot_clearance + 0.002;
     // The distance seen from above is 1-Lipschitz in the kick sole's position (a signed
     // distance to a convex set), so the last one computed, less how far the sole has moved
     // since, bounds it from below; where that bound clears `near` by far more than rounding
     // (1 nm) the sample needs no raise, as the exact distance would say.
     let mut last: Option<(Vector2<f64>, f64)> = None;
-    let needed: Vec<f64> = (0..=n)
+    (0..=n)
         .map(|k| {
             let p = plan.evaluate(at(k)).position;
             let xy = p.xy();
@@ -197,39 +278,7 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
                 0.0
             }
         })
-        .collect();
-    // The samples that need a raise (usually a few dozen of the path's hundreds): only they
-    // contribute to the envelope (the others give 0, its floor).
-    let raised: Vec<usize> = (0..=n).filter(|&j| needed[j] > 0.0).collect();
-    if raised.is_empty() {
-        return FootRaise::none();
-    }
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let reach = (WIDTH / STEP).ceil() as usize;
-    let lift = (0..=n)
-        .map(|k| {
-            let lo = k.saturating_sub(reach);
-            let hi = (k + reach).min(n);
-            let first = raised.partition_point(|&j| j < lo);
-            // A term is needed[j] times a factor in [0, 1], so it cannot beat an envelope of at
-            // least needed[j]: skipped, the maximum is the same.
-            let envelope =
-                raised[first..]
-                    .iter()
-                    .take_while(|&&j| j <= hi)
-                    .fold(0.0, |envelope: f64, &j| {
-                        if needed[j] <= envelope {
-                            return envelope;
-                        }
-                        #[allow(clippy::cast_precision_loss)]
-                        let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
-                        envelope.max(needed[j] * (1.0 - smoothstep(u)))
-                    });
-            let s = at(k);
-            envelope * smoothstep(s / FADE) * smoothstep((total - s) / FADE)
-        })
-        .collect();
-    FootRaise { step: STEP, lift }
+        .collect()
 }
 
 /// The smallest foot clearance along the commanded path of `plan` raised by `raise` (the
@@ -379,8 +428,8 @@ mod tests {
     )]
     fn raise_evaluated_everywhere(feet: &Feet, params: &KickParams, plan: &KickPlan) -> Vec<f64> {
         const STEP: f64 = 0.002;
-        const WIDTH: f64 = 0.12;
-        const FADE: f64 = 0.06;
+        let v = params.foot_raise_speed;
+        let width = |n: f64| f64::max(0.12, 1.5 * n / v);
         let target = feet.height + params.foot_clearance + 0.002;
         let near = params.foot_clearance + 0.002;
         let total = plan.duration();
@@ -399,17 +448,19 @@ mod tests {
         if needed.iter().all(|&v| v == 0.0) {
             return FootRaise::none().lift;
         }
-        let reach = (WIDTH / STEP).ceil() as usize;
+        let highest = needed.iter().copied().fold(0.0, f64::max);
+        let fade = f64::max(0.06, 1.5 * highest / v);
+        let reach = (width(highest) / STEP).ceil() as usize;
         (0..=n)
             .map(|k| {
                 let envelope = (k.saturating_sub(reach)..=(k + reach).min(n))
                     .map(|j| {
-                        let u = (k as f64 - j as f64).abs() * STEP / WIDTH;
+                        let u = (k as f64 - j as f64).abs() * STEP / width(needed[j]);
                         needed[j] * (1.0 - smoothstep(u))
                     })
                     .fold(0.0, f64::max);
                 let s = at(k);
-                envelope * smoothstep(s / FADE) * smoothstep((total - s) / FADE)
+                envelope.min(highest * smoothstep(s / fade) * smoothstep((total - s) / fade))
             })
             .collect()
     }
@@ -453,10 +504,10 @@ mod tests {
         let model = RobotModel::nao_v6();
         let params = paper_timing();
         let planner = crate::engine::planner_params(&model, &params).unwrap();
-        let at = |y: f64| {
+        let at = |y: f64, duration: f64| {
             let request = KickRequest {
                 ball: Vector2::new(0.17, y),
-                duration: 0.9,
+                duration,
                 ..KickRequest::default()
             };
             let p = plan(&request, &planner).unwrap();
@@ -466,19 +517,61 @@ mod tests {
             (none, raise, raised)
         };
         // in front of the kick foot: nothing to route around
-        let (front, raise, _) = at(-0.10);
+        let (front, raise, _) = at(-0.10, 0.9);
         assert!(front.clearance > 0.015, "{front:?}");
         assert_eq!(raise, FootRaise::none());
         // in front of the gap between the feet: the spline's strike-out rises beside the
-        // support foot; raised, the foot clears it
-        let (gap, raise, raised) = at(-0.05);
+        // support foot at once. At T 0.9 s a raise that rises no faster than v_r cannot lift the
+        // foot clear before it gets there (the search then tries a longer T); at one of the
+        // longer durations the search tries it can.
+        let (gap, _, raised) = at(-0.05, 0.9);
         assert!(gap.clearance < 0.0, "{gap:?}");
-        assert!(raise.max() > 0.005 && raise.max() < 0.03, "{}", raise.max());
+        assert!(raised.clearance < params.foot_clearance, "{raised:?}");
+        let Some((gap, raise, raised)) = crate::engine::adapt::RAISE_STRETCH
+            .iter()
+            .map(|f| at(-0.05, 0.9 * f))
+            .find(|(_, _, raised)| raised.clearance >= params.foot_clearance)
+        else {
+            panic!("no longer duration clears");
+        };
+        assert!(gap.clearance < 0.0, "{gap:?}");
+        assert!(raise.max() > 0.005 && raise.max() < 0.05, "{}", raise.max());
         assert!(raised.clearance >= params.foot_clearance, "{raised:?}");
-        // the raise starts and ends at zero and is continuous
+        // the raise starts and ends at zero, is continuous and rises and falls no faster than
+        // v_r (the smoothstep's slope between samples: at most 1.5·n/W ≤ v_r, and the fade's
+        // product adds at most as much again where both change)
         assert!(
             raise.at(0.0).abs() < 1e-12 && raise.lift.last().copied().unwrap_or(1.0).abs() < 1e-12
         );
-        assert!(raise.lift.windows(2).all(|w| (w[1] - w[0]).abs() < 0.002));
+        let steepest = raise
+            .lift
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs() / raise.step)
+            .fold(0.0, f64::max);
+        assert!(
+            steepest <= params.foot_raise_speed * 1.01,
+            "{steepest} m/s against {} m/s",
+            params.foot_raise_speed
+        );
+        // A faster raise speed gives the former fixed fade-in of 60 ms and clears at T 0.9 s.
+        let fast = KickParams {
+            foot_raise_speed: 2.0,
+            ..params
+        };
+        let request = KickRequest {
+            ball: Vector2::new(0.17, -0.05),
+            duration: 0.9,
+            ..KickRequest::default()
+        };
+        let p = plan(&request, &planner).unwrap();
+        let raise = raise_for_clearance(&model, &fast, &p, Foot::Left);
+        let raised = path_clearance(&model, &fast, &p, &raise, Foot::Left);
+        assert!(raised.clearance >= fast.foot_clearance, "{raised:?}");
+        let steepest = raise
+            .lift
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs() / raise.step)
+            .fold(0.0, f64::max);
+        assert!(steepest > 0.6, "{steepest} m/s");
     }
 }

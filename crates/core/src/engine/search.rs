@@ -52,18 +52,21 @@ pub(super) struct Search {
 /// The stage a [`Search`] is in.
 enum Stage {
     /// The candidates of the adaptations of a request refused as given.
-    Candidates {
-        /// Its refusal as given, and the leans the candidates are tried in.
-        refused: Box<Refused>,
-        /// The lean whose candidates are tried: 0 the default lean, 1 the forward lean.
-        lean: usize,
-        /// That lean's candidates ([`adapt::candidates`]).
-        candidates: Vec<adapt::Candidate>,
-        /// The next of them to try.
-        next: usize,
-    },
+    Candidates(Candidates),
     /// The duration stretch of the kick found, and how that kick is reported.
     Stretching(Box<(Stretch, Found)>),
+}
+
+/// The candidates' stage of a [`Search`]: where it is among the candidates of each lean.
+struct Candidates {
+    /// The refusal of the request as given, and the leans the candidates are tried in.
+    refused: Box<Refused>,
+    /// The lean whose candidates are tried: 0 the default lean, 1 the forward lean.
+    lean: usize,
+    /// That lean's candidates ([`adapt::candidates`]).
+    list: Vec<adapt::Candidate>,
+    /// The next of them to try.
+    next: usize,
 }
 
 /// Where a search is, for a progress display ([`PlanSearch::stage`]).
@@ -112,12 +115,12 @@ impl Search {
             }
             Ok(AsRequested::Refused(refused)) => Progress::Pending(Self {
                 request: *request,
-                stage: Stage::Candidates {
-                    candidates: adapt::candidates(&refused.nominal.planner, request),
+                stage: Stage::Candidates(Candidates {
+                    list: adapt::candidates(&refused.nominal.planner, request),
                     refused,
                     lean: 0,
                     next: 0,
-                },
+                }),
             }),
             Err(e) => Progress::Done(Err(e)),
         }
@@ -163,12 +166,7 @@ impl Search {
     fn advance_stage(self, model: &RobotModel, budget: &mut usize) -> Progress {
         let Self { request, stage } = self;
         match stage {
-            Stage::Candidates {
-                refused,
-                lean,
-                candidates,
-                next,
-            } => Self::advance_candidates(request, refused, lean, candidates, next, model, budget),
+            Stage::Candidates(c) => c.advance(request, model, budget),
             Stage::Stretching(boxed) => {
                 let (mut stretch, found) = *boxed;
                 while *budget > 0 && !stretch.done() {
@@ -187,83 +185,15 @@ impl Search {
         }
     }
 
-    /// The candidates' part of [`Search::advance`].
-    #[allow(clippy::too_many_arguments)]
-    fn advance_candidates(
-        request: KickRequest,
-        refused: Box<Refused>,
-        mut lean: usize,
-        mut candidates: Vec<adapt::Candidate>,
-        mut next: usize,
-        model: &RobotModel,
-        budget: &mut usize,
-    ) -> Progress {
-        loop {
-            let here = if lean == 0 {
-                Some(&refused.nominal)
-            } else {
-                refused.forward.as_ref().filter(|_| lean == 1)
-            };
-            let Some(here) = here else {
-                return Progress::Done(Err(refused.refusal));
-            };
-            while let Some(candidate) = candidates.get(next) {
-                if *budget == 0 {
-                    return Progress::Pending(Self {
-                        request,
-                        stage: Stage::Candidates {
-                            refused,
-                            lean,
-                            candidates,
-                            next,
-                        },
-                    });
-                }
-                *budget -= 1;
-                next += 1;
-                if let Some(prepared) = try_candidate(model, here, candidate) {
-                    let found = Found {
-                        leaned: (lean == 1).then_some(refused.leaned),
-                        changes: candidate.changes.clone(),
-                        requested_speed: Some(request.speed),
-                    };
-                    let (planner, kick_request) = (candidate.planner, candidate.request);
-                    let Refused {
-                        nominal, forward, ..
-                    } = *refused;
-                    let here = match (lean, forward) {
-                        (1, Some(f)) => f,
-                        _ => nominal,
-                    };
-                    return Self::stretching(
-                        request,
-                        here,
-                        &planner,
-                        kick_request,
-                        prepared,
-                        found,
-                    );
-                }
-            }
-            // This lean's candidates are spent: the forward lean's next, if it exists.
-            lean += 1;
-            next = 0;
-            candidates = match (&refused.forward, lean) {
-                (Some(f), 1) => adapt::candidates(&f.planner, &request),
-                _ => Vec::new(),
-            };
-        }
-    }
-
     /// Where the search is.
     pub(super) fn stage(&self) -> SearchStage {
         match &self.stage {
-            Stage::Candidates {
+            Stage::Candidates(Candidates {
                 refused,
                 lean,
-                candidates,
+                list: candidates,
                 next,
-            } => {
+            }) => {
                 let leans = if refused.forward.is_some() { 2 } else { 1 };
                 SearchStage::Adapting {
                     tried: lean * candidates.len() + next,
@@ -286,18 +216,93 @@ impl Search {
     /// stretch is.
     pub(super) fn interim(&self) -> Result<Prepared, EngineError> {
         match &self.stage {
-            Stage::Candidates { refused, .. } => Err(refused.refusal.clone()),
+            Stage::Candidates(c) => Err(c.refused.refusal.clone()),
             Stage::Stretching(boxed) => Ok(boxed.1.report(boxed.0.base().clone())),
         }
     }
 }
 
-/// `candidate` in `lean`: the kick (its duration as requested) if the engine executes it.
-fn try_candidate(
-    model: &RobotModel,
-    lean: &Lean,
-    candidate: &adapt::Candidate,
-) -> Option<Prepared> {
+impl Candidates {
+    /// The candidates' part of [`Search::advance`] for the user's `request`.
+    fn advance(self, request: KickRequest, model: &RobotModel, budget: &mut usize) -> Progress {
+        let Self {
+            refused,
+            mut lean,
+            list: mut candidates,
+            mut next,
+        } = self;
+        loop {
+            let here = if lean == 0 {
+                Some(&refused.nominal)
+            } else {
+                refused.forward.as_ref().filter(|_| lean == 1)
+            };
+            let Some(here) = here else {
+                return Progress::Done(Err(refused.refusal));
+            };
+            while let Some(candidate) = candidates.get(next) {
+                if *budget == 0 {
+                    return Progress::Pending(Search {
+                        request,
+                        stage: Stage::Candidates(Self {
+                            refused,
+                            lean,
+                            list: candidates,
+                            next,
+                        }),
+                    });
+                }
+                *budget -= 1;
+                next += 1;
+                if let Some(tried) = try_candidate(model, here, candidate) {
+                    let mut changes = candidate.changes.clone();
+                    changes.extend(tried.stretched);
+                    let found = Found {
+                        leaned: (lean == 1).then_some(refused.leaned),
+                        changes,
+                        requested_speed: Some(request.speed),
+                    };
+                    let planner = candidate.planner;
+                    let Refused {
+                        nominal, forward, ..
+                    } = *refused;
+                    let here = match (lean, forward) {
+                        (1, Some(f)) => f,
+                        _ => nominal,
+                    };
+                    return Search::stretching(
+                        request,
+                        here,
+                        &planner,
+                        tried.request,
+                        tried.prepared,
+                        found,
+                    );
+                }
+            }
+            // This lean's candidates are spent: the forward lean's next, if it exists.
+            lean += 1;
+            next = 0;
+            candidates = match (&refused.forward, lean) {
+                (Some(f), 1) => adapt::candidates(&f.planner, &request),
+                _ => Vec::new(),
+            };
+        }
+    }
+}
+
+/// A candidate the engine executes: the kick, the request it was planned for (the candidate's,
+/// or the same at a longer duration) and the adaptation that names that longer duration.
+struct Tried {
+    prepared: Prepared,
+    request: KickRequest,
+    stretched: Option<adapt::Adaptation>,
+}
+
+/// `candidate` in `lean`: the kick if the engine executes it — at its requested duration T, or,
+/// where the feet come too close there, at the first of [`adapt::RAISE_STRETCH`] × T that passes
+/// ([`adapt::Adaptation::DurationStretchedForRaise`]).
+fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) -> Option<Tried> {
     // A kick whose foot meets the ball before its contact segment (on the way back, or from the
     // side) would not kick where it was asked to: not a nearby kick (checked first, it is the
     // cheapest). The plan is made once and then checked.
@@ -305,14 +310,49 @@ fn try_candidate(
     if candidate_plan.early_contact {
         return None;
     }
-    lean.attempt_planned(model, &candidate_plan, &candidate.request)
-        .ok()
+    match lean.attempt_planned(model, &candidate_plan, &candidate.request) {
+        Ok(prepared) => Some(Tried {
+            prepared,
+            request: candidate.request,
+            stretched: None,
+        }),
+        Err(EngineError::FeetCollide { .. }) => {
+            let from = candidate.request.duration;
+            adapt::RAISE_STRETCH.iter().find_map(|&factor| {
+                let longer = KickRequest {
+                    duration: from * factor,
+                    ..candidate.request
+                };
+                if longer.duration > crate::trajectory::MAX_DURATION {
+                    return None;
+                }
+                let longer_plan = plan(&longer, &candidate.planner).ok()?;
+                if longer_plan.early_contact
+                    || longer_plan.speed < candidate_plan.speed * adapt::SLOWEST * (1.0 - 1e-9)
+                {
+                    return None;
+                }
+                let prepared = lean.attempt_planned(model, &longer_plan, &longer).ok()?;
+                Some(Tried {
+                    stretched: Some(adapt::Adaptation::DurationStretchedForRaise {
+                        from,
+                        to: longer.duration,
+                        speed_from: candidate_plan.speed,
+                        speed_to: prepared.plan.speed,
+                    }),
+                    prepared,
+                    request: longer,
+                })
+            })
+        }
+        Err(_) => None,
+    }
 }
 
 /// [`super::plan_kick`] in steps, for a caller that must not wait for the whole search (the app,
 /// in the share of a frame it has): the request as given at once ([`PlanSearch::start`]: two
 /// attempts at most, 0.1–1 ms natively), then a few candidates of the adaptations at a time
-/// ([`PlanSearch::advance`]; the search of a refused request tries 646 of them, 18–26 ms
+/// ([`PlanSearch::advance`]; the search of a refused request tries 648 of them, 18–26 ms
 /// natively), then the longer durations of the kick found if its joints would be too fast (up to
 /// [`adapt::STRETCH_TRIES`] plans with their checks, 0.5–1 ms each natively). Candidates and
 /// durations are tried in [`super::plan_kick`]'s order, so the search ends with exactly its
@@ -405,11 +445,22 @@ mod tests {
                         } => {
                             assert!(tried < all, "{tried} of {all}");
                             assert!(duration >= request.duration, "{duration} s");
-                            // The kick found, at its requested duration: the request as given
-                            // where the engine executes it.
+                            // The kick found, at its requested duration (or the longer one it
+                            // was found at for its raise): the request as given where the
+                            // engine executes it.
                             let interim = search.interim();
                             assert!(interim.as_ref().is_ok_and(|p| {
-                                (p.plan.duration() - request.duration).abs() < 1e-12
+                                let found_at = p
+                                    .adaptations
+                                    .iter()
+                                    .find_map(|a| match *a {
+                                        Adaptation::DurationStretchedForRaise { to, .. } => {
+                                            Some(to)
+                                        }
+                                        _ => None,
+                                    })
+                                    .unwrap_or(request.duration);
+                                (p.plan.duration() - found_at).abs() < 1e-12
                             }));
                             if as_requested.is_ok() {
                                 assert_eq!(interim, as_requested);
@@ -426,7 +477,13 @@ mod tests {
     #[test]
     fn the_search_in_steps_ends_with_plan_kicks_result() {
         let model = RobotModel::nao_v6();
-        let params = KickParams::default();
+        let default_params = KickParams::default();
+        // The former raise over the support foot (v_r = 2 m/s: a 60 ms fade-in) made the
+        // strike-outs of outward kicks too fast: with it, they are stretched for speed.
+        let former = KickParams {
+            foot_raise_speed: 2.0,
+            ..default_params
+        };
         let default = KickRequest::default();
         let requests = [
             // As requested: done at the start.
@@ -475,6 +532,16 @@ mod tests {
                 },
                 4,
             ),
+            // With the default raise: the feet too close at T 0.9 s, a candidate found at a
+            // longer T.
+            (
+                KickRequest {
+                    direction: (-45f64).to_radians(),
+                    duration: 0.9,
+                    ..default
+                },
+                5,
+            ),
         ];
         let stretched = |p: &ExecutablePlan| {
             p.adaptations
@@ -482,6 +549,11 @@ mod tests {
                 .any(|a| matches!(a, Adaptation::DurationStretched { .. }))
         };
         for (request, kind) in requests {
+            let params = if kind == 3 || kind == 4 {
+                former
+            } else {
+                default_params
+            };
             let whole = plan_kick(&model, &params, &request);
             match kind {
                 0 => assert!(
@@ -499,8 +571,13 @@ mod tests {
                     stretched(p)
                         && p.adaptations.iter().filter(|a| a.changes_request()).count() == 1
                 })),
-                _ => assert!(whole.as_ref().is_ok_and(|p| {
+                4 => assert!(whole.as_ref().is_ok_and(|p| {
                     stretched(p) && p.adaptations.iter().filter(|a| a.changes_request()).count() > 1
+                })),
+                _ => assert!(whole.as_ref().is_ok_and(|p| {
+                    p.adaptations
+                        .iter()
+                        .any(|a| matches!(a, Adaptation::DurationStretchedForRaise { .. }))
                 })),
             }
             for step in [1, 7, 100, usize::MAX] {

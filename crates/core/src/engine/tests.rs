@@ -283,7 +283,13 @@ fn a_joint_speed_limit_lowers_the_speed_or_refuses() {
 fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
     let model = RobotModel::nao_v6();
     // An outward kick: the foot winds up beside the support foot, 95 mm inward of its start,
-    // within Δ₀ = 0.26 s; the knee would move at 2.3 × its velocity limit.
+    // within Δ₀ = 0.26 s; with the former raise over the support foot (v_r = 2 m/s: a 60 ms
+    // fade-in, 42 mm at ~1 m/s) the knee would move at 2.3 × its velocity limit. (With the
+    // default raise speed the search stretches T for the raise instead: the test below.)
+    let former = KickParams {
+        foot_raise_speed: 2.0,
+        ..KickParams::default()
+    };
     let request = KickRequest {
         ball: Vector2::new(0.17, -0.10),
         direction: (-45f64).to_radians(),
@@ -292,7 +298,7 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
     };
     let never = KickParams {
         stretch_joint_speed_ratio: None,
-        ..KickParams::default()
+        ..former
     };
     let fast = plan_kick(&model, &never, &request).unwrap();
     assert!(
@@ -302,7 +308,7 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
     );
     assert!((fast.plan.duration() - 0.9).abs() < 1e-12);
     let bound = KickParams::default().stretch_joint_speed_ratio.unwrap();
-    let kick = plan_kick(&model, &KickParams::default(), &request).unwrap();
+    let kick = plan_kick(&model, &former, &request).unwrap();
     let Some(&Adaptation::DurationStretched {
         from,
         to,
@@ -359,7 +365,7 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
     assert!(Adaptation::changes_request(&kick.adaptations[0]));
     assert!(adapt::why_changed(&kick.adaptations).contains("faster than its servos"));
     // The request as requested (what the ball suggestion looks for) is not stretched.
-    let as_requested = plan_as_requested(&model, &KickParams::default(), &request).unwrap();
+    let as_requested = plan_as_requested(&model, &former, &request).unwrap();
     assert!((as_requested.plan.duration() - 0.9).abs() < 1e-12);
     // A kick whose joints stay within the bound once slower: the 80° kick at the ball the
     // engine suggests for it (RHipRoll, 1.64 × in the approach).
@@ -369,7 +375,7 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
         duration: 0.9,
         ..KickRequest::default()
     };
-    let kick = plan_kick(&model, &KickParams::default(), &side).unwrap();
+    let kick = plan_kick(&model, &former, &side).unwrap();
     let Some(&Adaptation::DurationStretched { to, ratio_to, .. }) = kick
         .adaptations
         .iter()
@@ -397,6 +403,99 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
         };
         let e = plan_kick(&model, &p, &request).unwrap_err();
         assert!(e.to_string().contains("stretch_joint_speed_ratio"), "{e}");
+    }
+}
+
+#[test]
+fn a_foot_that_cannot_rise_in_time_gets_a_longer_duration() {
+    let model = RobotModel::nao_v6();
+    // The outward −45° kick at the paper's ball: its strike-out swings the kick foot in beside
+    // the support foot within a few tens of milliseconds, where it must be 42 mm up. A raise
+    // that rises no faster than v_r = 0.3 m/s cannot get there at T 0.9 s; the search finds a
+    // nearby kick at a longer T, whose knee stays near its velocity limit.
+    let request = KickRequest {
+        ball: Vector2::new(0.17, -0.10),
+        direction: (-45f64).to_radians(),
+        duration: 0.9,
+        ..KickRequest::default()
+    };
+    let params = KickParams::default();
+    let kick = plan_kick(&model, &params, &request).unwrap();
+    let Some(&Adaptation::DurationStretchedForRaise {
+        from,
+        to,
+        speed_from,
+        speed_to,
+    }) = kick
+        .adaptations
+        .iter()
+        .find(|a| matches!(a, Adaptation::DurationStretchedForRaise { .. }))
+    else {
+        panic!("not stretched for the raise: {:?}", kick.adaptations);
+    };
+    assert!((from - 0.9).abs() < 1e-12, "{from}");
+    assert!(
+        adapt::RAISE_STRETCH
+            .iter()
+            .any(|f| (to - f * from).abs() < 1e-12),
+        "{to}"
+    );
+    assert!(
+        (kick.plan.duration() - to).abs() < 1e-9,
+        "{}",
+        kick.plan.duration()
+    );
+    assert!(
+        speed_to <= speed_from + 1e-12 && speed_to >= adapt::SLOWEST * speed_from * (1.0 - 1e-9)
+    );
+    assert!((speed_to - kick.plan.speed).abs() < 1e-12);
+    // No stretch for speed is needed after it: the raise was what made the wind-up too fast.
+    assert!(
+        !kick
+            .adaptations
+            .iter()
+            .any(|a| matches!(a, Adaptation::DurationStretched { .. })),
+        "{:?}",
+        kick.adaptations
+    );
+    assert!(
+        kick.peak_joint_speed.ratio < 1.5,
+        "{:?}",
+        kick.peak_joint_speed
+    );
+    // The feet clear, and the raise rises no faster than v_r.
+    assert!(
+        kick.clearance.clearance >= params.foot_clearance,
+        "{:?}",
+        kick.clearance
+    );
+    let steepest = kick
+        .raise
+        .lift
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs() / kick.raise.step)
+        .fold(0.0, f64::max);
+    assert!(steepest <= params.foot_raise_speed * 1.01, "{steepest} m/s");
+    // Reported as a change of a request that cannot be executed as given.
+    assert!(adapt::why_changed(&kick.adaptations).contains("cannot be executed"));
+    let text = kick
+        .adaptations
+        .iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join("; ");
+    assert!(text.contains("rise clear of the support foot"), "{text}");
+    // The request as given (what the ball suggestion looks for) is refused: the feet collide.
+    let e = plan_as_requested(&model, &params, &request).unwrap_err();
+    assert!(matches!(e, EngineError::FeetCollide { .. }), "{e}");
+    // Out-of-range raise speeds are refused, naming the field.
+    for bad in [0.0, -0.3, 0.01, 6.0, f64::NAN, f64::INFINITY] {
+        let p = KickParams {
+            foot_raise_speed: bad,
+            ..KickParams::default()
+        };
+        let e = plan_kick(&model, &p, &request).unwrap_err();
+        assert!(e.to_string().contains("foot_raise_speed"), "{e}");
     }
 }
 

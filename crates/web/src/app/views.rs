@@ -95,15 +95,18 @@ impl KickStudio {
                     .iter()
                     .any(|a| matches!(a, kick_core::engine::Adaptation::SpeedLowered { .. }));
                 // Eq. 7's speed at the requested T: a stretched kick's own reduction on its
-                // longer curve is named with the stretch.
+                // longer curve is named with the stretch (the first stretch is from the
+                // requested T).
                 let at_requested_t = self
                     .outcome
                     .adaptations
                     .iter()
                     .find_map(|a| match *a {
-                        kick_core::engine::Adaptation::DurationStretched { speed_from, .. } => {
-                            Some(speed_from)
-                        }
+                        kick_core::engine::Adaptation::DurationStretched { speed_from, .. }
+                        | kick_core::engine::Adaptation::DurationStretchedForRaise {
+                            speed_from,
+                            ..
+                        } => Some(speed_from),
                         _ => None,
                     })
                     .unwrap_or(p.speed);

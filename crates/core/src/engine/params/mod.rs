@@ -201,6 +201,15 @@ pub struct KickParams {
     /// whole commanded path ([`crate::engine::collision`]), or the kick is refused, m. Default
     /// 0.010. The feet of the stand are 22.5 mm apart.
     pub foot_clearance: f64,
+    /// The fastest the clearance raise ([`crate::engine::collision`]) lifts the kick foot over
+    /// the support foot, m/s: its flanks and its fade-in widen until no part of it rises faster.
+    /// Default 0.3. The formerly fixed 60 ms fade-in lifted the foot 42 mm at about 1 m/s and
+    /// asked the knee for 2.3 × its velocity limit; the servos lagged and outward kicks met the
+    /// ball in their wind-up (146 of the coverage benchmark's covered kicks sent it > 5° off).
+    /// Measured on the right-foot T 0.9 s kicks of the coverage benchmark (both plants, both
+    /// balancers): 0.25 m/s stretches slow kicks beyond where their legs balance (the kick at
+    /// (0.16, 0.0) m, T 1.8 s, falls), 0.4 m/s still meets the ball early at −45°.
+    pub foot_raise_speed: f64,
     /// How far beyond a joint limit the kick leg may be asked to go before the kick is refused (or
     /// adapted), rad, except for the airborne ankles (below). Within it the joint is held at its
     /// limit: a hip or knee joint then moves the foot off its path, an ankle on the ground tilts
@@ -307,6 +316,7 @@ impl Default for KickParams {
             lower_duration: 0.25,
             handover: HandoverParams::default(),
             foot_clearance: 0.010,
+            foot_raise_speed: 0.3,
             joint_limit_tolerance: 0.0,
             airborne_sole_tilt: 0.35,
             max_joint_speed_ratio: None,
@@ -402,7 +412,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 31] = [
+        let checks: [(&'static str, f64, bool, &'static str); 32] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -462,6 +472,12 @@ impl KickParams {
                 self.foot_clearance,
                 (0.0..=0.02).contains(&self.foot_clearance),
                 "0 ≤ clearance ≤ 0.02 m (the feet of the stand are 22.5 mm apart)",
+            ),
+            (
+                "foot_raise_speed",
+                self.foot_raise_speed,
+                (0.05..=5.0).contains(&self.foot_raise_speed),
+                "0.05 m/s ≤ v ≤ 5 m/s",
             ),
             (
                 "joint_limit_tolerance",
