@@ -68,12 +68,13 @@ fn bench_plan_kick(c: &mut Criterion) {
     c.bench_function("plan_kick/refused_as_requested", |b| {
         b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&refused)));
     });
-    // An outward kick whose knee would move at 2.3 × its velocity limit as the foot winds up:
-    // executable as given, then stretched (the whole search, and what the app's frame pays
-    // before the longer durations are tried in the frame's share).
+    // A kick too short for the servos (T 0.4 s, its kick leg at 1.7 × its velocity limit away
+    // from the ball): executable as given, then stretched twice (the whole search, and what the
+    // app's frame pays before the longer durations are tried in the frame's share).
     let too_fast = KickRequest {
-        direction: (-45f64).to_radians(),
-        duration: 0.9,
+        ball: Vector2::new(0.17, -0.08),
+        direction: 30f64.to_radians(),
+        duration: 0.4,
         ..feasible
     };
     assert!(
@@ -88,6 +89,26 @@ fn bench_plan_kick(c: &mut Criterion) {
     });
     c.bench_function("plan_kick/stretched_as_requested", |b| {
         b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&too_fast)));
+    });
+    // An outward kick whose foot swings in beside the support foot at once: the raise cannot
+    // lift it there in time at T 0.9 s; found among the candidates at a longer T.
+    let raise = KickRequest {
+        direction: (-45f64).to_radians(),
+        duration: 0.9,
+        ..feasible
+    };
+    assert!(
+        plan_kick(&model, &params, &raise)
+            .unwrap()
+            .adaptations
+            .iter()
+            .any(|a| matches!(
+                a,
+                kick_core::engine::Adaptation::DurationStretchedForRaise { .. }
+            ))
+    );
+    c.bench_function("plan_kick/stretched_for_raise", |b| {
+        b.iter(|| plan_kick(&model, black_box(&params), black_box(&raise)));
     });
 }
 
