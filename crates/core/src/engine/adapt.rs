@@ -258,15 +258,7 @@ impl std::fmt::Display for Adaptation {
                      kick-leg joint outside the ball contact at {ratio_to:.2} × its velocity \
                      limit instead of {ratio_from:.2} ×; "
                 )?;
-                if speed_to < speed_from - 5e-4 {
-                    write!(
-                        f,
-                        "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: \
-                         eq. 7 on the longer curve)"
-                    )
-                } else {
-                    write!(f, "the speed at the ball unchanged)")
-                }
+                speed_at_ball(f, speed_from, speed_to)
             }
             Self::DurationStretchedForRaise {
                 from,
@@ -280,15 +272,7 @@ impl std::fmt::Display for Adaptation {
                      instead of {from:.2} s (the foot has the time to rise over it at its raise \
                      speed; "
                 )?;
-                if speed_to < speed_from - 5e-4 {
-                    write!(
-                        f,
-                        "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: \
-                         eq. 7 on the longer curve)"
-                    )
-                } else {
-                    write!(f, "the speed at the ball unchanged)")
-                }
+                speed_at_ball(f, speed_from, speed_to)
             }
             Self::LeanedForward { from, to } => write!(
                 f,
@@ -305,6 +289,24 @@ impl std::fmt::Display for Adaptation {
                 tilt.to_degrees()
             ),
         }
+    }
+}
+
+/// The end of a stretch's description: the speed at the ball planned at the longer duration
+/// against the requested one (eq. 7 may lower it on the longer curve), and the closing bracket.
+fn speed_at_ball(
+    f: &mut std::fmt::Formatter<'_>,
+    speed_from: f64,
+    speed_to: f64,
+) -> std::fmt::Result {
+    if speed_to < speed_from - 5e-4 {
+        write!(
+            f,
+            "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: eq. 7 on the \
+             longer curve)"
+        )
+    } else {
+        write!(f, "the speed at the ball unchanged)")
     }
 }
 
