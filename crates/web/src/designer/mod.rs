@@ -144,6 +144,10 @@ pub struct Designer {
     pub grab_offset: Vector2<f64>,
     /// The grabbed reference point's edit offset when it was grabbed (kick frame), m.
     pub grab_point_offset: Vector3<f64>,
+    /// The view when the ball or a reference point was grabbed: the drag maps the pointer
+    /// through it to the end, so a fit of the view during the drag (the frame the pointer is
+    /// released in may fit the view to a kick found meanwhile) does not move what is dragged.
+    pub grab_transform: Transform,
     /// The user zoomed or panned since the last fit: automatic fits keep the user's view.
     pub user_view: bool,
     /// A fit was asked for ([`Designer::request_fit`]); done when the designer is next drawn.
@@ -158,6 +162,10 @@ impl Default for Designer {
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
             grab_offset: Vector2::zeros(),
             grab_point_offset: Vector3::zeros(),
+            grab_transform: Transform {
+                rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
+                view: DesignerView::default(),
+            },
             user_view: false,
             fit_pending: false,
         }
