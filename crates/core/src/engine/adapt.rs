@@ -61,7 +61,9 @@
 //! [`super::KickParams::foot_raise_speed`], and a kick foot that swings in beside the support foot
 //! within a few tens of milliseconds of the strike-out has no room to rise before it gets there;
 //! the longer T gives it that room. A longer kick whose foot meets the ball early, or whose speed
-//! at the ball eq. 7 lowers below [`SLOWEST`] of the candidate's, is not taken.
+//! at the ball eq. 7 lowers below [`SLOWEST`] of the candidate's, is not taken. The speed stretch
+//! may follow it; the two together stay within [`STRETCH_MAX`] × T and above [`SLOWEST`] of the
+//! candidate's speed at T, as one stretch does.
 //!
 //! Only refusals a change of these can cure are adapted (reach, kick-leg limits and reach, feet
 //! too close, no feasible speed); a ball overlapping a foot, a direction the contour cannot kick
@@ -293,17 +295,23 @@ impl std::fmt::Display for Adaptation {
 }
 
 /// The end of a stretch's description: the speed at the ball planned at the longer duration
-/// against the requested one (eq. 7 may lower it on the longer curve), and the closing bracket.
+/// against the requested one (eq. 7 may lower it on the longer curve), and the closing bracket;
+/// to the millimetre per second where the two would print alike to the centimetre.
 fn speed_at_ball(
     f: &mut std::fmt::Formatter<'_>,
     speed_from: f64,
     speed_to: f64,
 ) -> std::fmt::Result {
     if speed_to < speed_from - 5e-4 {
+        let decimals = if format!("{speed_to:.2}") == format!("{speed_from:.2}") {
+            3
+        } else {
+            2
+        };
         write!(
             f,
-            "the speed at the ball {speed_to:.2} m/s instead of {speed_from:.2} m/s: eq. 7 on the \
-             longer curve)"
+            "the speed at the ball {speed_to:.decimals$} m/s instead of {speed_from:.decimals$} \
+             m/s: eq. 7 on the longer curve)"
         )
     } else {
         write!(f, "the speed at the ball unchanged)")
@@ -504,6 +512,34 @@ mod tests {
             }
             assert!(cand.planner.validate().is_ok());
         }
+    }
+
+    #[test]
+    fn a_stretch_names_a_lower_speed_at_the_ball_with_the_digits_that_show_it() {
+        let text = |speed_to: f64| {
+            Adaptation::DurationStretchedForRaise {
+                from: 0.4,
+                to: 0.8,
+                speed_from: 1.0,
+                speed_to,
+            }
+            .to_string()
+        };
+        assert!(
+            text(0.9).contains("0.90 m/s instead of 1.00 m/s"),
+            "{}",
+            text(0.9)
+        );
+        assert!(
+            text(0.9982).contains("0.998 m/s instead of 1.000 m/s"),
+            "{}",
+            text(0.9982)
+        );
+        assert!(
+            text(0.9998).contains("the speed at the ball unchanged"),
+            "{}",
+            text(0.9998)
+        );
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! duration at a time ([`super::stretch`]). [`prepare`] runs it to its end; [`PlanSearch`] lets
 //! the app spread it over the share of each frame it has, with exactly the same result.
 
-use super::adapt;
+use super::adapt::{self, Adaptation};
 use super::prepare::{
     AsRequested, Executable, ExecutablePlan, Lean, Prepared, Refused, as_requested,
 };
@@ -138,7 +138,19 @@ impl Search {
         found: Found,
     ) -> Progress {
         if Stretch::needed(&lean.params, &prepared) {
-            let stretch = Stretch::new(lean, planner, kick_request, prepared);
+            // The user's duration and the kick's speed there: the raise stretch's start, if the
+            // kick was found at a longer duration for its raise.
+            let user = found
+                .changes
+                .iter()
+                .find_map(|a| match *a {
+                    Adaptation::DurationStretchedForRaise {
+                        from, speed_from, ..
+                    } => Some((from, speed_from)),
+                    _ => None,
+                })
+                .unwrap_or((kick_request.duration, prepared.plan.speed));
+            let stretch = Stretch::new(lean, planner, kick_request, prepared, user);
             Progress::Pending(Self {
                 request,
                 stage: Stage::Stretching(Box::new((stretch, found))),

@@ -32,6 +32,9 @@ pub(super) struct Stretch {
     base: Prepared,
     /// ρ_max.
     bound: f64,
+    /// The speed at the ball below which the stretch stops, m/s: [`adapt::SLOWEST`] of the
+    /// kick's speed at the user's duration (before a raise stretch, if there was one).
+    slowest: f64,
     /// The longest duration tried, s.
     longest: f64,
     /// The duration of the latest try, s.
@@ -56,23 +59,29 @@ impl Stretch {
     }
 
     /// The stretch of `base`, the kick of `request` planned with `planner` in `lean` (done at
-    /// once where it is not [`Stretch::needed`]).
+    /// once where it is not [`Stretch::needed`]). `user` is the user's duration T, s, and the
+    /// kick's speed at the ball there, m/s: where `base` is already stretched for its raise
+    /// ([`Adaptation::DurationStretchedForRaise`]) the two stretches together stay within
+    /// [`adapt::STRETCH_MAX`] × T and above [`adapt::SLOWEST`] of that speed, as one stretch does.
     pub(super) fn new(
         lean: Lean,
         planner: &PlannerParams,
         request: KickRequest,
         base: Prepared,
+        user: (f64, f64),
     ) -> Self {
         let bound = lean
             .params
             .stretch_joint_speed_ratio
             .unwrap_or(f64::INFINITY);
         let ratio = base.peak_speed_outside_contact.ratio;
-        let longest = (request.duration * adapt::STRETCH_MAX).min(crate::trajectory::MAX_DURATION);
+        let (user_duration, user_speed) = user;
+        let longest = (user_duration * adapt::STRETCH_MAX).min(crate::trajectory::MAX_DURATION);
         Self {
             lean,
             planner: *planner,
             request,
+            slowest: user_speed * adapt::SLOWEST,
             base,
             bound,
             longest,
@@ -109,7 +118,7 @@ impl Stretch {
         // Down to the lowest speed the adaptations would try (`adapt::SLOWEST`) a speed lowered
         // by eq. 7 on the longer curve is the remedy for a too fast command, and
         // reported; below it the kick is too weak, and a longer T only bends the curve further.
-        if longer_plan.speed < self.base.plan.speed * adapt::SLOWEST * (1.0 - 1e-9) {
+        if longer_plan.speed < self.slowest * (1.0 - 1e-9) {
             self.stopped = true;
             return;
         }

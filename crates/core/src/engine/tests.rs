@@ -656,3 +656,50 @@ fn an_unstable_or_non_finite_unload_gain_is_refused_by_name() {
         "0 is the lift after the ramp alone"
     );
 }
+
+/// A kick stretched for its raise and then for its joint speed stays within one stretch's bounds
+/// of the user's request: T at most `STRETCH_MAX` × the requested T, the speed at the ball at
+/// least `SLOWEST` of the speed planned at the requested T. (The second stretch used to start
+/// from the first one's longer T: these two kicks ended at 2.66 and 2.51 × T.)
+#[test]
+fn two_stretches_together_stay_within_one_stretchs_bounds() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    for (ball, direction) in [
+        (Vector2::new(0.20, -0.14), -45.0_f64),
+        (Vector2::new(0.24, -0.08), -15.0),
+    ] {
+        let request = KickRequest {
+            ball,
+            direction: direction.to_radians(),
+            duration: 0.35,
+            ..KickRequest::default()
+        };
+        let kick = plan_kick(&model, &params, &request);
+        let Ok(kick) = kick else {
+            panic!("{ball:?} {direction}°: {kick:?}");
+        };
+        let speed_at_t = kick.adaptations.iter().find_map(|a| match *a {
+            Adaptation::DurationStretchedForRaise { speed_from, .. } => Some(speed_from),
+            _ => None,
+        });
+        let Some(speed_at_t) = speed_at_t else {
+            panic!("{ball:?} {direction}°: not stretched for the raise");
+        };
+        assert!(
+            kick.adaptations
+                .iter()
+                .any(|a| matches!(a, Adaptation::DurationStretched { .. })),
+            "{ball:?} {direction}°: not stretched for speed"
+        );
+        let (t, v) = (kick.plan.duration(), kick.plan.speed);
+        assert!(
+            t <= request.duration * adapt::STRETCH_MAX * (1.0 + 1e-9),
+            "{ball:?} {direction}°: T {t} s"
+        );
+        assert!(
+            v >= speed_at_t * adapt::SLOWEST * (1.0 - 1e-9),
+            "{ball:?} {direction}°: {v} m/s of {speed_at_t}"
+        );
+    }
+}
