@@ -168,3 +168,48 @@ fn a_drag_survives_a_message_appearing_in_the_middle_of_it() {
     let expected = Vector2::new(15.0, 8.0) / scale;
     assert!((offset - expected).norm() < 2e-4, "{offset} vs {expected}");
 }
+
+#[test]
+fn a_view_moving_under_a_held_drag_does_not_move_the_point_and_a_zoom_mid_drag_keeps_it_following()
+{
+    // What is dragged follows the pointer's motion on the screen: when the view moves under a
+    // pointer held still (a line of messages appearing above the designer, a fit to a kick found
+    // meanwhile: both seen in the browser) the point stays; after a zoom it follows the pointer's
+    // further motion at the new scale.
+    let mut harness = support::app_stepping(0.0, 0.05);
+    let (from, scale) = {
+        let app = harness.state();
+        let r1 = app.outcome.plan().unwrap().reference_points[1];
+        (
+            app.designer.transform().to_screen(&r1.xy()),
+            f64::from(app.designer.view.scale),
+        )
+    };
+    let mid = from + egui::vec2(-5.0, -10.0);
+    support::drag_held(&mut harness, from, mid, 2);
+    let before = harness.state().design.params.strike_out_offset;
+    let expected = Vector2::new(10.0, 5.0) / scale;
+    assert!((before - expected).norm() < 2e-4, "{before} vs {expected}");
+    // The view moves 20 mm under the pointer held still.
+    {
+        let designer = &mut harness.state_mut().designer;
+        designer.user_view = true;
+        designer.view.centre[0] += 0.02;
+    }
+    harness.step();
+    let after = harness.state().design.params.strike_out_offset;
+    assert!((after - before).norm() < 1e-9, "{after} vs {before}");
+    // A zoom by 2 (about the view's centre), then 10 + 20 points more.
+    harness.state_mut().designer.view.scale *= 2.0;
+    harness.step();
+    let end = mid + egui::vec2(-10.0, -20.0);
+    for k in 1..=4u8 {
+        let p = mid + (end - mid) * (f32::from(k) / 4.0);
+        harness.event(egui::Event::PointerMoved(p));
+        harness.step();
+    }
+    support::release(&mut harness, end);
+    let offset = harness.state().design.params.strike_out_offset;
+    let expected = before + Vector2::new(20.0, 10.0) / (2.0 * scale);
+    assert!((offset - expected).norm() < 2e-4, "{offset} vs {expected}");
+}

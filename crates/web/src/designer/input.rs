@@ -43,7 +43,8 @@ impl Designer {
             let start = ui.input(|i| i.pointer.press_origin()).unwrap_or(pos);
             let ball = t.to_screen(&design.request.ball);
             let radius = t.len(design.params.ball_radius).max(PICK_RADIUS);
-            self.grab_transform = t;
+            self.drag_pointer = t.to_world(start);
+            self.drag_last = start;
             self.drag = if start.distance(self.handle_position(design)) <= PICK_RADIUS {
                 DragTarget::Direction
             } else if let Some(edit) = point_at(self, plan, start) {
@@ -60,9 +61,11 @@ impl Designer {
         if response.dragged()
             && let Some(pos) = response.interact_pointer_pos()
         {
+            self.drag_pointer += t.to_world(pos) - t.to_world(self.drag_last);
+            self.drag_last = pos;
             match self.drag {
                 DragTarget::Ball => {
-                    let p = self.grab_transform.to_world(pos) + self.grab_offset;
+                    let p = self.drag_pointer + self.grab_offset;
                     // Round to 0.1 mm: the grid of the numbers shown.
                     design.request.ball = p.map(|v| (v * 1e4).round() / 1e4);
                 }
@@ -75,7 +78,7 @@ impl Designer {
                 }
                 DragTarget::Point(edit) => {
                     // The point follows the pointer from where it was grabbed.
-                    let moved = self.grab_transform.to_world(pos) - self.grab_offset;
+                    let moved = self.drag_pointer - self.grab_offset;
                     let offset = self.grab_point_offset + Vector3::new(moved.x, moved.y, 0.0);
                     edit.set_offset(design, offset);
                 }

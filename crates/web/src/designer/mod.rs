@@ -144,10 +144,14 @@ pub struct Designer {
     pub grab_offset: Vector2<f64>,
     /// The grabbed reference point's edit offset when it was grabbed (kick frame), m.
     pub grab_point_offset: Vector3<f64>,
-    /// The view when the ball or a reference point was grabbed: the drag maps the pointer
-    /// through it to the end, so a fit of the view during the drag (the frame the pointer is
-    /// released in may fit the view to a kick found meanwhile) does not move what is dragged.
-    pub grab_transform: Transform,
+    /// Where the pointer is in the world during a drag of the ball or a reference point, m:
+    /// where it was grabbed, moved by the pointer's screen motion mapped through the view of
+    /// each frame. A view that moves under a pointer held still (the layout above the designer
+    /// changes, a fit) does not move what is dragged, and after a zoom in the middle of a drag
+    /// it follows the pointer at the new scale.
+    pub drag_pointer: Vector2<f64>,
+    /// The pointer's screen position at the last frame of that drag, points.
+    pub drag_last: Pos2,
     /// The user zoomed or panned since the last fit: automatic fits keep the user's view.
     pub user_view: bool,
     /// A fit was asked for ([`Designer::request_fit`]); done when the designer is next drawn.
@@ -162,10 +166,8 @@ impl Default for Designer {
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
             grab_offset: Vector2::zeros(),
             grab_point_offset: Vector3::zeros(),
-            grab_transform: Transform {
-                rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(400.0)),
-                view: DesignerView::default(),
-            },
+            drag_pointer: Vector2::zeros(),
+            drag_last: Pos2::ZERO,
             user_view: false,
             fit_pending: false,
         }
