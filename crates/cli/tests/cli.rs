@@ -2,7 +2,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{REFUSED_50, REQUEST, kick, kick_stdin};
+use support::{REFUSED_50, REQUEST, kick, kick_stdin, request};
 
 use serde_json::Value;
 
@@ -48,47 +48,16 @@ fn plan_json_has_the_documented_fields() {
 
 #[test]
 fn invalid_requests_fail_with_a_reason() {
-    let out = kick(&[
-        "plan",
-        "--ball",
-        "0.5,0",
-        "--direction",
-        "0",
-        "--duration",
-        "1.2",
-        "--speed",
-        "1",
-        "--json",
-    ]);
+    let out = kick(&request("plan", "0.5,0", "0", "1.2", &["--json"]));
     assert!(!out.status.success());
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert!(stderr.contains("is out of reach"), "{stderr}");
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["error"].as_str().unwrap().contains("reach"));
-    let out = kick(&[
-        "plan",
-        "--ball",
-        "0.17",
-        "--direction",
-        "0",
-        "--duration",
-        "1",
-        "--speed",
-        "1",
-    ]);
+    let out = kick(&request("plan", "0.17", "0", "1", &[]));
     assert!(!out.status.success());
     assert!(String::from_utf8(out.stderr).unwrap().contains("X,Y"));
-    let out = kick(&[
-        "simulate",
-        "--ball",
-        "0.17,-0.02",
-        "--direction",
-        "-50",
-        "--duration",
-        "1.2",
-        "--speed",
-        "1",
-    ]);
+    let out = kick(&request("simulate", "0.17,-0.02", "-50", "1.2", &[]));
     assert!(!out.status.success());
     assert!(
         String::from_utf8(out.stderr)
@@ -489,18 +458,13 @@ fn a_refused_kick_suggests_a_ball_position_that_works() {
     let sim = kick(&[&["simulate"], &request[..], &["--plant", "servo"]].concat());
     assert_eq!(sim.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&sim.stderr).contains("hint: with the ball at"));
-    let far = kick(&[
+    let far = kick(&support::request(
         "plan",
-        "--ball",
         "0.4,-0.1",
-        "--direction",
         "0",
-        "--duration",
         "0.9",
-        "--speed",
-        "1",
-        "--json",
-    ]);
+        &["--json"],
+    ));
     let v: Value = serde_json::from_slice(&far.stdout).unwrap();
     assert!(v.get("suggested_ball").is_none());
     assert!(String::from_utf8_lossy(&far.stderr).contains("hint: no ball within 80 mm"));

@@ -5,7 +5,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{REFUSED_50, kick, kick_stdin};
+use support::{REFUSED_50, kick, kick_stdin, request};
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -266,20 +266,13 @@ fn one_error_contract_for_every_command() {
     for args in [
         with(&PLAN, &["--bogus", "--json"]),
         vec!["plan", "--ball", "0.17", "--json"],
-        vec![
+        request(
             "simulate",
-            "--ball",
             "0.17,-0.05",
-            "--direction",
             "0",
-            "--duration",
             "1.2",
-            "--speed",
-            "1",
-            "--seed",
-            "-1",
-            "--json",
-        ],
+            &["--seed", "-1", "--json"],
+        ),
     ] {
         let out = kick(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
@@ -433,58 +426,38 @@ fn parameter_files_name_the_field_and_its_range() {
 
 #[test]
 fn left_foot_errors_speak_in_the_coordinates_typed() {
-    let out = kick(&[
+    let out = kick(&request(
         "plan",
-        "--ball",
         "0.15,0.02",
-        "--direction",
         "0",
-        "--duration",
         "0.9",
-        "--speed",
-        "1",
-        "--foot",
-        "left",
-    ]);
+        &["--foot", "left"],
+    ));
     assert_refused(
         &out,
         "ball at (0.15, 0.02) m overlaps the support foot",
         false,
     );
-    let out = kick(&[
+    let out = kick(&request(
         "plan",
-        "--ball",
         "0.17,0.08",
-        "--direction",
         "-80",
-        "--duration",
         "0.9",
-        "--speed",
-        "1",
-        "--foot",
-        "left",
-        "--planner-only",
-    ]);
+        &["--foot", "left", "--planner-only"],
+    ));
     assert_refused(&out, "ball at (0.17, 0.08) m is out of reach", false);
 }
 
 #[test]
 fn outputs_are_checked_before_the_work_and_go_where_asked() {
     // An unwritable plot path: refused before the simulation, no JSON document written.
-    let out = kick(&[
+    let out = kick(&request(
         "simulate",
-        "--ball",
         "0.17,-0.1",
-        "--direction",
         "0",
-        "--duration",
         "1.2",
-        "--speed",
-        "1",
-        "--json",
-        "--plot",
-        "/nonexistent/dir/fig4.svg",
-    ]);
+        &["--json", "--plot", "/nonexistent/dir/fig4.svg"],
+    ));
     assert_refused(&out, "cannot write /nonexistent/dir/fig4.svg", true);
     // -o writes the output to a file; plan has CSV.
     let dir = temp_file("dummy", "").with_file_name("");
@@ -584,53 +557,24 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
         // As requested (an ankle held at its limit), adapted (the request changed), refused.
         (
             "plan",
-            vec![
-                "plan",
-                "--ball",
-                "0.17,-0.1",
-                "--direction",
-                "0",
-                "--duration",
-                "1.2",
-                "--speed",
-                "1",
-                "--json",
-            ],
+            request("plan", "0.17,-0.1", "0", "1.2", &["--json"]),
             None,
         ),
         (
             "plan",
-            vec![
+            request(
                 "plan",
-                "--ball",
                 "0.16,-0.14",
-                "--direction",
                 "-30",
-                "--duration",
                 "0.9",
-                "--speed",
-                "1",
-                "--json",
-                "--dt",
-                "0.05",
-            ],
+                &["--json", "--dt", "0.05"],
+            ),
             None,
         ),
         // Too fast for the servos at T 0.3 s: its duration stretched (ratio_from, ratio_to).
         (
             "plan",
-            vec![
-                "plan",
-                "--ball",
-                "0.17,-0.1",
-                "--direction",
-                "0",
-                "--duration",
-                "0.3",
-                "--speed",
-                "1",
-                "--json",
-            ],
+            request("plan", "0.17,-0.1", "0", "0.3", &["--json"]),
             None,
         ),
         ("error", with(&PLAN, &["--dt", "-1", "--json"]), None),
@@ -646,55 +590,33 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             Some(r#"[{"support":"left"},{"support":"left","qdd":{"LKneePitch":-1000}}]"#),
         ),
     ];
-    let sim = [
+    runs.push((
         "simulate",
-        "--ball",
-        "0.17,-0.1",
-        "--direction",
-        "0",
-        "--duration",
-        "1.2",
-        "--speed",
-        "1",
-        "--json",
-    ];
-    runs.push(("simulate", sim.to_vec(), None));
+        request("simulate", "0.17,-0.1", "0", "1.2", &["--json"]),
+        None,
+    ));
     // The adapted kick on the servo plant: no physics, and a changed request.
     runs.push((
         "simulate",
-        vec![
+        request(
             "simulate",
-            "--ball",
             "0.16,-0.14",
-            "--direction",
             "-30",
-            "--duration",
             "0.9",
-            "--speed",
-            "1",
-            "--json",
-            "--plant",
-            "servo",
-        ],
+            &["--json", "--plant", "servo"],
+        ),
         None,
     ));
     // The stretched kick on the servo plant (its adaptation's ratio_from, ratio_to).
     runs.push((
         "simulate",
-        vec![
+        request(
             "simulate",
-            "--ball",
             "0.17,-0.1",
-            "--direction",
             "0",
-            "--duration",
             "0.3",
-            "--speed",
-            "1",
-            "--json",
-            "--plant",
-            "servo",
-        ],
+            &["--json", "--plant", "servo"],
+        ),
         None,
     ));
     // A study with a cell the paper measured and one it did not, and the sensitivity study.
@@ -769,19 +691,13 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
 
 #[test]
 fn summaries_say_what_they_count_and_why_phases_ended() {
-    let out = kick(&[
+    let out = kick(&request(
         "simulate",
-        "--ball",
         "0.17,-0.1",
-        "--direction",
         "0",
-        "--duration",
         "1.2",
-        "--speed",
-        "1",
-        "--plant",
-        "servo",
-    ]);
+        &["--plant", "servo"],
+    ));
     let text = String::from_utf8(out.stdout).unwrap();
     // Cycles, not samples: "motion cycles: 338 at t = 0 … 4.044 s" (one sample per cycle).
     let cycles = text

@@ -63,3 +63,26 @@ pub const REQUEST: [&str; 8] = [
     "--speed",
     "1",
 ];
+
+/// `COMMAND --ball BALL --direction DIRECTION --duration DURATION --speed 1` and then `extra`:
+/// the arguments of a kick request at 1 m/s (ball "x,y" in m, direction in degrees, T in s).
+pub fn request<'a>(
+    command: &'a str,
+    ball: &'a str,
+    direction: &'a str,
+    duration: &'a str,
+    extra: &[&'a str],
+) -> Vec<&'a str> {
+    let head = [
+        command,
+        "--ball",
+        ball,
+        "--direction",
+        direction,
+        "--duration",
+        duration,
+        "--speed",
+        "1",
+    ];
+    head.iter().chain(extra).copied().collect()
+}

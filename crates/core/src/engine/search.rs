@@ -308,12 +308,12 @@ impl Candidates {
 struct Tried {
     prepared: Prepared,
     request: KickRequest,
-    stretched: Option<adapt::Adaptation>,
+    stretched: Option<Adaptation>,
 }
 
 /// `candidate` in `lean`: the kick if the engine executes it — at its requested duration T, or,
 /// where the feet come too close there, at the first of [`adapt::RAISE_STRETCH`] × T that passes
-/// ([`adapt::Adaptation::DurationStretchedForRaise`]).
+/// ([`Adaptation::DurationStretchedForRaise`]).
 fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) -> Option<Tried> {
     // A kick whose foot meets the ball before its contact segment (on the way back, or from the
     // side) would not kick where it was asked to: not a nearby kick (checked first, it is the
@@ -346,7 +346,7 @@ fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) 
                 }
                 let prepared = lean.attempt_planned(model, &longer_plan, &longer).ok()?;
                 Some(Tried {
-                    stretched: Some(adapt::Adaptation::DurationStretchedForRaise {
+                    stretched: Some(Adaptation::DurationStretchedForRaise {
                         from,
                         to: longer.duration,
                         speed_from: candidate_plan.speed,
