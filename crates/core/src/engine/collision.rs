@@ -179,36 +179,51 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
     let at = |k: usize| (k as f64 * RAISE_STEP).min(total);
     let needed = needed_raise(feet, params, plan, n, &at);
     // The samples that need a raise (usually a few dozen of the path's hundreds): only they
-    // contribute to the envelope (the others give 0, its floor).
-    let raised: Vec<usize> = (0..=n).filter(|&j| needed[j] > 0.0).collect();
-    let highest = raised.iter().fold(0.0, |m: f64, &j| m.max(needed[j]));
-    if raised.is_empty() {
-        return FootRaise::none();
-    }
+    // contribute to the envelope (the others give 0, its floor). Each with its need n, its
+    // flank's half-width W(n) and how many samples that spans.
     let speed = params.foot_raise_speed;
+    let mut raised: Vec<Need> = (0..=n)
+        .filter(|&j| needed[j] > 0.0)
+        .map(|j| {
+            let width = raise_width(needed[j], speed);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let reach = (width / RAISE_STEP).ceil() as usize;
+            Need {
+                at: j,
+                need: needed[j],
+                width,
+                reach,
+            }
+        })
+        .collect();
+    let (Some(first), Some(last)) = (raised.first().map(|r| r.at), raised.last().map(|r| r.at))
+    else {
+        return FootRaise::none();
+    };
+    // Highest need first: a term is n times a factor in [0, 1], so once the envelope is at
+    // least the next need no later term can raise it (the maximum is exact in any order).
+    raised.sort_by(|a, b| b.need.total_cmp(&a.need));
+    let highest = raised[0].need;
     let fade = raise_fade(highest, speed);
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let reach = (raise_width(highest, speed) / RAISE_STEP).ceil() as usize;
+    let widest = raised.iter().map(|r| r.reach).max().unwrap_or(0);
     let lift = (0..=n)
         .map(|k| {
-            let lo = k.saturating_sub(reach);
-            let hi = (k + reach).min(n);
-            let first = raised.partition_point(|&j| j < lo);
-            // A term is needed[j] times a factor in [0, 1], so it cannot beat an envelope of at
-            // least needed[j]: skipped, the maximum is the same.
-            let envelope =
-                raised[first..]
-                    .iter()
-                    .take_while(|&&j| j <= hi)
-                    .fold(0.0, |envelope: f64, &j| {
-                        if needed[j] <= envelope {
-                            return envelope;
-                        }
-                        #[allow(clippy::cast_precision_loss)]
-                        let u = (k as f64 - j as f64).abs() * RAISE_STEP
-                            / raise_width(needed[j], speed);
-                        envelope.max(needed[j] * (1.0 - smoothstep(u)))
-                    });
+            if k + widest < first || k > last + widest {
+                return 0.0;
+            }
+            let mut envelope: f64 = 0.0;
+            for r in &raised {
+                if r.need <= envelope {
+                    break;
+                }
+                let gap = k.abs_diff(r.at);
+                if gap > r.reach {
+                    continue;
+                }
+                #[allow(clippy::cast_precision_loss)]
+                let u = gap as f64 * RAISE_STEP / r.width;
+                envelope = envelope.max(r.need * (1.0 - smoothstep(u)));
+            }
             let s = at(k);
             envelope.min(highest * smoothstep(s / fade) * smoothstep((total - s) / fade))
         })
@@ -217,6 +232,18 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
         step: RAISE_STEP,
         lift,
     }
+}
+
+/// A sample of the path that needs a raise ([`raise_with`]).
+struct Need {
+    /// Its index k (s = k·[`RAISE_STEP`]).
+    at: usize,
+    /// The raise it needs n, m.
+    need: f64,
+    /// Its flank's half-width W(n), s ([`raise_width`]).
+    width: f64,
+    /// ⌈W/[`RAISE_STEP`]⌉: beyond that many samples its term is 0.
+    reach: usize,
 }
 
 /// The raise's sample interval, s.
