@@ -182,13 +182,13 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
     // contribute to the envelope (the others give 0, its floor). Each with its need n, its
     // flank's half-width W(n) and how many samples that spans.
     let speed = params.foot_raise_speed;
-    let mut raised: Vec<Need> = (0..=n)
+    let mut raised: Vec<Raised> = (0..=n)
         .filter(|&j| needed[j] > 0.0)
         .map(|j| {
             let width = raise_width(needed[j], speed);
             #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let reach = (width / RAISE_STEP).ceil() as usize;
-            Need {
+            Raised {
                 at: j,
                 need: needed[j],
                 width,
@@ -235,7 +235,7 @@ pub(super) fn raise_with(feet: &Feet, params: &KickParams, plan: &KickPlan) -> F
 }
 
 /// A sample of the path that needs a raise ([`raise_with`]).
-struct Need {
+struct Raised {
     /// Its index k (s = k·[`RAISE_STEP`]).
     at: usize,
     /// The raise it needs n, m.
