@@ -317,9 +317,12 @@ fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
     for a in adaptations.iter().filter(|a| !a.changes_request()) {
         let _ = writeln!(s, "{a}");
     }
-    let lowered = adaptations
-        .iter()
-        .any(|a| matches!(a, Adaptation::SpeedLowered { .. }));
+    let lowered = adaptations.iter().any(|a| {
+        matches!(
+            a,
+            Adaptation::SpeedLowered { .. } | Adaptation::SpeedLoweredForServos { .. }
+        )
+    });
     if p.speed_reduced {
         let _ = writeln!(
             s,

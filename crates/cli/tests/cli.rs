@@ -429,7 +429,8 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
 
 /// A refused kick says where the ball could be instead: the paper's 50° kick with the ball in
 /// front of the kick foot is out of the leg's reach, and a ball 30 mm further inwards is kicked
-/// as requested — the suggestion, run, is accepted without a change of the request.
+/// as requested — the suggestion, run, is accepted without a change of the request beyond the
+/// speed lowered for the servos (its hip would turn at 1.24 × its limit in the contact).
 #[test]
 fn a_refused_kick_suggests_a_ball_position_that_works() {
     let request = REFUSED_50;
@@ -453,7 +454,18 @@ fn a_refused_kick_suggests_a_ball_position_that_works() {
         String::from_utf8_lossy(&ok.stderr)
     );
     let text = String::from_utf8_lossy(&ok.stdout);
-    assert!(!text.contains("ADAPTED"), "{text}");
+    let changes: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("ADAPTED"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .collect();
+    assert!(
+        changes
+            .iter()
+            .all(|l| l.starts_with("  speed lowered for the servos")),
+        "{text}"
+    );
     // simulate refuses the same way, and a ball far out of reach has no position nearby.
     let sim = kick(&[&["simulate"], &request[..], &["--plant", "servo"]].concat());
     assert_eq!(sim.status.code(), Some(1));

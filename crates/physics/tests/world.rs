@@ -353,7 +353,12 @@ fn a_robot_that_bounces_off_the_ground_is_told_so() {
     let nominal = run(&KickParams::default());
     let p = nominal.physics.unwrap();
     assert_eq!(p.vertical_force_vanished, None, "{p:?}");
-    let mut params = KickParams::default();
+    // (At the speed lowered for the servos, 0.88 m/s, the default kick rings only at its very
+    // end; at the requested 1 m/s its stop after the ball sets the legs ringing mid-kick.)
+    let mut params = KickParams {
+        contact_joint_speed_ratio: None,
+        ..KickParams::default()
+    };
     params.physics.servo.stiffness = 5000.0;
     let ringing = run(&params);
     let p = ringing.physics.unwrap();

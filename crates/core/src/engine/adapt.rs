@@ -123,6 +123,24 @@ pub enum Adaptation {
         /// The speed planned with, m/s.
         to: f64,
     },
+    /// The kick-foot speed at the ball was lowered, m/s, because a kick-leg joint would have
+    /// turned faster in the ball contact than [`super::KickParams::contact_joint_speed_ratio`]
+    /// × its velocity limit (the contact segment runs at the speed; only a slower foot slows it).
+    SpeedLoweredForServos {
+        /// The speed at the ball planned for the request, m/s (eq. 7 may have lowered the
+        /// requested one).
+        from: f64,
+        /// The speed planned with, m/s.
+        to: f64,
+        /// The fastest joint in the contact at the requested speed.
+        joint: JointId,
+        /// Its speed as a multiple of its velocity limit.
+        ratio_from: f64,
+        /// The fastest joint in the contact at the lowered speed.
+        joint_to: JointId,
+        /// Its speed as a multiple of its velocity limit.
+        ratio_to: f64,
+    },
     /// The kick-foot trajectory's duration T was stretched, s: its fastest joint outside the
     /// ball contact moved faster than [`super::KickParams::stretch_joint_speed_ratio`] × its
     /// velocity limit. The contact segment is unchanged; the speed at the ball may be lower
@@ -194,15 +212,16 @@ impl Adaptation {
 }
 
 /// Why the engine changed the request, for the line before the list of `adaptations`: the request
-/// as given cannot be executed, or — when the only change is a longer duration — it can, but its
-/// kick leg would move faster than the servos follow.
+/// as given cannot be executed, or — when the only changes are a lower speed for the servos or a
+/// longer duration — it can, but its kick leg would move faster than the servos follow.
 #[must_use]
 pub fn why_changed(adaptations: &[Adaptation]) -> &'static str {
-    if adaptations
-        .iter()
-        .filter(|a| a.changes_request())
-        .all(|a| matches!(a, Adaptation::DurationStretched { .. }))
-    {
+    if adaptations.iter().filter(|a| a.changes_request()).all(|a| {
+        matches!(
+            a,
+            Adaptation::DurationStretched { .. } | Adaptation::SpeedLoweredForServos { .. }
+        )
+    }) {
         "as requested the kick leg would move faster than its servos follow"
     } else {
         "the request as given cannot be executed"
@@ -245,6 +264,26 @@ impl std::fmt::Display for Adaptation {
             ),
             Self::SpeedLowered { from, to } => {
                 write!(f, "speed lowered: {to:.2} m/s instead of {from:.2} m/s")
+            }
+            Self::SpeedLoweredForServos {
+                from,
+                to,
+                joint,
+                ratio_from,
+                joint_to,
+                ratio_to,
+            } => {
+                write!(
+                    f,
+                    "speed lowered for the servos: {to:.2} m/s instead of {from:.2} m/s (in the \
+                     ball contact {} at {ratio_from:.2} × its velocity limit",
+                    joint.name()
+                )?;
+                if joint_to == joint {
+                    write!(f, ", now {ratio_to:.2} ×)")
+                } else {
+                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
+                }
             }
             Self::DurationStretched {
                 from,
@@ -327,7 +366,11 @@ pub const LEAN_FORWARD: f64 = 0.0075;
 pub const STRETCH_MAX: f64 = 2.5;
 
 /// How many longer durations a stretch tries ([`STRETCH_MAX`]).
-pub const STRETCH_TRIES: usize = 4;
+pub const STRETCH_TRIES: usize = 6;
+
+/// How many lower speeds the speed search in the contact tries
+/// ([`super::KickParams::contact_joint_speed_ratio`]).
+pub const SLOW_TRIES: usize = 4;
 
 /// The longer durations, as multiples of the requested T, that a candidate whose feet come too
 /// close is tried at, in order ([`Adaptation::DurationStretchedForRaise`]).
@@ -505,7 +548,8 @@ mod tests {
                         panic!("a candidate changes the request, not its execution");
                     }
                     Adaptation::DurationStretched { .. }
-                    | Adaptation::DurationStretchedForRaise { .. } => {
+                    | Adaptation::DurationStretchedForRaise { .. }
+                    | Adaptation::SpeedLoweredForServos { .. } => {
                         panic!("a stretch follows a candidate's plan, it is not one");
                     }
                 }

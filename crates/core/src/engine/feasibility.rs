@@ -66,6 +66,9 @@ pub(super) struct LegCheck {
     /// The same outside the ball contact (Δ₂, whose speed the request sets), which a longer
     /// duration T slows ([`KickParams::stretch_joint_speed_ratio`]).
     pub(super) peak_speed_outside_contact: PeakJointSpeed,
+    /// The same in the ball contact (cycles with an end in Δ₂), which only a lower speed at the
+    /// ball slows ([`KickParams::contact_joint_speed_ratio`]).
+    pub(super) peak_speed_in_contact: PeakJointSpeed,
     /// The commanded kick-leg angles of every cycle (time since the kick foot started moving,
     /// angles, kick foot in the air), for [`peak_torque`].
     pub(super) path: Vec<(f64, [f64; 6], bool)>,
@@ -93,6 +96,7 @@ pub(super) fn check_kick_leg(
         time: 0.0,
     };
     let mut peak_outside_contact = peak;
+    let mut peak_in_contact = peak;
     let kick = support.other();
     let torso_from_support = lean.support_from_torso(support).inverse();
     let hyp = lean.q[JointId::leg(support)[0]];
@@ -111,7 +115,12 @@ pub(super) fn check_kick_leg(
         let s = s.unwrap_or(0.0);
         let sole = Pose::from_parts(Translation3::from(p), Rotation3::identity());
         let target = ankle_from_sole(model, &(torso_from_support * sole));
-        let in_contact = phase_at(plan, s) == Phase::BallContact;
+        // The speed of this cycle is that of the command's step from the previous cycle: it
+        // belongs to the contact if either end lies in it (the step that leaves the contact
+        // carries its speed; judging it by its end alone made ρ jump with the cycle phase — a
+        // T 0.9 s kick 1 % longer moved 1.08 × to 0.99 ×).
+        let in_contact = phase_at(plan, s) == Phase::BallContact
+            || phase_at(plan, (s - dt).max(0.0)) == Phase::BallContact;
         let phase = phase_at(plan, s).name();
         let airborne = p.z > 0.01;
         let is_ankle = |joint: JointId| {
@@ -209,6 +218,9 @@ pub(super) fn check_kick_leg(
                 if !in_contact && ratio > peak_outside_contact.ratio {
                     peak_outside_contact = here;
                 }
+                if in_contact && ratio > peak_in_contact.ratio {
+                    peak_in_contact = here;
+                }
             }
         }
         previous = Some(angles);
@@ -229,6 +241,7 @@ pub(super) fn check_kick_leg(
         held,
         peak_speed: peak,
         peak_speed_outside_contact: peak_outside_contact,
+        peak_speed_in_contact: peak_in_contact,
         path,
     })
 }

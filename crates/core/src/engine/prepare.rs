@@ -27,6 +27,8 @@ pub(super) struct Prepared {
     pub(super) peak_speed: PeakJointSpeed,
     /// The fastest kick-leg joint outside the ball contact (what a stretch of T slows).
     pub(super) peak_speed_outside_contact: PeakJointSpeed,
+    /// The fastest kick-leg joint in the ball contact (what a lower speed at the ball slows).
+    pub(super) peak_speed_in_contact: PeakJointSpeed,
     pub(super) peak_torque: PeakJointTorque,
     /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
     /// own, or further forward: [`Adaptation::LeanedForward`]).
@@ -311,6 +313,7 @@ impl Lean {
             adaptations: held_ankle(&check).into_iter().collect(),
             peak_speed: check.peak_speed,
             peak_speed_outside_contact: check.peak_speed_outside_contact,
+            peak_speed_in_contact: check.peak_speed_in_contact,
             peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
         }

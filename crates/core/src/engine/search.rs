@@ -498,8 +498,15 @@ mod tests {
         };
         let default = KickRequest::default();
         let requests = [
-            // As requested: done at the start.
-            (default, 0),
+            // As requested: done at the start (the paper's 25° kick).
+            (
+                KickRequest {
+                    direction: 25f64.to_radians(),
+                    duration: 0.9,
+                    ..default
+                },
+                0,
+            ),
             // Adapted: a ball 35 mm further ahead and 55 mm further in.
             (
                 KickRequest {
@@ -554,11 +561,21 @@ mod tests {
                 },
                 5,
             ),
+            // The default kick: its ankle too fast in the contact, the speed lowered.
+            (default, 6),
         ];
         let stretched = |p: &ExecutablePlan| {
             p.adaptations
                 .iter()
                 .any(|a| matches!(a, Adaptation::DurationStretched { .. }))
+        };
+        let candidate_changes = |p: &ExecutablePlan| {
+            p.adaptations
+                .iter()
+                .filter(|a| {
+                    a.changes_request() && !matches!(a, Adaptation::SpeedLoweredForServos { .. })
+                })
+                .count()
         };
         for (request, kind) in requests {
             let params = if kind == 3 || kind == 4 {
@@ -579,17 +596,28 @@ mod tests {
                         .is_ok_and(|p| p.adaptations.iter().any(Adaptation::changes_request))
                 ),
                 2 => assert!(whole.is_err()),
-                3 => assert!(whole.as_ref().is_ok_and(|p| {
-                    stretched(p)
-                        && p.adaptations.iter().filter(|a| a.changes_request()).count() == 1
-                })),
-                4 => assert!(whole.as_ref().is_ok_and(|p| {
-                    stretched(p) && p.adaptations.iter().filter(|a| a.changes_request()).count() > 1
-                })),
-                _ => assert!(whole.as_ref().is_ok_and(|p| {
+                // (The speed lowered for the contact may come with the stretch: it is part of
+                // the same search.)
+                3 => assert!(
+                    whole
+                        .as_ref()
+                        .is_ok_and(|p| { stretched(p) && candidate_changes(p) == 1 })
+                ),
+                4 => assert!(
+                    whole
+                        .as_ref()
+                        .is_ok_and(|p| { stretched(p) && candidate_changes(p) > 1 })
+                ),
+                5 => assert!(whole.as_ref().is_ok_and(|p| {
                     p.adaptations
                         .iter()
                         .any(|a| matches!(a, Adaptation::DurationStretchedForRaise { .. }))
+                })),
+                _ => assert!(whole.as_ref().is_ok_and(|p| {
+                    matches!(
+                        p.adaptations.first(),
+                        Some(Adaptation::SpeedLoweredForServos { .. })
+                    )
                 })),
             }
             for step in [1, 7, 100, usize::MAX] {

@@ -178,8 +178,14 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
         let text = a.to_string();
         assert!(text.contains("instead of"), "{text}");
     }
-    // A kick that needs no adaptation has none that changes the request.
-    let none = plan_kick(&model, &KickParams::default(), &KickRequest::default())
+    // A kick that needs no adaptation has none that changes the request (the paper's 25° kick;
+    // the default kick is stretched for speed).
+    let as_given = KickRequest {
+        direction: 25f64.to_radians(),
+        duration: 0.9,
+        ..KickRequest::default()
+    };
+    let none = plan_kick(&model, &KickParams::default(), &as_given)
         .unwrap()
         .adaptations;
     assert!(none.iter().all(|a| !a.changes_request()), "{none:?}");
@@ -384,8 +390,13 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
         panic!("not stretched: {:?}", kick.adaptations);
     };
     assert!(ratio_to <= bound && to > 0.9, "{ratio_to} {to}");
-    // The default kick's fastest joint is in the contact (RAnklePitch, 1.35 ×): not stretched.
-    let default = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    // The default kick: its fastest joint away from the ball within the stretch's bound, not
+    // stretched; its kick ankle in the contact at 1.35 × its limit, so its speed is lowered
+    // until the contact's fastest joint is within `contact_joint_speed_ratio` — the fastest
+    // such speed, to the bisection's resolution.
+    let params = KickParams::default();
+    let contact_bound = params.contact_joint_speed_ratio.unwrap();
+    let default = plan_kick(&model, &params, &KickRequest::default()).unwrap();
     assert!(
         !default
             .adaptations
@@ -393,6 +404,50 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
             .any(|a| matches!(a, Adaptation::DurationStretched { .. })),
         "{:?}",
         default.adaptations
+    );
+    let Some(&Adaptation::SpeedLoweredForServos {
+        from,
+        to,
+        joint,
+        ratio_from,
+        ratio_to,
+        ..
+    }) = default.adaptations.first()
+    else {
+        panic!("not slowed: {:?}", default.adaptations);
+    };
+    assert_eq!(joint, JointId::RAnklePitch);
+    assert!(
+        ratio_from > 1.3 && ratio_to <= contact_bound,
+        "{ratio_from} {ratio_to}"
+    );
+    assert!((from - 1.0).abs() < 1e-12 && to < from && to >= adapt::SLOWEST * from);
+    assert!((default.plan.speed - to).abs() < 1e-12);
+    // The plan answers the request; the lower speed shows as a reduction.
+    assert!(default.plan.speed_reduced && (default.plan.requested_speed - 1.0).abs() < 1e-12);
+    assert!(adapt::why_changed(&default.adaptations).contains("faster than its servos"));
+    let in_contact_at = |speed: f64| {
+        let r = KickRequest {
+            speed,
+            ..KickRequest::default()
+        };
+        match prepare::as_requested(&model, &params, &r) {
+            Ok(prepare::AsRequested::Executable(e)) => e.prepared.peak_speed_in_contact.ratio,
+            _ => panic!("the default kick at {speed} m/s is not executable"),
+        }
+    };
+    assert!((in_contact_at(to) - ratio_to).abs() < 1e-9);
+    assert!(in_contact_at(to + stretch::BISECTION_END * from) > contact_bound);
+    // Without the bound, as requested.
+    let free = KickParams {
+        contact_joint_speed_ratio: None,
+        ..params
+    };
+    let as_given = plan_kick(&model, &free, &KickRequest::default()).unwrap();
+    assert!(
+        !as_given.adaptations.iter().any(Adaptation::changes_request),
+        "{:?}",
+        as_given.adaptations
     );
     // Bounds below 1 (within the velocity limit is the least a stretch can promise) and
     // non-finite ones are refused.
@@ -588,7 +643,13 @@ fn a_ball_just_beyond_reach_is_kicked_leaning_forward_as_requested() {
     };
     let e = KickEngine::new(&model, &strict, &r).unwrap_err();
     assert!(adapt::adaptable(&e), "{e}");
-    let params = KickParams::default();
+    // Leaning forward is the subject; the duration stretch and the speed lowered for the
+    // contact would change the request, so they are off here.
+    let params = KickParams {
+        stretch_joint_speed_ratio: None,
+        contact_joint_speed_ratio: None,
+        ..KickParams::default()
+    };
     let engine = KickEngine::new(&model, &params, &r).unwrap();
     let to = params.zmp_target_forward + adapt::LEAN_FORWARD;
     assert_eq!(
@@ -659,15 +720,16 @@ fn an_unstable_or_non_finite_unload_gain_is_refused_by_name() {
 
 /// A kick stretched for its raise and then for its joint speed stays within one stretch's bounds
 /// of the user's request: T at most `STRETCH_MAX` × the requested T, the speed at the ball at
-/// least `SLOWEST` of the speed planned at the requested T. (The second stretch used to start
-/// from the first one's longer T: these two kicks ended at 2.66 and 2.51 × T.)
+/// least `SLOWEST` of the speed planned at the requested T — the second kick's speed lowered for
+/// its contact as well. (The second stretch used to start from the first one's longer T: two
+/// such kicks ended at 2.66 and 2.51 × T.)
 #[test]
 fn two_stretches_together_stay_within_one_stretchs_bounds() {
     let model = RobotModel::nao_v6();
     let params = KickParams::default();
     for (ball, direction) in [
-        (Vector2::new(0.20, -0.14), -45.0_f64),
-        (Vector2::new(0.24, -0.08), -15.0),
+        (Vector2::new(0.16, -0.12), -15.0_f64),
+        (Vector2::new(0.20, -0.16), -45.0),
     ] {
         let request = KickRequest {
             ball,

@@ -77,9 +77,11 @@ fn grid_of_kicks_stays_balanced() {
     // shortened, with 16 and 82): RATCHETS, lower them as the engine improves. The kicks it
     // added are the far balls (x = 0.20 m) and the balls in front of the support foot, whose
     // true motion passes over the support foot's toe. The raise limited to `foot_raise_speed`
-    // took OFF_SPEED from 95 to 84.
-    const TOO_CLOSE: usize = 22;
-    const OFF_SPEED: usize = 84;
+    // took OFF_SPEED from 95 to 84; the speed lowered where a joint turns faster than 1.2 × its
+    // limit in the contact (`contact_joint_speed_ratio`) took TOO_CLOSE from 22 to 14 and
+    // OFF_SPEED from 84 to 68 (the servo model follows a slower foot more closely).
+    const TOO_CLOSE: usize = 14;
+    const OFF_SPEED: usize = 68;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
@@ -454,11 +456,22 @@ fn a_kick_the_leg_cannot_follow_is_not_balanced_and_reports_only_finite_figures(
         speed: 2.1630,
         kick_foot: Foot::Left,
     };
+    // (Its speed not lowered for the contact, where the ankle would turn at 1.65 × its limit:
+    // lowered, it is balanced in the middle lean too.)
     let middle = KickParams {
+        zmp_target_forward: 0.025,
+        contact_joint_speed_ratio: None,
+        ..KickParams::default()
+    };
+    let slowed = KickParams {
         zmp_target_forward: 0.025,
         ..KickParams::default()
     };
-    for (params, balanced) in [(middle, false), (KickParams::default(), true)] {
+    for (params, balanced) in [
+        (middle, false),
+        (KickParams::default(), true),
+        (slowed, true),
+    ] {
         let sim = simulate(&model, &params, &r, 1).unwrap();
         let s = &sim.summary;
         assert_eq!(s.balanced, balanced, "{s:?}");

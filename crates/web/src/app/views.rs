@@ -89,11 +89,13 @@ impl KickStudio {
                         .into_iter()
                         .filter(|m| !(clamps && m.severity == Severity::Info)),
                 );
-                let lowered = self
-                    .outcome
-                    .adaptations
-                    .iter()
-                    .any(|a| matches!(a, kick_core::engine::Adaptation::SpeedLowered { .. }));
+                let lowered = self.outcome.adaptations.iter().any(|a| {
+                    matches!(
+                        a,
+                        kick_core::engine::Adaptation::SpeedLowered { .. }
+                            | kick_core::engine::Adaptation::SpeedLoweredForServos { .. }
+                    )
+                });
                 // Eq. 7's speed at the requested T: a stretched kick's own reduction on its
                 // longer curve is named with the stretch (the first stretch is from the
                 // requested T).

@@ -247,6 +247,19 @@ pub struct KickParams {
     /// with the stretch 38.1 % of the counted requests are balanced there instead of 32.2 %.
     /// `None`: never stretched.
     pub stretch_joint_speed_ratio: Option<f64>,
+    /// Where the kick leg's fastest joint in the ball contact would move faster than this
+    /// multiple of its velocity limit, the engine lowers the speed at the ball
+    /// ([`crate::engine::Adaptation::SpeedLoweredForServos`]): the
+    /// contact segment runs at the requested speed, so only a slower foot slows it; to no less
+    /// than [`crate::engine::adapt::SLOWEST`] of it. Default 1.2 (measured on the physics
+    /// plant): at v = 1 m/s the paper's straight kicks turn the kick ankle at 1.31–1.45 × its
+    /// no-load speed in the contact, the fast kick (T 0.75 s, v 1.3 m/s) at 1.85 ×; the servo
+    /// falls 16–25° behind, and its catching up as the swing-out stops drives the centre of
+    /// pressure to the toe (the default kick with LQR 6.7 mm from the edge, its support ankle
+    /// at 1.16 × its effort limit; the fast kick at the edge). Held at 1.2 × the kicks keep
+    /// 10–18 mm and the fast kick 12–14 mm; at 1.0 × the fast kick would need 0.70 m/s, below
+    /// the floor. `None`: never lowered.
+    pub contact_joint_speed_ratio: Option<f64>,
     /// The largest motor torque along the planned path while the kick foot is in the air, as a
     /// multiple of the joint's effort limit (URDF, `nao-model.md` §4), by inverse dynamics with
     /// the torso held in the lean, before the kick is refused or adapted (lower speed, shorter
@@ -321,6 +334,7 @@ impl Default for KickParams {
             airborne_sole_tilt: 0.35,
             max_joint_speed_ratio: None,
             stretch_joint_speed_ratio: Some(1.5),
+            contact_joint_speed_ratio: Some(1.2),
             max_torque_ratio: None,
             zmp_feedback: ZmpFeedback::Fsr,
             preview: PreviewParams::default(),
@@ -412,7 +426,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 32] = [
+        let checks: [(&'static str, f64, bool, &'static str); 33] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -504,6 +518,13 @@ impl KickParams {
                 self.stretch_joint_speed_ratio
                     .is_none_or(|r| r.is_finite() && (1.0..=10.0).contains(&r)),
                 "1 ≤ ratio ≤ 10, or null (never stretched)",
+            ),
+            (
+                "contact_joint_speed_ratio",
+                self.contact_joint_speed_ratio.unwrap_or(1.0),
+                self.contact_joint_speed_ratio
+                    .is_none_or(|r| r.is_finite() && (1.0..=10.0).contains(&r)),
+                "1 ≤ ratio ≤ 10, or null (never lowered)",
             ),
             (
                 "max_torque_ratio",
