@@ -254,6 +254,13 @@ fn acceptance_table() -> String {
                         a["joint"].as_str().unwrap()
                     ),
                     "speed_lowered" => format!("v {:.2}", f(&a["to"])),
+                    "speed_lowered_for_servos" => format!(
+                        "v {:.2} m/s for the servos ({} {:.2}× → {:.2}× in the contact)",
+                        f(&a["to"]),
+                        a["joint"].as_str().unwrap(),
+                        f(&a["ratio_from"]),
+                        f(&a["ratio_to"])
+                    ),
                     kind => format!(
                         "{} {:.0}→{:.0} mm",
                         kind.replace('_', " "),
@@ -373,7 +380,7 @@ fn phase_end(doc: &Value, phase: &str) -> f64 {
 
 const CLAIMS: &[Claim] = &[
     Claim {
-        quoted: "the default kick: RAnklePitch at 1.35×",
+        quoted: "the default kick: RAnklePitch at 1.20×",
         actual: || {
             let p = &plan_default()["peak_joint_speed"];
             format!(
@@ -384,7 +391,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "with the balancer's torso motion, 1.45×",
+        quoted: "with the balancer's torso motion, 1.30×",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -394,7 +401,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "on the servo plant the default kick commands RAnklePitch at 1.45× its\nlimit",
+        quoted: "on the servo plant the default kick commands RAnklePitch at 1.30× its\nlimit",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -432,7 +439,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "tracks it within 3.9 mm RMS (the LQR: 15.0 mm) and finishes in 3.73 s",
+        quoted: "tracks it within 3.6 mm RMS (the LQR: 14.8 mm) and finishes in 4.04 s",
         actual: || {
             let (p, l) = (servo("preview"), servo("lqr"));
             let rms = |d: &Value| d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3;
@@ -445,7 +452,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 6.7–9.8 mm",
+        quoted: "physics plant is 10.6–17.9 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);
