@@ -149,14 +149,26 @@ pub fn adaptation_messages(adaptations: &[Adaptation]) -> Vec<Message> {
         .map(ToString::to_string)
         .collect();
     if !changes.is_empty() {
-        out.push(Message::new(
-            Severity::Warning,
-            &format!(
-                "Adapted: {}; the engine changed: {}.",
-                kick_core::engine::adapt::why_changed(adaptations),
-                changes.join("; ")
-            ),
-        ));
+        // Where the only change is the speed lowered for the servos, the button asks for that
+        // speed (rounded down to the cm/s), which the engine then kicks as requested.
+        let mut request_changes = adaptations.iter().filter(|a| a.changes_request());
+        let fix = match (request_changes.next(), request_changes.next()) {
+            (Some(Adaptation::SpeedLoweredForServos { to, .. }), None) => {
+                Some(Fix::Speed((to * 100.0).floor() / 100.0))
+            }
+            _ => None,
+        };
+        out.push(
+            Message::new(
+                Severity::Warning,
+                &format!(
+                    "Adapted: {}; the engine changed: {}.",
+                    kick_core::engine::adapt::why_changed(adaptations),
+                    changes.join("; ")
+                ),
+            )
+            .with_fix(fix),
+        );
     }
     for a in adaptations.iter().filter(|a| !a.changes_request()) {
         let (severity, what) = match a {

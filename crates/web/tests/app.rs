@@ -26,7 +26,13 @@ fn starts_with_the_default_design_and_its_simulation() {
     assert_eq!(app.design, Design::default());
     assert!(app.has_3d(), "the wgpu renderer was not set up");
     let plan = app.outcome.plan().expect("the default kick is feasible");
-    assert!(!plan.speed_reduced);
+    // Its speed lowered for the servos (the kick ankle would turn at 1.35 × its limit in the
+    // contact), and the notice line says so.
+    assert!(plan.speed_reduced && plan.speed < 0.9 * plan.requested_speed);
+    assert!(matches!(
+        app.outcome.adaptations.first(),
+        Some(kick_core::engine::Adaptation::SpeedLoweredForServos { .. })
+    ));
     let runs = app.outcome.runs();
     assert_eq!(runs.len(), 1);
     let run = &runs[0];
@@ -708,7 +714,7 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
 
 /// A kick too short for the servos: T 0.4 s towards 30° at (0.17, −0.08) m is executable as
 /// requested, but its kick leg would move at 1.7 × its velocity limit away from the ball. The
-/// engine stretches T (two longer durations); the app tries them a frame slice at a time, showing the kick at its
+/// engine stretches T (longer durations until one is slow enough, then a bisection); the app tries them a frame slice at a time, showing the kick at its
 /// requested T and saying what it is looking for, then the stretched kick — the same as
 /// `plan_kick`'s — with the notice line's reason.
 #[test]
@@ -722,7 +728,7 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
     let params = d.kick_params(kick_core::engine::ControllerKind::Preview);
     let expected = kick_core::engine::plan_kick(&setup.model, &params, &d.request).unwrap();
     assert!(
-        expected.plan.duration() > 0.5,
+        expected.plan.duration() > 0.45,
         "{}",
         expected.plan.duration()
     );
@@ -746,7 +752,7 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
         frames += 1;
         assert!(frames < 50, "the stretch does not finish");
     }
-    // The request and the first longer T in the first frame, the second in the next.
+    // The request and the first longer T in the first frame, the others in the next ones.
     assert!(frames >= 2, "{frames} frames: the budget was not applied");
     let app = harness.state();
     assert_eq!(app.outcome.plan.as_ref().ok(), Some(&expected.plan));

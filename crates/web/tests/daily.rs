@@ -12,7 +12,7 @@ use egui::{Key, Modifiers};
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use kick_core::Foot;
 use kick_studio::design::Design;
-use kick_studio::messages::Severity;
+use kick_studio::messages::{Fix, Severity};
 use nalgebra::Vector2;
 
 #[test]
@@ -140,7 +140,28 @@ fn keyboard_shortcuts_play_step_seek_fit_and_show_their_sheet() {
 
 #[test]
 fn the_default_design_opens_without_warnings() {
-    let harness = support::app(0.0);
+    // The paper's default kick at 1 m/s turns the kick ankle at 1.35 × its limit in the
+    // contact: the one warning is the speed the engine lowered for the servos, with a button that
+    // asks for it; applied, the design opens clean.
+    let mut harness = support::app(0.0);
+    let messages = harness.state().messages();
+    let warnings: Vec<_> = messages
+        .iter()
+        .filter(|m| m.severity < Severity::Done)
+        .collect();
+    assert_eq!(warnings.len(), 1, "{messages:#?}");
+    assert!(
+        warnings[0].text.contains("speed lowered for the servos"),
+        "{messages:#?}"
+    );
+    let Some(Fix::Speed(v)) = warnings[0].fix else {
+        panic!("no speed to apply: {messages:#?}");
+    };
+    assert!(v < 0.9 && v > 0.8, "{v}");
+    let mut d = harness.state().design;
+    d.request.speed = v;
+    harness.state_mut().propose(d, "test");
+    harness.run();
     let messages = harness.state().messages();
     assert!(
         messages.iter().all(|m| m.severity >= Severity::Done),

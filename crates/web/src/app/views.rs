@@ -498,6 +498,12 @@ impl KickStudio {
                         .as_ref()
                         .filter(|s| *s.design() == self.design)
                         .and_then(|s| s.state().ball()),
+                    slowed_for_servos: self.outcome.adaptations.iter().any(|a| {
+                        matches!(
+                            a,
+                            kick_core::engine::Adaptation::SpeedLoweredForServos { .. }
+                        )
+                    }),
                 },
             );
         });

@@ -90,6 +90,7 @@ pub(super) fn draw(
     plan: Option<&KickPlan>,
     model: &RobotModel,
     dark: bool,
+    slowed_for_servos: bool,
 ) {
     let kick = design.request.kick_foot;
     let support = kick.other();
@@ -289,8 +290,11 @@ pub(super) fn draw(
         })
         .collect();
 
-    // At a reduced speed, the rejected curve of the requested speed, faint (Fig. 2, left).
-    if let Some(rejected) = requested_speed_curve(plan, &design.params) {
+    // At a speed eq. 7 reduced, the rejected curve of the requested speed, faint (Fig. 2, left);
+    // not where the engine lowered the speed for the servos (that curve is within the reach).
+    if let Some(rejected) =
+        requested_speed_curve(plan, &design.params).filter(|_| !slowed_for_servos)
+    {
         draw_reach_coloured(painter, t, &rejected, plan, 1.5, 0.45);
         // Label it where it is farthest out of reach.
         let (far, _) = (0..=200u16)

@@ -228,6 +228,10 @@ pub struct Marks<'a> {
     pub study_rests: &'a [Vector2<f64>],
     /// Where the ball of a refused kick could be ([`crate::ball_search`]), support-foot frame, m.
     pub suggested_ball: Option<Vector2<f64>>,
+    /// The engine lowered the speed for the servos
+    /// ([`kick_core::engine::Adaptation::SpeedLoweredForServos`]), not eq. 7 for the reach: no
+    /// rejected curve to draw.
+    pub slowed_for_servos: bool,
 }
 
 /// The sole outline of `foot` in its sole frame (from the model's left outline).
@@ -324,6 +328,7 @@ impl Designer {
             predicted_direction,
             study_rests,
             suggested_ball,
+            slowed_for_servos,
         } = *marks;
         let (rect, response) = canvas(ui, Vec2::new(64.0, 64.0), "designer top view");
         self.rect = rect;
@@ -336,7 +341,7 @@ impl Designer {
         let dark = ui.visuals().dark_mode;
         painter.rect_filled(rect, 0.0, canvas_background(dark));
         self.grid(&painter, &t, dark);
-        draw(&painter, &t, design, plan, model, dark);
+        draw(&painter, &t, design, plan, model, dark, slowed_for_servos);
         if let (Some(plan), Some(refusal)) = (plan, refusal) {
             draw_violation(&painter, &t, plan, model, refusal);
         }
