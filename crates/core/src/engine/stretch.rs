@@ -7,9 +7,9 @@
 //! lower v slows its joints. With ρ_c the fastest kick-leg joint in the contact over its
 //! velocity limit and ρ_c,max = [`super::KickParams::contact_joint_speed_ratio`], the speed is
 //! lowered first: ρ_c grows about in proportion to v, so the first try is
-//! v₁ = v · ρ_c,max/ρ_c (no lower than the floor [`adapt::SLOWEST`] · v); then the tries bisect
-//! between the fastest speed found within the bound and the slowest found beyond it, until the two
-//! lie within [`BISECTION_END`] · v, at most [`adapt::SLOW_TRIES`] tries. The fastest speed
+//! v₁ = v · ρ_c,max/ρ_c (no lower than the floor); then the tries bisect between the fastest
+//! speed found within the bound and the slowest found beyond it, until the two lie within
+//! [`BISECTION_END`] · v, at most [`adapt::SLOW_TRIES`] tries. The fastest speed
 //! within the bound is kept; where even the floor is beyond it, the slowest-moving kick tried if
 //! it removes at least half of the excess ρ_c − ρ_c,max ([`Adaptation::SpeedLoweredForServos`]).
 //! The floor is [`adapt::SLOWEST`] of the speed at the user's request, whatever lowered it.
@@ -22,12 +22,12 @@
 //!
 //! 1. *Bracket*: Tₖ₊₁ = T_lo · max(1.1, ρ/ρ_max), with T_lo the longest duration tried whose kick
 //!    passes every check, moves slower than every shorter one but still too fast (T at first),
-//!    and ρ the latest ρ found (ρ falls
-//!    roughly as 1/T in the strike-out and the retraction, more slowly where the swing-out's stop
-//!    is the fastest part), until a try gives ρ ≤ ρ_max or its speed at the ball falls below the
-//!    floor, or it fails a check. A longer T changes the spline's shape around the contact: where it would take the
-//!    foot out of the leg's reach eq. 7 lowers the speed at the ball, and below
-//!    [`adapt::SLOWEST`] of the speed of the kick at its requested T the kick is too weak.
+//!    and ρ the latest ρ found (ρ falls roughly as 1/T in the strike-out and the retraction, more
+//!    slowly where the swing-out's stop is the fastest part), until a try gives ρ ≤ ρ_max, its
+//!    speed at the ball falls below the floor, or it fails a check. A longer T changes the
+//!    spline's shape around the contact: where it would take the foot out of the leg's reach
+//!    eq. 7 lowers the speed at the ball, and below [`adapt::SLOWEST`] of the speed of the kick at
+//!    its requested T the kick is too weak.
 //! 2. *Bisect*: with T_hi the shortest duration tried that is slow enough, too slow at the ball,
 //!    fails a check (the kick at T passed them all: a longer curve fails them) or moves no
 //!    slower than a shorter one (ρ is not monotonic in T: a long step may pass its minimum),
@@ -266,7 +266,7 @@ impl Stretch {
         }
     }
 
-    /// Whether no further duration is left to try.
+    /// Whether no further speed or duration is left to try.
     pub(super) fn done(&self) -> bool {
         if self.slowing.is_some() {
             return false;
@@ -278,7 +278,7 @@ impl Stretch {
         settled || self.tries >= adapt::STRETCH_TRIES || self.ratio <= self.bound && self.tries == 0
     }
 
-    /// Plans and checks the next duration (nothing when [`Stretch::done`]).
+    /// Plans and checks the next speed or duration (nothing when [`Stretch::done`]).
     pub(super) fn step(&mut self, model: &RobotModel) {
         if let Some(slowing) = &mut self.slowing {
             let speed = slowing.next();
