@@ -747,7 +747,7 @@ fn a_too_fast_design_is_stretched_over_frames_and_says_why() {
         let plan = app.outcome.plan.as_ref().unwrap();
         assert!((plan.duration() - 0.4).abs() < 1e-12);
         assert!(app.simulation_progress().is_none());
-        harness.get_by_label_contains("Looking for a longer T");
+        harness.get_by_label_contains("Looking for a lower speed or a longer T");
         harness.step();
         frames += 1;
         assert!(frames < 50, "the stretch does not finish");

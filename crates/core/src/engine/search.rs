@@ -79,12 +79,14 @@ pub enum SearchStage {
         /// Candidates in all.
         all: usize,
     },
-    /// Trying longer durations T of an executable kick whose kick-leg joints would move faster
-    /// than [`KickParams::stretch_joint_speed_ratio`] × their velocity limits away from the ball.
+    /// Trying lower speeds, then longer durations T, of an executable kick whose kick-leg joints
+    /// would move faster than [`KickParams::contact_joint_speed_ratio`] × their velocity limits
+    /// in the ball contact or [`KickParams::stretch_joint_speed_ratio`] × away from it.
     Stretching {
-        /// Longer durations tried.
+        /// Speeds and durations tried.
         tried: usize,
-        /// The most that may be tried ([`adapt::STRETCH_TRIES`]).
+        /// The most that may be tried ([`adapt::SLOW_TRIES`] where the speed is searched, +
+        /// [`adapt::STRETCH_TRIES`]).
         all: usize,
         /// The latest duration tried (the requested one before the first), s.
         duration: f64,

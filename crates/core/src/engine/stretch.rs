@@ -156,6 +156,8 @@ pub(super) struct Stretch {
     slowing: Option<Slowing>,
     /// The requested speed of the kick before the speed search, m/s.
     slowed_from: f64,
+    /// The speeds the speed search may try (0 where it is not needed) and has tried.
+    slow_tries: (usize, usize),
     /// [`Adaptation::SpeedLoweredForServos`] once the speed search lowered the speed, and the
     /// kick as requested it replaced as the base.
     slowed: Option<(Adaptation, Box<Prepared>)>,
@@ -246,6 +248,14 @@ impl Stretch {
                 tries: 0,
             });
         Self {
+            slow_tries: (
+                if slowing.is_some() {
+                    adapt::SLOW_TRIES
+                } else {
+                    0
+                },
+                0,
+            ),
             slowing,
             slowed_from: request.speed,
             slowed: None,
@@ -291,6 +301,7 @@ impl Stretch {
                 .filter(|p| !p.early_contact)
                 .and_then(|p| self.lean.attempt_planned(model, &p, &slower).ok());
             slowing.record(speed, kick);
+            self.slow_tries.1 = slowing.tries;
             if slowing.done()
                 && let Some(slowing) = self.slowing.take()
                 && let Some((kick, speed, adaptation)) = slowing.result()
@@ -371,15 +382,11 @@ impl Stretch {
         self.upper = Some(self.upper.map_or(self.duration, |hi| hi.min(self.duration)));
     }
 
-    /// (speeds and durations tried, the most that may be tried; a speed search not needed or
-    /// ended counts as all its tries) and the latest duration tried, s.
-    pub(super) fn progress(&self) -> (usize, usize, f64) {
-        let slow = self.slowing.as_ref().map_or(adapt::SLOW_TRIES, |s| s.tries);
-        (
-            slow + self.tries,
-            adapt::SLOW_TRIES + adapt::STRETCH_TRIES,
-            self.duration,
-        )
+    /// (speeds and durations tried, the most that may be tried) and the latest duration tried,
+    /// s.
+    pub(super) const fn progress(&self) -> (usize, usize, f64) {
+        let (may, made) = self.slow_tries;
+        (made + self.tries, may + adapt::STRETCH_TRIES, self.duration)
     }
 
     /// The kick as requested, at its requested duration and speed (what the search shows while it

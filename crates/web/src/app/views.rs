@@ -50,9 +50,9 @@ impl KickStudio {
             }) => out.push(Message::new(
                 Severity::Info,
                 &format!(
-                    "Looking for a longer T: the kick leg would move faster than its servos \
-                     follow away from the ball ({tried} of at most {all} durations tried, the \
-                     latest T = {duration:.2} s)"
+                    "Looking for a lower speed or a longer T: the kick leg would move faster \
+                     than its servos follow ({tried} of at most {all} speeds and durations tried, \
+                     the latest T = {duration:.2} s)"
                 ),
             )),
             None => {}
