@@ -313,6 +313,14 @@ fn a_budgeted_simulation_spreads_over_frames_and_gives_the_same_runs() {
     design.request.ball.x -= 0.01;
     harness.state_mut().design = design;
     harness.step();
+    // The moved kick's speed is lowered for the servos, a search of a few plans spread over
+    // frames like the simulation (in an unoptimised build it outlasts the first frame).
+    let mut searching = 0;
+    while harness.state().plan_search_progress().is_some() {
+        harness.step();
+        searching += 1;
+        assert!(searching < 100, "the plan search does not finish");
+    }
     {
         let app = harness.state();
         // The plan follows at once; the views keep the previous runs until the new ones are done.
