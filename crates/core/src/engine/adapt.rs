@@ -273,16 +273,26 @@ impl std::fmt::Display for Adaptation {
                 joint_to,
                 ratio_to,
             } => {
+                // Three decimals where two would show the same value twice (a slowing by less
+                // than 5 mm/s, a joint just beyond the bound).
+                let digits = |x: f64, y: f64| {
+                    if format!("{x:.2}") == format!("{y:.2}") {
+                        3
+                    } else {
+                        2
+                    }
+                };
+                let (v, r) = (digits(to, from), digits(ratio_from, ratio_to));
                 write!(
                     f,
-                    "speed lowered for the servos: {to:.2} m/s instead of {from:.2} m/s (in the \
-                     ball contact {} at {ratio_from:.2} × its velocity limit",
+                    "speed lowered for the servos: {to:.v$} m/s instead of {from:.v$} m/s (in \
+                     the ball contact {} at {ratio_from:.r$} × its velocity limit",
                     joint.name()
                 )?;
                 if joint_to == joint {
-                    write!(f, ", now {ratio_to:.2} ×)")
+                    write!(f, ", now {ratio_to:.r$} ×)")
                 } else {
-                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
+                    write!(f, "; now {} at {ratio_to:.r$} ×)", joint_to.name())
                 }
             }
             Self::DurationStretched {

@@ -141,8 +141,11 @@ impl Search {
     ) -> Progress {
         if Stretch::needed(&lean.params, &prepared) {
             // The user's duration and the kick's speed there: the raise stretch's start, if the
-            // kick was found at a longer duration for its raise.
-            let user = found
+            // kick was found at a longer duration for its raise. Where the candidate lowered the
+            // speed itself, the speed at the user's request is the user's requested speed: every
+            // lowering together stays above SLOWEST of it (the candidate's 0.7 v is not slowed
+            // to 0.7 · 0.7 v).
+            let (user_duration, kick_speed) = found
                 .changes
                 .iter()
                 .find_map(|a| match *a {
@@ -152,6 +155,11 @@ impl Search {
                     _ => None,
                 })
                 .unwrap_or((kick_request.duration, prepared.plan.speed));
+            let user_speed = match found.requested_speed {
+                Some(requested) if kick_request.speed < requested => requested,
+                _ => kick_speed,
+            };
+            let user = (user_duration, user_speed);
             let stretch = Stretch::new(lean, planner, kick_request, prepared, user);
             Progress::Pending(Self {
                 request,

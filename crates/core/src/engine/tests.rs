@@ -765,3 +765,43 @@ fn two_stretches_together_stay_within_one_stretchs_bounds() {
         );
     }
 }
+
+/// A candidate that lowers the speed itself (`SpeedLowered`) and then still turns a kick-leg
+/// joint too fast in the ball contact is slowed for the servos no lower than `SLOWEST` of the
+/// user's requested speed: every lowering of the speed together stays within the one floor.
+/// (The slowing used to start its floor from the candidate's speed: 0.70 m/s lowered to 0.67
+/// m/s for a 1 m/s request, and 0.85 to 0.65 m/s.)
+#[test]
+fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
+    let model = RobotModel::nao_v6();
+    let params = KickParams::default();
+    let mut lowered_by_candidate = 0;
+    for ball in [Vector2::new(0.20, -0.05), Vector2::new(0.21, -0.04)] {
+        let request = KickRequest {
+            ball,
+            direction: 75f64.to_radians(),
+            duration: 0.9,
+            ..KickRequest::default()
+        };
+        let kick = plan_kick(&model, &params, &request);
+        let Ok(kick) = kick else {
+            panic!("{ball:?}: {kick:?}");
+        };
+        if kick
+            .adaptations
+            .iter()
+            .any(|a| matches!(a, Adaptation::SpeedLowered { .. }))
+        {
+            lowered_by_candidate += 1;
+        }
+        let v = kick.plan.speed;
+        assert!(
+            v >= request.speed * adapt::SLOWEST * (1.0 - 1e-9),
+            "{ball:?}: {v} m/s for a {} m/s request: {:?}",
+            request.speed,
+            kick.adaptations
+        );
+        assert!((kick.plan.requested_speed - request.speed).abs() < 1e-12);
+    }
+    assert!(lowered_by_candidate > 0, "no candidate lowered the speed");
+}

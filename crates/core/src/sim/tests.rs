@@ -79,9 +79,11 @@ fn grid_of_kicks_stays_balanced() {
     // true motion passes over the support foot's toe. The raise limited to `foot_raise_speed`
     // took OFF_SPEED from 95 to 84; the speed lowered where a joint turns faster than 1.2 × its
     // limit in the contact (`contact_joint_speed_ratio`) took TOO_CLOSE from 22 to 14 and
-    // OFF_SPEED from 84 to 68 (the servo model follows a slower foot more closely).
+    // OFF_SPEED from 84 to 68 (the servo model follows a slower foot more closely); the floor of
+    // that slowing taken from the user's speed where a candidate had lowered it already (no
+    // 0.7 · 0.7 v) put OFF_SPEED back to 72.
     const TOO_CLOSE: usize = 14;
-    const OFF_SPEED: usize = 68;
+    const OFF_SPEED: usize = 72;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
