@@ -71,7 +71,7 @@ pub fn run(args: &ModelArgs) -> Result<()> {
             ball: nalgebra::Vector2::new(args.ball[0], args.ball[1]),
             q0: &stand.q,
             support: args.foot.other(),
-            upper_articulated: kick_physics::upper_body_articulated(&params),
+            upper_articulated: kick_physics::mjcf_upper_articulated(&params),
         })
     } else {
         let mut t = serde_json::to_string_pretty(&describe(&model))?;

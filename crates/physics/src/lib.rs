@@ -25,4 +25,7 @@ pub mod servo;
 pub mod study;
 mod verdict;
 
-pub use plant::{ControlRow, PhysicsError, PhysicsPlant, upper_body_articulated};
+pub use plant::{
+    ControlRow, PhysicsError, PhysicsPlant, mjcf_upper_articulated, upper_body_articulated,
+    upper_body_moves,
+};

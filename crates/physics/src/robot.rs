@@ -100,8 +100,45 @@ pub(crate) struct RobotBodies {
     pub joints: [Option<JointDof>; JOINT_COUNT],
     /// Left and right foot.
     pub feet: [FootColliders; 2],
-    /// The angles the welded joints are held at.
+    /// The angles the welded joints are held at (following their commands:
+    /// [`follow_welded`]).
     pub welded: Joints,
+    /// The links welded into the torso (the head and arm links when they are not simulated).
+    pub upper_links: Vec<usize>,
+}
+
+/// Moves the welded head and arms to `targets` (rad; the simulated joints' entries are ignored):
+/// where a welded joint's angle changes, the torso body takes the composite mass properties of
+/// the torso and its welded links at the new angles (a kinematic upper body: its links move
+/// with the torso at the commanded angles, their own reaction forces left out — for the arm
+/// raised 45° over 1 s about 0.3 N at the shoulder). `kin` is a workspace.
+pub(crate) fn follow_welded(
+    world: &mut PhysicsWorld,
+    robot: &mut RobotBodies,
+    model: &RobotModel,
+    targets: &Joints,
+    kin: &mut KinematicsData,
+) {
+    if robot.upper_links.is_empty() {
+        return;
+    }
+    let mut changed = false;
+    for id in JointId::ALL {
+        // Any change at all (the mass properties are those of the angles exactly).
+        #[allow(
+            clippy::float_cmp,
+            reason = "bit-exact: an unchanged angle keeps the body as is"
+        )]
+        if robot.joints[id.index()].is_none() && robot.welded[id] != targets[id] {
+            robot.welded[id] = targets[id];
+            changed = true;
+        }
+    }
+    if changed {
+        forward_kinematics(model, &robot.welded, kin);
+        let mprops = welded_torso(model, kin, &robot.upper_links);
+        world.bodies[robot.torso].set_additional_mass_properties(mprops, false);
+    }
 }
 
 /// How near its limit (rad) a joint's limit constraint is handed to the solver: far more than a
@@ -432,6 +469,7 @@ pub(crate) fn build(
         joints,
         feet: [left, right],
         welded,
+        upper_links,
     })
 }
 

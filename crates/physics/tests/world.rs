@@ -98,6 +98,48 @@ fn standing_still_the_cop_is_below_the_com_and_the_ground_carries_the_weight() {
     }
 }
 
+/// A welded arm follows its command: standing, the left arm raised sideways 60° over a second
+/// (as the engine raises the support arm, `ArmParams::support_roll`), the welded upper body's
+/// COM moves with it — the CoP comes to rest under the COM the engine's forward kinematics gives
+/// the raised posture (within 1 mm), as it does with the arm articulated, and 3 mm or more away
+/// from where it stood with the arm down.
+#[test]
+fn a_welded_arm_raised_moves_the_com_as_the_articulated_arm_does() {
+    let mut rest = Vec::new();
+    for upper in [UpperBody::Rigid, UpperBody::Articulated] {
+        let (model, q, mut plant) = stand_plant(upper);
+        plant.reset(&q, Foot::Left);
+        let mut raised = q;
+        let cycles = 417; // 5 s of 12 ms cycles, the raise in the first 84 (1 s)
+        for k in 0..cycles {
+            let f = (f64::from(k) / 84.0).min(1.0);
+            raised[JointId::LShoulderRoll] = q[JointId::LShoulderRoll] + 60_f64.to_radians() * f;
+            plant.command(&raised);
+            plant.advance(Phase::ShiftToSupport);
+        }
+        let cop = plant.world().unwrap().cop.unwrap();
+        let mut kin = KinematicsData::new();
+        forward_kinematics(&model, &raised, &mut kin);
+        let support_from_torso = kin.support_from_torso(&model, Foot::Left);
+        let com_raised = (support_from_torso * nalgebra::Point3::from(kin.com)).coords;
+        forward_kinematics(&model, &q, &mut kin);
+        let com_down =
+            (kin.support_from_torso(&model, Foot::Left) * nalgebra::Point3::from(kin.com)).coords;
+        assert!(
+            (cop - com_raised.xy()).norm() < 1e-3,
+            "{upper:?}: CoP {cop} vs the raised posture's COM {}",
+            com_raised.xy()
+        );
+        assert!(
+            (cop - com_down.xy()).norm() > 3e-3,
+            "{upper:?}: CoP {cop}, the arm-down COM {}",
+            com_down.xy()
+        );
+        rest.push(cop);
+    }
+    assert!((rest[0] - rest[1]).norm() < 1e-3, "{rest:?}");
+}
+
 /// The servo tracking error names a joint commanded faster than its motor can turn: the default
 /// kick's ankle pitch, which keeps the kick sole flat while the leg swings through the ball at
 /// 1.3–1.5 × the joint's no-load speed (the plan's fastest joint), falls degrees behind and

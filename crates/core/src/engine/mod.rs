@@ -18,7 +18,10 @@
 //!    lowered, [`HandoverParams::level_gain`], and after the touchdown pressed down until it carries the
 //!    share of the weight the ZMP reference gives it, [`HandoverParams::load_gain`], and turned
 //!    flat on its sole, [`HandoverParams::flatten_gain`]);
-//! 4. runs the balancer:
+//! 4. moves the arms (hold, or counter-rotate against the vertical moment; the support-side arm
+//!    raised sideways while on one foot, [`ArmParams::support_roll`]), before the balancer
+//!    places the body for the whole-body COM with them;
+//! 5. runs the balancer:
 //!    - **preview** (Section 3.3): the measured ZMP error enters the integral of the cart-table
 //!      preview controller, whose COM plan for the next cycle is turned into a torso position by
 //!      Newton's method on the whole-body COM, both legs following from inverse kinematics with the
@@ -27,7 +30,6 @@
 //!      pitch and roll pairs is rebuilt from the ZMP derivatives, its finite-horizon Riccati gain
 //!      sets the pair jerks, and the kick leg follows from forward kinematics of the support leg
 //!      and inverse kinematics of the kick foot;
-//! 5. moves the arms (hold, or counter-rotate against the vertical moment);
 //! 6. returns the joint command.
 //!
 //! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
@@ -70,7 +72,7 @@ use nalgebra::{Matrix3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 pub use adapt::Adaptation;
-use arms::{ArmState, move_arms};
+use arms::{ArmRaise, ArmState, move_arms};
 pub use error::EngineError;
 pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
@@ -167,6 +169,7 @@ pub struct KickEngine {
     /// Low-pass filtered estimated ZMP for the balance condition.
     smoothed_zmp: Option<Vector2<f64>>,
     arms: ArmState,
+    arm_raise: ArmRaise,
     ik_clamped_cycles: usize,
     /// The kick foot's unloading lift and flattening tilt.
     handover: Handover,
@@ -288,6 +291,7 @@ impl KickEngine {
             last_zmp: None,
             smoothed_zmp: None,
             arms: ArmState::default(),
+            arm_raise: ArmRaise::default(),
             ik_clamped_cycles: 0,
             handover: Handover::default(),
             kick_load: None,
@@ -639,8 +643,25 @@ impl KickEngine {
         }
         let support_from_kick_sole =
             Pose::from_parts(Translation3::from(foot), self.handover.sole_rotation());
-        // 4. Balancer.
+        // 4. Arms (before the balancer, which places the torso for the whole body's COM with
+        // them).
         let mut q = self.q_cmd;
+        let vertical_moment = zmp_est.moment.z;
+        self.arm_raise
+            .advance(phase, self.time, self.params.shift_duration);
+        move_arms(
+            &mut self.arms,
+            &self.params.arms,
+            dt,
+            &self.stand.q,
+            &self.derivatives,
+            &mut q,
+            phase,
+            vertical_moment,
+            self.support,
+            self.arm_raise.fraction,
+        );
+        // 5. Balancer.
         let mut com_plan = None;
         let mut clamped = match &mut self.balancer {
             Balancer::Preview(state) => {
@@ -713,18 +734,6 @@ impl KickEngine {
                 sol.clamped
             }
         };
-        // 5. Arms.
-        let vertical_moment = zmp_est.moment.z;
-        move_arms(
-            &mut self.arms,
-            &self.params.arms,
-            dt,
-            &self.stand.q,
-            &self.derivatives,
-            &mut q,
-            phase,
-            vertical_moment,
-        );
         // 6. Limits, coupling, bookkeeping.
         q.couple_hip_yaw_pitch();
         for j in &self.model.joints {

@@ -4,11 +4,12 @@
 //! make a refused request executable (issue "Kicks a real NAO can execute", items 3, 5 and 6).
 
 use super::adapt::{self, Adaptation};
+use super::arms::{support_roll_beyond_range, with_support_arm_raised};
 use super::collision;
 use super::feasibility::{LegCheck, PeakJointSpeed, PeakJointTorque, check_kick_leg, peak_torque};
 use super::foot_path::FootRaise;
 use super::search::prepare;
-use super::{EngineError, KickParams};
+use super::{ArmParams, EngineError, InvalidParameter, KickParams};
 use crate::Foot;
 use crate::geometry::convex_margin;
 use crate::robot::model::RobotModel;
@@ -237,7 +238,12 @@ impl Lean {
         let support = request.kick_foot.other();
         let side = support.lateral_sign();
         let target = Vector2::new(params.zmp_target_forward, -side * params.zmp_target_inward);
-        let posture = lean_posture(model, &stand, support, &target)?;
+        let posture = lean_posture(
+            model,
+            &with_arm_raised(&stand, support, &params.arms),
+            support,
+            &target,
+        )?;
         let solids = collision::Feet::new(model, params, support);
         Ok(Self {
             params: *params,
@@ -418,11 +424,25 @@ pub(super) fn stand_and_planner(
 ) -> Result<(Stance, PlannerParams), EngineError> {
     params.validate()?;
     let stand = stand_posture(model, &params.stand)?;
+    if support_roll_beyond_range(model, &stand.q, &params.arms).is_some() {
+        return Err(InvalidParameter {
+            name: "arms.support_roll",
+            value: params.arms.support_roll,
+            expected: "a roll that keeps the stand's support ShoulderRoll within its range (NAO: \
+                       ≤ 68° = 1.19 rad from the default stand's 8°)",
+        }
+        .into());
+    }
     let mut planner = params.planner;
     if params.derive_planner_geometry {
         // The planner works for a right kick over the left foot; the plan is mirrored for left kicks.
         let target = Vector2::new(params.zmp_target_forward, -params.zmp_target_inward);
-        let lean = lean_posture(model, &stand, Foot::Left, &target)?;
+        let lean = lean_posture(
+            model,
+            &with_arm_raised(&stand, Foot::Left, &params.arms),
+            Foot::Left,
+            &target,
+        )?;
         let derived = PlannerParams::from_model(model, &stand, &lean);
         planner.start = derived.start;
         planner.hip = derived.hip;
@@ -430,4 +450,13 @@ pub(super) fn stand_and_planner(
         planner.foot_height = derived.foot_height;
     }
     Ok((stand, planner))
+}
+
+/// `stand` with the support-side arm raised as through the kick ([`ArmParams::support_roll`]):
+/// the posture the lean over the support foot is computed from ([`lean_posture`] computes the
+/// COM of its own postures; `stand`'s only starts its Newton steps).
+fn with_arm_raised(stand: &Stance, support: Foot, arms: &ArmParams) -> Stance {
+    let mut raised = *stand;
+    raised.q = with_support_arm_raised(&stand.q, support, arms, 1.0);
+    raised
 }

@@ -1,5 +1,6 @@
 use super::*;
 use crate::estimation::SensorReading;
+use crate::sim::Simulator;
 use crate::trajectory::PlanError;
 
 #[test]
@@ -804,4 +805,72 @@ fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
         assert!((kick.plan.requested_speed - request.speed).abs() < 1e-12);
     }
     assert!(lowered_by_candidate > 0, "no candidate lowered the speed");
+}
+
+/// The support arm is raised sideways with the weight shift, held through the kick and lowered
+/// over the shift back: the support ShoulderRoll's command rises smoothly (no step larger than
+/// the half-cosine ramp's steepest, π/2 · roll · ΔT / D), stands at the stand's angle + roll
+/// while the kick foot moves, and ends at the stand's; the kick-side arm never moves.
+#[test]
+fn the_support_arm_is_raised_through_the_kick_and_lowered_after_it() {
+    let model = RobotModel::nao_v6();
+    let mut params = KickParams::default();
+    params.arms.support_roll = 60f64.to_radians();
+    let roll = params.arms.support_roll;
+    for (kick_foot, ball) in [
+        (Foot::Right, Vector2::new(0.17, -0.10)),
+        (Foot::Left, Vector2::new(0.17, 0.10)),
+    ] {
+        let request = KickRequest {
+            ball,
+            kick_foot,
+            ..KickRequest::default()
+        };
+        let mut sim = Simulator::new(&model, &params, &request, 1).unwrap();
+        while !sim.step(100).unwrap() {}
+        let simulation = sim.into_simulation();
+        let (support_roll, sign, kick_roll) = match kick_foot {
+            Foot::Right => (JointId::LShoulderRoll, 1.0, JointId::RShoulderRoll),
+            Foot::Left => (JointId::RShoulderRoll, -1.0, JointId::LShoulderRoll),
+        };
+        let stand = simulation.samples[0].q_cmd;
+        let step_max =
+            std::f64::consts::FRAC_PI_2 * roll * params.cycle_time / params.shift_duration * 1.001;
+        let mut raised_in_kick = 0;
+        for pair in simulation.samples.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            let step = (b.q_cmd[support_roll] - a.q_cmd[support_roll]).abs();
+            assert!(step <= step_max, "{kick_foot}: {step} rad at t = {}", b.t);
+            assert!((b.q_cmd[kick_roll] - stand[kick_roll]).abs() < 1e-12);
+            if b.phase.spline_segment().is_some() {
+                let raised = stand[support_roll] + sign * roll;
+                assert!(
+                    (b.q_cmd[support_roll] - raised).abs() < 1e-9,
+                    "{kick_foot}: {} at t = {}",
+                    b.q_cmd[support_roll],
+                    b.t
+                );
+                raised_in_kick += 1;
+            }
+        }
+        assert!(raised_in_kick > 50, "{raised_in_kick}");
+        let last = simulation.samples.last().unwrap();
+        assert!(
+            (last.q_cmd[support_roll] - stand[support_roll]).abs() < 1e-9,
+            "{kick_foot}: ends at {}",
+            last.q_cmd[support_roll]
+        );
+    }
+}
+
+/// A support-arm raise beyond the ShoulderRoll's range from the stand is refused by name.
+#[test]
+fn a_support_arm_raise_beyond_the_joint_range_is_refused() {
+    let model = RobotModel::nao_v6();
+    let mut params = KickParams::default();
+    params.arms.support_roll = 70f64.to_radians();
+    let e = plan_kick(&model, &params, &KickRequest::default()).unwrap_err();
+    assert!(e.to_string().contains("arms.support_roll"), "{e}");
+    params.arms.support_roll = 68f64.to_radians() - 1e-6;
+    assert!(plan_kick(&model, &params, &KickRequest::default()).is_ok());
 }

@@ -111,7 +111,8 @@ pub(super) fn rehearse(
     ];
     let rotation = stand.support_from_torso(support).rotation;
     let mut torso = state.torso;
-    let mut q = stand.q;
+    // Through the kick the support arm is raised (its ramp is over by the end of the shift).
+    let mut q = super::arms::with_support_arm_raised(&stand.q, support, &params.arms, 1.0);
     let mut window_x = vec![0.0; n];
     let mut window_y = vec![0.0; n];
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]

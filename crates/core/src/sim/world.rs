@@ -16,12 +16,14 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum UpperBody {
-    /// Rigid (welded to the torso at their commanded angles) while the engine holds them still
+    /// Welded to the torso while the engine holds them still or only raises the support arm
     /// (arm mode `hold`, the default), articulated when the arms counter-rotate.
     #[default]
     Auto,
     /// Always welded: the head and arms are one rigid body with the torso (their masses, COMs
-    /// and inertias included), their servos assumed perfectly stiff.
+    /// and inertias included), their servos assumed perfectly stiff. A welded body follows the
+    /// commanded angles kinematically: where they change, the torso takes the composite mass
+    /// properties at the new angles (the links' own reaction forces left out).
     Rigid,
     /// Always articulated: every joint is a simulated servo.
     Articulated,

@@ -24,8 +24,7 @@ impl PhysicsPlant {
             .iter()
             .map(|j| j.id)
             .filter(|id| {
-                (self.upper_articulated || crate::robot::is_leg(*id))
-                    && *id != JointId::RHipYawPitch
+                (self.mjcf_articulated || crate::robot::is_leg(*id)) && *id != JointId::RHipYawPitch
             })
             .collect()
     }
@@ -64,7 +63,7 @@ impl PhysicsPlant {
             ball: self.ball_start,
             q0: &self.q0,
             support: self.support,
-            upper_articulated: self.upper_articulated,
+            upper_articulated: self.mjcf_articulated,
         })
     }
 }

@@ -87,6 +87,8 @@ pub struct PhysicsPlant {
     ball_radius: f64,
     demanded_direction: f64,
     upper_articulated: bool,
+    /// Whether the MJCF export simulates the head and arms ([`mjcf_upper_articulated`]).
+    mjcf_articulated: bool,
     world: PhysicsWorld,
     robot: Option<RobotBodies>,
     ground: Option<ColliderHandle>,
@@ -181,6 +183,7 @@ impl PhysicsPlant {
             ball_radius: params.planner.ball_radius,
             demanded_direction: request.direction,
             upper_articulated,
+            mjcf_articulated: mjcf_upper_articulated(params),
             world: PhysicsWorld::new(),
             robot: None,
             ground: None,
@@ -465,8 +468,25 @@ impl PhysicsPlant {
         Ok(())
     }
 
-    /// Applies the servo torques for fraction `s` of the cycle and records their ratios.
+    /// Applies the servo torques for fraction `s` of the cycle and records their ratios; the
+    /// welded head and arms follow their targets ([`crate::robot::follow_welded`]).
     fn apply_servos(&mut self, s: f64) {
+        if let Some(robot) = &mut self.robot {
+            let mut welded = robot.welded;
+            for id in JointId::ALL {
+                if robot.joints[id.index()].is_none() {
+                    let joint = self.model.joint(id);
+                    welded[id] = self.commands.target(id, s).clamp(joint.lower, joint.upper);
+                }
+            }
+            crate::robot::follow_welded(
+                &mut self.world,
+                robot,
+                &self.model,
+                &welded,
+                &mut self.kin,
+            );
+        }
         let Some(robot) = &self.robot else {
             return;
         };
@@ -486,6 +506,8 @@ impl PhysicsPlant {
         };
         for id in JointId::ALL {
             let Some(j) = robot.joints[id.index()] else {
+                // A welded joint's target is its angle (a replay that simulates it follows it).
+                row.u[id] = robot.welded[id];
                 continue;
             };
             if id == JointId::RHipYawPitch {
@@ -552,6 +574,22 @@ pub fn upper_body_articulated(params: &KickParams) -> bool {
         UpperBody::Rigid => false,
         UpperBody::Articulated => true,
     }
+}
+
+/// Whether the engine moves the head or arms for `params`: they counter-rotate, or the support
+/// arm is raised ([`kick_core::engine::ArmParams::support_roll`]). A welded upper body then
+/// follows the commanded angles kinematically (its composite mass properties updated), and the
+/// MJCF export articulates it, so that MuJoCo's replay checks that approximation.
+#[must_use]
+pub fn upper_body_moves(params: &KickParams) -> bool {
+    params.arms.mode == ArmMode::CounterRotate || params.arms.support_roll > 0.0
+}
+
+/// Whether the MJCF export (and its replay's control columns) simulate the head and arms: where
+/// the physics world does, or where they move ([`upper_body_moves`]).
+#[must_use]
+pub fn mjcf_upper_articulated(params: &KickParams) -> bool {
+    upper_body_articulated(params) || upper_body_moves(params)
 }
 
 impl Plant for PhysicsPlant {

@@ -89,6 +89,21 @@ pub struct ArmParams {
     pub smoothing: f64,
     /// Largest arm swing |a|, rad. Default 0.6.
     pub max_angle: f64,
+    /// The support-side arm raised sideways while the robot stands on one foot, rad: the support
+    /// ShoulderRoll turned outward by this angle from the stand posture (LShoulderRoll +, or
+    /// RShoulderRoll −), on a half-cosine ramp over [`KickParams::shift_duration`] from the
+    /// start of the weight shift, held through the kick, and lowered over the shift back. The
+    /// arm's mass moves towards the support side, so the support hip carries the body over the
+    /// foot with less HipRoll torque (static inverse dynamics of the lean over the left foot:
+    /// LHipRoll 0.89 × its effort limit with the arms down, 0.77 × at 60°; on the physics plant
+    /// the ±25° kicks' peak 1.10–1.12 × fell below 1). The lean over the support foot and the
+    /// kick hip the planner uses are computed with the arm raised. Default 0 (arms down). On
+    /// the physics plant 60° (1.047 rad) took the paper's kicks' largest peak torque ratio over
+    /// both balancers from 1.12 (the ±25° kicks' support HipRoll) to 1.03 (the support knee or
+    /// ankle pitch then the peak; 1.04 at 30° and 45°), CoP margins 6.3–17.5 mm; not yet the
+    /// default (it moves the kick hip, so the planner's refusals and suggestions change). At
+    /// most the joint's range minus the stand's angle (NAO: 76° − 8° = 68°).
+    pub support_roll: f64,
 }
 
 impl Default for ArmParams {
@@ -98,6 +113,7 @@ impl Default for ArmParams {
             gain: 1.0,
             smoothing: 0.5,
             max_angle: 0.6,
+            support_roll: 0.0,
         }
     }
 }
@@ -426,7 +442,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 33] = [
+        let checks: [(&'static str, f64, bool, &'static str); 34] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -556,6 +572,12 @@ impl KickParams {
                 self.arms.max_angle,
                 (0.0..=1.5).contains(&self.arms.max_angle),
                 "0 ≤ a ≤ 1.5 rad",
+            ),
+            (
+                "arms.support_roll",
+                self.arms.support_roll,
+                (0.0..=1.2).contains(&self.arms.support_roll),
+                "0 ≤ roll ≤ 1.2 rad (and within the ShoulderRoll's range from the stand)",
             ),
             (
                 "plant.delay_cycles",
