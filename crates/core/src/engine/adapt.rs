@@ -184,6 +184,17 @@ pub enum Adaptation {
         /// The distance used, m.
         to: f64,
     },
+    /// Not a change of the request but of its execution: the support arm is kept down instead of
+    /// raised sideways ([`super::ArmParams::support_roll`]). With the arm raised the torso leans
+    /// less far over the support foot, which moves the kick hip outwards: a kick whose leg then
+    /// cannot follow (an inward hip roll beside the support foot, the reach) is planned in the
+    /// lean with the arms down, whose support hip works harder.
+    SupportArmKeptDown {
+        /// The raise in [`super::KickParams`], rad.
+        from: f64,
+        /// The raise used, rad (0).
+        to: f64,
+    },
     /// Not a change of the request but of its execution: an ankle joint of the kick leg is held
     /// at its limit while the foot is in the air, so the sole tilts instead of staying flat
     /// (allowed up to [`super::KickParams::airborne_sole_tilt`]; the foot's path is unaffected).
@@ -201,12 +212,14 @@ pub enum Adaptation {
 impl Adaptation {
     /// Whether this changes the request (strike-out, follow-through, push, contact segment, kick
     /// plane, speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`],
-    /// [`Adaptation::LeanedForward`]).
+    /// [`Adaptation::LeanedForward`], [`Adaptation::SupportArmKeptDown`]).
     #[must_use]
     pub const fn changes_request(&self) -> bool {
         !matches!(
             self,
-            Self::AnkleHeldAtLimit { .. } | Self::LeanedForward { .. }
+            Self::AnkleHeldAtLimit { .. }
+                | Self::LeanedForward { .. }
+                | Self::SupportArmKeptDown { .. }
         )
     }
 }
@@ -331,6 +344,14 @@ impl std::fmt::Display for Adaptation {
                  ahead of the ankle (less margin to the toe edge)",
                 to * 1e3,
                 from * 1e3
+            ),
+            Self::SupportArmKeptDown { from, to } => write!(
+                f,
+                "support arm kept down: raised {:.0}° instead of {:.0}° (raised, the torso leans \
+                 less far over the support foot and the kick leg cannot follow; the support hip \
+                 works harder)",
+                to.to_degrees(),
+                from.to_degrees()
             ),
             Self::AnkleHeldAtLimit { joint, tilt, time } => write!(
                 f,
@@ -554,7 +575,9 @@ mod tests {
                     Adaptation::SpeedLowered { from, to } => {
                         assert!(to < from && (cand.request.speed - to).abs() < 1e-15);
                     }
-                    Adaptation::AnkleHeldAtLimit { .. } | Adaptation::LeanedForward { .. } => {
+                    Adaptation::AnkleHeldAtLimit { .. }
+                    | Adaptation::LeanedForward { .. }
+                    | Adaptation::SupportArmKeptDown { .. } => {
                         panic!("a candidate changes the request, not its execution");
                     }
                     Adaptation::DurationStretched { .. }

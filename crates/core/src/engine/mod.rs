@@ -202,11 +202,16 @@ impl KickEngine {
             raise,
             adaptations,
             zmp_target_forward,
+            support_roll,
             ..
         } = prepare(model, params, request)?;
-        // The engine balances over the target the kick was planned in.
+        // The engine balances over the target, with the arm posture, the kick was planned in.
         let params = &KickParams {
             zmp_target_forward,
+            arms: ArmParams {
+                support_roll,
+                ..params.arms
+            },
             ..*params
         };
         let support = request.kick_foot.other();

@@ -34,6 +34,9 @@ pub(super) struct Prepared {
     /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
     /// own, or further forward: [`Adaptation::LeanedForward`]).
     pub(super) zmp_target_forward: f64,
+    /// The support arm's raise the kick was planned with, rad (the parameters', or 0:
+    /// [`Adaptation::SupportArmKeptDown`]).
+    pub(super) support_roll: f64,
 }
 
 /// A plan that passed the checks: the plan, the raise of its kick-foot path, the kick leg along
@@ -140,9 +143,10 @@ pub(super) struct Executable {
     pub(super) prepared: Prepared,
     /// Its lean.
     pub(super) lean: Lean,
-    /// [`Adaptation::LeanedForward`] when the lean is the forward one; not yet among the kick's
-    /// adaptations.
-    pub(super) leaned: Option<Adaptation>,
+    /// The adaptations that name the lean where it is not the default one
+    /// ([`Adaptation::SupportArmKeptDown`], [`Adaptation::LeanedForward`]); not yet among the
+    /// kick's adaptations.
+    pub(super) leaned: Vec<Adaptation>,
 }
 
 /// A request refused as given, and what its adaptations are tried in.
@@ -151,10 +155,42 @@ pub(super) struct Refused {
     pub(super) refusal: EngineError,
     /// The default lean.
     pub(super) nominal: Lean,
-    /// The forward lean, where it exists.
-    pub(super) forward: Option<Lean>,
-    /// The adaptation that names the forward lean.
-    pub(super) leaned: Adaptation,
+    /// The other leans, in the order they are tried, each with the adaptations that name it:
+    /// the support arm kept down ([`Adaptation::SupportArmKeptDown`], where the parameters
+    /// raise it), leaning forward ([`Adaptation::LeanedForward`], where that lean exists), and
+    /// both.
+    pub(super) others: Vec<(Lean, Vec<Adaptation>)>,
+}
+
+impl Refused {
+    /// Lean `i` of the search: 0 the default lean, then [`Refused::others`], with the
+    /// adaptation that names it.
+    pub(super) fn lean(&self, i: usize) -> Option<(&Lean, Vec<Adaptation>)> {
+        if i == 0 {
+            Some((&self.nominal, Vec::new()))
+        } else {
+            self.others.get(i - 1).map(|(l, a)| (l, a.clone()))
+        }
+    }
+
+    /// The number of leans (the default and the others).
+    pub(super) fn leans(&self) -> usize {
+        1 + self.others.len()
+    }
+
+    /// Lean `i`, taken out of the search (the default lean where `i` is out of range).
+    pub(super) fn into_lean(self, i: usize) -> Lean {
+        let Self {
+            nominal, others, ..
+        } = self;
+        if i == 0 {
+            return nominal;
+        }
+        others
+            .into_iter()
+            .nth(i - 1)
+            .map_or(nominal, |(lean, _)| lean)
+    }
 }
 
 /// The request as given, in the default lean, and, if it is refused for a reason an adaptation
@@ -171,47 +207,77 @@ pub(super) fn as_requested(
             return Ok(AsRequested::Executable(Box::new(Executable {
                 prepared,
                 lean: nominal,
-                leaned: None,
+                leaned: Vec::new(),
             })));
         }
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
-    let forward_params = KickParams {
-        zmp_target_forward: params.zmp_target_forward + adapt::LEAN_FORWARD,
-        ..*params
+    // The support arm kept down (the lean of the arms-down posture, the kick hip further in),
+    // leaning forward, and both.
+    let down = (params.arms.support_roll > 0.0).then_some((
+        KickParams {
+            arms: ArmParams {
+                support_roll: 0.0,
+                ..params.arms
+            },
+            ..*params
+        },
+        Adaptation::SupportArmKeptDown {
+            from: params.arms.support_roll,
+            to: 0.0,
+        },
+    ));
+    let forward = |p: &KickParams| {
+        let leaned = KickParams {
+            zmp_target_forward: p.zmp_target_forward + adapt::LEAN_FORWARD,
+            ..*p
+        };
+        let named = Adaptation::LeanedForward {
+            from: p.zmp_target_forward,
+            to: leaned.zmp_target_forward,
+        };
+        (leaned, named)
     };
+    let mut leans: Vec<(KickParams, Vec<Adaptation>)> = Vec::with_capacity(3);
+    if let Some((p, a)) = down {
+        leans.push((p, vec![a]));
+    }
+    let (p, a) = forward(params);
+    leans.push((p, vec![a]));
+    if let Some((p, a)) = down {
+        let (q, b) = forward(&p);
+        leans.push((q, vec![a, b]));
+    }
     // Leaning forward only helps where the target stays on the sole (and its lean exists).
-    let mut forward = if forward_params.validate().is_ok() {
-        Lean::new(model, &forward_params, request)
+    let mut others: Vec<(Lean, Vec<Adaptation>)> = leans
+        .into_iter()
+        .filter(|(p, _)| p.validate().is_ok())
+        .filter_map(|(p, named)| {
+            Lean::new(model, &p, request)
+                .ok()
+                .map(|lean| (lean.with_hip_of(model, params), named))
+        })
+        .collect();
+    // The request as given in each, like the nominal attempt (an early contact is reported,
+    // not refused: it is what was asked for).
+    let executable = others.iter().enumerate().find_map(|(i, (lean, _))| {
+        lean.attempt(model, &lean.planner, request)
             .ok()
-            .map(|lean| lean.with_hip_of(model, params))
-    } else {
-        None
-    };
-    let leaned = Adaptation::LeanedForward {
-        from: params.zmp_target_forward,
-        to: forward_params.zmp_target_forward,
-    };
-    // The request as given, like the nominal attempt (an early contact is reported, not
-    // refused: it is what was asked for).
-    let executable = forward
-        .as_ref()
-        .and_then(|f| f.attempt(model, &f.planner, request).ok());
-    if let Some(prepared) = executable
-        && let Some(lean) = forward.take()
-    {
+            .map(|prepared| (i, prepared))
+    });
+    if let Some((i, prepared)) = executable {
+        let (lean, leaned) = others.swap_remove(i);
         return Ok(AsRequested::Executable(Box::new(Executable {
             prepared,
             lean,
-            leaned: Some(leaned),
+            leaned,
         })));
     }
     Ok(AsRequested::Refused(Box::new(Refused {
         refusal,
         nominal,
-        forward,
-        leaned,
+        others,
     })))
 }
 
@@ -322,6 +388,7 @@ impl Lean {
             peak_speed_in_contact: check.peak_speed_in_contact,
             peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
+            support_roll: self.params.arms.support_roll,
         }
     }
 }
@@ -396,9 +463,7 @@ pub fn plan_as_requested(
                 leaned,
                 ..
             } = *x;
-            if let Some(leaned) = leaned {
-                prepared.adaptations.insert(0, leaned);
-            }
+            prepared.adaptations.splice(0..0, leaned);
             Ok(prepared.into())
         }
         AsRequested::Refused(refused) => Err(refused.refusal),

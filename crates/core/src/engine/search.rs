@@ -15,8 +15,9 @@ use crate::trajectory::{KickRequest, PlannerParams, plan};
 
 /// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
 /// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
-/// as given in the forward lean, then the candidates in the default lean, then in the forward
-/// lean; its duration stretched where its joints would be too fast ([`super::stretch`]).
+/// as given with the support arm kept down, then in the forward lean, then the candidates in the
+/// default lean, with the arm down, then in the forward lean; its duration stretched where its
+/// joints would be too fast ([`super::stretch`]).
 pub(super) fn prepare(
     model: &RobotModel,
     params: &KickParams,
@@ -61,7 +62,7 @@ enum Stage {
 struct Candidates {
     /// The refusal of the request as given, and the leans the candidates are tried in.
     refused: Box<Refused>,
-    /// The lean whose candidates are tried: 0 the default lean, 1 the forward lean.
+    /// The lean whose candidates are tried: 0 the default lean, then [`Refused::others`].
     lean: usize,
     /// That lean's candidates ([`adapt::candidates`]).
     list: Vec<adapt::Candidate>,
@@ -216,7 +217,7 @@ impl Search {
                 list: candidates,
                 next,
             }) => {
-                let leans = if refused.forward.is_some() { 2 } else { 1 };
+                let leans = refused.leans();
                 SearchStage::Adapting {
                     tried: lean * candidates.len() + next,
                     all: leans * candidates.len(),
@@ -254,12 +255,7 @@ impl Candidates {
             mut next,
         } = self;
         loop {
-            let here = if lean == 0 {
-                Some(&refused.nominal)
-            } else {
-                refused.forward.as_ref().filter(|_| lean == 1)
-            };
-            let Some(here) = here else {
+            let Some((here, leaned)) = refused.lean(lean) else {
                 return Progress::Done(Err(refused.refusal));
             };
             while let Some(candidate) = candidates.get(next) {
@@ -276,22 +272,16 @@ impl Candidates {
                 }
                 *budget -= 1;
                 next += 1;
-                if let Some(tried) = try_candidate(model, here, candidate) {
+                if let Some(tried) = try_candidate(model, here, candidate, request.speed) {
                     let mut changes = candidate.changes.clone();
                     changes.extend(tried.stretched);
                     let found = Found {
-                        leaned: (lean == 1).then_some(refused.leaned),
+                        leaned,
                         changes,
                         requested_speed: Some(request.speed),
                     };
                     let planner = candidate.planner;
-                    let Refused {
-                        nominal, forward, ..
-                    } = *refused;
-                    let here = match (lean, forward) {
-                        (1, Some(f)) => f,
-                        _ => nominal,
-                    };
+                    let here = refused.into_lean(lean);
                     return Search::stretching(
                         request,
                         here,
@@ -302,13 +292,12 @@ impl Candidates {
                     );
                 }
             }
-            // This lean's candidates are spent: the forward lean's next, if it exists.
+            // This lean's candidates are spent: the next lean's, if there is one.
             lean += 1;
             next = 0;
-            candidates = match (&refused.forward, lean) {
-                (Some(f), 1) => adapt::candidates(&f.planner, &request),
-                _ => Vec::new(),
-            };
+            candidates = refused
+                .lean(lean)
+                .map_or_else(Vec::new, |(l, _)| adapt::candidates(&l.planner, &request));
         }
     }
 }
@@ -323,8 +312,15 @@ struct Tried {
 
 /// `candidate` in `lean`: the kick if the engine executes it — at its requested duration T, or,
 /// where the feet come too close there, at the first of [`adapt::RAISE_STRETCH`] × T that passes
-/// ([`Adaptation::DurationStretchedForRaise`]).
-fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) -> Option<Tried> {
+/// ([`Adaptation::DurationStretchedForRaise`]) with its speed at the ball no lower than
+/// [`adapt::SLOWEST`] of the speed at the user's request (`user_speed`, m/s, where the
+/// candidate lowered the speed).
+fn try_candidate(
+    model: &RobotModel,
+    lean: &Lean,
+    candidate: &adapt::Candidate,
+    user_speed: f64,
+) -> Option<Tried> {
     // A kick whose foot meets the ball before its contact segment (on the way back, or from the
     // side) would not kick where it was asked to: not a nearby kick (checked first, it is the
     // cheapest). The plan is made once and then checked.
@@ -340,6 +336,13 @@ fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) 
         }),
         Err(EngineError::FeetCollide { .. }) => {
             let from = candidate.request.duration;
+            // Every lowering of the speed together stays above SLOWEST of the speed at the
+            // user's request: the user's speed where the candidate lowered it itself.
+            let floor_base = if candidate.request.speed < user_speed {
+                user_speed
+            } else {
+                candidate_plan.speed
+            };
             adapt::RAISE_STRETCH.iter().find_map(|&factor| {
                 let longer = KickRequest {
                     duration: from * factor,
@@ -350,7 +353,7 @@ fn try_candidate(model: &RobotModel, lean: &Lean, candidate: &adapt::Candidate) 
                 }
                 let longer_plan = plan(&longer, &candidate.planner).ok()?;
                 if longer_plan.early_contact
-                    || longer_plan.speed < candidate_plan.speed * adapt::SLOWEST * (1.0 - 1e-9)
+                    || longer_plan.speed < floor_base * adapt::SLOWEST * (1.0 - 1e-9)
                 {
                     return None;
                 }
@@ -499,7 +502,9 @@ mod tests {
     #[test]
     fn the_search_in_steps_ends_with_plan_kicks_result() {
         let model = RobotModel::nao_v6();
-        let default_params = KickParams::default();
+        // (Arms down: the requests below were chosen for that lean.)
+        let mut default_params = KickParams::default();
+        default_params.arms.support_roll = 0.0;
         // The former raise over the support foot (v_r = 2 m/s: a 60 ms fade-in) made the
         // strike-outs of outward kicks too fast: with it, they are stretched for speed.
         let former = KickParams {

@@ -433,12 +433,13 @@ impl Stretch {
     }
 }
 
-/// How a kick found by the search is reported: the forward lean it was found in, the changes of
+/// How a kick found by the search is reported: the lean it was found in, the changes of
 /// the candidate it is, and the user's requested speed when the candidate lowered it.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Found {
-    /// [`Adaptation::LeanedForward`] when found in the forward lean.
-    pub(super) leaned: Option<Adaptation>,
+    /// The adaptations that name the lean it was found in where that is not the default one
+    /// ([`Adaptation::SupportArmKeptDown`], [`Adaptation::LeanedForward`]).
+    pub(super) leaned: Vec<Adaptation>,
     /// The candidate's changes of the request (none: the request as given).
     pub(super) changes: Vec<Adaptation>,
     /// The user's requested speed, m/s, for a candidate (the plan answers the user's request).
@@ -451,7 +452,7 @@ impl Found {
     /// its plan answering the user's requested speed (a lowered speed shows as a reduction).
     pub(super) fn report(&self, mut prepared: Prepared) -> Prepared {
         let held = std::mem::take(&mut prepared.adaptations);
-        let mut adaptations: Vec<Adaptation> = self.leaned.into_iter().collect();
+        let mut adaptations: Vec<Adaptation> = self.leaned.clone();
         adaptations.extend(self.changes.iter().copied());
         adaptations.extend(held);
         prepared.adaptations = adaptations;

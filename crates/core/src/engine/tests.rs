@@ -118,6 +118,9 @@ fn a_refused_kick_is_adapted_and_says_what_changed() {
     let model = RobotModel::nao_v6();
     let mut params = KickParams::default();
     params.planner.retract_share_max = 1.0;
+    // (The geometry of the arms-down lean: with the support arm raised the torso stays nearer
+    // the middle, and this strike-out first turns the kick hip beyond its roll limit.)
+    params.arms.support_roll = 0.0;
     let r = KickRequest {
         ball: Vector2::new(0.17, -0.08),
         direction: (-30f64).to_radians(),
@@ -293,10 +296,13 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
     // within Δ₀ = 0.26 s; with the former raise over the support foot (v_r = 2 m/s: a 60 ms
     // fade-in, 42 mm at ~1 m/s) the knee would move at 2.3 × its velocity limit. (With the
     // default raise speed the search stretches T for the raise instead: the test below.)
-    let former = KickParams {
+    // (The geometry of the arms-down lean: with the support arm raised the torso stays nearer
+    // the middle, and this strike-out first turns the kick hip beyond its roll limit.)
+    let mut former = KickParams {
         foot_raise_speed: 2.0,
         ..KickParams::default()
     };
+    former.arms.support_roll = 0.0;
     let request = KickRequest {
         ball: Vector2::new(0.17, -0.10),
         direction: (-45f64).to_radians(),
@@ -475,7 +481,10 @@ fn a_foot_that_cannot_rise_in_time_gets_a_longer_duration() {
         duration: 0.9,
         ..KickRequest::default()
     };
-    let params = KickParams::default();
+    // (The geometry of the arms-down lean: with the support arm raised the torso stays nearer
+    // the middle, and this strike-out first turns the kick hip beyond its roll limit.)
+    let mut params = KickParams::default();
+    params.arms.support_roll = 0.0;
     let kick = plan_kick(&model, &params, &request).unwrap();
     let Some(&Adaptation::DurationStretchedForRaise {
         from,
@@ -771,16 +780,23 @@ fn two_stretches_together_stay_within_one_stretchs_bounds() {
 /// joint too fast in the ball contact is slowed for the servos no lower than `SLOWEST` of the
 /// user's requested speed: every lowering of the speed together stays within the one floor.
 /// (The slowing used to start its floor from the candidate's speed: 0.70 m/s lowered to 0.67
-/// m/s for a 1 m/s request, and 0.85 to 0.65 m/s.)
+/// m/s for a 1 m/s request, and 0.85 to 0.65 m/s; and the raise stretch of a candidate at
+/// 0.85 m/s took the last ball's kick to 0.70 · 0.85 m/s.)
 #[test]
 fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
     let model = RobotModel::nao_v6();
     let params = KickParams::default();
     let mut lowered_by_candidate = 0;
-    for ball in [Vector2::new(0.20, -0.05), Vector2::new(0.21, -0.04)] {
+    let mut then_for_servos = 0;
+    for (ball, direction) in [
+        (Vector2::new(0.20, -0.05), 75.0_f64),
+        (Vector2::new(0.21, -0.04), 75.0),
+        (Vector2::new(0.15, -0.04), 60.0),
+        (Vector2::new(0.22, -0.10), -45.0),
+    ] {
         let request = KickRequest {
             ball,
-            direction: 75f64.to_radians(),
+            direction: direction.to_radians(),
             duration: 0.9,
             ..KickRequest::default()
         };
@@ -794,6 +810,13 @@ fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
             .any(|a| matches!(a, Adaptation::SpeedLowered { .. }))
         {
             lowered_by_candidate += 1;
+            if kick
+                .adaptations
+                .iter()
+                .any(|a| matches!(a, Adaptation::SpeedLoweredForServos { .. }))
+            {
+                then_for_servos += 1;
+            }
         }
         let v = kick.plan.speed;
         assert!(
@@ -805,6 +828,10 @@ fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
         assert!((kick.plan.requested_speed - request.speed).abs() < 1e-12);
     }
     assert!(lowered_by_candidate > 0, "no candidate lowered the speed");
+    assert!(
+        then_for_servos > 0,
+        "no candidate's kick was slowed for the servos"
+    );
 }
 
 /// The support arm is raised sideways with the weight shift, held through the kick and lowered
@@ -873,4 +900,52 @@ fn a_support_arm_raise_beyond_the_joint_range_is_refused() {
     assert!(e.to_string().contains("arms.support_roll"), "{e}");
     params.arms.support_roll = 68f64.to_radians() - 1e-6;
     assert!(plan_kick(&model, &params, &KickRequest::default()).is_ok());
+}
+
+/// With the support arm raised the torso leans less far over the support foot and the kick hip
+/// sits further out: a sideways kick whose strike-out then turns the kick hip beyond its roll
+/// limit is planned in the lean with the arm down (and forward, to reach the ball), and the
+/// engine executes it with the arm down.
+#[test]
+fn a_kick_the_raised_arms_lean_cannot_follow_keeps_the_arm_down() {
+    let model = RobotModel::nao_v6();
+    let mut params = KickParams::default();
+    params.arms.support_roll = params::SUPPORT_ROLL;
+    let request = KickRequest {
+        ball: Vector2::new(0.16, 0.13),
+        direction: 90f64.to_radians(),
+        duration: 1.8,
+        kick_foot: Foot::Left,
+        ..KickRequest::default()
+    };
+    let strict = KickParams {
+        adapt: false,
+        ..params
+    };
+    let e = plan_kick(&model, &strict, &request).unwrap_err();
+    assert!(matches!(e, EngineError::KickLegLimit { .. }), "{e}");
+    let kick = plan_kick(&model, &params, &request).unwrap();
+    assert!(
+        matches!(
+            kick.adaptations[..],
+            [
+                Adaptation::SupportArmKeptDown { from, to: 0.0 },
+                Adaptation::LeanedForward { .. },
+                ..
+            ] if from == params.arms.support_roll
+        ),
+        "{:?}",
+        kick.adaptations
+    );
+    assert!(!kick.adaptations[0].changes_request());
+    let mut sim = Simulator::new(&model, &params, &request, 1).unwrap();
+    while !sim.step(100).unwrap() {}
+    let simulation = sim.into_simulation();
+    let stand = simulation.samples[0].q_cmd[JointId::RShoulderRoll];
+    assert!(
+        simulation
+            .samples
+            .iter()
+            .all(|s| (s.q_cmd[JointId::RShoulderRoll] - stand).abs() < 1e-12)
+    );
 }

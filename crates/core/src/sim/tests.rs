@@ -460,11 +460,13 @@ fn a_kick_the_leg_cannot_follow_is_not_balanced_and_reports_only_finite_figures(
     };
     // (Its speed not lowered for the contact, where the ankle would turn at 1.65 × its limit:
     // lowered, it is balanced in the middle lean too.)
-    let middle = KickParams {
+    // (With the arms down: with the support arm raised it is balanced in the middle lean.)
+    let mut middle = KickParams {
         zmp_target_forward: 0.025,
         contact_joint_speed_ratio: None,
         ..KickParams::default()
     };
+    middle.arms.support_roll = 0.0;
     let slowed = KickParams {
         zmp_target_forward: 0.025,
         ..KickParams::default()

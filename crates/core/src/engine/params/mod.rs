@@ -97,14 +97,21 @@ pub struct ArmParams {
     /// foot with less HipRoll torque (static inverse dynamics of the lean over the left foot:
     /// LHipRoll 0.89 × its effort limit with the arms down, 0.77 × at 60°; on the physics plant
     /// the ±25° kicks' peak 1.10–1.12 × fell below 1). The lean over the support foot and the
-    /// kick hip the planner uses are computed with the arm raised. Default 0 (arms down). On
-    /// the physics plant 60° (1.047 rad) took the paper's kicks' largest peak torque ratio over
-    /// both balancers from 1.12 (the ±25° kicks' support HipRoll) to 1.03 (the support knee or
-    /// ankle pitch then the peak; 1.04 at 30° and 45°), CoP margins 6.3–17.5 mm; not yet the
-    /// default (it moves the kick hip, so the planner's refusals and suggestions change). At
-    /// most the joint's range minus the stand's angle (NAO: 76° − 8° = 68°).
+    /// kick hip the planner uses are computed with the arm raised; a kick the leg cannot follow
+    /// in that lean is planned with the arm down ([`super::Adaptation::SupportArmKeptDown`]).
+    /// Default 0 (arms down). [`SUPPORT_ROLL`] (60°) took the paper's kicks' largest peak
+    /// torque ratio on the physics plant over both balancers from 1.12 (the ±25° kicks'
+    /// support HipRoll) to 1.03 (the support knee or ankle pitch then the peak; 1.04 at 30° and
+    /// 45°) and the planner's acceptance on the coverage grid from 47.5 to 52.7 %, but on the
+    /// servo plant, checked every millisecond, ten inward (60°, 90°) kicks of the grid test
+    /// leave the support polygon by up to 17 mm: not yet the default. At most the joint's
+    /// range minus the stand's angle (NAO: 76° − 8° = 68°).
     pub support_roll: f64,
 }
+
+/// A support-arm raise that lowers the support hip's torque ([`ArmParams::support_roll`]):
+/// 60°, rad.
+pub const SUPPORT_ROLL: f64 = std::f64::consts::FRAC_PI_3;
 
 impl Default for ArmParams {
     fn default() -> Self {
