@@ -553,7 +553,33 @@ fn field_paths(
 #[test]
 fn the_schema_lists_every_field_written_and_nothing_else() {
     let schema: Value = serde_json::from_slice(&kick(&["schema", "--json"]).stdout).unwrap();
+    // The support arm raised for the support hip (`support_arm_raised`: joint_from).
+    let raise = std::env::temp_dir().join(format!("kick-schema-raise-{}.json", std::process::id()));
+    std::fs::write(&raise, r#"{"arms": {"support_roll": 1.0}}"#).unwrap();
+    let raise = raise.to_str().unwrap().to_owned();
     let mut runs: Vec<(&str, Vec<&str>, Option<&str>)> = vec![
+        (
+            "plan",
+            request(
+                "plan",
+                "0.17,-0.1",
+                "25",
+                "0.9",
+                &["--json", "--params", &raise],
+            ),
+            None,
+        ),
+        (
+            "simulate",
+            request(
+                "simulate",
+                "0.17,-0.1",
+                "25",
+                "0.9",
+                &["--json", "--params", &raise],
+            ),
+            None,
+        ),
         // As requested (an ankle held at its limit), adapted (the request changed), refused.
         (
             "plan",

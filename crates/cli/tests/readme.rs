@@ -254,6 +254,17 @@ fn acceptance_table() -> String {
                         a["joint"].as_str().unwrap()
                     ),
                     "speed_lowered" => format!("v {:.2}", f(&a["to"])),
+                    "support_arm_raised" => format!(
+                        "support arm raised {:.0}° ({} {:.2}× → {:.2}× planned)",
+                        f(&a["to"]).to_degrees(),
+                        a["joint_from"].as_str().unwrap(),
+                        f(&a["ratio_from"]),
+                        f(&a["ratio_to"])
+                    ),
+                    "support_arm_raised_to_reach" => format!(
+                        "support arm raised {:.0}° to reach",
+                        f(&a["to"]).to_degrees()
+                    ),
                     "speed_lowered_for_servos" => format!(
                         "v {:.2} m/s for the servos ({} {:.2}× → {:.2}× in the contact)",
                         f(&a["to"]),

@@ -175,9 +175,9 @@ pub fn adaptation_messages(adaptations: &[Adaptation]) -> Vec<Message> {
             Adaptation::AnkleHeldAtLimit { tilt, .. } if tilt.abs() <= TOLERATED_SOLE_TILT => {
                 (Severity::Info, "Kick sole")
             }
-            Adaptation::LeanedForward { .. } | Adaptation::SupportArmKeptDown { .. } => {
-                (Severity::Info, "Balance")
-            }
+            Adaptation::LeanedForward { .. }
+            | Adaptation::SupportArmRaised { .. }
+            | Adaptation::SupportArmRaisedToReach { .. } => (Severity::Info, "Balance"),
             _ => (Severity::Warning, "Kick sole"),
         };
         out.push(Message::new(severity, &format!("{what}: {a}.")));

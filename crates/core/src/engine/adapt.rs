@@ -184,15 +184,29 @@ pub enum Adaptation {
         /// The distance used, m.
         to: f64,
     },
-    /// Not a change of the request but of its execution: the support arm is kept down instead of
-    /// raised sideways ([`super::ArmParams::support_roll`]). With the arm raised the torso leans
-    /// less far over the support foot, which moves the kick hip outwards: a kick whose leg then
-    /// cannot follow (an inward hip roll beside the support foot, the reach) is planned in the
-    /// lean with the arms down, whose support hip works harder.
-    SupportArmKeptDown {
-        /// The raise in [`super::KickParams`], rad.
-        from: f64,
-        /// The raise used, rad (0).
+    /// Not a change of the request but of its execution: the support arm is raised sideways
+    /// while the robot stands on one foot ([`super::ArmParams::support_roll`]) because the
+    /// support hip would work beyond its effort limit with the arms down (the planned peak motor
+    /// torque in the air, by inverse dynamics): the arm's mass moves towards the support side
+    /// and the support HipRoll carries the body with less torque.
+    SupportArmRaised {
+        /// The raise, rad.
+        to: f64,
+        /// The hardest-working motor with the arms down.
+        joint_from: JointId,
+        /// Its torque over its effort limit.
+        ratio_from: f64,
+        /// The hardest-working motor with the arm raised.
+        joint_to: JointId,
+        /// Its torque over its effort limit.
+        ratio_to: f64,
+    },
+    /// Not a change of the request but of its execution: the support arm is raised sideways
+    /// ([`super::ArmParams::support_roll`]) because with the arms down the kick leg cannot
+    /// follow: with the arm raised the torso leans less far over the support foot, which moves
+    /// the kick hip outwards (further from the support foot).
+    SupportArmRaisedToReach {
+        /// The raise, rad.
         to: f64,
     },
     /// Not a change of the request but of its execution: an ankle joint of the kick leg is held
@@ -212,14 +226,16 @@ pub enum Adaptation {
 impl Adaptation {
     /// Whether this changes the request (strike-out, follow-through, push, contact segment, kick
     /// plane, speed) rather than only how it is executed ([`Adaptation::AnkleHeldAtLimit`],
-    /// [`Adaptation::LeanedForward`], [`Adaptation::SupportArmKeptDown`]).
+    /// [`Adaptation::LeanedForward`], [`Adaptation::SupportArmRaised`],
+    /// [`Adaptation::SupportArmRaisedToReach`]).
     #[must_use]
     pub const fn changes_request(&self) -> bool {
         !matches!(
             self,
             Self::AnkleHeldAtLimit { .. }
                 | Self::LeanedForward { .. }
-                | Self::SupportArmKeptDown { .. }
+                | Self::SupportArmRaised { .. }
+                | Self::SupportArmRaisedToReach { .. }
         )
     }
 }
@@ -345,13 +361,31 @@ impl std::fmt::Display for Adaptation {
                 to * 1e3,
                 from * 1e3
             ),
-            Self::SupportArmKeptDown { from, to } => write!(
+            Self::SupportArmRaised {
+                to,
+                joint_from,
+                ratio_from,
+                joint_to,
+                ratio_to,
+            } => {
+                write!(
+                    f,
+                    "support arm raised {:.0}° sideways: the support hip works less (hardest \
+                     motor {} at {ratio_from:.2} × its effort limit with the arms down",
+                    to.to_degrees(),
+                    joint_from.name()
+                )?;
+                if joint_to == joint_from {
+                    write!(f, ", now {ratio_to:.2} ×)")
+                } else {
+                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
+                }
+            }
+            Self::SupportArmRaisedToReach { to } => write!(
                 f,
-                "support arm kept down: raised {:.0}° instead of {:.0}° (raised, the torso leans \
-                 less far over the support foot and the kick leg cannot follow; the support hip \
-                 works harder)",
-                to.to_degrees(),
-                from.to_degrees()
+                "support arm raised {:.0}° sideways: the torso leans less far over the support \
+                 foot, which brings the kick hip where the kick leg can follow",
+                to.to_degrees()
             ),
             Self::AnkleHeldAtLimit { joint, tilt, time } => write!(
                 f,
@@ -577,7 +611,8 @@ mod tests {
                     }
                     Adaptation::AnkleHeldAtLimit { .. }
                     | Adaptation::LeanedForward { .. }
-                    | Adaptation::SupportArmKeptDown { .. } => {
+                    | Adaptation::SupportArmRaised { .. }
+                    | Adaptation::SupportArmRaisedToReach { .. } => {
                         panic!("a candidate changes the request, not its execution");
                     }
                     Adaptation::DurationStretched { .. }

@@ -33,8 +33,9 @@ pub(crate) fn with_support_arm_raised(
     raised
 }
 
-/// Whether the stand's support-side ShoulderRoll raised by [`ArmParams::support_roll`] stays
-/// within the joint's range on `model` (for either support foot): the raised angle, rad, if not.
+/// Whether the stand's support-side ShoulderRoll (its angle in `stand`, e.g. the stand
+/// parameters' upper body) raised by [`ArmParams::support_roll`] stays within the joint's range
+/// on `model` (for either support foot): the raised angle, rad, if not.
 pub(crate) fn support_roll_beyond_range(
     model: &RobotModel,
     stand: &Joints,

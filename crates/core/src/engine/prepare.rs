@@ -34,8 +34,8 @@ pub(super) struct Prepared {
     /// The target ZMP's distance ahead of the ankle the kick was planned in, m (the parameters'
     /// own, or further forward: [`Adaptation::LeanedForward`]).
     pub(super) zmp_target_forward: f64,
-    /// The support arm's raise the kick was planned with, rad (the parameters', or 0:
-    /// [`Adaptation::SupportArmKeptDown`]).
+    /// The support arm's raise the kick was planned with, rad (0, or the parameters' where it
+    /// helps: [`Adaptation::SupportArmRaised`], [`Adaptation::SupportArmRaisedToReach`]).
     pub(super) support_roll: f64,
 }
 
@@ -144,8 +144,8 @@ pub(super) struct Executable {
     /// Its lean.
     pub(super) lean: Lean,
     /// The adaptations that name the lean where it is not the default one
-    /// ([`Adaptation::SupportArmKeptDown`], [`Adaptation::LeanedForward`]); not yet among the
-    /// kick's adaptations.
+    /// ([`Adaptation::SupportArmRaised`], [`Adaptation::SupportArmRaisedToReach`],
+    /// [`Adaptation::LeanedForward`]); not yet among the kick's adaptations.
     pub(super) leaned: Vec<Adaptation>,
 }
 
@@ -156,8 +156,8 @@ pub(super) struct Refused {
     /// The default lean.
     pub(super) nominal: Lean,
     /// The other leans, in the order they are tried, each with the adaptations that name it:
-    /// the support arm kept down ([`Adaptation::SupportArmKeptDown`], where the parameters
-    /// raise it), leaning forward ([`Adaptation::LeanedForward`], where that lean exists), and
+    /// the support arm raised ([`Adaptation::SupportArmRaisedToReach`], where the parameters
+    /// allow it), leaning forward ([`Adaptation::LeanedForward`], where that lean exists), and
     /// both.
     pub(super) others: Vec<(Lean, Vec<Adaptation>)>,
 }
@@ -193,17 +193,56 @@ impl Refused {
     }
 }
 
-/// The request as given, in the default lean, and, if it is refused for a reason an adaptation
-/// may cure and [`KickParams::adapt`] is set, leaning forward. The duration is the requested one
-/// (a stretch follows in the search, [`super::stretch`]).
+/// The request as given, in the default lean (arms down; where the support hip would work
+/// beyond its effort limit, with the support arm raised if that lowers the peak), and, if it is
+/// refused for a reason an adaptation may cure and [`KickParams::adapt`] is set, with the
+/// support arm raised, leaning forward, and both. The duration is the requested one (a stretch
+/// follows in the search, [`super::stretch`]).
 pub(super) fn as_requested(
     model: &RobotModel,
     params: &KickParams,
     request: &KickRequest,
 ) -> Result<AsRequested, EngineError> {
-    let nominal = Lean::new(model, params, request)?;
+    // The default lean keeps the arms down; the support arm is raised where that helps.
+    params.validate()?;
+    if support_roll_beyond_range(model, &params.stand.upper_body, &params.arms).is_some() {
+        return Err(InvalidParameter {
+            name: "arms.support_roll",
+            value: params.arms.support_roll,
+            expected: "a roll that keeps the stand's support ShoulderRoll within its range (NAO: \
+                       ≤ 68° = 1.19 rad from the default stand's 8°)",
+        }
+        .into());
+    }
+    let down = arms_down(params);
+    let nominal = Lean::new(model, &down, request)?;
+    let raise = params.arms.support_roll;
     let refusal = match nominal.attempt(model, &nominal.planner, request) {
         Ok(prepared) => {
+            // Where the support hip would work beyond its limit, the raised arm's lean, if it
+            // works less.
+            if raise > 0.0 && prepared.peak_torque.ratio > 1.0 {
+                let raised = Lean::new(model, params, request)
+                    .ok()
+                    .map(|lean| lean.with_hip_of(model, &down));
+                if let Some(lean) = raised
+                    && let Ok(better) = lean.attempt(model, &lean.planner, request)
+                    && better.peak_torque.ratio < prepared.peak_torque.ratio
+                {
+                    let leaned = vec![Adaptation::SupportArmRaised {
+                        to: raise,
+                        joint_from: prepared.peak_torque.joint,
+                        ratio_from: prepared.peak_torque.ratio,
+                        joint_to: better.peak_torque.joint,
+                        ratio_to: better.peak_torque.ratio,
+                    }];
+                    return Ok(AsRequested::Executable(Box::new(Executable {
+                        prepared: better,
+                        lean,
+                        leaned,
+                    })));
+                }
+            }
             return Ok(AsRequested::Executable(Box::new(Executable {
                 prepared,
                 lean: nominal,
@@ -213,21 +252,10 @@ pub(super) fn as_requested(
         Err(e) if params.adapt && adapt::adaptable(&e) => e,
         Err(e) => return Err(e),
     };
-    // The support arm kept down (the lean of the arms-down posture, the kick hip further in),
-    // leaning forward, and both.
-    let down = (params.arms.support_roll > 0.0).then_some((
-        KickParams {
-            arms: ArmParams {
-                support_roll: 0.0,
-                ..params.arms
-            },
-            ..*params
-        },
-        Adaptation::SupportArmKeptDown {
-            from: params.arms.support_roll,
-            to: 0.0,
-        },
-    ));
+    // The support arm raised (the torso leans less far over the support foot, the kick hip
+    // further out), leaning forward, and both.
+    let raised =
+        (raise > 0.0).then_some((*params, Adaptation::SupportArmRaisedToReach { to: raise }));
     let forward = |p: &KickParams| {
         let leaned = KickParams {
             zmp_target_forward: p.zmp_target_forward + adapt::LEAN_FORWARD,
@@ -240,12 +268,12 @@ pub(super) fn as_requested(
         (leaned, named)
     };
     let mut leans: Vec<(KickParams, Vec<Adaptation>)> = Vec::with_capacity(3);
-    if let Some((p, a)) = down {
+    if let Some((p, a)) = raised {
         leans.push((p, vec![a]));
     }
-    let (p, a) = forward(params);
+    let (p, a) = forward(&down);
     leans.push((p, vec![a]));
-    if let Some((p, a)) = down {
+    if let Some((p, a)) = raised {
         let (q, b) = forward(&p);
         leans.push((q, vec![a, b]));
     }
@@ -256,7 +284,7 @@ pub(super) fn as_requested(
         .filter_map(|(p, named)| {
             Lean::new(model, &p, request)
                 .ok()
-                .map(|lean| (lean.with_hip_of(model, params), named))
+                .map(|lean| (lean.with_hip_of(model, &down), named))
         })
         .collect();
     // The request as given in each, like the nominal attempt (an early contact is reported,
@@ -472,7 +500,7 @@ pub fn plan_as_requested(
 
 /// The planner parameters the engine plans with for `params`: `params.planner`, with its start
 /// pose, kick hip and strike-out circle centre derived from the stand posture (and its lean over
-/// the support foot) when `derive_planner_geometry` is set.
+/// the support foot, arms down: the default lean) when `derive_planner_geometry` is set.
 ///
 /// # Errors
 /// Invalid parameters or an unreachable stand posture.
@@ -480,7 +508,19 @@ pub fn planner_params(
     model: &RobotModel,
     params: &KickParams,
 ) -> Result<PlannerParams, EngineError> {
-    Ok(stand_and_planner(model, params)?.1)
+    Ok(stand_and_planner(model, &arms_down(params))?.1)
+}
+
+/// `params` with the support arm down: the default lean ([`ArmParams::support_roll`] is the
+/// raise used where it helps).
+fn arms_down(params: &KickParams) -> KickParams {
+    KickParams {
+        arms: ArmParams {
+            support_roll: 0.0,
+            ..params.arms
+        },
+        ..*params
+    }
 }
 
 pub(super) fn stand_and_planner(
@@ -489,15 +529,6 @@ pub(super) fn stand_and_planner(
 ) -> Result<(Stance, PlannerParams), EngineError> {
     params.validate()?;
     let stand = stand_posture(model, &params.stand)?;
-    if support_roll_beyond_range(model, &stand.q, &params.arms).is_some() {
-        return Err(InvalidParameter {
-            name: "arms.support_roll",
-            value: params.arms.support_roll,
-            expected: "a roll that keeps the stand's support ShoulderRoll within its range (NAO: \
-                       ≤ 68° = 1.19 rad from the default stand's 8°)",
-        }
-        .into());
-    }
     let mut planner = params.planner;
     if params.derive_planner_geometry {
         // The planner works for a right kick over the left foot; the plan is mirrored for left kicks.

@@ -438,7 +438,8 @@ impl Stretch {
 #[derive(Clone, Debug, Default)]
 pub(super) struct Found {
     /// The adaptations that name the lean it was found in where that is not the default one
-    /// ([`Adaptation::SupportArmKeptDown`], [`Adaptation::LeanedForward`]).
+    /// ([`Adaptation::SupportArmRaised`], [`Adaptation::SupportArmRaisedToReach`],
+    /// [`Adaptation::LeanedForward`]).
     pub(super) leaned: Vec<Adaptation>,
     /// The candidate's changes of the request (none: the request as given).
     pub(super) changes: Vec<Adaptation>,

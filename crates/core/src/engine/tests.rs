@@ -793,6 +793,8 @@ fn a_candidates_lowered_speed_is_not_slowed_below_the_users_floor() {
         (Vector2::new(0.21, -0.04), 75.0),
         (Vector2::new(0.15, -0.04), 60.0),
         (Vector2::new(0.22, -0.10), -45.0),
+        (Vector2::new(0.22, -0.04), 75.0),
+        (Vector2::new(0.22, -0.07), -30.0),
     ] {
         let request = KickRequest {
             ball,
@@ -844,12 +846,15 @@ fn the_support_arm_is_raised_through_the_kick_and_lowered_after_it() {
     let mut params = KickParams::default();
     params.arms.support_roll = 60f64.to_radians();
     let roll = params.arms.support_roll;
-    for (kick_foot, ball) in [
-        (Foot::Right, Vector2::new(0.17, -0.10)),
-        (Foot::Left, Vector2::new(0.17, 0.10)),
+    // The paper's 25° kicks, whose support hip would work beyond its limit with the arms down.
+    for (kick_foot, ball, direction) in [
+        (Foot::Right, Vector2::new(0.17, -0.10), 25.0_f64),
+        (Foot::Left, Vector2::new(0.17, 0.10), -25.0),
     ] {
         let request = KickRequest {
             ball,
+            direction: direction.to_radians(),
+            duration: 0.9,
             kick_foot,
             ..KickRequest::default()
         };
@@ -902,50 +907,78 @@ fn a_support_arm_raise_beyond_the_joint_range_is_refused() {
     assert!(plan_kick(&model, &params, &KickRequest::default()).is_ok());
 }
 
-/// With the support arm raised the torso leans less far over the support foot and the kick hip
-/// sits further out: a sideways kick whose strike-out then turns the kick hip beyond its roll
-/// limit is planned in the lean with the arm down (and forward, to reach the ball), and the
-/// engine executes it with the arm down.
+/// The support arm is raised where it helps: the paper's 25° kick, whose support hip would work
+/// beyond its effort limit with the arms down (planned, by inverse dynamics), raises it and works
+/// less; a ball beside the kick foot that the kick leg cannot reach with the arms down is reached
+/// with the arm raised (the torso leans less far, the kick hip further out); the default kick,
+/// within the limit, keeps the arms down. The engine raises the arm exactly where the plan says.
 #[test]
-fn a_kick_the_raised_arms_lean_cannot_follow_keeps_the_arm_down() {
+fn the_support_arm_is_raised_where_the_support_hip_or_the_kick_leg_needs_it() {
     let model = RobotModel::nao_v6();
     let mut params = KickParams::default();
     params.arms.support_roll = params::SUPPORT_ROLL;
-    let request = KickRequest {
-        ball: Vector2::new(0.16, 0.13),
-        direction: 90f64.to_radians(),
-        duration: 1.8,
-        kick_foot: Foot::Left,
-        ..KickRequest::default()
-    };
-    let strict = KickParams {
-        adapt: false,
-        ..params
-    };
-    let e = plan_kick(&model, &strict, &request).unwrap_err();
-    assert!(matches!(e, EngineError::KickLegLimit { .. }), "{e}");
-    let kick = plan_kick(&model, &params, &request).unwrap();
-    assert!(
-        matches!(
-            kick.adaptations[..],
-            [
-                Adaptation::SupportArmKeptDown { from, to: 0.0 },
-                Adaptation::LeanedForward { .. },
-                ..
-            ] if from == params.arms.support_roll
-        ),
-        "{:?}",
-        kick.adaptations
-    );
-    assert!(!kick.adaptations[0].changes_request());
-    let mut sim = Simulator::new(&model, &params, &request, 1).unwrap();
-    while !sim.step(100).unwrap() {}
-    let simulation = sim.into_simulation();
-    let stand = simulation.samples[0].q_cmd[JointId::RShoulderRoll];
-    assert!(
-        simulation
+    let roll = params.arms.support_roll;
+    let cases = [
+        (Vector2::new(0.17, -0.10), 25.0_f64, 0.9, "hip"),
+        (Vector2::new(0.14, -0.16), 0.0, 0.9, "reach"),
+        (Vector2::new(0.17, -0.10), 0.0, 1.2, "none"),
+    ];
+    for (ball, direction, duration, why) in cases {
+        let request = KickRequest {
+            ball,
+            direction: direction.to_radians(),
+            duration,
+            ..KickRequest::default()
+        };
+        let kick = plan_kick(&model, &params, &request).unwrap();
+        let raised = kick.adaptations.iter().find(|a| {
+            matches!(
+                a,
+                Adaptation::SupportArmRaised { .. } | Adaptation::SupportArmRaisedToReach { .. }
+            )
+        });
+        match (why, raised) {
+            (
+                "hip",
+                Some(&Adaptation::SupportArmRaised {
+                    to,
+                    ratio_from,
+                    ratio_to,
+                    ..
+                }),
+            ) => {
+                assert!((to - roll).abs() < 1e-15);
+                assert!(
+                    ratio_from > 1.0 && ratio_to < ratio_from,
+                    "{ratio_from} → {ratio_to}"
+                );
+                assert!((kick.peak_joint_torque.ratio - ratio_to).abs() < 1e-12);
+            }
+            ("reach", Some(&Adaptation::SupportArmRaisedToReach { to })) => {
+                assert!((to - roll).abs() < 1e-15);
+                let down = KickParams {
+                    arms: ArmParams {
+                        support_roll: 0.0,
+                        ..params.arms
+                    },
+                    ..params
+                };
+                assert!(plan_as_requested(&model, &down, &request).is_err());
+            }
+            ("none", None) => {}
+            _ => panic!("{why}: {:?}", kick.adaptations),
+        }
+        assert!(raised.is_none_or(|a| !a.changes_request()));
+        let mut sim = Simulator::new(&model, &params, &request, 1).unwrap();
+        while !sim.step(100).unwrap() {}
+        let simulation = sim.into_simulation();
+        let stand = simulation.samples[0].q_cmd[JointId::LShoulderRoll];
+        let highest = simulation
             .samples
             .iter()
-            .all(|s| (s.q_cmd[JointId::RShoulderRoll] - stand).abs() < 1e-12)
-    );
+            .map(|s| s.q_cmd[JointId::LShoulderRoll] - stand)
+            .fold(0.0, f64::max);
+        let expected = if raised.is_some() { roll } else { 0.0 };
+        assert!((highest - expected).abs() < 1e-9, "{why}: {highest} rad");
+    }
 }

@@ -89,28 +89,29 @@ pub struct ArmParams {
     pub smoothing: f64,
     /// Largest arm swing |a|, rad. Default 0.6.
     pub max_angle: f64,
-    /// The support-side arm raised sideways while the robot stands on one foot, rad: the support
-    /// ShoulderRoll turned outward by this angle from the stand posture (LShoulderRoll +, or
-    /// RShoulderRoll −), on a half-cosine ramp over [`KickParams::shift_duration`] from the
-    /// start of the weight shift, held through the kick, and lowered over the shift back. The
-    /// arm's mass moves towards the support side, so the support hip carries the body over the
-    /// foot with less HipRoll torque (static inverse dynamics of the lean over the left foot:
-    /// LHipRoll 0.89 × its effort limit with the arms down, 0.77 × at 60°; on the physics plant
-    /// the ±25° kicks' peak 1.10–1.12 × fell below 1). The lean over the support foot and the
-    /// kick hip the planner uses are computed with the arm raised; a kick the leg cannot follow
-    /// in that lean is planned with the arm down ([`super::Adaptation::SupportArmKeptDown`]).
-    /// Default 0 (arms down). [`SUPPORT_ROLL`] (60°) took the paper's kicks' largest peak
-    /// torque ratio on the physics plant over both balancers from 1.12 (the ±25° kicks'
-    /// support HipRoll) to 1.03 (the support knee or ankle pitch then the peak; 1.04 at 30° and
-    /// 45°) and the planner's acceptance on the coverage grid from 47.5 to 52.7 %, but on the
-    /// servo plant, checked every millisecond, ten inward (60°, 90°) kicks of the grid test
-    /// leave the support polygon by up to 17 mm: not yet the default. At most the joint's
-    /// range minus the stand's angle (NAO: 76° − 8° = 68°).
+    /// The support-side arm raised sideways while the robot stands on one foot, where it helps,
+    /// rad: the support ShoulderRoll turned outward by this angle from the stand posture
+    /// (LShoulderRoll +, or RShoulderRoll −), on a half-cosine ramp over
+    /// [`KickParams::shift_duration`] from the start of the weight shift, held through the kick,
+    /// and lowered over the shift back. The arm's mass moves towards the support side, so the
+    /// support hip carries the body over the foot with less HipRoll torque (static inverse
+    /// dynamics of the lean over the left foot: LHipRoll 0.89 × its effort limit with the arms
+    /// down, 0.77 × at 60°), and the torso leans less far, which moves the kick hip outwards.
+    /// The default lean keeps the arms down; the arm is raised where the planned peak motor
+    /// torque with the arms down exceeds the effort limit and the raise lowers it
+    /// ([`super::Adaptation::SupportArmRaised`]), or where the kick leg cannot follow with the
+    /// arms down ([`super::Adaptation::SupportArmRaisedToReach`]); the lean and the kick hip are
+    /// then computed with the arm raised. Default 0: never raised. [`SUPPORT_ROLL`] (60°) takes
+    /// the paper's ±25° kicks' peak torque ratio on the physics plant from 1.10–1.12 to
+    /// 0.99–1.03 (30° and 45°: up to 1.04) and the planner's acceptance of the coverage grid
+    /// from 47.5 to 52.6 %, but the kick at a ball in front of the gap between the feet (0.17,
+    /// −0.05) m, raised for its planned 1.08 ×, then touches the support foot on the physics
+    /// plant with its CoP at the sole's edge and 1.10 × (0.96 × with the arms down): not yet the
+    /// default. At most the joint's range minus the stand's angle (NAO: 76° − 8° = 68°).
     pub support_roll: f64,
 }
 
-/// A support-arm raise that lowers the support hip's torque ([`ArmParams::support_roll`]):
-/// 60°, rad.
+/// The default [`ArmParams::support_roll`]: 60°, rad.
 pub const SUPPORT_ROLL: f64 = std::f64::consts::FRAC_PI_3;
 
 impl Default for ArmParams {
