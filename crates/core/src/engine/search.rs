@@ -15,9 +15,9 @@ use crate::trajectory::{KickRequest, PlannerParams, plan};
 
 /// The plan and postures of a kick, before any cycle runs: the requested kick, or, if it cannot
 /// be executed and [`KickParams::adapt`] is set, the nearest one that can ([`adapt`]): the request
-/// as given with the support arm kept down, then in the forward lean, then the candidates in the
-/// default lean, with the arm down, then in the forward lean; its duration stretched where its
-/// joints would be too fast ([`super::stretch`]).
+/// as given with the support arm raised (where [`super::ArmParams::support_roll`] allows it),
+/// leaning forward, and both, then the candidates in the default lean (arms down) and in each of
+/// those; its duration stretched where its joints would be too fast ([`super::stretch`]).
 pub(super) fn prepare(
     model: &RobotModel,
     params: &KickParams,
