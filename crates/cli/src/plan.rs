@@ -187,6 +187,7 @@ struct PlanOut {
     min_height: f64,
     strike_out: PointConstruction,
     swing_out: PointConstruction,
+    strike_out_pull: f64,
     circle_centre: [f64; 2],
     circle_radius: f64,
     unreachable_intervals: Vec<[f64; 2]>,
@@ -246,6 +247,7 @@ fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
         min_height: p.min_height,
         strike_out: p.strike_out,
         swing_out: p.swing_out,
+        strike_out_pull: p.strike_out_pull,
         circle_centre: [p.circle_centre.x, p.circle_centre.y],
         circle_radius: p.circle_radius,
         unreachable_intervals: p
@@ -279,6 +281,9 @@ fn construction(c: PointConstruction) -> String {
     }
     if c.within_margin {
         notes.push("still within the support-leg margin");
+    }
+    if c.pulled_into_reach {
+        notes.push("pulled towards the kick hip into the leg's reach");
     }
     if c.edited {
         notes.push("moved by a direct edit");

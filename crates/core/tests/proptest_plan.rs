@@ -67,13 +67,20 @@ proptest! {
     ) {
         let r = KickRequest { ball: Vector2::new(x, y), direction: dir.to_radians(), duration: t, speed: v, kick_foot: f };
         check(&r, &PlannerParams::default());
+        // With the strike-out pulled into reach (the adaptations' second pass).
+        let pulled = PlannerParams { strike_out_into_reach: true, ..PlannerParams::default() };
+        check(&r, &pulled);
+        if let Ok(p) = plan(&r, &pulled) {
+            prop_assert!(p.strike_out_pull.is_finite() && p.strike_out_pull >= 0.0);
+            prop_assert!(!p.early_contact || p.strike_out_pull == 0.0);
+        }
     }
 
     #[test]
     fn arbitrary_parameters_never_panic(
         radius in any_f64(), height in any_f64(), l1 in any_f64(), l2 in any_f64(),
         reach in any_f64(), circle in any_f64(), margin in any_f64(), vmin in any_f64(),
-        hx in any_f64(), hz in any_f64(),
+        hx in any_f64(), hz in any_f64(), pull in any::<bool>(),
     ) {
         let mut p = PlannerParams {
             ball_radius: radius,
@@ -84,6 +91,7 @@ proptest! {
             circle_radius: circle,
             support_leg_margin: margin,
             min_speed: vmin,
+            strike_out_into_reach: pull,
             ..PlannerParams::default()
         };
         p.hip.x = hx;

@@ -428,8 +428,9 @@ fn the_physics_waits_while_the_ball_is_dragged_and_simulates_the_design_let_go_o
 
 #[test]
 fn a_drag_over_refused_designs_searches_for_a_nearby_kick_in_frame_slices() {
-    // 50° at the default ball is refused after the whole search of the adaptations (648
-    // candidates, 18–26 ms natively, about 3 × that in the browser): a drag frame must not run it.
+    // 50° at the default ball is refused after the whole search of the adaptations (864
+    // candidates, about 20 ms natively, some 3 × that in the browser): a drag frame must not run
+    // it.
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
     d.request.direction = 50f64.to_radians();
@@ -965,7 +966,7 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
     // this budget; it finds none, so its answer is the refusal of the request as given.
     let mut frames = 1;
     while let Some(SearchStage::Adapting { tried, all }) = harness.state().plan_search_progress() {
-        assert!(tried < all && all == 648, "{tried} of {all}");
+        assert!(tried < all && all == 864, "{tried} of {all}");
         assert!(harness.state().ball_search().is_none());
         harness.get_by_label_contains("Looking for a nearby kick the engine can execute");
         harness.step();

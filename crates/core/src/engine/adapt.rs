@@ -24,7 +24,17 @@
 //!    ball up to 10 mm above its equator) — brings the contact segment nearer the hip;
 //! 5. **speed lowered** (cost 2): v scaled by 0.85, 0.7 — a gentler curve with less overshoot
 //!    (the reach-driven reduction of eq. 7 happens inside the planner and is reported by the
-//!    plan itself).
+//!    plan itself);
+//! 6. **strike-out pulled into reach**, a second pass over the leans once every candidate above
+//!    has failed in all of them (with each level of the knobs 2–5): where the kick line meets the strike-out circle beyond
+//!    the leg's reach, r₁ is moved horizontally towards the kick hip, 10 mm inside the reach
+//!    sphere ([`crate::trajectory::pull_into_reach`]) — the issue's "pull reference points into
+//!    the reach sphere". Shortening the strike-out cannot do that where the strike-out is already
+//!    at its shortest (the paper's 50° kick at the ball in front of the kick foot: r₁ 20 mm
+//!    before r₂ and 4.7 mm beyond the reach). Last because it changes the foot's wind-up most: it
+//!    no longer swings back along the kick line; so every kick the other knobs make executable
+//!    is planned as without it. A candidate whose strike-out was within reach anyway is the same
+//!    as one tried before and is skipped.
 //!
 //! Before any of these, the request as given is tried once more with the robot **leaning
 //! forward** ([`LEAN_FORWARD`]): the target ZMP on the support sole moved forward, which brings
@@ -85,6 +95,13 @@ pub enum Adaptation {
         from: f64,
         /// The value used, m.
         to: f64,
+    },
+    /// The strike-out r₁, beyond the leg's reach where the kick line meets the strike-out
+    /// circle, was pulled horizontally towards the kick hip into the reach sphere
+    /// ([`crate::trajectory::pull_into_reach`]; tried after every other change of the lean).
+    StrikeOutPulledIntoReach {
+        /// How far r₁ moved, m.
+        by: f64,
     },
     /// The largest follow-through ‖s₂ − r₃‖ was lowered, m.
     FollowThroughShortened {
@@ -265,6 +282,13 @@ impl std::fmt::Display for Adaptation {
                 "strike-out shortened: at most {:.0} mm instead of {:.0} mm",
                 to * 1e3,
                 from * 1e3
+            ),
+            Self::StrikeOutPulledIntoReach { by } => write!(
+                f,
+                "strike-out pulled into the leg's reach: r1 {:.0} mm nearer the kick hip, {:.0} \
+                 mm inside the reach sphere",
+                by * 1e3,
+                crate::trajectory::REACH_PULL_MARGIN * 1e3
             ),
             Self::FollowThroughShortened { from, to } => write!(
                 f,
@@ -484,9 +508,22 @@ pub(super) struct Candidate {
     pub(super) changes: Vec<Adaptation>,
 }
 
+/// How many candidates [`candidates`] gives (the same for every request): 324, with `pull` the
+/// 108 of them without the strike-out shortened.
+pub(super) const fn candidate_count(pull: bool) -> usize {
+    let all = STRIKE_OUT.len() * FOLLOW_THROUGH.len() * CONTACT.len() * RAISE.len() * SPEED.len();
+    if pull { all / STRIKE_OUT.len() } else { all }
+}
+
 /// Every candidate, cheapest first (module documentation): the nominal one (no change; tried for
-/// its [`Adaptation::DurationStretchedForRaise`]) first.
-pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<Candidate> {
+/// its [`Adaptation::DurationStretchedForRaise`]) first; with `pull`, instead, those of knob 6
+/// (the strike-out pulled into reach, with each level of the knobs 2–5), which the search tries
+/// only once every lean's other candidates have failed.
+pub(super) fn candidates(
+    planner: &PlannerParams,
+    request: &KickRequest,
+    pull: bool,
+) -> Vec<Candidate> {
     let mut levels = Vec::new();
     for a in 0..STRIKE_OUT.len() {
         for b in 0..FOLLOW_THROUGH.len() {
@@ -503,8 +540,11 @@ pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<
     }
     // Stable: equal costs keep the knob order of the loops (strike-out varied last).
     levels.sort_by(|x, y| x.0.total_cmp(&y.0));
+    // The strike-out pulled into reach goes with each level of the other knobs but not with the
+    // strike-out shortened, which moves the point the pull replaces.
     levels
         .into_iter()
+        .filter(|(_, [a, ..])| !pull || *a == 0)
         .map(|(_, [a, b, l, c, d])| {
             let mut p = *planner;
             let mut q = *request;
@@ -517,6 +557,11 @@ pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<
                     from: planner.strike_out_max,
                     to,
                 });
+            }
+            if pull {
+                p.strike_out_into_reach = true;
+                // How far is known once the candidate is planned ([`fill_pull`]).
+                changes.push(Adaptation::StrikeOutPulledIntoReach { by: 0.0 });
             }
             if b > 0 {
                 let to = planner.follow_through_max * FOLLOW_THROUGH[b];
@@ -568,6 +613,16 @@ pub(super) fn candidates(planner: &PlannerParams, request: &KickRequest) -> Vec<
         .collect()
 }
 
+/// `changes` of a candidate with the pull of its strike-out into reach as planned: r₁ moved
+/// `by` m ([`crate::trajectory::KickPlan::strike_out_pull`]).
+pub(super) fn fill_pull(changes: &mut [Adaptation], by: f64) {
+    for change in changes {
+        if let Adaptation::StrikeOutPulledIntoReach { by: moved } = change {
+            *moved = by;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -576,8 +631,32 @@ mod tests {
     fn candidates_are_ordered_by_cost_and_change_what_they_say() {
         let planner = PlannerParams::default();
         let request = KickRequest::default();
-        let c = candidates(&planner, &request);
+        let mut c = candidates(&planner, &request, false);
         assert_eq!(c.len(), 3 * 3 * CONTACT.len() * 3 * 3);
+        assert_eq!(c.len(), candidate_count(false));
+        assert_eq!(
+            candidates(&planner, &request, true).len(),
+            candidate_count(true)
+        );
+        // The pulls: one for each candidate without the strike-out shortened, in its order.
+        let pulled = candidates(&planner, &request, true);
+        assert_eq!(pulled.len(), c.len() / 3);
+        let unshortened = c.iter().filter(|cand| {
+            !cand
+                .changes
+                .iter()
+                .any(|a| matches!(a, Adaptation::StrikeOutShortened { .. }))
+        });
+        for (with, without) in pulled.iter().zip(unshortened) {
+            assert!(with.planner.strike_out_into_reach && !without.planner.strike_out_into_reach);
+            assert_eq!(
+                with.changes[0],
+                Adaptation::StrikeOutPulledIntoReach { by: 0.0 }
+            );
+            assert_eq!(with.changes[1..], without.changes[..]);
+            assert_eq!(with.request, without.request);
+        }
+        c.extend(pulled);
         // The nominal kick first, then the cheapest change: one level of one geometric knob,
         // never the speed.
         assert!(c[0].changes.is_empty());
@@ -594,6 +673,9 @@ mod tests {
                     }
                     Adaptation::FollowThroughShortened { to, .. } => {
                         assert!((cand.planner.follow_through_max - to).abs() < 1e-15);
+                    }
+                    Adaptation::StrikeOutPulledIntoReach { .. } => {
+                        assert!(cand.planner.strike_out_into_reach);
                     }
                     Adaptation::PushShortened { from, to } => {
                         assert!(to < from && (cand.planner.lambda_after - to).abs() < 1e-15);

@@ -64,6 +64,9 @@ struct Candidates {
     refused: Box<Refused>,
     /// The lean whose candidates are tried: 0 the default lean, then [`Refused::others`].
     lean: usize,
+    /// Whether this is the second pass over the leans: the candidates with the strike-out
+    /// pulled into reach, tried once every lean's others have failed.
+    pull: bool,
     /// That lean's candidates ([`adapt::candidates`]).
     list: Vec<adapt::Candidate>,
     /// The next of them to try.
@@ -119,8 +122,9 @@ impl Search {
             Ok(AsRequested::Refused(refused)) => Progress::Pending(Self {
                 request: *request,
                 stage: Stage::Candidates(Candidates {
-                    list: adapt::candidates(&refused.nominal.planner, request),
+                    list: adapt::candidates(&refused.nominal.planner, request, false),
                     refused,
+                    pull: false,
                     lean: 0,
                     next: 0,
                 }),
@@ -214,13 +218,21 @@ impl Search {
             Stage::Candidates(Candidates {
                 refused,
                 lean,
-                list: candidates,
+                pull,
+                list: _,
                 next,
             }) => {
+                // Every lean's list has the same length in each pass.
                 let leans = refused.leans();
+                let (first, second) = (adapt::candidate_count(false), adapt::candidate_count(true));
+                let before = if *pull {
+                    leans * first + lean * second
+                } else {
+                    lean * first
+                };
                 SearchStage::Adapting {
-                    tried: lean * candidates.len() + next,
-                    all: leans * candidates.len(),
+                    tried: before + next,
+                    all: leans * (first + second),
                 }
             }
             Stage::Stretching(boxed) => {
@@ -251,12 +263,22 @@ impl Candidates {
         let Self {
             refused,
             mut lean,
+            mut pull,
             list: mut candidates,
             mut next,
         } = self;
         loop {
             let Some((here, leaned)) = refused.lean(lean) else {
-                return Progress::Done(Err(refused.refusal));
+                if pull {
+                    return Progress::Done(Err(refused.refusal));
+                }
+                // Every lean's candidates are spent: the second pass, with the strike-out
+                // pulled into reach, from the default lean.
+                pull = true;
+                lean = 0;
+                next = 0;
+                candidates = adapt::candidates(&refused.nominal.planner, &request, true);
+                continue;
             };
             while let Some(candidate) = candidates.get(next) {
                 if *budget == 0 {
@@ -265,6 +287,7 @@ impl Candidates {
                         stage: Stage::Candidates(Self {
                             refused,
                             lean,
+                            pull,
                             list: candidates,
                             next,
                         }),
@@ -274,6 +297,7 @@ impl Candidates {
                 next += 1;
                 if let Some(tried) = try_candidate(model, here, candidate, request.speed) {
                     let mut changes = candidate.changes.clone();
+                    adapt::fill_pull(&mut changes, tried.prepared.plan.strike_out_pull);
                     changes.extend(tried.stretched);
                     let found = Found {
                         leaned,
@@ -295,9 +319,9 @@ impl Candidates {
             // This lean's candidates are spent: the next lean's, if there is one.
             lean += 1;
             next = 0;
-            candidates = refused
-                .lean(lean)
-                .map_or_else(Vec::new, |(l, _)| adapt::candidates(&l.planner, &request));
+            candidates = refused.lean(lean).map_or_else(Vec::new, |(l, _)| {
+                adapt::candidates(&l.planner, &request, pull)
+            });
         }
     }
 }
@@ -326,6 +350,10 @@ fn try_candidate(
     // cheapest). The plan is made once and then checked.
     let candidate_plan = plan(&candidate.request, &candidate.planner).ok()?;
     if candidate_plan.early_contact {
+        return None;
+    }
+    // A pull candidate whose strike-out was within reach is a candidate tried before.
+    if candidate.planner.strike_out_into_reach && candidate_plan.strike_out_pull == 0.0 {
         return None;
     }
     match lean.attempt_planned(model, &candidate_plan, &candidate.request) {
@@ -377,8 +405,8 @@ fn try_candidate(
 /// [`super::plan_kick`] in steps, for a caller that must not wait for the whole search (the app,
 /// in the share of a frame it has): the request as given at once ([`PlanSearch::start`]: two
 /// attempts at most, 0.1–1 ms natively), then a few candidates of the adaptations at a time
-/// ([`PlanSearch::advance`]; the search of a refused request tries 648 of them, 18–26 ms
-/// natively), then the longer durations of the kick found if its joints would be too fast (up to
+/// ([`PlanSearch::advance`]; the search of a refused request with the arms down tries 864
+/// of them, 21.5 ms natively in `plan_kick/refused_after_search`), then the longer durations of the kick found if its joints would be too fast (up to
 /// [`adapt::STRETCH_TRIES`] plans with their checks, 0.5–1 ms each natively). Candidates and
 /// durations are tried in [`super::plan_kick`]'s order, so the search ends with exactly its
 /// result, however it was divided.

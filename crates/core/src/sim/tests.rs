@@ -81,9 +81,12 @@ fn grid_of_kicks_stays_balanced() {
     // limit in the contact (`contact_joint_speed_ratio`) took TOO_CLOSE from 22 to 14 and
     // OFF_SPEED from 84 to 68 (the servo model follows a slower foot more closely); the floor of
     // that slowing taken from the user's speed where a candidate had lowered it already (no
-    // 0.7 · 0.7 v) put OFF_SPEED back to 72.
+    // 0.7 · 0.7 v) put OFF_SPEED back to 72. The strike-out pulled into the leg's reach
+    // (`Adaptation::StrikeOutPulledIntoReach`) added eight 90° kicks at (0.20, 0.02–0.03) m, both
+    // feet and balancers, all balanced and all off the planned contact speed by 28–49 %: their
+    // foot winds up over a few centimetres only and the servo model lags it into the ball (80).
     const TOO_CLOSE: usize = 14;
-    const OFF_SPEED: usize = 72;
+    const OFF_SPEED: usize = 80;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();

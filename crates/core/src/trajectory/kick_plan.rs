@@ -8,7 +8,7 @@ use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// How a strike-out or swing-out point was constructed.
-// Five independent facts about one construction, reported as such (not a state machine).
+// Six independent facts about one construction, reported as such (not a state machine).
 #[allow(clippy::struct_excessive_bools)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct PointConstruction {
@@ -24,6 +24,12 @@ pub struct PointConstruction {
     /// ([`crate::trajectory::PlannerParams::strike_out_offset`], `swing_out_offset`).
     #[serde(default)]
     pub edited: bool,
+    /// The constructed point lay beyond the leg's reach sphere and was pulled horizontally
+    /// towards the reach centre, to [`crate::trajectory::REACH_PULL_MARGIN`] inside it
+    /// ([`crate::trajectory::pull_into_reach`], where
+    /// [`crate::trajectory::PlannerParams::strike_out_into_reach`] allows it).
+    #[serde(default)]
+    pub pulled_into_reach: bool,
 }
 
 /// A complete kick-foot trajectory (support-foot frame of the actual support foot, SI units).
@@ -49,6 +55,10 @@ pub struct KickPlan {
     pub strike_out: PointConstruction,
     /// How s₂ (r₄) was constructed.
     pub swing_out: PointConstruction,
+    /// How far r₁ was pulled towards the kick hip into the reach sphere (rule 4,
+    /// [`crate::trajectory::PlannerParams::strike_out_into_reach`]), m; 0 when it was not.
+    #[serde(default)]
+    pub strike_out_pull: f64,
     /// Δ₀ … Δ₄, s.
     pub durations: [f64; SEGMENTS],
     /// The kick-foot sole trajectory B(t).

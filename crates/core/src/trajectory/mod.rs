@@ -48,7 +48,7 @@ pub use params::{
     MAX_POINT_OFFSET, NAO_BUMPER_HEIGHT, NAO_FOOT_HEIGHT, NAO_LEG_LENGTH, PlannerParams,
 };
 use points::check_ball_clear_of_feet;
-pub use points::{reference_points, strike_and_swing_points};
+pub use points::{REACH_PULL_MARGIN, pull_into_reach, reference_points, strike_and_swing_points};
 pub use reach::max_reach_distance;
 use reach::min_height;
 pub use request::{KickRequest, MAX_DURATION};
@@ -93,12 +93,25 @@ fn plan_canonical(request: &KickRequest, params: &PlannerParams) -> Result<KickP
     let d = Unit::new_normalize(request.direction_vector());
     check_ball_clear_of_feet(request, params)?;
     let (contact, b) = contact_point(&params.contour, &request.ball, &d)?;
-    let (s1, mut strike_out, s2, mut swing_out) = strike_and_swing_points(&b, &d, params);
+    let (mut s1, mut strike_out, s2, mut swing_out) = strike_and_swing_points(&b, &d, params);
     strike_out.edited = params.point_edited(1);
     swing_out.edited = params.point_edited(4);
-    let points = reference_points(&b, &d, &s1, &s2, params);
     let centre = params.reach_centre();
     let reach = params.reach_radius;
+    // Rule 4, where allowed: a constructed strike-out beyond the reach is pulled into it; a
+    // point the user placed stays where it was put (and is refused there if out of reach). Its
+    // distance before, for the refusal if the pulled kick meets the ball early.
+    let mut unpulled = None;
+    if params.strike_out_into_reach
+        && !strike_out.edited
+        && let Some(pulled) = pull_into_reach(&s1, params.kick_height, &centre, reach)
+    {
+        let distance = (Vector3::new(s1.x, s1.y, params.kick_height) - centre).norm();
+        unpulled = Some((distance, (pulled - s1).norm()));
+        s1 = pulled;
+        strike_out.pulled_into_reach = true;
+    }
+    let points = reference_points(&b, &d, &s1, &s2, params);
 
     // Speed-independent reachability of the reference points themselves.
     // The contact segment first: if it is out of reach, the ball is.
@@ -163,6 +176,16 @@ fn plan_canonical(request: &KickRequest, params: &PlannerParams) -> Result<KickP
     let contact_speed = chosen.spline.evaluate_fast(contact_time).velocity.norm();
     let min_height = min_height(&chosen.spline);
     let early_contact = contact_time < chosen.spline.breakpoints()[2] - 1e-9;
+    // A pulled strike-out that makes the foot meet the ball before its contact segment gives a kick
+    // that does not go where it was asked to: the point is out of reach, as constructed.
+    if early_contact && let Some((distance, _)) = unpulled {
+        return Err(PlanError::ReferencePointOutOfReach {
+            index: 1,
+            name: POINT_NAMES[1],
+            distance,
+            reach,
+        });
+    }
 
     Ok(KickPlan {
         request: *request,
@@ -175,6 +198,7 @@ fn plan_canonical(request: &KickRequest, params: &PlannerParams) -> Result<KickP
         reference_points: points,
         strike_out,
         swing_out,
+        strike_out_pull: unpulled.map_or(0.0, |(_, moved)| moved),
         durations: chosen.durations,
         spline: chosen.spline,
         hip: params.hip,

@@ -79,6 +79,12 @@ pub struct PlannerParams {
     /// Direct edit of r₅ (the end pose of the spline, from which the foot is lowered back to
     /// r₀): its offset from r₀ + end_raise·ẑ, m. Default zero.
     pub end_offset: Vector3<f64>,
+    /// Step 2, rule 4 (not in the paper; [`crate::trajectory::pull_into_reach`]): a constructed
+    /// strike-out r₁ beyond the leg's reach sphere is pulled horizontally towards the kick hip,
+    /// [`crate::trajectory::REACH_PULL_MARGIN`] inside the sphere, instead of refusing the kick.
+    /// Default false: the construction of Fig. 1b. The engine's adaptation sets it where nothing
+    /// else makes the kick executable ([`crate::engine::Adaptation::StrikeOutPulledIntoReach`]).
+    pub strike_out_into_reach: bool,
 }
 
 /// The largest offset of a directly edited reference point from its construction, per axis, m.
@@ -169,6 +175,7 @@ impl PlannerParams {
             strike_out_offset: Vector2::zeros(),
             swing_out_offset: Vector2::zeros(),
             end_offset: Vector3::zeros(),
+            strike_out_into_reach: false,
         }
     }
 

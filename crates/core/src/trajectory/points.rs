@@ -84,6 +84,48 @@ pub fn strike_and_swing_points(
     (b + d.into_inner() * tau1, c1, b + d.into_inner() * tau2, c2)
 }
 
+/// How far inside the reach sphere [`pull_into_reach`] puts a strike-out point, m: room for the
+/// spline, which passes through r₁ with a nonzero velocity and bulges beyond it towards r₂, to
+/// stay within reach at the requested speed (at 2 mm eq. 7 slows the pulled kicks or finds no
+/// feasible speed: 50.1 % of the coverage grid accepted by the planner with the pull as the
+/// construction, 52.4 % at 10 mm, 55.0 % at 20 mm, where more of them meet the ball early).
+pub const REACH_PULL_MARGIN: f64 = 0.01;
+
+/// Step 2, rule 4 (not in the paper; applied where
+/// [`PlannerParams::strike_out_into_reach`] is set): a strike-out s₁ whose reference point
+/// p = (s₁, h) lies beyond the reach sphere ‖p − c‖ ≤ d_max around the reach centre c is moved
+/// horizontally towards c until ‖p − c‖ = d_max − m, m = [`REACH_PULL_MARGIN`]:
+/// s₁′ = c_xy + (s₁ − c_xy)·ρ/‖s₁ − c_xy‖ with ρ = √((d_max − m)² − (h − c_z)²).
+///
+/// The paper puts s₁ where the kick line meets the strike-out circle (rule 1), which takes no
+/// account of the leg: for a kick across the body from the outside (50° with the right foot at a
+/// ball in front of it) the strike-out lies out beside the foot, 4.7 mm beyond the reach even at
+/// the shortest strike-out, and the kick is refused although its contact segment is within
+/// reach. Pulled in, the foot winds up from nearer its hip and still meets the ball on the
+/// contact segment (which is not moved). Points within reach are left where they are: `None`
+/// for them, and where no point at the kick height can be within d_max − m.
+#[must_use]
+pub fn pull_into_reach(
+    s: &Vector2<f64>,
+    kick_height: f64,
+    centre: &Vector3<f64>,
+    reach: f64,
+) -> Option<Vector2<f64>> {
+    let p = Vector3::new(s.x, s.y, kick_height);
+    if (p - centre).norm() <= reach {
+        return None;
+    }
+    let target = reach - REACH_PULL_MARGIN;
+    let dz = kick_height - centre.z;
+    let rho2 = target * target - dz * dz;
+    let offset = s - centre.xy();
+    let horizontal = offset.norm();
+    if rho2 <= 0.0 || horizontal <= f64::EPSILON {
+        return None;
+    }
+    Some(centre.xy() + offset * (rho2.sqrt() / horizontal))
+}
+
 /// Step 2: the six reference points r₀ … r₅ (canonical frame):
 /// r₀ = start, r₁ = (s₁ + Δ₁, h), r₂ = (b − λ₁d, h), r₃ = (b + λ₂d, h), r₄ = (s₂ + Δ₄, h),
 /// r₅ = r₀ + end_raise·ẑ + Δ₅, with h the kick height and Δ₁, Δ₄, Δ₅ the direct edits

@@ -546,3 +546,89 @@ fn edited_points_are_still_checked_and_refused_with_their_range() {
         assert!(e.to_string().contains(name), "{e}");
     }
 }
+
+#[test]
+fn a_point_beyond_the_reach_is_pulled_horizontally_to_the_margin_inside_it() {
+    let centre = Vector3::new(0.013, -0.045, 0.177);
+    let reach = 0.1928;
+    let h = 0.0401;
+    // Beyond: moved along the horizontal ray from the centre, to d_max − margin, height kept.
+    let s = Vector2::new(0.0273, -0.1868);
+    let pulled = pull_into_reach(&s, h, &centre, reach).unwrap();
+    let p = Vector3::new(pulled.x, pulled.y, h);
+    assert!(((p - centre).norm() - (reach - REACH_PULL_MARGIN)).abs() < 1e-12);
+    let (ray, moved) = (s - centre.xy(), pulled - centre.xy());
+    assert!(
+        (ray.x * moved.y - ray.y * moved.x).abs() < 1e-15,
+        "not on the ray"
+    );
+    assert!(ray.dot(&moved) > 0.0 && moved.norm() < ray.norm());
+    // Within d_max − margin already: left alone; where no point at the kick height can be
+    // within reach, or straight below the centre: nothing to pull.
+    let inside = centre.xy() + (s - centre.xy()) * 0.5;
+    assert_eq!(pull_into_reach(&inside, h, &centre, reach), None);
+    assert_eq!(pull_into_reach(&s, centre.z - reach, &centre, reach), None);
+    assert_eq!(pull_into_reach(&centre.xy(), h, &centre, 0.1), None);
+}
+
+#[test]
+fn the_strike_out_of_the_paper_50_degree_kick_is_pulled_into_reach_where_allowed() {
+    // The paper's 50° kick at the ball in front of the right foot: on the strike-out circle r₁
+    // lies 0.1975 m from the kick hip, beyond the reach 0.1928 m — refused by the construction
+    // of Fig. 1b (the default).
+    let r = request(0.17, -0.10, 50.0, 0.9, 1.0, Foot::Right);
+    let paper = PlannerParams::default();
+    let Err(PlanError::ReferencePointOutOfReach {
+        index: 1, distance, ..
+    }) = plan(&r, &paper)
+    else {
+        panic!("{:?}", plan(&r, &paper));
+    };
+    let params = PlannerParams {
+        strike_out_into_reach: true,
+        ..paper
+    };
+    let p = plan(&r, &params).unwrap();
+    assert!(p.strike_out.pulled_into_reach && !p.swing_out.pulled_into_reach);
+    let d1 = (p.reference_points[1] - p.reach_centre).norm();
+    assert!(
+        (d1 - (p.reach_radius - REACH_PULL_MARGIN)).abs() < 1e-12,
+        "{d1}"
+    );
+    assert!(distance > p.reach_radius && p.strike_out_pull > 0.0);
+    assert!(p.max_distance <= p.reach_radius * (1.0 + 1e-9));
+    assert!(!p.early_contact);
+    // Pulled horizontally: r₁ at the kick height, moved by strike_out_pull towards the hip.
+    let unpulled = strike_and_swing_points(
+        &p.ball_contact_origin.xy(),
+        &Unit::new_normalize(p.direction),
+        &params,
+    )
+    .0;
+    let moved = p.reference_points[1].xy() - unpulled;
+    assert!((moved.norm() - p.strike_out_pull).abs() < 1e-12);
+    assert!(moved.dot(&(p.reach_centre.xy() - unpulled)) > 0.0);
+    assert!((p.reference_points[1].z - params.kick_height).abs() < 1e-15);
+    // The contact segment is the paper's: r₂ = b − λ₁d, r₃ = b + λ₂d.
+    let b = p.ball_contact_origin;
+    let d = Vector3::new(p.direction.x, p.direction.y, 0.0);
+    assert!((p.reference_points[2] - (b - d * params.lambda_before)).norm() < 1e-12);
+    assert!((p.reference_points[3] - (b + d * params.lambda_after)).norm() < 1e-12);
+    // The left foot's mirror image is pulled alike.
+    let left = plan(&r.mirrored(), &params).unwrap();
+    assert!(left.strike_out.pulled_into_reach);
+    assert!((left.reference_points[1].y + p.reference_points[1].y).abs() < 1e-12);
+    // A point the user placed stays where it was put: refused there.
+    let edited = PlannerParams {
+        strike_out_offset: Vector2::new(0.0, -0.001),
+        ..params
+    };
+    assert!(matches!(
+        plan(&r, &edited),
+        Err(PlanError::ReferencePointOutOfReach { index: 1, .. })
+    ));
+    // Kicks whose strike-out is within reach are constructed as without the rule.
+    let default = plan(&KickRequest::default(), &params).unwrap();
+    assert!(!default.strike_out.pulled_into_reach && default.strike_out_pull == 0.0);
+    assert_eq!(default.reference_points, default_plan().reference_points);
+}

@@ -132,7 +132,7 @@ impl KickStudio {
 
     /// Plans the current design: the request as given at once (0.1–1 ms natively); when the
     /// engine refuses it and an adaptation may cure that, the search for a nearby executable kick
-    /// ([`PlanSearch`], up to 648 candidates, 18–26 ms natively when none works), and when the
+    /// ([`PlanSearch`], up to 864 candidates, about 20 ms natively when none works), and when the
     /// kick's joints would be too fast away from the ball the search of a longer duration (up to
     /// four plans), run in this frame's share and go on in the next frames'
     /// ([`KickStudio::run_plan_search`]) — in the meantime the outcome is what the search gives

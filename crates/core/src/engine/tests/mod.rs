@@ -4,6 +4,7 @@ use crate::sim::Simulator;
 use crate::trajectory::PlanError;
 
 mod arms;
+mod pull;
 
 #[test]
 fn engine_starts_in_the_stand_posture() {
