@@ -481,6 +481,21 @@ const SPEED: [f64; 3] = [1.0, 0.85, SLOWEST];
 /// the least a duration stretch may leave of the planned speed through eq. 7.
 pub const SLOWEST: f64 = 0.7;
 
+/// The speed, m/s, that every lowering of a kick's speed together stays above [`SLOWEST`] of
+/// (the servo slowing, the duration stretches): the user's requested speed `user_speed` where
+/// the candidate lowered the speed itself (its request's speed `candidate_speed` is lower:
+/// [`Adaptation::SpeedLowered`]), else `planned`, the speed planned for the candidate's request
+/// (eq. 7 may have lowered it: that reduction is the plan's own). So a candidate's 0.7 v is not
+/// slowed to 0.7 · 0.7 v.
+#[must_use]
+pub(super) fn floor_base(candidate_speed: f64, user_speed: f64, planned: f64) -> f64 {
+    if candidate_speed < user_speed {
+        user_speed
+    } else {
+        planned
+    }
+}
+
 /// Whether a change of the knobs may cure `error`.
 #[must_use]
 pub fn adaptable(error: &EngineError) -> bool {

@@ -160,10 +160,9 @@ impl Search {
                     _ => None,
                 })
                 .unwrap_or((kick_request.duration, prepared.plan.speed));
-            let user_speed = match found.requested_speed {
-                Some(requested) if kick_request.speed < requested => requested,
-                _ => kick_speed,
-            };
+            let user_speed = found.requested_speed.map_or(kick_speed, |requested| {
+                adapt::floor_base(kick_request.speed, requested, kick_speed)
+            });
             let user = (user_duration, user_speed);
             let stretch = Stretch::new(lean, planner, kick_request, prepared, user);
             Progress::Pending(Self {
@@ -364,13 +363,8 @@ fn try_candidate(
         }),
         Err(EngineError::FeetCollide { .. }) => {
             let from = candidate.request.duration;
-            // Every lowering of the speed together stays above SLOWEST of the speed at the
-            // user's request: the user's speed where the candidate lowered it itself.
-            let floor_base = if candidate.request.speed < user_speed {
-                user_speed
-            } else {
-                candidate_plan.speed
-            };
+            let floor_base =
+                adapt::floor_base(candidate.request.speed, user_speed, candidate_plan.speed);
             adapt::RAISE_STRETCH.iter().find_map(|&factor| {
                 let longer = KickRequest {
                     duration: from * factor,

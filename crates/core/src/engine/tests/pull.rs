@@ -30,13 +30,18 @@ fn a_strike_out_beyond_reach_is_pulled_in_where_no_other_change_works() {
     let across = request(0.18, -0.06, 75.0);
     let kick = plan_kick(&model, &params, &across).unwrap();
     let by = pull_of(&kick).unwrap_or_else(|| panic!("{:?}", kick.adaptations));
-    assert!(by > 0.0 && (by - kick.plan.strike_out_pull).abs() < 1e-15, "{by}");
+    assert!(
+        by > 0.0 && (by - kick.plan.strike_out_pull).abs() < 1e-15,
+        "{by}"
+    );
     assert!(kick.plan.strike_out.pulled_into_reach && !kick.plan.early_contact);
     let r1 = (kick.plan.reference_points[1] - kick.plan.reach_centre).norm();
     let inside = kick.plan.reach_radius - crate::trajectory::REACH_PULL_MARGIN;
     assert!((r1 - inside).abs() < 1e-9, "{r1}");
     assert!(
-        kick.adaptations[0].to_string().contains("mm nearer the kick hip"),
+        kick.adaptations[0]
+            .to_string()
+            .contains("mm nearer the kick hip"),
         "{}",
         kick.adaptations[0]
     );
@@ -46,7 +51,10 @@ fn a_strike_out_beyond_reach_is_pulled_in_where_no_other_change_works() {
     // As given its strike-out is out of reach.
     assert!(matches!(
         plan_as_requested(&model, &params, &across),
-        Err(EngineError::Plan(PlanError::ReferencePointOutOfReach { index: 1, .. }))
+        Err(EngineError::Plan(PlanError::ReferencePointOutOfReach {
+            index: 1,
+            ..
+        }))
     ));
     // The default kick and the paper's 25° kick are found in the first pass: no pull.
     for r in [KickRequest::default(), request(0.17, -0.10, 25.0)] {
