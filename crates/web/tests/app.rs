@@ -721,6 +721,32 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
     harness.snapshot_options("app_push_shortened", &support::snapshot_options());
 }
 
+#[test]
+fn a_strike_out_beyond_reach_is_pulled_in_and_the_notice_line_says_so() {
+    // 75° across the body at (0.18, −0.06) m: wherever the other changes put the strike-out, it
+    // lies beyond the leg's reach; the engine pulls it towards the kick hip, last of all.
+    let mut harness = support::app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = Vector2::new(0.18, -0.06);
+    d.request.direction = 75f64.to_radians();
+    d.request.duration = 0.9;
+    harness.state_mut().propose(d, "test");
+    support::pause(&mut harness, 0.0);
+    let app = harness.state();
+    assert!(app.outcome.refusal.is_none());
+    assert!(
+        app.outcome.adaptations.iter().any(|a| matches!(
+            a,
+            kick_core::engine::Adaptation::StrikeOutPulledIntoReach { by } if *by > 0.0
+        )),
+        "{:?}",
+        app.outcome.adaptations
+    );
+    harness.get_by_label_contains("strike-out pulled into the leg's reach");
+    support::pause(&mut harness, 1.3);
+    harness.snapshot_options("app_strike_out_pulled", &support::snapshot_options());
+}
+
 /// A kick too short for the servos: T 0.4 s towards 30° at (0.17, −0.08) m is executable as
 /// requested, but its kick leg would move at 1.7 × its velocity limit away from the ball. The
 /// engine stretches T (longer durations until one is slow enough, then a bisection); the app tries them a frame slice at a time, showing the kick at its
