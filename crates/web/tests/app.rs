@@ -699,12 +699,7 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
     // 30 mm further ahead than the default ball: with the paper's push of λ₂ = 55 mm past the
     // ball, r₃ would be 0.2015 m from the kick hip (the reach is 0.1928 m); the engine shortens
     // the push instead of refusing, and the notice line says so.
-    let mut harness = support::app(0.0);
-    let mut d = harness.state().design;
-    d.request.ball = Vector2::new(0.20, -0.10);
-    d.request.duration = 0.9;
-    harness.state_mut().propose(d, "test");
-    support::pause(&mut harness, 0.0);
+    let mut harness = support::app_with_kick(Vector2::new(0.20, -0.10), 0.0, 0.9);
     let app = harness.state();
     assert!(app.outcome.refusal.is_none());
     assert!(
@@ -725,13 +720,7 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
 fn a_strike_out_beyond_reach_is_pulled_in_and_the_notice_line_says_so() {
     // 75° across the body at (0.18, −0.06) m: wherever the other changes put the strike-out, it
     // lies beyond the leg's reach; the engine pulls it towards the kick hip, last of all.
-    let mut harness = support::app(0.0);
-    let mut d = harness.state().design;
-    d.request.ball = Vector2::new(0.18, -0.06);
-    d.request.direction = 75f64.to_radians();
-    d.request.duration = 0.9;
-    harness.state_mut().propose(d, "test");
-    support::pause(&mut harness, 0.0);
+    let mut harness = support::app_with_kick(Vector2::new(0.18, -0.06), 75.0, 0.9);
     let app = harness.state();
     assert!(app.outcome.refusal.is_none());
     assert!(

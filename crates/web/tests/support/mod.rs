@@ -7,6 +7,7 @@
 use egui::{Event, Modifiers, PointerButton, Pos2, Vec2};
 use egui_kittest::{Harness, SnapshotOptions};
 use kick_studio::KickStudio;
+use nalgebra::Vector2;
 
 /// The window size of the app tests, points.
 pub const SIZE: Vec2 = Vec2::new(1400.0, 900.0);
@@ -48,7 +49,7 @@ pub fn app_sized(size: Vec2, time: f64) -> Harness<'static, KickStudio> {
 pub fn left_kick(harness: &mut Harness<'_, KickStudio>, plot: kick_studio::plots::PlotKind) {
     let mut d = harness.state().design;
     d.request.kick_foot = kick_core::Foot::Left;
-    d.request.ball = nalgebra::Vector2::new(0.16, 0.06);
+    d.request.ball = Vector2::new(0.16, 0.06);
     d.request.direction = (-20f64).to_radians();
     harness.state_mut().propose(d, "test");
     harness.state_mut().ui.plot = plot;
@@ -62,6 +63,23 @@ pub fn pause(harness: &mut Harness<'_, KickStudio>, time: f64) {
     app.animation.time = time;
     app.ui.show_stats = false;
     harness.run();
+}
+
+/// An app at t = 0 with the default design's kick moved to `ball` (m), `direction_deg` and
+/// duration T = `duration` (s), planned and paused at t = 0.
+pub fn app_with_kick(
+    ball: Vector2<f64>,
+    direction_deg: f64,
+    duration: f64,
+) -> Harness<'static, KickStudio> {
+    let mut harness = app(0.0);
+    let mut d = harness.state().design;
+    d.request.ball = ball;
+    d.request.direction = direction_deg.to_radians();
+    d.request.duration = duration;
+    harness.state_mut().propose(d, "test");
+    pause(&mut harness, 0.0);
+    harness
 }
 
 /// Drags with the primary button from `from` to `to` in `steps` moves, one frame each.
