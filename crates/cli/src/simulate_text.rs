@@ -105,10 +105,10 @@ fn physics_lines(p: &PhysicsSummary) -> Vec<String> {
                 (Some(_), None) => "NEVER left the ground".to_owned(),
                 (None, _) => "not lifted (the kick did not get that far)".to_owned(),
             },
-            if p.kick_foot_ground_contact {
-                "YES"
-            } else {
-                "no"
+            match (p.kick_foot_ground_contact, p.kick_foot_ground_contact_time) {
+                (true, Some(at)) => format!("YES, at t = {at:.3} s, after rising clear of it"),
+                (true, None) => "YES".to_owned(),
+                (false, _) => "no".to_owned(),
             }
         ),
         format!(

@@ -72,8 +72,12 @@ pub(crate) struct Verdicts {
     /// The first substep of the swing in which none of the kick sole's points touched the
     /// ground, s.
     pub kick_foot_off_ground: Option<f64>,
-    /// The kick foot touched the ground during the swing after it had left it.
-    pub kick_foot_ground_contact: bool,
+    /// The first substep of the swing in which every vertex of the kick sole was higher than
+    /// the lift height (2 mm) above the ground, s.
+    pub kick_foot_cleared: Option<f64>,
+    /// When the kick foot first touched the ground during the swing after it had risen clear of
+    /// it, s.
+    pub kick_foot_ground_contact: Option<f64>,
     /// Largest |τ| / effort limit.
     pub peak_torque: Extreme,
     /// Its joint.
@@ -101,7 +105,8 @@ impl Verdicts {
             min_foot_clearance: Extreme::min(),
             kick_foot_lift_start: None,
             kick_foot_off_ground: None,
-            kick_foot_ground_contact: false,
+            kick_foot_cleared: None,
+            kick_foot_ground_contact: None,
             peak_torque: Extreme::max(),
             peak_torque_joint: JointId::LHipYawPitch,
             peak_velocity: Extreme::max(),

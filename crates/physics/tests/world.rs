@@ -319,22 +319,31 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
 /// The kick foot's lift-off and the swing's ground contact are told apart: the default kick's
 /// sole leaves the ground a few substeps after the engine begins lifting it (its last newtons
 /// coming off its inner edge) and does not touch the ground again until it is lowered; a spline
-/// that ends on the ground (no end raise) sets the retracting sole down during the swing.
+/// that ends on the ground (no end raise) sets the retracting sole down during the swing. A sole
+/// that grazes the ground once more within the first millimetre of its lift-off (the 60° kick at
+/// (0.19, −0.06) m, T 0.9 s: 0.9 N, 2 ms after it left, its lowest vertex 0.9 mm up) has not
+/// touched it "in the swing": only a touch after every sole vertex was 2 mm up counts.
 #[test]
 fn the_kick_foot_lifts_off_and_swings_clear_of_the_ground() {
     let model = RobotModel::nao_v6();
-    let request = KickRequest::default();
-    let run = |end_raise: Option<f64>| {
+    let run = |request: &KickRequest, end_raise: Option<f64>| {
         let mut params = KickParams::default();
         if let Some(h) = end_raise {
             params.planner.end_raise = h;
         }
-        let plant = PhysicsPlant::new(&model, &params, &request, 1).unwrap();
-        let mut sim = Simulator::with_plant(&model, &params, &request, plant).unwrap();
+        let plant = PhysicsPlant::new(&model, &params, request, 1).unwrap();
+        let mut sim = Simulator::with_plant(&model, &params, request, plant).unwrap();
         while !sim.step(50).unwrap() {}
-        sim.into_simulation().summary.physics.unwrap()
+        let simulation = sim.into_simulation();
+        let retract = simulation
+            .summary
+            .phases
+            .iter()
+            .find(|p| p.phase == Phase::Retract)
+            .map(|p| (p.start, p.start + p.duration));
+        (simulation.summary.physics.unwrap(), retract)
     };
-    let p = run(None);
+    let (p, _) = run(&KickRequest::default(), None);
     let start = p.kick_foot_lift_start.unwrap();
     let off = p.kick_foot_off_ground_time.unwrap();
     assert!(
@@ -342,11 +351,28 @@ fn the_kick_foot_lifts_off_and_swings_clear_of_the_ground() {
         "lift-off {start} → {off}"
     );
     assert!(!p.kick_foot_ground_contact, "{p:?}");
-    let low = run(Some(0.0));
+    assert_eq!(p.kick_foot_ground_contact_time, None);
+    let (low, retract) = run(&KickRequest::default(), Some(0.0));
+    let (retract_start, retract_end) = retract.unwrap();
+    let touch = low.kick_foot_ground_contact_time.unwrap();
     assert!(
         low.kick_foot_off_ground_time.is_some() && low.kick_foot_ground_contact,
         "{low:?}"
     );
+    assert!(
+        (retract_start..=retract_end).contains(&touch),
+        "touched at {touch} s, retraction {retract_start}…{retract_end} s"
+    );
+    let grazing = KickRequest {
+        ball: nalgebra::Vector2::new(0.19, -0.06),
+        direction: 60.0_f64.to_radians(),
+        duration: 0.9,
+        speed: 1.0,
+        ..KickRequest::default()
+    };
+    let (graze, _) = run(&grazing, None);
+    assert!(graze.kick_foot_off_ground_time.is_some(), "{graze:?}");
+    assert!(!graze.kick_foot_ground_contact, "{graze:?}");
 }
 
 /// A kick whose foot sweeps past the support foot within rapier's prediction distance keeps the

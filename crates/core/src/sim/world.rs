@@ -443,8 +443,12 @@ pub struct PhysicsSummary {
     /// substeps after `kick_foot_lift_start`, while the sole's last load comes off.
     pub kick_foot_off_ground_time: Option<f64>,
     /// The kick foot touched the ground during the swing (strike-out to retraction) after it had
-    /// left it, or never left it.
+    /// risen clear of it (every sole vertex more than 2 mm up: the lift-off's last grazes within
+    /// that millimetre or two are part of the lift-off), or never left it.
     pub kick_foot_ground_contact: bool,
+    /// When it first touched the ground after rising clear, s (`None`: it did not, or it never
+    /// left the ground).
+    pub kick_foot_ground_contact_time: Option<f64>,
     /// Largest |τ| / effort limit over joints and substeps (τ the motor torque; the effort limit
     /// the model's, i.e. the URDF's).
     pub peak_torque_ratio: f64,

@@ -85,6 +85,7 @@ impl PhysicsPlant {
         };
         let t = self.time;
         let sole = self.sole_pose(robot, self.support);
+        let kick_sole = self.sole_pose(robot, self.support.other());
         let v = &mut self.verdicts;
         // Fall: torso tilt or height.
         let torso = self.world.bodies[robot.torso].position();
@@ -120,14 +121,28 @@ impl PhysicsPlant {
             v.lift_time = Some(t);
         }
         // Kick foot on the ground during the swing: it leaves the ground in the first substeps
-        // of the strike-out (the lift-off, recorded as such); a touch after that is a contact.
+        // of the strike-out (the lift-off, recorded as such) and may graze it once more within
+        // the next millimetre (the lift-off's last load coming off); a touch after the whole
+        // sole has risen clear of the ground (every vertex higher than `LIFT_HEIGHT`) is a
+        // contact.
         let kick = foot_index(self.support.other());
         if phase.spline_segment().is_some() {
             let touching = self.reading.points[kick] > 0;
-            match v.kick_foot_off_ground {
-                None if !touching => v.kick_foot_off_ground = Some(t),
-                Some(_) if touching => v.kick_foot_ground_contact = true,
-                _ => {}
+            if v.kick_foot_off_ground.is_none() && !touching {
+                v.kick_foot_off_ground = Some(t);
+            }
+            if v.kick_foot_off_ground.is_some() && v.kick_foot_cleared.is_none() && !touching {
+                let lowest = robot.feet[kick]
+                    .polygon
+                    .iter()
+                    .map(|p| (kick_sole * nalgebra::Point3::new(p.x, p.y, 0.0)).z)
+                    .fold(f64::INFINITY, f64::min);
+                if lowest > LIFT_HEIGHT {
+                    v.kick_foot_cleared = Some(t);
+                }
+            }
+            if v.kick_foot_cleared.is_some() && touching && v.kick_foot_ground_contact.is_none() {
+                v.kick_foot_ground_contact = Some(t);
             }
         }
         // Feet clearance.

@@ -749,8 +749,9 @@ impl Plant for PhysicsPlant {
             kick_foot_lift_start: v.kick_foot_lift_start,
             kick_foot_off_ground_time: v.kick_foot_off_ground,
             // A swing whose foot never left the ground touched it all along.
-            kick_foot_ground_contact: v.kick_foot_ground_contact
+            kick_foot_ground_contact: v.kick_foot_ground_contact.is_some()
                 || (v.kick_foot_lift_start.is_some() && v.kick_foot_off_ground.is_none()),
+            kick_foot_ground_contact_time: v.kick_foot_ground_contact,
             peak_torque_ratio: v.peak_torque.value,
             peak_torque_joint: v.peak_torque_joint,
             peak_torque_time: v.peak_torque.time,
