@@ -177,7 +177,9 @@ pub fn adaptation_messages(adaptations: &[Adaptation]) -> Vec<Message> {
             }
             Adaptation::LeanedForward { .. }
             | Adaptation::SupportArmRaised { .. }
-            | Adaptation::SupportArmRaisedToReach { .. } => (Severity::Info, "Balance"),
+            | Adaptation::SupportArmRaisedToReach { .. }
+            | Adaptation::TorsoRolled { .. }
+            | Adaptation::TorsoRolledToReach { .. } => (Severity::Info, "Balance"),
             _ => (Severity::Warning, "Kick sole"),
         };
         out.push(Message::new(severity, &format!("{what}: {a}.")));

@@ -226,6 +226,30 @@ pub enum Adaptation {
         /// The raise, rad.
         to: f64,
     },
+    /// Not a change of the request but of its execution: the torso rolls over the support foot
+    /// while the robot stands on one foot ([`super::KickParams::torso_roll`]) because with it
+    /// upright the support hip would work beyond its effort limit (the planned peak motor torque
+    /// in the air, by inverse dynamics): less of the body hangs beside the support hip.
+    TorsoRolled {
+        /// The roll, rad.
+        to: f64,
+        /// The hardest-working motor with the torso upright (and the arms down).
+        joint_from: JointId,
+        /// Its torque over its effort limit.
+        ratio_from: f64,
+        /// The hardest-working motor with the torso rolled.
+        joint_to: JointId,
+        /// Its torque over its effort limit.
+        ratio_to: f64,
+    },
+    /// Not a change of the request but of its execution: the torso rolls over the support foot
+    /// ([`super::KickParams::torso_roll`]) because with it upright the kick leg cannot follow:
+    /// rolled, the kick hip rises (the default lean rolled 0.12 rad: by 6.6 mm) and reaches
+    /// further.
+    TorsoRolledToReach {
+        /// The roll, rad.
+        to: f64,
+    },
     /// Not a change of the request but of its execution: an ankle joint of the kick leg is held
     /// at its limit while the foot is in the air, so the sole tilts instead of staying flat
     /// (allowed up to [`super::KickParams::airborne_sole_tilt`]; the foot's path is unaffected).
@@ -253,6 +277,8 @@ impl Adaptation {
                 | Self::LeanedForward { .. }
                 | Self::SupportArmRaised { .. }
                 | Self::SupportArmRaisedToReach { .. }
+                | Self::TorsoRolled { .. }
+                | Self::TorsoRolledToReach { .. }
         )
     }
 }
@@ -409,6 +435,32 @@ impl std::fmt::Display for Adaptation {
                 f,
                 "support arm raised {:.0}° sideways: the torso leans less far over the support \
                  foot, which brings the kick hip where the kick leg can follow",
+                to.to_degrees()
+            ),
+            Self::TorsoRolled {
+                to,
+                joint_from,
+                ratio_from,
+                joint_to,
+                ratio_to,
+            } => {
+                write!(
+                    f,
+                    "torso rolled {:.1}° over the support foot: the support hip works less \
+                     (hardest motor {} at {ratio_from:.2} × its effort limit upright",
+                    to.to_degrees(),
+                    joint_from.name()
+                )?;
+                if joint_to == joint_from {
+                    write!(f, ", now {ratio_to:.2} ×)")
+                } else {
+                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
+                }
+            }
+            Self::TorsoRolledToReach { to } => write!(
+                f,
+                "torso rolled {:.1}° over the support foot: the kick hip rises to where the kick \
+                 leg can follow",
                 to.to_degrees()
             ),
             Self::AnkleHeldAtLimit { joint, tilt, time } => write!(
@@ -709,7 +761,9 @@ mod tests {
                     Adaptation::AnkleHeldAtLimit { .. }
                     | Adaptation::LeanedForward { .. }
                     | Adaptation::SupportArmRaised { .. }
-                    | Adaptation::SupportArmRaisedToReach { .. } => {
+                    | Adaptation::SupportArmRaisedToReach { .. }
+                    | Adaptation::TorsoRolled { .. }
+                    | Adaptation::TorsoRolledToReach { .. } => {
                         panic!("a candidate changes the request, not its execution");
                     }
                     Adaptation::DurationStretched { .. }

@@ -66,7 +66,7 @@ use crate::robot::ik::{IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
-use crate::robot::posture::Stance;
+use crate::robot::posture::{Stance, torso_roll_towards};
 use crate::trajectory::{KickPlan, KickRequest};
 use nalgebra::{Matrix3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
@@ -203,11 +203,14 @@ impl KickEngine {
             adaptations,
             zmp_target_forward,
             support_roll,
+            torso_roll,
             ..
         } = prepare(model, params, request)?;
-        // The engine balances over the target, with the arm posture, the kick was planned in.
+        // The engine balances over the target, with the arm posture and the torso roll, the kick
+        // was planned in.
         let params = &KickParams {
             zmp_target_forward,
+            torso_roll,
             arms: ArmParams {
                 support_roll,
                 ..params.arms
@@ -693,7 +696,12 @@ impl KickEngine {
                     self.params.stand.com_height,
                 );
                 com_plan = Some(c.xy());
-                let rotation = self.support_from_torso_stand.rotation;
+                // The torso's roll over the support foot ramps with the arm raise.
+                let roll = self.params.torso_roll * self.arm_raise.fraction;
+                let mut rotation = self.support_from_torso_stand.rotation;
+                if roll > 0.0 {
+                    rotation *= torso_roll_towards(self.support, roll);
+                }
                 place_torso(
                     &self.model,
                     self.support,
@@ -722,6 +730,13 @@ impl KickEngine {
                     }
                 }
                 q = lqr.apply(&base, self.support, &self.params.lqr);
+                // The torso's roll over the support foot, ramped with the arm raise: the support
+                // HipRoll (axis +x) turned by +s·φ leaves the leg below it where it is and turns
+                // the torso by Rₓ(−s·φ) ([`torso_roll_towards`]).
+                let roll = self.params.torso_roll * self.arm_raise.fraction;
+                if roll > 0.0 {
+                    q[JointId::leg(self.support)[1]] += self.support.lateral_sign() * roll;
+                }
                 // Only the support leg's chain is needed for support_from_torso.
                 leg_forward_kinematics(&self.model, &q, self.support, &mut self.kin);
                 let support_from_torso = self.kin.support_from_torso(&self.model, self.support);

@@ -37,6 +37,10 @@ pub(super) struct Prepared {
     /// The support arm's raise the kick was planned with, rad (0, or the parameters' where it
     /// helps: [`Adaptation::SupportArmRaised`], [`Adaptation::SupportArmRaisedToReach`]).
     pub(super) support_roll: f64,
+    /// The torso's roll over the support foot the kick was planned with, rad (0, or the
+    /// parameters' where it helps: [`Adaptation::TorsoRolled`],
+    /// [`Adaptation::TorsoRolledToReach`]).
+    pub(super) torso_roll: f64,
 }
 
 /// A plan that passed the checks: the plan, the raise of its kick-foot path, the kick leg along
@@ -217,11 +221,13 @@ pub(super) fn as_requested(
     let down = arms_down(params);
     let nominal = Lean::new(model, &down, request)?;
     let raise = params.arms.support_roll;
+    let roll = params.torso_roll;
+    let over_support = raise > 0.0 || roll > 0.0;
     let refusal = match nominal.attempt(model, &nominal.planner, request) {
         Ok(prepared) => {
-            // Where the support hip would work beyond its limit, the raised arm's lean, if it
-            // works less.
-            if raise > 0.0 && prepared.peak_torque.ratio > 1.0 {
+            // Where the support hip would work beyond its limit, the lean with the arm raised
+            // and the torso rolled (as the parameters say), if it works less.
+            if over_support && prepared.peak_torque.ratio > 1.0 {
                 let raised = Lean::new(model, params, request)
                     .ok()
                     .map(|lean| lean.with_hip_of(model, &down));
@@ -229,13 +235,28 @@ pub(super) fn as_requested(
                     && let Ok(better) = lean.attempt(model, &lean.planner, request)
                     && better.peak_torque.ratio < prepared.peak_torque.ratio
                 {
-                    let leaned = vec![Adaptation::SupportArmRaised {
-                        to: raise,
-                        joint_from: prepared.peak_torque.joint,
-                        ratio_from: prepared.peak_torque.ratio,
-                        joint_to: better.peak_torque.joint,
-                        ratio_to: better.peak_torque.ratio,
-                    }];
+                    let (joint_from, ratio_from) =
+                        (prepared.peak_torque.joint, prepared.peak_torque.ratio);
+                    let (joint_to, ratio_to) = (better.peak_torque.joint, better.peak_torque.ratio);
+                    let mut leaned = Vec::with_capacity(2);
+                    if raise > 0.0 {
+                        leaned.push(Adaptation::SupportArmRaised {
+                            to: raise,
+                            joint_from,
+                            ratio_from,
+                            joint_to,
+                            ratio_to,
+                        });
+                    }
+                    if roll > 0.0 {
+                        leaned.push(Adaptation::TorsoRolled {
+                            to: roll,
+                            joint_from,
+                            ratio_from,
+                            joint_to,
+                            ratio_to,
+                        });
+                    }
                     return Ok(AsRequested::Executable(Box::new(Executable {
                         prepared: better,
                         lean,
@@ -254,8 +275,16 @@ pub(super) fn as_requested(
     };
     // The support arm raised (the torso leans less far over the support foot, the kick hip
     // further out), leaning forward, and both.
-    let raised =
-        (raise > 0.0).then_some((*params, Adaptation::SupportArmRaisedToReach { to: raise }));
+    let raised = over_support.then(|| {
+        let mut named = Vec::with_capacity(2);
+        if raise > 0.0 {
+            named.push(Adaptation::SupportArmRaisedToReach { to: raise });
+        }
+        if roll > 0.0 {
+            named.push(Adaptation::TorsoRolledToReach { to: roll });
+        }
+        (*params, named)
+    });
     let forward = |p: &KickParams| {
         let leaned = KickParams {
             zmp_target_forward: p.zmp_target_forward + adapt::LEAN_FORWARD,
@@ -268,14 +297,15 @@ pub(super) fn as_requested(
         (leaned, named)
     };
     let mut leans: Vec<(KickParams, Vec<Adaptation>)> = Vec::with_capacity(3);
-    if let Some((p, a)) = raised {
-        leans.push((p, vec![a]));
+    if let Some((p, a)) = &raised {
+        leans.push((*p, a.clone()));
     }
     let (p, a) = forward(&down);
     leans.push((p, vec![a]));
-    if let Some((p, a)) = raised {
+    if let Some((p, mut a)) = raised {
         let (q, b) = forward(&p);
-        leans.push((q, vec![a, b]));
+        a.push(b);
+        leans.push((q, a));
     }
     // Leaning forward only helps where the target stays on the sole (and its lean exists).
     let mut others: Vec<(Lean, Vec<Adaptation>)> = leans
@@ -337,6 +367,7 @@ impl Lean {
             &with_arm_raised(&stand, support, &params.arms),
             support,
             &target,
+            params.torso_roll,
         )?;
         let solids = collision::Feet::new(model, params, support);
         Ok(Self {
@@ -417,6 +448,7 @@ impl Lean {
             peak_torque: torque,
             zmp_target_forward: self.params.zmp_target_forward,
             support_roll: self.params.arms.support_roll,
+            torso_roll: self.params.torso_roll,
         }
     }
 }
@@ -511,14 +543,16 @@ pub fn planner_params(
     Ok(stand_and_planner(model, &arms_down(params))?.1)
 }
 
-/// `params` with the support arm down: the default lean ([`ArmParams::support_roll`] is the
-/// raise used where it helps).
+/// `params` with the support arm down and the torso upright: the default lean
+/// ([`ArmParams::support_roll`] and [`KickParams::torso_roll`] are the raise and the roll used
+/// where they help).
 fn arms_down(params: &KickParams) -> KickParams {
     KickParams {
         arms: ArmParams {
             support_roll: 0.0,
             ..params.arms
         },
+        torso_roll: 0.0,
         ..*params
     }
 }
@@ -538,6 +572,7 @@ pub(super) fn stand_and_planner(
             &with_arm_raised(&stand, Foot::Left, &params.arms),
             Foot::Left,
             &target,
+            params.torso_roll,
         )?;
         let derived = PlannerParams::from_model(model, &stand, &lean);
         planner.start = derived.start;

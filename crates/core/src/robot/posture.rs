@@ -16,7 +16,7 @@ use super::kinematics::{KinematicsData, Pose, forward_kinematics};
 use super::model::RobotModel;
 use crate::Foot;
 use crate::display::Num;
-use nalgebra::{Matrix2, Translation3, Vector2, Vector3};
+use nalgebra::{Matrix2, Rotation3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Errors of the posture generators.
@@ -316,8 +316,18 @@ pub fn stand_posture(model: &RobotModel, params: &StandParams) -> Result<Stance,
     Ok(best)
 }
 
+/// The torso's roll over `support` by `roll` (rad, ≥ 0 rolls its top towards the support foot),
+/// in the torso's own frame: Rₓ(−s·φ) with s = [`Foot::lateral_sign`] (+1 left): a rotation
+/// about +x by −φ takes the torso's z axis to (0, sin φ, cos φ), towards +y, the left foot.
+#[must_use]
+pub fn torso_roll_towards(support: Foot, roll: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::x_axis(), -support.lateral_sign() * roll)
+}
+
 /// The stance `stand` with the torso shifted horizontally so that the COM's ground projection is at
-/// `com_target` in the sole frame of `support` (both soles stay where they are).
+/// `com_target` in the sole frame of `support` (both soles stay where they are), and rolled by
+/// `torso_roll` (rad) towards the support foot about its own x axis ([`torso_roll_towards`];
+/// 0 keeps the stand's orientation).
 ///
 /// # Errors
 /// [`PostureError::LeanFailed`] if the target cannot be reached within 1e-9 m, or an IK error.
@@ -326,9 +336,13 @@ pub fn lean_posture(
     stand: &Stance,
     support: Foot,
     com_target: &Vector2<f64>,
+    torso_roll: f64,
 ) -> Result<Stance, PostureError> {
     let mut data = KinematicsData::new();
-    let base = stand.feet_from_torso;
+    let mut base = stand.feet_from_torso;
+    if torso_roll.abs() > 0.0 {
+        base.rotation *= torso_roll_towards(support, torso_roll);
+    }
     let target = stand.sole(support).xy() + com_target;
     let at = |shift: Vector2<f64>, data: &mut KinematicsData| {
         let pose = Translation3::new(shift.x, shift.y, 0.0) * base;
@@ -445,10 +459,39 @@ mod tests {
         let stand = stand_posture(&model, &StandParams::default()).unwrap();
         for support in [Foot::Left, Foot::Right] {
             let target = lean_target(support);
-            let lean = lean_posture(&model, &stand, support, &target).unwrap();
+            let lean = lean_posture(&model, &stand, support, &target, 0.0).unwrap();
             let c = lean.com_in(support);
             assert!((c.xy() - target).norm() < 1e-9, "{c}");
             assert!((c.z - stand.com.z).abs() < 0.01);
+        }
+    }
+
+    /// Rolled by φ, the lean still puts the COM over the target, its torso stands at
+    /// R_stand · Rₓ(∓φ) over the support sole (top towards the support foot), and the kick-side
+    /// hip rises, the more the further it is rolled.
+    #[test]
+    fn a_rolled_lean_puts_the_com_over_the_target_with_the_torso_rolled() {
+        let model = RobotModel::nao_v6();
+        let stand = stand_posture(&model, &StandParams::default()).unwrap();
+        for support in [Foot::Left, Foot::Right] {
+            let target = lean_target(support);
+            let upright = lean_posture(&model, &stand, support, &target, 0.0).unwrap();
+            let mut previous_rise = 0.0;
+            for roll in [0.05, 0.12, 0.2] {
+                let lean = lean_posture(&model, &stand, support, &target, roll).unwrap();
+                let c = lean.com_in(support);
+                assert!((c.xy() - target).norm() < 1e-9, "{c}");
+                let want =
+                    stand.support_from_torso(support).rotation * torso_roll_towards(support, roll);
+                let got = lean.support_from_torso(support).rotation;
+                assert!((want.inverse() * got).angle() < 1e-9);
+                assert!((got * Vector3::z()).y * support.lateral_sign() > 0.9 * roll.sin());
+                let kick = support.other();
+                let rise =
+                    lean.hip_in(&model, support, kick).z - upright.hip_in(&model, support, kick).z;
+                assert!(rise > previous_rise, "{support} {roll}: {rise} m");
+                previous_rise = rise;
+            }
         }
     }
 }

@@ -125,7 +125,7 @@ impl PlannerParams {
     /// A [`PostureError`] if the model cannot take the default postures.
     pub fn for_model(model: &RobotModel) -> Result<Self, PostureError> {
         let stand = stand_posture(model, &StandParams::default())?;
-        let lean = lean_posture(model, &stand, Foot::Left, &lean_target(Foot::Left))?;
+        let lean = lean_posture(model, &stand, Foot::Left, &lean_target(Foot::Left), 0.0)?;
         Ok(Self::from_model(model, &stand, &lean))
     }
 

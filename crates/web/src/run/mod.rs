@@ -421,8 +421,8 @@ impl RobotSetup {
         let model = RobotModel::nao_v6();
         let stand = stand_posture(&model, &StandParams::default())?;
         let lean = [
-            lean_posture(&model, &stand, Foot::Left, &lean_target(Foot::Left))?,
-            lean_posture(&model, &stand, Foot::Right, &lean_target(Foot::Right))?,
+            lean_posture(&model, &stand, Foot::Left, &lean_target(Foot::Left), 0.0)?,
+            lean_posture(&model, &stand, Foot::Right, &lean_target(Foot::Right), 0.0)?,
         ];
         Ok(Self { model, stand, lean })
     }

@@ -207,6 +207,14 @@ pub struct KickParams {
     pub zmp_target_inward: f64,
     /// Duration of each ZMP shift ramp, s. Default 1.0 (original: 1001 ms).
     pub shift_duration: f64,
+    /// While on one foot the torso rolls about its own x axis by this angle, its top toward the
+    /// support foot, rad: R_support_from_torso = R_stand · Rₓ(∓φ) (− over the left foot, + over
+    /// the right), ramped in and out with the support arm's raise (half-cosine over
+    /// [`Self::shift_duration`], [`crate::robot::posture::lean_posture`]). The torso then
+    /// hangs less of its weight beside the support hip, and the support HipRoll, the joint
+    /// nearest its effort limit on the sideways kicks, holds less. Default 0 (the paper's
+    /// upright torso); valid 0 ≤ φ ≤ 0.2 rad (11.5°).
+    pub torso_roll: f64,
     /// Balance condition: ZMP within this distance of the ramp's end value, m. Default 0.003.
     pub settle_tolerance: f64,
     /// Balance condition: ZMP slower than this, m/s. Default 0.1 (1.2 mm per 12 ms cycle).
@@ -350,6 +358,7 @@ impl Default for KickParams {
             settle_speed: 0.1,
             settle_timeout: 1.0,
             settle_filter: 0.05,
+            torso_roll: 0.0,
             lower_duration: 0.25,
             handover: HandoverParams::default(),
             foot_clearance: 0.010,
@@ -450,7 +459,7 @@ impl KickParams {
     /// [`InvalidParameter`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         #[allow(clippy::cast_precision_loss)]
-        let checks: [(&'static str, f64, bool, &'static str); 34] = [
+        let checks: [(&'static str, f64, bool, &'static str); 35] = [
             (
                 "cycle_time",
                 self.cycle_time,
@@ -474,6 +483,12 @@ impl KickParams {
                 self.shift_duration,
                 (0.05..=10.0).contains(&self.shift_duration),
                 "0.05 s ≤ T ≤ 10 s",
+            ),
+            (
+                "torso_roll",
+                self.torso_roll,
+                (0.0..=0.2).contains(&self.torso_roll),
+                "0 ≤ φ ≤ 0.2 rad (11.5°)",
             ),
             (
                 "settle_tolerance",

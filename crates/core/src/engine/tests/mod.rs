@@ -5,6 +5,7 @@ use crate::trajectory::PlanError;
 
 mod arms;
 mod pull;
+mod torso_roll;
 
 #[test]
 fn engine_starts_in_the_stand_posture() {
