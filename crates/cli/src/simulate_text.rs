@@ -246,7 +246,7 @@ pub(crate) fn summary_lines(s: &SimSummary) -> Vec<String> {
             s.max_kick_sole_tilt_time,
             s.adaptations
                 .iter()
-                .find(|a| !a.changes_request())
+                .find(|a| matches!(a, Adaptation::AnkleHeldAtLimit { .. }))
                 .map_or(String::new(), |a| format!("; planned: {a}"))
         ),
         format!(

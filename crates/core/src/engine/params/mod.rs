@@ -212,8 +212,15 @@ pub struct KickParams {
     /// the right), ramped in and out with the support arm's raise (half-cosine over
     /// [`Self::shift_duration`], [`crate::robot::posture::lean_posture`]). The torso then
     /// hangs less of its weight beside the support hip, and the support HipRoll, the joint
-    /// nearest its effort limit on the sideways kicks, holds less. Default 0 (the paper's
-    /// upright torso); valid 0 ≤ φ ≤ 0.2 rad (11.5°).
+    /// nearest its effort limit on the sideways kicks, holds less; the kick hip rises. The
+    /// default lean stays upright; the torso is rolled where the planned peak motor torque
+    /// upright exceeds the effort limit and the roll lowers it
+    /// ([`super::Adaptation::TorsoRolled`]), or where the kick leg cannot follow upright
+    /// ([`super::Adaptation::TorsoRolledToReach`]); the lean and the kick hip are then those of
+    /// the rolled torso. Default 0 (the paper's upright torso): 0.12 takes the paper's ±25°
+    /// kicks from 1.10–1.12 to 0.93–0.95 × the effort limit on the physics plant, but there
+    /// their support sole slides 7 mm sideways, which MuJoCo does not reproduce (README, "What
+    /// this shows"). Valid 0 ≤ φ ≤ 0.2 rad (11.5°).
     pub torso_roll: f64,
     /// Balance condition: ZMP within this distance of the ramp's end value, m. Default 0.003.
     pub settle_tolerance: f64,
