@@ -28,7 +28,7 @@ use kick_core::robot::kinematics::{KinematicsData, Pose, forward_kinematics};
 use kick_core::robot::model::RobotModel;
 use kick_core::sim::world::PhysicsParams;
 use nalgebra::{Matrix3, Vector2, Vector3};
-use rapier3d_f64::glamx::DVec3;
+use rapier3d_f64::glamx::{DQuat, DVec3};
 use rapier3d_f64::prelude::{
     CoefficientCombineRule, ColliderBuilder, ColliderHandle, Group, InteractionGroups,
     InteractionTestMode, JointAxesMask, MassProperties, MultibodyDofCoupling, MultibodyIndex,
@@ -105,6 +105,9 @@ pub(crate) struct RobotBodies {
     pub welded: Joints,
     /// The links welded into the torso (the head and arm links when they are not simulated).
     pub upper_links: Vec<usize>,
+    /// Workspace of [`keep_root_com_on_its_velocity`]: a generalized displacement, one entry per
+    /// DOF of the multibody.
+    pub displacement: Vec<f64>,
 }
 
 /// Moves the welded head and arms to `targets` (rad; the simulated joints' entries are ignored):
@@ -463,6 +466,10 @@ pub(crate) fn build(
             welded[j] = q[j];
         }
     }
+    let ndofs = world
+        .multibody_joints
+        .get_multibody(root.multibody)
+        .map_or(0, rapier3d_f64::prelude::Multibody::ndofs);
     Ok(RobotBodies {
         torso,
         multibody: root.multibody,
@@ -470,7 +477,60 @@ pub(crate) fn build(
         feet: [left, right],
         welded,
         upper_links,
+        displacement: vec![0.0; ndofs],
     })
+}
+
+/// The torso's orientation and its centre of mass in its own frame (m) before a step, for
+/// [`keep_root_com_on_its_velocity`].
+pub(crate) fn root_before_step(world: &PhysicsWorld, robot: &RobotBodies) -> (DQuat, DVec3) {
+    let torso = &world.bodies[robot.torso];
+    (*torso.rotation(), torso.local_center_of_mass())
+}
+
+/// Puts the torso, the multibody's free root, back where its centre of mass moved with its
+/// velocity in the step just taken; `before` is [`root_before_step`]'s.
+///
+/// rapier 0.36 treats every body's linear velocity as that of its centre of mass (the root's
+/// children are moved by ω × (their COM − the root's COM)), but integrates the free root's
+/// coordinates as its body origin moved with that velocity and turned about that origin
+/// (`MultibodyJoint::integrate`). Where the root's COM is not at its origin — the NAO torso's is
+/// 43 mm above it, 63 mm with the welded head and arms — every turn R₀ → R₁ of the torso then
+/// moves the whole robot by (R₁ − R₀)·c that no force caused: the torso rolled 0.12 rad over
+/// the support foot slid the robot, feet and all, 7.6 mm sideways whatever the friction, the
+/// contact stiffness or the substep. Translating the root by (R₀ − R₁)·c after each step
+/// leaves its COM displaced by exactly v·Δt and the velocities untouched.
+pub(crate) fn keep_root_com_on_its_velocity(
+    world: &mut PhysicsWorld,
+    robot: &mut RobotBodies,
+    (rotation_before, com_local): (DQuat, DVec3),
+) {
+    let rotation_after = *world.bodies[robot.torso].rotation();
+    let shift = rotation_before * com_local - rotation_after * com_local;
+    if shift.length_squared() == 0.0 {
+        return;
+    }
+    let PhysicsWorld {
+        bodies,
+        colliders,
+        multibody_joints,
+        ..
+    } = world;
+    let Some(mb) = multibody_joints.get_multibody_mut(robot.multibody) else {
+        return;
+    };
+    if robot.displacement.len() != mb.ndofs() || robot.displacement.len() < 3 {
+        return;
+    }
+    robot.displacement.fill(0.0);
+    // The free root's first three coordinates are its translation in the world frame.
+    robot.displacement[0] = shift.x;
+    robot.displacement[1] = shift.y;
+    robot.displacement[2] = shift.z;
+    mb.apply_displacements(&robot.displacement);
+    mb.forward_kinematics(bodies, false);
+    mb.update_rigid_bodies(bodies, true);
+    bodies.propagate_modified_body_positions_to_colliders(colliders);
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@ use kick_core::engine::{KickParams, Phase};
 use kick_core::robot::joint::{JointId, Joints};
 use kick_core::robot::kinematics::{KinematicsData, forward_kinematics};
 use kick_core::robot::model::RobotModel;
-use kick_core::robot::posture::{StandParams, stand_posture};
+use kick_core::robot::posture::{StandParams, lean_posture, stand_posture};
 use kick_core::sim::Simulator;
 use kick_core::sim::plant::Plant;
 use kick_core::sim::world::UpperBody;
@@ -466,4 +466,46 @@ fn a_robot_that_falls_before_the_kick_has_no_lift_off() {
     assert_eq!(p.kick_foot_load_at_lift_off, None, "{p:?}");
     assert_eq!(p.kick_foot_lift_start, None, "{p:?}");
     assert!(!p.kick_foot_ground_contact, "{p:?}");
+}
+
+/// Turning the torso moves nothing that stands: on both feet, the torso rolled 0.12 rad over the
+/// left foot (`KickParams::torso_roll`) over a second with the COM kept over its place, the soles
+/// stay where they stood (within 0.1 mm) and so does the COM (within 0.5 mm). rapier integrates the
+/// free root's COM velocity as its origin's; before the plant corrected that
+/// (`robot::keep_root_com_on_its_velocity`) the whole robot slid 7.6 mm sideways (5.3 mm with the
+/// head and arms articulated), whatever the friction.
+#[test]
+fn turning_the_torso_does_not_slide_the_robot() {
+    for upper in [UpperBody::Rigid, UpperBody::Articulated] {
+        let (model, q, mut plant) = stand_plant(upper);
+        let stand = stand_posture(&model, &StandParams::default()).unwrap();
+        let still = stand.com_in(Foot::Left).xy();
+        let rolled = lean_posture(&model, &stand, Foot::Left, &still, 0.12).unwrap();
+        plant.reset(&q, Foot::Left);
+        let com_start = plant.com();
+        let n = 84; // 1 s of 12 ms cycles, then 0.6 s held
+        for k in 0..=n + 50 {
+            let u = k.min(n) as f64 / f64::from(n);
+            let f = (1.0 - (std::f64::consts::PI * u).cos()) / 2.0;
+            let mut cmd = Joints::ZERO;
+            for j in JointId::ALL {
+                cmd[j] = q[j] + f * (rolled.q[j] - q[j]);
+            }
+            plant.command(&cmd);
+            plant.advance(Phase::ShiftToSupport);
+        }
+        let w = plant.world().unwrap();
+        assert!(
+            (w.torso_rotation.x + 0.12).abs() < 0.02,
+            "{upper:?}: torso roll {}",
+            w.torso_rotation.x
+        );
+        let slide = w.support_sole_position.xy().norm();
+        assert!(slide < 1e-4, "{upper:?}: the sole slid {slide} m");
+        let com = plant.com();
+        assert!(
+            (com - com_start).xy().norm() < 5e-4,
+            "{upper:?}: COM {com} from {com_start}"
+        );
+    }
 }

@@ -554,7 +554,14 @@ impl PhysicsPlant {
         if let Some(robot) = &self.robot {
             crate::robot::guard_joint_limits(&mut self.world, robot, &self.model);
         }
+        let root = self
+            .robot
+            .as_ref()
+            .map(|robot| crate::robot::root_before_step(&self.world, robot));
         self.world.step();
+        if let (Some(robot), Some(root)) = (&mut self.robot, root) {
+            crate::robot::keep_root_com_on_its_velocity(&mut self.world, robot, root);
+        }
         self.read_state();
         self.read_ground();
         if let Some(phase) = phase {
