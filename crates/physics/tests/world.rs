@@ -485,7 +485,7 @@ fn turning_the_torso_does_not_slide_the_robot() {
         let com_start = plant.com();
         let n = 84; // 1 s of 12 ms cycles, then 0.6 s held
         for k in 0..=n + 50 {
-            let u = k.min(n) as f64 / f64::from(n);
+            let u = f64::from(k.min(n)) / f64::from(n);
             let f = (1.0 - (std::f64::consts::PI * u).cos()) / 2.0;
             let mut cmd = Joints::ZERO;
             for j in JointId::ALL {
