@@ -300,6 +300,21 @@ pub fn why_changed(adaptations: &[Adaptation]) -> &'static str {
     }
 }
 
+/// The end of a lean's relief, "…, now r ×)" or "…; now J at r ×)" when another motor is then
+/// the hardest-working.
+fn write_now(
+    f: &mut std::fmt::Formatter<'_>,
+    joint_from: JointId,
+    joint_to: JointId,
+    ratio_to: f64,
+) -> std::fmt::Result {
+    if joint_to == joint_from {
+        write!(f, ", now {ratio_to:.2} ×)")
+    } else {
+        write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
+    }
+}
+
 impl std::fmt::Display for Adaptation {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match *self {
@@ -425,11 +440,7 @@ impl std::fmt::Display for Adaptation {
                     to.to_degrees(),
                     joint_from.name()
                 )?;
-                if joint_to == joint_from {
-                    write!(f, ", now {ratio_to:.2} ×)")
-                } else {
-                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
-                }
+                write_now(f, joint_from, joint_to, ratio_to)
             }
             Self::SupportArmRaisedToReach { to } => write!(
                 f,
@@ -451,11 +462,7 @@ impl std::fmt::Display for Adaptation {
                     to.to_degrees(),
                     joint_from.name()
                 )?;
-                if joint_to == joint_from {
-                    write!(f, ", now {ratio_to:.2} ×)")
-                } else {
-                    write!(f, "; now {} at {ratio_to:.2} ×)", joint_to.name())
-                }
+                write_now(f, joint_from, joint_to, ratio_to)
             }
             Self::TorsoRolledToReach { to } => write!(
                 f,

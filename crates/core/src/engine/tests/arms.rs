@@ -12,18 +12,8 @@ fn the_support_arm_is_raised_through_the_kick_and_lowered_after_it() {
     let mut params = KickParams::default();
     params.arms.support_roll = 60f64.to_radians();
     let roll = params.arms.support_roll;
-    // The paper's 25° kicks, whose support hip would work beyond its limit with the arms down.
-    for (kick_foot, ball, direction) in [
-        (Foot::Right, Vector2::new(0.17, -0.10), 25.0_f64),
-        (Foot::Left, Vector2::new(0.17, 0.10), -25.0),
-    ] {
-        let request = KickRequest {
-            ball,
-            direction: direction.to_radians(),
-            duration: 0.9,
-            kick_foot,
-            ..KickRequest::default()
-        };
+    for request in paper_sideways_kicks() {
+        let kick_foot = request.kick_foot;
         let mut sim = Simulator::new(&model, &params, &request, 1).unwrap();
         while !sim.step(100).unwrap() {}
         let simulation = sim.into_simulation();

@@ -4,6 +4,23 @@ use crate::sim::Simulator;
 use crate::trajectory::PlanError;
 
 mod arms;
+
+/// The paper's 25° kicks (T 0.9 s, v 1 m/s, the ball 0.17 m ahead of the kick foot): right at
+/// 25° and left at −25°, whose support hip works beyond its effort limit upright with the arms
+/// down.
+fn paper_sideways_kicks() -> [KickRequest; 2] {
+    [
+        (Foot::Right, Vector2::new(0.17, -0.10), 25.0_f64),
+        (Foot::Left, Vector2::new(0.17, 0.10), -25.0),
+    ]
+    .map(|(kick_foot, ball, direction)| KickRequest {
+        ball,
+        direction: direction.to_radians(),
+        duration: 0.9,
+        kick_foot,
+        ..KickRequest::default()
+    })
+}
 mod pull;
 mod torso_roll;
 

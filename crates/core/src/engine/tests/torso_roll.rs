@@ -31,17 +31,8 @@ fn the_torso_rolls_over_the_support_foot_where_the_support_hip_needs_it() {
             controller,
             ..KickParams::default()
         };
-        for (kick_foot, ball, direction) in [
-            (Foot::Right, Vector2::new(0.17, -0.10), 25.0_f64),
-            (Foot::Left, Vector2::new(0.17, 0.10), -25.0),
-        ] {
-            let request = KickRequest {
-                ball,
-                direction: direction.to_radians(),
-                duration: 0.9,
-                kick_foot,
-                ..KickRequest::default()
-            };
+        for request in paper_sideways_kicks() {
+            let kick_foot = request.kick_foot;
             let planned = plan_kick(&model, &params, &request).unwrap();
             let named = planned.adaptations.iter().find_map(|a| match *a {
                 Adaptation::TorsoRolled {
