@@ -25,11 +25,13 @@
 //!    - **preview** (Section 3.3): the measured ZMP error enters the integral of the cart-table
 //!      preview controller, whose COM plan for the next cycle is turned into a torso position by
 //!      Newton's method on the whole-body COM, both legs following from inverse kinematics with the
-//!      kick-foot pose;
+//!      kick-foot pose (the torso at the stand's orientation, rolled over the support foot where
+//!      the plan asks for it, [`KickParams::torso_roll`]);
 //!    - **LQR** (Section 3.2): the linear model of the ZMP error in the support leg's hip/ankle
 //!      pitch and roll pairs is rebuilt from the ZMP derivatives, its finite-horizon Riccati gain
-//!      sets the pair jerks, and the kick leg follows from forward kinematics of the support leg
-//!      and inverse kinematics of the kick foot;
+//!      sets the pair jerks (the support HipRoll turned by the torso's roll where the plan asks
+//!      for it), and the kick leg follows from forward kinematics of the support leg and inverse
+//!      kinematics of the kick foot;
 //! 6. returns the joint command.
 //!
 //! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
