@@ -68,7 +68,7 @@ use crate::robot::ik::{IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
-use crate::robot::posture::{Stance, torso_roll_towards};
+use crate::robot::posture::{Stance, rolled_towards};
 use crate::trajectory::{KickPlan, KickRequest};
 use nalgebra::{Matrix3, Translation3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
@@ -699,11 +699,11 @@ impl KickEngine {
                 );
                 com_plan = Some(c.xy());
                 // The torso's roll over the support foot ramps with the arm raise.
-                let roll = self.params.torso_roll * self.arm_raise.fraction;
-                let mut rotation = self.support_from_torso_stand.rotation;
-                if roll > 0.0 {
-                    rotation *= torso_roll_towards(self.support, roll);
-                }
+                let rotation = rolled_towards(
+                    &self.support_from_torso_stand.rotation,
+                    self.support,
+                    self.params.torso_roll * self.arm_raise.fraction,
+                );
                 place_torso(
                     &self.model,
                     self.support,
@@ -734,7 +734,7 @@ impl KickEngine {
                 q = lqr.apply(&base, self.support, &self.params.lqr);
                 // The torso's roll over the support foot, ramped with the arm raise: the support
                 // HipRoll (axis +x) turned by +s·φ leaves the leg below it where it is and turns
-                // the torso by Rₓ(−s·φ) ([`torso_roll_towards`]).
+                // the torso by Rₓ(−s·φ) ([`crate::robot::posture::torso_roll_towards`]).
                 let roll = self.params.torso_roll * self.arm_raise.fraction;
                 if roll > 0.0 {
                     q[JointId::leg(self.support)[1]] += self.support.lateral_sign() * roll;

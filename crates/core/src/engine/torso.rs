@@ -111,10 +111,11 @@ pub(super) fn rehearse(
     ];
     // Through the kick the torso is rolled over the support foot (its ramp, like the arm's, is
     // over by the end of the shift).
-    let mut rotation = stand.support_from_torso(support).rotation;
-    if params.torso_roll > 0.0 {
-        rotation *= crate::robot::posture::torso_roll_towards(support, params.torso_roll);
-    }
+    let rotation = crate::robot::posture::rolled_towards(
+        &stand.support_from_torso(support).rotation,
+        support,
+        params.torso_roll,
+    );
     let mut torso = state.torso;
     // Through the kick the support arm is raised (its ramp is over by the end of the shift).
     let mut q = super::arms::with_support_arm_raised(&stand.q, support, &params.arms, 1.0);

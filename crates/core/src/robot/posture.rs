@@ -324,6 +324,17 @@ pub fn torso_roll_towards(support: Foot, roll: f64) -> Rotation3<f64> {
     Rotation3::from_axis_angle(&Vector3::x_axis(), -support.lateral_sign() * roll)
 }
 
+/// `rotation` (a torso orientation) rolled by `roll` (rad) towards `support` about its own x
+/// axis: `rotation` · [`torso_roll_towards`]; `rotation` itself, bit for bit, when `roll` is 0.
+#[must_use]
+pub fn rolled_towards(rotation: &Rotation3<f64>, support: Foot, roll: f64) -> Rotation3<f64> {
+    if roll.abs() > 0.0 {
+        rotation * torso_roll_towards(support, roll)
+    } else {
+        *rotation
+    }
+}
+
 /// The stance `stand` with the torso shifted horizontally so that the COM's ground projection is at
 /// `com_target` in the sole frame of `support` (both soles stay where they are), and rolled by
 /// `torso_roll` (rad) towards the support foot about its own x axis ([`torso_roll_towards`];
@@ -340,9 +351,7 @@ pub fn lean_posture(
 ) -> Result<Stance, PostureError> {
     let mut data = KinematicsData::new();
     let mut base = stand.feet_from_torso;
-    if torso_roll.abs() > 0.0 {
-        base.rotation *= torso_roll_towards(support, torso_roll);
-    }
+    base.rotation = rolled_towards(&base.rotation, support, torso_roll);
     let target = stand.sole(support).xy() + com_target;
     let at = |shift: Vector2<f64>, data: &mut KinematicsData| {
         let pose = Translation3::new(shift.x, shift.y, 0.0) * base;
