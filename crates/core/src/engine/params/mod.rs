@@ -218,9 +218,10 @@ pub struct KickParams {
     /// ([`super::Adaptation::TorsoRolled`]), or where the kick leg cannot follow upright
     /// ([`super::Adaptation::TorsoRolledToReach`]); the lean and the kick hip are then those of
     /// the rolled torso. Default 0 (the paper's upright torso): 0.12 takes the paper's ±25°
-    /// kicks from 1.10–1.12 to 0.93–0.95 × the effort limit on the physics plant, but there
-    /// their support sole slides 7 mm sideways, which MuJoCo does not reproduce (README, "What
-    /// this shows"). Valid 0 ≤ φ ≤ 0.2 rad (11.5°).
+    /// kicks from 1.10–1.12 to 0.94–0.96 × the effort limit on the physics plant and makes the
+    /// 50° kicks executable with the preview controller, but more of the kicks it makes
+    /// executable fail with LQR on the servo plant (README, "What this shows"). Valid
+    /// 0 ≤ φ ≤ 0.2 rad (11.5°).
     pub torso_roll: f64,
     /// Balance condition: ZMP within this distance of the ramp's end value, m. Default 0.003.
     pub settle_tolerance: f64,
