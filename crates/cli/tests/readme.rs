@@ -374,6 +374,20 @@ fn servo(controller: &str) -> Value {
     json(&args)
 }
 
+/// The default kick on the servo plant with the paper's LQR (`docs/paper-lqr.json`: no preview).
+fn servo_paper_lqr() -> Value {
+    let mut args = default_kick("simulate");
+    args.extend([
+        "--plant",
+        "servo",
+        "--controller",
+        "lqr",
+        "--params",
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/paper-lqr.json"),
+    ]);
+    json(&args)
+}
+
 fn physics_preview() -> Value {
     let args = default_kick("simulate");
     json(&args)
@@ -441,7 +455,7 @@ const CLAIMS: &[Claim] = &[
     Claim {
         quoted: "its weight shift takes 1.48 s until the balance condition holds and\nthe kick 4.62 s in all",
         actual: || {
-            let d = servo("lqr");
+            let d = servo_paper_lqr();
             format!(
                 "its weight shift takes {:.2} s until the balance condition holds and\nthe kick {:.2} s in all",
                 phase_end(&d, "shift_to_support"),
@@ -452,7 +466,7 @@ const CLAIMS: &[Claim] = &[
     Claim {
         quoted: "tracks it within 3.6 mm RMS (the LQR: 14.8 mm) and finishes in 4.04 s",
         actual: || {
-            let (p, l) = (servo("preview"), servo("lqr"));
+            let (p, l) = (servo("preview"), servo_paper_lqr());
             let rms = |d: &Value| d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3;
             format!(
                 "tracks it within {:.1} mm RMS (the LQR: {:.1} mm) and finishes in {:.2} s",
@@ -463,7 +477,19 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 10.6–17.9 mm",
+        quoted: "its weight shift ends after 1.03 s, the kick after 3.74 s, and it tracks\nwithin 5.1 mm RMS",
+        actual: || {
+            let d = servo("lqr");
+            format!(
+                "its weight shift ends after {:.2} s, the kick after {:.2} s, and it tracks\nwithin {:.1} mm RMS",
+                phase_end(&d, "shift_to_support"),
+                d["summary"]["total_time"].as_f64().unwrap(),
+                d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3
+            )
+        },
+    },
+    Claim {
+        quoted: "physics plant is 10.6–14.9 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

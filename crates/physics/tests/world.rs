@@ -250,7 +250,7 @@ fn the_kick_foot_is_unloaded_gently_before_it_lifts() {
 /// until it carries the share of the weight the ZMP reference gives it (`load_gain`,
 /// `flatten_gain`): the weight shifts back onto a flat foot and the shift ends balanced, not by
 /// its timeout. Without them the foot lands on its outer edge, rolled by 1°, stays a millimetre
-/// up on it, and the LQR's shift back times out.
+/// up on it, and the LQR's shift back ends late.
 #[test]
 fn the_weight_shifts_back_onto_the_flat_kick_foot() {
     use kick_core::engine::{ControllerKind, PhaseEnd};
@@ -310,8 +310,13 @@ fn the_weight_shifts_back_onto_the_flat_kick_foot() {
             rotation.x.to_degrees()
         );
     }
+    let (with_them, ..) = run(ControllerKind::Lqr, None);
     let (back, _, rotation, landed) = run(ControllerKind::Lqr, Some((0.0, 0.0, 0.0)));
-    assert_eq!(back.end, PhaseEnd::Timeout, "{back:?}");
+    // (The paper's LQR, `lqr.preview` false, times out; the previewing one settles late.)
+    assert!(
+        back.end == PhaseEnd::Timeout || back.duration > with_them.duration + 0.5,
+        "{back:?} against {with_them:?}"
+    );
     assert!(rotation.x.abs() > 0.5_f64.to_radians(), "{rotation}");
     assert!(landed.x.abs() > 0.8_f64.to_radians(), "{landed}");
 }

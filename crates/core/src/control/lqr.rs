@@ -14,7 +14,7 @@
 //! finite-horizon Riccati recursion (eq. 16) of horizon k gives u = −(R + BᵀP_{k−1}B)⁻¹BᵀP_{k−1}A x
 //! (eq. 15), and the pair angles advance by θ′⁺ = θ′ + ΔTθ̇′ + ΔT²/2 θ̈′ + ΔT³/6 θ⃛′.
 
-use super::riccati::{RiccatiError, finite_horizon, lqr_gain};
+use super::riccati::{RiccatiError, finite_horizon, lqr_gain, riccati_step};
 use crate::Foot;
 use crate::dynamics::{ZmpDerivatives, dof_index};
 use crate::robot::joint::{JointId, Joints};
@@ -43,6 +43,15 @@ pub struct LqrParams {
     /// cycle): with horizons below about 35 cycles the receding-horizon gain destabilises the
     /// model; at 50 the closed loop's slowest pole is 0.95, close to the infinite-horizon 0.94.
     pub horizon: usize,
+    /// Preview the known future changes of the error over the horizon
+    /// ([`LqrBalancer::step_previewed`]): the demanded ZMP's ramps, and the shift of the ZMP
+    /// that the kick leg's weight makes as it follows its planned path (rehearsed at the start
+    /// with the support leg held in the lean). Default `true`; `false` is the paper's LQR, which
+    /// assumes the demanded ZMP constant and meets the kick leg's weight only once it has moved
+    /// the measured ZMP: it lags the strike-out's sideways swing of the leg (the paper's ±25°
+    /// kicks then keep 7.1–7.7 mm on the servo plant instead of 14.3–14.5 mm, and 4 of the 144
+    /// LQR kicks of the engine's grid test leave the support polygon instead of none).
+    pub preview: bool,
 }
 
 impl Default for LqrParams {
@@ -55,6 +64,7 @@ impl Default for LqrParams {
             q_acceleration: 1e-6,
             r_jerk: 1e-8,
             horizon: 50,
+            preview: true,
         }
     }
 }
@@ -239,11 +249,78 @@ impl LqrBalancer {
         );
         let u = -(k * x);
         let u = Vector2::new(u[0], u[1]);
+        self.advance(&u, dt);
+        Ok(u)
+    }
+
+    /// One cycle with the known future changes of the error previewed: the finite-horizon
+    /// optimum of Σₖ xₖᵀQxₖ + uₖᵀRuₖ (k = 0 … N−1, + x_NᵀQx_N) for x_{k+1} = A xₖ + B uₖ + wₖ,
+    /// wₖ = (δₖ, 0, 0, 0, 0) with δₖ = `increments[k]` the change of the error e = p − p_d from
+    /// cycle k to k + 1 that the pairs do not make (m), A and B held over the horizon as in
+    /// [`Self::step`]. With the value function xᵀP⁽ᵏ⁾x + 2s⁽ᵏ⁾ᵀx of the cycles still to go
+    /// (P⁽ᴺ⁾ = Q, s⁽ᴺ⁾ = 0, P⁽ᵏ⁾ the Riccati recursion of eq. 16),
+    ///
+    /// Kₖ = (R + BᵀP⁽ᵏ⁺¹⁾B)⁻¹BᵀP⁽ᵏ⁺¹⁾A,  s⁽ᵏ⁾ = (A − BKₖ)ᵀ(P⁽ᵏ⁺¹⁾wₖ + s⁽ᵏ⁺¹⁾)  (k = N−1 … 1),
+    /// u₀ = −(R + BᵀP⁽¹⁾B)⁻¹Bᵀ(P⁽¹⁾(A x₀ + w₀) + s⁽¹⁾),
+    ///
+    /// which is [`Self::step`]'s u = −K x when every δₖ is zero. `increments` has at least N
+    /// entries (N = `params.horizon`); `riccati` holds N matrices (the workspace, no
+    /// allocation). Returns u and advances the pair state as [`Self::step`].
+    ///
+    /// # Errors
+    /// [`RiccatiError`] if R + BᵀPB is singular (not for valid parameters).
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_previewed(
+        &mut self,
+        error: &Vector2<f64>,
+        d: &ZmpDerivatives,
+        support: Foot,
+        params: &LqrParams,
+        dt: f64,
+        increments: &[Vector2<f64>],
+        riccati: &mut [Matrix6<f64>],
+    ) -> Result<Vector2<f64>, RiccatiError> {
+        let n = params.horizon.min(riccati.len()).min(increments.len());
+        let (a, b) = linear_model(d, support, params, dt);
+        let (q, r) = cost(params);
+        // riccati[j] = P with j cycles to go: P⁽ᴺ⁻ʲ⁾.
+        riccati[0] = q;
+        for j in 1..n {
+            riccati[j] = riccati_step(&a, &b, &q, &r, &riccati[j - 1])?;
+        }
+        let w = |k: usize| Vector6::new(increments[k].x, increments[k].y, 0.0, 0.0, 0.0, 0.0);
+        let mut s_next = Vector6::zeros();
+        for k in (1..n).rev() {
+            let p_next = &riccati[n - k - 1];
+            let gain = lqr_gain(&a, &b, &r, p_next)?;
+            s_next = (a - b * gain).transpose() * (p_next * w(k) + s_next);
+        }
+        let p1 = &riccati[n - 1];
+        let st = &self.pairs;
+        let x = Vector6::new(
+            error.x,
+            error.y,
+            st.rate.x,
+            st.acceleration.x,
+            st.rate.y,
+            st.acceleration.y,
+        );
+        let chol =
+            nalgebra::Cholesky::new(r + b.transpose() * p1 * b).ok_or(RiccatiError::Singular {
+                iteration: 0,
+                what: "R + B^T·P·B",
+            })?;
+        let u = -chol.solve(&(b.transpose() * (p1 * (a * x + w(0)) + s_next)));
+        self.advance(&u, dt);
+        Ok(u)
+    }
+
+    /// θ′⁺ = θ′ + ΔTθ̇′ + ΔT²/2 θ̈′ + ΔT³/6 u, θ̇′⁺ = θ̇′ + ΔTθ̈′ + ΔT²/2 u, θ̈′⁺ = θ̈′ + ΔT u.
+    fn advance(&mut self, u: &Vector2<f64>, dt: f64) {
         let p = &mut self.pairs;
         p.angle += p.rate * dt + p.acceleration * (dt * dt / 2.0) + u * (dt * dt * dt / 6.0);
         p.rate += p.acceleration * dt + u * (dt * dt / 2.0);
         p.acceleration += u * dt;
-        Ok(u)
     }
 
     /// Adds the pair angles to the support leg of `base` (HipRoll += θ′_r, AnkleRoll += β_r θ′_r,
@@ -312,6 +389,109 @@ mod tests {
             x = closed * x;
         }
         assert!(x.fixed_rows::<2>(0).norm() < 1e-4, "{x}");
+    }
+
+    /// The previewed step's first control is the optimum of the whole horizon's quadratic
+    /// programme, solved by stacking: with X = Φx₀ + ΓU + ΨW (x₁ … x_N), J = Σₖ xₖᵀQxₖ + UᵀR̄U
+    /// is least at U = −(ΓᵀQ̄Γ + R̄)⁻¹ΓᵀQ̄(Φx₀ + ΨW); and with no increments it is the plain step.
+    #[test]
+    fn the_previewed_step_is_the_optimum_of_the_stacked_programme() {
+        use nalgebra::{DMatrix, DVector};
+        let d = stand_derivatives();
+        let dt = 0.012;
+        for horizon in [1, 2, 8, 20] {
+            let params = LqrParams {
+                horizon,
+                ..LqrParams::default()
+            };
+            let (a, b) = linear_model(&d, Foot::Left, &params, dt);
+            let (q, r) = cost(&params);
+            let error = Vector2::new(0.004, -0.007);
+            let pairs = PairState {
+                angle: Vector2::new(0.01, -0.02),
+                rate: Vector2::new(0.05, -0.03),
+                acceleration: Vector2::new(-0.4, 0.7),
+            };
+            #[allow(clippy::cast_precision_loss)]
+            let increments: Vec<Vector2<f64>> = (0..horizon)
+                .map(|k| {
+                    let t = k as f64;
+                    Vector2::new(1e-3 * (0.3 * t).sin(), -4e-4 * (0.2 * t + 1.0).cos())
+                })
+                .collect();
+            let mut riccati = vec![Matrix6::zeros(); horizon];
+            let mut previewed = LqrBalancer { pairs };
+            let u = previewed
+                .step_previewed(
+                    &error,
+                    &d,
+                    Foot::Left,
+                    &params,
+                    dt,
+                    &increments,
+                    &mut riccati,
+                )
+                .unwrap();
+            // The stacked programme.
+            let n = horizon;
+            let x0 = Vector6::new(
+                error.x,
+                error.y,
+                pairs.rate.x,
+                pairs.acceleration.x,
+                pairs.rate.y,
+                pairs.acceleration.y,
+            );
+            let mut phi = DMatrix::zeros(6 * n, 6);
+            let mut gamma = DMatrix::zeros(6 * n, 2 * n);
+            let mut free = DVector::zeros(6 * n);
+            let mut power = Matrix6::identity(); // Aᵏ
+            for k in 1..=n {
+                power = a * power;
+                phi.view_mut((6 * (k - 1), 0), (6, 6)).copy_from(&power);
+                // x_k = Aᵏx₀ + Σ_{i<k} A^{k−1−i}(B uᵢ + wᵢ)
+                let mut drift = Vector6::zeros();
+                for i in 0..k {
+                    let mut ai = Matrix6::identity();
+                    for _ in 0..(k - 1 - i) {
+                        ai = a * ai;
+                    }
+                    gamma
+                        .view_mut((6 * (k - 1), 2 * i), (6, 2))
+                        .copy_from(&(ai * b));
+                    let w = Vector6::new(increments[i].x, increments[i].y, 0.0, 0.0, 0.0, 0.0);
+                    drift += ai * w;
+                }
+                free.rows_mut(6 * (k - 1), 6).copy_from(&drift);
+            }
+            let mut q_bar = DMatrix::zeros(6 * n, 6 * n);
+            let mut r_bar = DMatrix::zeros(2 * n, 2 * n);
+            for k in 0..n {
+                q_bar.view_mut((6 * k, 6 * k), (6, 6)).copy_from(&q);
+                r_bar.view_mut((2 * k, 2 * k), (2, 2)).copy_from(&r);
+            }
+            let hessian = gamma.transpose() * &q_bar * &gamma + r_bar;
+            let rhs = gamma.transpose() * &q_bar * (phi * x0 + free);
+            let stacked = -hessian.lu().solve(&rhs).unwrap();
+            let oracle = Vector2::new(stacked[0], stacked[1]);
+            assert!(
+                (u - oracle).norm() <= 1e-6 * oracle.norm(),
+                "N = {n}: {u} vs {oracle}"
+            );
+            // With no increments the previewed step is the paper's.
+            let zeros = vec![Vector2::zeros(); horizon];
+            let mut plain = LqrBalancer { pairs };
+            let mut with_zeros = LqrBalancer { pairs };
+            let u_plain = plain.step(&error, &d, Foot::Left, &params, dt).unwrap();
+            let u_zeros = with_zeros
+                .step_previewed(&error, &d, Foot::Left, &params, dt, &zeros, &mut riccati)
+                .unwrap();
+            assert!(
+                (u_plain - u_zeros).norm() <= 1e-8 * u_plain.norm(),
+                "N = {n}: {u_plain} vs {u_zeros}"
+            );
+            assert!((plain.pairs.angle - with_zeros.pairs.angle).norm() < 1e-12);
+        }
     }
 
     #[test]

@@ -43,6 +43,7 @@ mod error;
 mod feasibility;
 mod foot_path;
 mod handover;
+mod lqr_preview;
 pub mod params;
 pub mod phase;
 mod prepare;
@@ -80,6 +81,7 @@ pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 use handover::Handover;
+use lqr_preview::{ErrorPreview, LqrState};
 use prepare::Prepared;
 pub use prepare::{ExecutablePlan, plan_as_requested, plan_kick, planner_params};
 use search::prepare;
@@ -138,7 +140,7 @@ pub struct CycleOutput {
 #[derive(Clone, Debug)]
 enum Balancer {
     Preview(Box<PreviewState>),
-    Lqr(LqrBalancer),
+    Lqr(Box<LqrState>),
 }
 
 /// The kick engine (module documentation).
@@ -274,7 +276,17 @@ impl KickEngine {
                         value,
                         expected,
                     })?;
-                Balancer::Lqr(LqrBalancer::default())
+                let preview = if params.lqr.preview {
+                    Some(ErrorPreview::new(
+                        model, params, &kick_plan, &raise, &phases, support, &stand,
+                    )?)
+                } else {
+                    None
+                };
+                Balancer::Lqr(Box::new(LqrState {
+                    pairs: LqrBalancer::default(),
+                    preview,
+                }))
             }
         };
         Ok(Self {
@@ -715,15 +727,29 @@ impl KickEngine {
                     &mut q,
                 )
             }
-            Balancer::Lqr(lqr) => {
+            Balancer::Lqr(state) => {
                 let error = p_measured.map_or(Vector2::zeros(), |p| p - p_ref);
-                lqr.step(
-                    &error,
-                    &self.derivatives,
-                    self.support,
-                    &self.params.lqr,
-                    dt,
-                )?;
+                let lqr = &mut state.pairs;
+                if let Some(preview) = &mut state.preview {
+                    preview.fill(&self.phases, phase, self.phase_time, &p_ref, dt);
+                    lqr.step_previewed(
+                        &error,
+                        &self.derivatives,
+                        self.support,
+                        &self.params.lqr,
+                        dt,
+                        &preview.increments,
+                        &mut preview.riccati,
+                    )?;
+                } else {
+                    lqr.step(
+                        &error,
+                        &self.derivatives,
+                        self.support,
+                        &self.params.lqr,
+                        dt,
+                    )?;
+                }
                 let mut base = self.stand.q;
                 // keep the current arms, the legs come from the pairs and IK
                 for j in JointId::ALL {

@@ -586,7 +586,7 @@ pub(super) fn stand_and_planner(
 /// `stand` with the support-side arm raised as through the kick ([`ArmParams::support_roll`]):
 /// the posture the lean over the support foot is computed from ([`lean_posture`] computes the
 /// COM of its own postures; `stand`'s only starts its Newton steps).
-fn with_arm_raised(stand: &Stance, support: Foot, arms: &ArmParams) -> Stance {
+pub(super) fn with_arm_raised(stand: &Stance, support: Foot, arms: &ArmParams) -> Stance {
     let mut raised = *stand;
     raised.q = with_support_arm_raised(&stand.q, support, arms, 1.0);
     raised

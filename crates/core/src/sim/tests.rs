@@ -35,15 +35,22 @@ fn request(foot: Foot, x: f64, lateral: f64, deg: f64, duration: f64) -> KickReq
     }
 }
 
+/// The default kick with the preview controller, the paper's LQR and the LQR previewing its
+/// error's known changes ([`crate::control::lqr::LqrParams::preview`]).
 #[test]
 fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
     let model = model();
     let mut totals = Vec::new();
-    for controller in [ControllerKind::Preview, ControllerKind::Lqr] {
-        let params = KickParams {
+    for (controller, preview) in [
+        (ControllerKind::Preview, false),
+        (ControllerKind::Lqr, false),
+        (ControllerKind::Lqr, true),
+    ] {
+        let mut params = KickParams {
             controller,
             ..KickParams::default()
         };
+        params.lqr.preview = preview;
         let sim = simulate(&model, &params, &KickRequest::default(), 1).unwrap();
         let s = &sim.summary;
         assert!(s.balanced, "{controller:?}: margin {}", s.min_margin);
@@ -64,11 +71,18 @@ fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
         assert_self_consistent(&model, &sim);
         totals.push((s.total_time, s.phases[0].duration, s.rms_tracking_error));
     }
-    // Fig. 4: the preview controller responds sooner, so the whole kick is shorter, and tracks
-    // the reference more closely.
+    // Fig. 4: the preview controller responds sooner than the paper's LQR, so the whole kick is
+    // shorter, and tracks the reference more closely.
     assert!(totals[0].1 < totals[1].1, "{totals:?}");
     assert!(totals[0].0 < totals[1].0, "{totals:?}");
     assert!(totals[0].2 < totals[1].2, "{totals:?}");
+    // The LQR that previews the ramps and the kick leg's weight follows the ramp at once: its
+    // weight shift and kick are the shortest and it tracks far closer than the paper's LQR,
+    // if not as closely as the preview controller.
+    assert!(totals[2].1 < totals[0].1, "{totals:?}");
+    assert!(totals[2].0 < totals[0].0, "{totals:?}");
+    assert!(totals[2].2 < 0.5 * totals[1].2, "{totals:?}");
+    assert!(totals[0].2 < totals[2].2, "{totals:?}");
 }
 
 #[test]

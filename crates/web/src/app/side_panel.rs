@@ -403,6 +403,13 @@ pub(super) fn number_row(
 /// their own size (shown as 1.0e-8), horizons in whole cycles. Returns whether it changed.
 pub(super) fn balance_row(ui: &mut egui::Ui, field: &BalanceField, value: &mut f64) -> bool {
     ui.label(field.label).on_hover_text(field.help);
+    if field.unit == BalanceUnit::Switch {
+        let mut on = *value >= 0.5;
+        let changed = ui.checkbox(&mut on, "").on_hover_text(field.help).changed();
+        *value = if on { 1.0 } else { 0.0 };
+        ui.end_row();
+        return changed;
+    }
     let weight_step = value.abs().max(1e-12) * 0.02;
     let drag = egui::DragValue::new(value);
     let drag = match field.unit {
@@ -412,7 +419,9 @@ pub(super) fn balance_row(ui: &mut egui::Ui, field: &BalanceField, value: &mut f
             .speed(weight_step)
             .custom_formatter(|v, _| format!("{v:.2e}"))
             .custom_parser(|t| t.trim().parse::<f64>().ok()),
-        BalanceUnit::Cycles => drag.speed(0.2).fixed_decimals(0).suffix(" cycles"),
+        BalanceUnit::Cycles | BalanceUnit::Switch => {
+            drag.speed(0.2).fixed_decimals(0).suffix(" cycles")
+        }
     };
     let changed = ui.add(drag).on_hover_text(field.help).changed();
     ui.end_row();

@@ -310,6 +310,8 @@ pub enum BalanceUnit {
     Weight,
     /// A whole number of motion cycles.
     Cycles,
+    /// On (1) or off (0), shown as a checkbox.
+    Switch,
 }
 
 impl BalanceUnit {
@@ -318,7 +320,7 @@ impl BalanceUnit {
     pub fn to_ui(self, si: f64) -> f64 {
         match self {
             Self::Millisecond => si * 1e3,
-            Self::Number | Self::Weight | Self::Cycles => si,
+            Self::Number | Self::Weight | Self::Cycles | Self::Switch => si,
         }
     }
 
@@ -327,7 +329,7 @@ impl BalanceUnit {
     pub fn from_ui(self, ui: f64) -> f64 {
         match self {
             Self::Millisecond => ui * 1e-3,
-            Self::Number | Self::Weight | Self::Cycles => ui,
+            Self::Number | Self::Weight | Self::Cycles | Self::Switch => ui,
         }
     }
 }
@@ -458,5 +460,13 @@ pub const BALANCE_FIELDS: &[BalanceField] = &[
         unit: BalanceUnit::Cycles,
         get: |b| cycles_to_f64(b.lqr.horizon),
         set: |b, v| b.lqr.horizon = cycles_from_f64(v),
+    },
+    BalanceField {
+        key: "lqr.preview",
+        label: "LQR preview",
+        help: "LQR balancer: preview the known changes of the ZMP error over the horizon — the demanded ZMP's ramps and the shift the kick leg's weight makes along its planned path. Off is the paper's LQR, which meets the leg's weight only once it has moved the ZMP and lags the sideways kicks' strike-out.",
+        unit: BalanceUnit::Switch,
+        get: |b| if b.lqr.preview { 1.0 } else { 0.0 },
+        set: |b, v| b.lqr.preview = v >= 0.5,
     },
 ];

@@ -124,6 +124,9 @@ impl Design {
                     if field.unit == BalanceUnit::Cycles && !(v.fract() == 0.0 && v >= 0.0) {
                         return Err(bad("expected a whole number of cycles"));
                     }
+                    if field.unit == BalanceUnit::Switch && !matches!(value.trim(), "0" | "1") {
+                        return Err(bad("expected 0 (off) or 1 (on)"));
+                    }
                     (field.set)(&mut design.balance, v);
                 }
                 _ => {

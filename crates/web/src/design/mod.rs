@@ -353,12 +353,21 @@ mod tests {
         d.balance.preview.r_jerk = 3e-8;
         d.balance.lqr.horizon = 60;
         d.balance.lqr.beta_roll = -0.8;
+        d.balance.lqr.preview = false;
         let text = d.to_fragment();
         assert!(text.contains("b.cycle=10"), "{text}");
         assert!(text.contains("b.lqr.k=60"), "{text}");
+        assert!(text.contains("b.lqr.preview=0"), "{text}");
+        // A switch reads 0 or 1 and nothing else.
+        let on = Design::from_fragment(&text.replace("b.lqr.preview=0", "b.lqr.preview=1"));
+        assert!(on.unwrap().balance.lqr.preview);
+        let e = Design::from_fragment(&text.replace("b.lqr.preview=0", "b.lqr.preview=0.5"))
+            .unwrap_err();
+        assert!(e.to_string().contains("0 (off) or 1 (on)"), "{e}");
         assert!(!text.contains("b.preview.n"), "{text}");
         let back = Design::from_fragment(&text).unwrap();
         assert_eq!(back.balance.lqr.horizon, 60);
+        assert!(!back.balance.lqr.preview);
         assert!((back.balance.cycle_time - 0.010).abs() < 1e-15);
         assert!((back.balance.preview.r_jerk - 3e-8).abs() < 1e-20);
         assert!((back.balance.lqr.beta_roll + 0.8).abs() < 1e-15);

@@ -21,6 +21,7 @@ fn paper_sideways_kicks() -> [KickRequest; 2] {
         ..KickRequest::default()
     })
 }
+mod lqr_preview;
 mod pull;
 mod torso_roll;
 
