@@ -14,7 +14,7 @@
 //! finite-horizon Riccati recursion (eq. 16) of horizon k gives u = −(R + BᵀP_{k−1}B)⁻¹BᵀP_{k−1}A x
 //! (eq. 15), and the pair angles advance by θ′⁺ = θ′ + ΔTθ̇′ + ΔT²/2 θ̈′ + ΔT³/6 θ⃛′.
 
-use super::riccati::{RiccatiError, finite_horizon, lqr_gain, riccati_step};
+use super::riccati::{RiccatiError, finite_horizon, lqr_gain, riccati_step_and_gain};
 use crate::Foot;
 use crate::dynamics::{ZmpDerivatives, dof_index};
 use crate::robot::joint::{JointId, Joints};
@@ -264,8 +264,8 @@ impl LqrBalancer {
     /// u₀ = −(R + BᵀP⁽¹⁾B)⁻¹Bᵀ(P⁽¹⁾(A x₀ + w₀) + s⁽¹⁾),
     ///
     /// which is [`Self::step`]'s u = −K x when every δₖ is zero. `increments` has at least N
-    /// entries (N = `params.horizon`); `riccati` holds N matrices (the workspace, no
-    /// allocation). Returns u and advances the pair state as [`Self::step`].
+    /// entries (N = `params.horizon`); `riccati` holds N matrices and `gains` N − 1 (the
+    /// workspace, no allocation; a shorter workspace shortens the horizon). Returns u and advances the pair state as [`Self::step`].
     ///
     /// # Errors
     /// [`RiccatiError`] if R + BᵀPB is singular (not for valid parameters).
@@ -279,21 +279,27 @@ impl LqrBalancer {
         dt: f64,
         increments: &[Vector2<f64>],
         riccati: &mut [Matrix6<f64>],
+        gains: &mut [SMatrix<f64, 2, 6>],
     ) -> Result<Vector2<f64>, RiccatiError> {
-        let n = params.horizon.min(riccati.len()).min(increments.len());
+        let n = params
+            .horizon
+            .min(riccati.len())
+            .min(increments.len())
+            .min(gains.len() + 1);
         let (a, b) = linear_model(d, support, params, dt);
         let (q, r) = cost(params);
-        // riccati[j] = P with j cycles to go: P⁽ᴺ⁻ʲ⁾.
+        // riccati[j] = P with j cycles to go: P⁽ᴺ⁻ʲ⁾; gains[j] its gain, K_{N−j−1}.
         riccati[0] = q;
         for j in 1..n {
-            riccati[j] = riccati_step(&a, &b, &q, &r, &riccati[j - 1])?;
+            let (next, gain) = riccati_step_and_gain(&a, &b, &q, &r, &riccati[j - 1])?;
+            riccati[j] = next;
+            gains[j - 1] = gain;
         }
         let w = |k: usize| Vector6::new(increments[k].x, increments[k].y, 0.0, 0.0, 0.0, 0.0);
         let mut s_next = Vector6::zeros();
         for k in (1..n).rev() {
-            let p_next = &riccati[n - k - 1];
-            let gain = lqr_gain(&a, &b, &r, p_next)?;
-            s_next = (a - b * gain).transpose() * (p_next * w(k) + s_next);
+            let j = n - k - 1;
+            s_next = (a - b * gains[j]).transpose() * (riccati[j] * w(k) + s_next);
         }
         let p1 = &riccati[n - 1];
         let st = &self.pairs;
@@ -420,6 +426,7 @@ mod tests {
                 })
                 .collect();
             let mut riccati = vec![Matrix6::zeros(); horizon];
+            let mut gains = vec![SMatrix::<f64, 2, 6>::zeros(); horizon];
             let mut previewed = LqrBalancer { pairs };
             let u = previewed
                 .step_previewed(
@@ -430,6 +437,7 @@ mod tests {
                     dt,
                     &increments,
                     &mut riccati,
+                    &mut gains,
                 )
                 .unwrap();
             // The stacked programme.
@@ -484,7 +492,16 @@ mod tests {
             let mut with_zeros = LqrBalancer { pairs };
             let u_plain = plain.step(&error, &d, Foot::Left, &params, dt).unwrap();
             let u_zeros = with_zeros
-                .step_previewed(&error, &d, Foot::Left, &params, dt, &zeros, &mut riccati)
+                .step_previewed(
+                    &error,
+                    &d,
+                    Foot::Left,
+                    &params,
+                    dt,
+                    &zeros,
+                    &mut riccati,
+                    &mut gains,
+                )
                 .unwrap();
             assert!(
                 (u_plain - u_zeros).norm() <= 1e-8 * u_plain.norm(),

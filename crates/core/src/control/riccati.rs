@@ -121,6 +121,21 @@ pub fn riccati_step<const N: usize, const M: usize>(
     r: &SMatrix<f64, M, M>,
     p: &SMatrix<f64, N, N>,
 ) -> Result<SMatrix<f64, N, N>, RiccatiError> {
+    riccati_step_and_gain(a, b, q, r, p).map(|(next, _)| next)
+}
+
+/// [`riccati_step`] and the gain K = (R + BᵀPB)⁻¹BᵀPA it computes on the way (that of
+/// [`lqr_gain`] for the same P).
+///
+/// # Errors
+/// [`RiccatiError::Singular`] if R + BᵀPB is not positive definite.
+pub fn riccati_step_and_gain<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    q: &SMatrix<f64, N, N>,
+    r: &SMatrix<f64, M, M>,
+    p: &SMatrix<f64, N, N>,
+) -> Result<(SMatrix<f64, N, N>, SMatrix<f64, M, N>), RiccatiError> {
     let pa = p * a;
     let pb = p * b;
     let s = r + b.transpose() * pb;
@@ -130,7 +145,7 @@ pub fn riccati_step<const N: usize, const M: usize>(
     })?;
     let k = chol.solve(&(pb.transpose() * a)); // (R + BᵀPB)⁻¹ BᵀPA
     let next = q + a.transpose() * pa - (a.transpose() * pb) * k;
-    Ok((next + next.transpose()) * 0.5)
+    Ok(((next + next.transpose()) * 0.5, k))
 }
 
 /// The gain K = (R + BᵀPB)⁻¹ BᵀPA, so that u = −K x.

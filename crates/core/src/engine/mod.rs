@@ -29,9 +29,11 @@
 //!      the plan asks for it, [`KickParams::torso_roll`]);
 //!    - **LQR** (Section 3.2): the linear model of the ZMP error in the support leg's hip/ankle
 //!      pitch and roll pairs is rebuilt from the ZMP derivatives, its finite-horizon Riccati gain
-//!      sets the pair jerks (the support HipRoll turned by the torso's roll where the plan asks
-//!      for it), and the kick leg follows from forward kinematics of the support leg and inverse
-//!      kinematics of the kick foot;
+//!      sets the pair jerks — by default with the error's known changes over the horizon
+//!      previewed (the demanded ZMP's ramps and the kick leg's weight along its planned path,
+//!      `lqr`; the paper's LQR without) — (the support HipRoll turned by the torso's
+//!      roll where the plan asks for it), and the kick leg follows from forward kinematics of
+//!      the support leg and inverse kinematics of the kick foot;
 //! 6. returns the joint command.
 //!
 //! Frames: everything is in the support-foot frame (sole of the support foot), SI units.
@@ -43,7 +45,7 @@ mod error;
 mod feasibility;
 mod foot_path;
 mod handover;
-mod lqr_preview;
+mod lqr;
 pub mod params;
 pub mod phase;
 mod prepare;
@@ -65,7 +67,6 @@ use crate::dynamics::{
     DofMask, JointState, ZmpDerivatives, ZmpResult, ZmpWorkspace, zmp, zmp_with_derivatives_of,
 };
 use crate::estimation::{JointEstimator, SensorReading};
-use crate::robot::ik::{IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch};
 use crate::robot::joint::{JointId, Joints};
 use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
@@ -81,7 +82,7 @@ pub use feasibility::{PeakJointSpeed, PeakJointTorque};
 pub use foot_path::FootRaise;
 use foot_path::{kick_sole_target, lowering_times, nominal_lowering};
 use handover::Handover;
-use lqr_preview::{ErrorPreview, LqrState};
+use lqr::{ErrorPreview, LqrState};
 use prepare::Prepared;
 pub use prepare::{ExecutablePlan, plan_as_requested, plan_kick, planner_params};
 use search::prepare;
@@ -729,57 +730,27 @@ impl KickEngine {
             }
             Balancer::Lqr(state) => {
                 let error = p_measured.map_or(Vector2::zeros(), |p| p - p_ref);
-                let lqr = &mut state.pairs;
-                if let Some(preview) = &mut state.preview {
-                    preview.fill(&self.phases, phase, self.phase_time, &p_ref, dt);
-                    lqr.step_previewed(
-                        &error,
-                        &self.derivatives,
-                        self.support,
-                        &self.params.lqr,
-                        dt,
-                        &preview.increments,
-                        &mut preview.riccati,
-                    )?;
-                } else {
-                    lqr.step(
-                        &error,
-                        &self.derivatives,
-                        self.support,
-                        &self.params.lqr,
-                        dt,
-                    )?;
-                }
-                let mut base = self.stand.q;
-                // keep the current arms, the legs come from the pairs and IK
-                for j in JointId::ALL {
-                    if !JointId::LEFT_LEG.contains(&j) && !JointId::RIGHT_LEG.contains(&j) {
-                        base[j] = q[j];
-                    }
-                }
-                q = lqr.apply(&base, self.support, &self.params.lqr);
-                // The torso's roll over the support foot, ramped with the arm raise: the support
-                // HipRoll (axis +x) turned by +s·φ leaves the leg below it where it is and turns
-                // the torso by Rₓ(−s·φ) ([`crate::robot::posture::torso_roll_towards`]).
+                state.pair_step(
+                    &self.params,
+                    &self.phases,
+                    (phase, self.phase_time),
+                    &error,
+                    &p_ref,
+                    &self.derivatives,
+                    self.support,
+                )?;
+                // The torso's roll over the support foot ramps with the arm raise.
                 let roll = self.params.torso_roll * self.arm_raise.fraction;
-                if roll > 0.0 {
-                    q[JointId::leg(self.support)[1]] += self.support.lateral_sign() * roll;
-                }
-                // Only the support leg's chain is needed for support_from_torso.
-                leg_forward_kinematics(&self.model, &q, self.support, &mut self.kin);
-                let support_from_torso = self.kin.support_from_torso(&self.model, self.support);
-                let kick = self.support.other();
-                let target = ankle_from_sole(
+                state.command(
                     &self.model,
-                    &(support_from_torso.inverse() * support_from_kick_sole),
-                );
-                let hyp = q[JointId::leg(self.support)[0]];
-                let sol =
-                    leg_ik_with_hip_yaw_pitch(&self.model, kick, &target, hyp, IkMode::Clamp)?;
-                for (j, a) in JointId::leg(kick).iter().zip(sol.angles) {
-                    q[*j] = a;
-                }
-                sol.clamped
+                    &self.params,
+                    &self.stand.q,
+                    self.support,
+                    roll,
+                    &support_from_kick_sole,
+                    &mut self.kin,
+                    &mut q,
+                )?
             }
         };
         // 6. Limits, coupling, bookkeeping.

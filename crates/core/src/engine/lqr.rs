@@ -1,7 +1,8 @@
-//! The LQR balancer's preview of the known changes of its error ([`LqrParams::preview`]): the
-//! demanded ZMP's ramps from the phase plan, and the ZMP change the planned kick-leg motion
-//! makes, rehearsed once at the start with the support leg held in the lean over the support
-//! foot.
+//! The LQR balancer's side of a cycle (Section 3.2): its pair step, previewing the known
+//! changes of its error ([`LqrParams::preview`]: the demanded ZMP's ramps from the phase plan,
+//! and the shift of the ZMP the kick leg's weight makes along its planned path, rehearsed once at
+//! the start with the support leg held in the lean over the support foot); then the support leg
+//! from the pairs and the kick leg from inverse kinematics.
 //!
 //! [`LqrParams::preview`]: crate::control::lqr::LqrParams::preview
 
@@ -9,13 +10,16 @@ use super::foot_path::{FootRaise, kick_sole_target, nominal_lowering};
 use super::prepare::with_arm_raised;
 use super::{EngineError, KickParams, MultibodyCorrection, Phase, PhasePlan};
 use crate::Foot;
+use crate::control::lqr::LqrBalancer;
+use crate::dynamics::ZmpDerivatives;
 use crate::dynamics::{JointState, ZmpWorkspace, zmp};
-use crate::robot::ik::{IkMode, stance_ik};
-use crate::robot::kinematics::Pose;
+use crate::robot::ik::{IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
+use crate::robot::joint::{JointId, Joints};
+use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{Stance, lean_posture};
 use crate::trajectory::KickPlan;
-use nalgebra::{Matrix6, Rotation3, Translation3, Vector2};
+use nalgebra::{Matrix6, Rotation3, SMatrix, Translation3, Vector2};
 
 /// The workspace of the LQR's error preview, sized at the start for the horizon N.
 #[derive(Clone, Debug)]
@@ -29,6 +33,8 @@ pub(super) struct ErrorPreview {
     pub(super) increments: Vec<Vector2<f64>>,
     /// The Riccati recursion's N matrices.
     pub(super) riccati: Vec<Matrix6<f64>>,
+    /// Their N − 1 gains.
+    pub(super) gains: Vec<SMatrix<f64, 2, 6>>,
 }
 
 impl ErrorPreview {
@@ -52,6 +58,7 @@ impl ErrorPreview {
             schedule: vec![(Phase::ShiftToSupport, 0.0); n],
             increments: vec![Vector2::zeros(); n],
             riccati: vec![Matrix6::zeros(); n],
+            gains: vec![SMatrix::zeros(); n.saturating_sub(1)],
         })
     }
 
@@ -133,7 +140,93 @@ fn kick_leg_weight(
 #[derive(Clone, Debug)]
 pub(super) struct LqrState {
     /// The pairs' angles, rates and accelerations.
-    pub(super) pairs: crate::control::lqr::LqrBalancer,
-    /// The preview's workspace ([`crate::control::lqr::LqrParams::preview`]).
+    pub(super) pairs: LqrBalancer,
+    /// The preview's workspace ([`LqrParams::preview`]).
     pub(super) preview: Option<ErrorPreview>,
+}
+
+impl LqrState {
+    /// One pair step (eq. 15) for the error `error` = p − p_d at (phase, time in phase) `now`,
+    /// whose demanded ZMP is `p_ref`, from the ZMP derivatives `d`: previewed
+    /// ([`LqrBalancer::step_previewed`]) or the paper's ([`LqrBalancer::step`]).
+    ///
+    /// # Errors
+    /// [`EngineError`] from the Riccati recursion (not for valid parameters).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn pair_step(
+        &mut self,
+        params: &KickParams,
+        phases: &PhasePlan,
+        now: (Phase, f64),
+        error: &Vector2<f64>,
+        p_ref: &Vector2<f64>,
+        d: &ZmpDerivatives,
+        support: Foot,
+    ) -> Result<(), EngineError> {
+        let dt = params.cycle_time;
+        if let Some(preview) = &mut self.preview {
+            preview.fill(phases, now.0, now.1, p_ref, dt);
+            self.pairs.step_previewed(
+                error,
+                d,
+                support,
+                &params.lqr,
+                dt,
+                &preview.increments,
+                &mut preview.riccati,
+                &mut preview.gains,
+            )?;
+        } else {
+            self.pairs.step(error, d, support, &params.lqr, dt)?;
+        }
+        Ok(())
+    }
+
+    /// The joint command: the stand posture's legs with the pairs added to the support leg,
+    /// the support HipRoll (axis +x) turned by +s·`roll` — which leaves the leg below it where it
+    /// is and turns the torso by Rₓ(−s·φ) ([`crate::robot::posture::torso_roll_towards`]) —, the
+    /// head and arms as in `q`, and the kick leg by inverse kinematics to `support_from_kick_sole`
+    /// from the torso that forward kinematics of the support leg gives. Writes `q`; returns
+    /// whether the kick leg's IK clamped.
+    ///
+    /// # Errors
+    /// [`EngineError`] if the kick leg's IK fails outright.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn command(
+        &self,
+        model: &RobotModel,
+        params: &KickParams,
+        stand: &Joints,
+        support: Foot,
+        roll: f64,
+        support_from_kick_sole: &Pose,
+        kin: &mut KinematicsData,
+        q: &mut Joints,
+    ) -> Result<bool, EngineError> {
+        let mut base = *stand;
+        // keep the current arms, the legs come from the pairs and IK
+        for j in JointId::ALL {
+            if !JointId::LEFT_LEG.contains(&j) && !JointId::RIGHT_LEG.contains(&j) {
+                base[j] = q[j];
+            }
+        }
+        *q = self.pairs.apply(&base, support, &params.lqr);
+        if roll > 0.0 {
+            q[JointId::leg(support)[1]] += support.lateral_sign() * roll;
+        }
+        // Only the support leg's chain is needed for support_from_torso.
+        leg_forward_kinematics(model, q, support, kin);
+        let support_from_torso = kin.support_from_torso(model, support);
+        let kick = support.other();
+        let target = ankle_from_sole(
+            model,
+            &(support_from_torso.inverse() * support_from_kick_sole),
+        );
+        let hyp = q[JointId::leg(support)[0]];
+        let sol = leg_ik_with_hip_yaw_pitch(model, kick, &target, hyp, IkMode::Clamp)?;
+        for (j, a) in JointId::leg(kick).iter().zip(sol.angles) {
+            q[*j] = a;
+        }
+        Ok(sol.clamped)
+    }
 }
