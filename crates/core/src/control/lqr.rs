@@ -238,15 +238,7 @@ impl LqrBalancer {
         let (q, r) = cost(params);
         let p = finite_horizon(&a, &b, &q, &r, params.horizon)?;
         let k = lqr_gain(&a, &b, &r, &p)?;
-        let s = &self.pairs;
-        let x = Vector6::new(
-            error.x,
-            error.y,
-            s.rate.x,
-            s.acceleration.x,
-            s.rate.y,
-            s.acceleration.y,
-        );
+        let x = self.state(error);
         let u = -(k * x);
         let u = Vector2::new(u[0], u[1]);
         self.advance(&u, dt);
@@ -265,7 +257,8 @@ impl LqrBalancer {
     ///
     /// which is [`Self::step`]'s u = −K x when every δₖ is zero. `increments` has at least N
     /// entries (N = `params.horizon`); `riccati` holds N matrices and `gains` N − 1 (the
-    /// workspace, no allocation; a shorter workspace shortens the horizon). Returns u and advances the pair state as [`Self::step`].
+    /// workspace, no allocation; a shorter workspace shortens the horizon). Returns u and
+    /// advances the pair state as [`Self::step`].
     ///
     /// # Errors
     /// [`RiccatiError`] if R + BᵀPB is singular (not for valid parameters).
@@ -302,15 +295,7 @@ impl LqrBalancer {
             s_next = (a - b * gains[j]).transpose() * (riccati[j] * w(k) + s_next);
         }
         let p1 = &riccati[n - 1];
-        let st = &self.pairs;
-        let x = Vector6::new(
-            error.x,
-            error.y,
-            st.rate.x,
-            st.acceleration.x,
-            st.rate.y,
-            st.acceleration.y,
-        );
+        let x = self.state(error);
         let chol =
             nalgebra::Cholesky::new(r + b.transpose() * p1 * b).ok_or(RiccatiError::Singular {
                 iteration: 0,
@@ -319,6 +304,19 @@ impl LqrBalancer {
         let u = -chol.solve(&(b.transpose() * (p1 * (a * x + w(0)) + s_next)));
         self.advance(&u, dt);
         Ok(u)
+    }
+
+    /// The model's state x = (eₓ, e_y, θ̇′_r, θ̈′_r, θ̇′_p, θ̈′_p) for the error `error`.
+    fn state(&self, error: &Vector2<f64>) -> Vector6<f64> {
+        let s = &self.pairs;
+        Vector6::new(
+            error.x,
+            error.y,
+            s.rate.x,
+            s.acceleration.x,
+            s.rate.y,
+            s.acceleration.y,
+        )
     }
 
     /// θ′⁺ = θ′ + ΔTθ̇′ + ΔT²/2 θ̈′ + ΔT³/6 u, θ̇′⁺ = θ̇′ + ΔTθ̈′ + ΔT²/2 u, θ̈′⁺ = θ̈′ + ΔT u.
