@@ -12,10 +12,9 @@ use super::{EngineError, KickParams, MultibodyCorrection, Phase, PhasePlan};
 use crate::Foot;
 use crate::control::lqr::LqrBalancer;
 use crate::dynamics::ZmpDerivatives;
-use crate::dynamics::{JointState, ZmpWorkspace, zmp};
 use crate::robot::ik::{IkMode, ankle_from_sole, leg_ik_with_hip_yaw_pitch, stance_ik};
 use crate::robot::joint::{JointId, Joints};
-use crate::robot::kinematics::{KinematicsData, Pose, leg_forward_kinematics};
+use crate::robot::kinematics::{KinematicsData, Pose, forward_kinematics, leg_forward_kinematics};
 use crate::robot::model::RobotModel;
 use crate::robot::posture::{Stance, lean_posture};
 use crate::trajectory::KickPlan;
@@ -116,7 +115,7 @@ fn kick_leg_weight(
     let kick_end = plan.duration() + nominal_lowering(params);
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let samples = (kick_end / dt).ceil() as usize + 1;
-    let mut ws = ZmpWorkspace::new(model);
+    let mut kin = KinematicsData::new();
     let mut com_at = |s: f64| {
         let foot = kick_sole_target(plan, params, raise, (s > 0.0).then(|| s.min(kick_end)), 0.0);
         let sole = Pose::from_parts(Translation3::from(foot), Rotation3::identity());
@@ -124,15 +123,12 @@ fn kick_leg_weight(
         if let Ok(sol) = stance_ik(model, support, &torso, &sole, IkMode::Clamp) {
             sol.write(&mut q);
         }
-        zmp(model, &mut ws, support, &JointState::at_rest(q))
-            .ok()
-            .and_then(|r| r.zmp)
+        forward_kinematics(model, &q, &mut kin);
+        kin.com_in_support(model, support).xy()
     };
-    let rest = com_at(0.0).unwrap_or_else(|| lean.com_in(support).xy());
+    let rest = com_at(0.0);
     #[allow(clippy::cast_precision_loss)]
-    let delta = (0..samples)
-        .map(|i| com_at(i as f64 * dt).map_or_else(Vector2::zeros, |c| c - rest))
-        .collect();
+    let delta = (0..samples).map(|i| com_at(i as f64 * dt) - rest).collect();
     Ok(MultibodyCorrection { dt, delta })
 }
 
