@@ -58,6 +58,7 @@ pub use params::{
     ArmMode, ArmParams, ControllerKind, HandoverParams, InvalidParameter, KickParams, PlantParams,
     ZmpFeedback,
 };
+use phase::at_goal;
 pub use phase::{Phase, PhaseEnd, PhasePlan, smoothstep};
 
 use crate::Foot;
@@ -473,7 +474,10 @@ impl KickEngine {
                     let goal = self.phases.reference(self.phase, ramp);
                     let mut settled = match (zmp, self.last_zmp) {
                         (Some(p), Some(q)) => {
-                            (p - goal).norm() < self.params.settle_tolerance
+                            let tolerance = self.params.settle_tolerance;
+                            let leaning =
+                                matches!(&self.balancer, Balancer::Lqr(l) if l.preview.is_some());
+                            at_goal(self.phase, leaning, self.support, &(p - goal), tolerance)
                                 && (p - q).norm() / dt < self.params.settle_speed
                         }
                         _ => false,

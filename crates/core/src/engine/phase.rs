@@ -9,8 +9,9 @@
 //! target p_t on the support sole along a cubic Bézier with flat ends (control points p_s, p_s, p_t,
 //! p_t, i.e. the smoothstep s(u) = 3u² − 2u³) during `shift_duration`, is held while the foot moves
 //! and is lowered, and moves back the same way. The two shift phases end when their balance
-//! condition holds after the ramp (ZMP within `settle_tolerance` of the end value and moving slower
-//! than `settle_speed`) or when `settle_timeout` has passed after the ramp; the spline phases end
+//! condition holds after the ramp (ZMP within `settle_tolerance` of the end value — onto the
+//! support foot with the previewing LQR: no more than that towards the kick foot, [`at_goal`] —
+//! and moving slower than `settle_speed`) or when `settle_timeout` has passed after the ramp; the spline phases end
 //! after their durations, the lowering at the sensed touchdown (or its nominal duration on a plant
 //! without foot sensors).
 //!
@@ -19,8 +20,35 @@
 //! nominal time (a shift phase past its ramp: now) and the later phases last their nominal
 //! durations, so the preview stays in step when a phase ends early.
 
+use crate::Foot;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
+
+/// The position half of a shift phase's balance condition: `error` = p − p_goal (support frame,
+/// m) within `tolerance` (m) of the ramp's end value, ‖e‖ < tol. Onto the support foot
+/// ([`Phase::ShiftToSupport`]) with the LQR previewing the kick leg's weight (`leaning`,
+/// [`crate::control::lqr::LqrParams::preview`]) only the side towards the kick foot is bounded:
+/// |eₓ| < tol and e_y·σ < tol, σ = ±1 the kick foot's side. That LQR leans against the
+/// strike-out before it comes and holds the ZMP up to 8 mm further onto the support foot (the
+/// paper's ±25° kicks with the torso rolled, [`super::KickParams::torso_roll`]); the kick foot
+/// then carries less, which is what the shift is for, and a two-sided condition waited for a
+/// ZMP that leaning keeps away, until the timeout. The other controllers track the demanded ZMP
+/// itself and keep the two-sided condition.
+#[must_use]
+pub(super) fn at_goal(
+    phase: Phase,
+    leaning: bool,
+    support: Foot,
+    error: &Vector2<f64>,
+    tolerance: f64,
+) -> bool {
+    if leaning && phase == Phase::ShiftToSupport {
+        let towards_kick_foot = error.y * support.other().lateral_sign();
+        error.x.abs() < tolerance && towards_kick_foot < tolerance
+    } else {
+        error.norm() < tolerance
+    }
+}
 
 /// A phase of the kick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

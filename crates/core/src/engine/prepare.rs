@@ -197,6 +197,14 @@ impl Refused {
     }
 }
 
+/// The planned peak motor torque over its effort limit (inverse dynamics in the air, the torso
+/// held in the lean) above which the support arm is raised and the torso rolled as the
+/// parameters say, if that lowers it. Below 1: the balancer's motion adds to the plan — on the
+/// physics plant the paper's straight kicks, planned at 0.96–0.97 ×, needed 1.00–1.01 × upright
+/// (measured 2026-12-25). Holding the lean alone plans at about 0.93 × (the slow kicks stay
+/// upright).
+pub(super) const ROLL_ABOVE_TORQUE_RATIO: f64 = 0.95;
+
 /// The request as given, in the default lean (arms down; where the support hip would work
 /// beyond its effort limit, with the support arm raised if that lowers the peak), and, if it is
 /// refused for a reason an adaptation may cure and [`KickParams::adapt`] is set, with the
@@ -227,7 +235,7 @@ pub(super) fn as_requested(
         Ok(prepared) => {
             // Where the support hip would work beyond its limit, the lean with the arm raised
             // and the torso rolled (as the parameters say), if it works less.
-            if over_support && prepared.peak_torque.ratio > 1.0 {
+            if over_support && prepared.peak_torque.ratio > ROLL_ABOVE_TORQUE_RATIO {
                 let raised = Lean::new(model, params, request)
                     .ok()
                     .map(|lean| lean.with_hip_of(model, &down));

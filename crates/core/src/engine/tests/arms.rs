@@ -66,8 +66,9 @@ fn a_support_arm_raise_beyond_the_joint_range_is_refused() {
 /// The support arm is raised where it helps: the paper's 25° kick, whose support hip would work
 /// beyond its effort limit with the arms down (planned, by inverse dynamics), raises it and works
 /// less; a ball beside the kick foot that the kick leg cannot reach with the arms down is reached
-/// with the arm raised (the torso leans less far, the kick hip further out); the default kick,
-/// within the limit, keeps the arms down. The engine raises the arm exactly where the plan says.
+/// with the arm raised (the torso leans less far, the kick hip further out); the straight kick
+/// at T 1.8 s, planned at 0.93 × the effort limit, keeps the arms down (the default kick, at
+/// 0.96 ×, is above [`super::super::prepare::ROLL_ABOVE_TORQUE_RATIO`] and raises it). The engine raises the arm exactly where the plan says.
 #[test]
 fn the_support_arm_is_raised_where_the_support_hip_or_the_kick_leg_needs_it() {
     let model = RobotModel::nao_v6();
@@ -77,7 +78,7 @@ fn the_support_arm_is_raised_where_the_support_hip_or_the_kick_leg_needs_it() {
     let cases = [
         (Vector2::new(0.17, -0.10), 25.0_f64, 0.9, "hip"),
         (Vector2::new(0.14, -0.16), 0.0, 0.9, "reach"),
-        (Vector2::new(0.17, -0.10), 0.0, 1.2, "none"),
+        (Vector2::new(0.17, -0.10), 0.0, 1.8, "none"),
     ];
     for (ball, direction, duration, why) in cases {
         let request = KickRequest {

@@ -78,7 +78,9 @@ fn the_torso_rolls_over_the_support_foot_where_the_support_hip_needs_it() {
                 previous = now;
                 if s.phase.spline_segment().is_some() {
                     let r = support_from_torso_rotation(&model, &s.q_cmd, support, &mut kin);
-                    let off = (rolled.inverse() * r).angle();
+                    // (the roll-pitch-yaw norm: `Rotation3::angle`'s unclamped acos is NaN
+                    // for a trace a rounding above 3)
+                    let off = crate::math::rpy(&(rolled.inverse() * r)).norm();
                     assert!(
                         off < 2e-3,
                         "{kick_foot} {controller:?}: {off} rad at t = {}",
@@ -99,12 +101,17 @@ fn the_torso_rolls_over_the_support_foot_where_the_support_hip_needs_it() {
     }
 }
 
-/// Where the upright torso's support hip works within its limit (the default straight kick),
-/// the parameter changes nothing: the same commands, bit for bit, as without it.
+/// Where the upright torso's support hip works well within its limit (the straight kick at
+/// T 1.8 s, planned at 0.93 ×, below [`crate::engine::prepare::ROLL_ABOVE_TORQUE_RATIO`]), the
+/// parameter changes nothing: the same commands, bit for bit, as without it. The default kick
+/// (T 1.2 s, 0.96 ×) is rolled.
 #[test]
 fn the_torso_stays_upright_where_the_support_hip_does_not_need_the_roll() {
     let model = RobotModel::nao_v6();
-    let request = KickRequest::default();
+    let request = KickRequest {
+        duration: 1.8,
+        ..KickRequest::default()
+    };
     let run = |params: &KickParams| {
         let mut sim = Simulator::new(&model, params, &request, 1).unwrap();
         while !sim.step(100).unwrap() {}
