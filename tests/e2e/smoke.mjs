@@ -338,10 +338,10 @@ try {
   await page.screenshot({ path: join(outDir, "pasted-link.png") });
 
   // A drag over designs the engine refuses after searching its adaptations (50° at the default
-  // ball: every position of this drag is refused): the search runs in the frames' share, so a
-  // re-planning frame pays only for the request as given.
+  // ball with the torso upright, b.torso_roll=0: every position of this drag is refused): the
+  // search runs in the frames' share, so a re-planning frame pays only for the request as given.
   await page.evaluate(() => {
-    location.hash = "#v=1&foot=right&ball=170,-100&dir=50&T=0.9&speed=1";
+    location.hash = "#v=1&foot=right&ball=170,-100&dir=50&T=0.9&speed=1&b.torso_roll=0";
   });
   await page
     .waitForFunction(() => window.__kickStudio.kickFootLeft === 0 && Math.abs(window.__kickStudio.ballYmm + 100) < 1e-6 && window.__kickStudio.feasible === 0, null, { timeout: 30000 })

@@ -2,7 +2,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{REFUSED_50, REQUEST, kick, kick_stdin, request};
+use support::{REFUSED_70, REQUEST, kick, kick_stdin, request};
 
 use serde_json::Value;
 
@@ -390,7 +390,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
     let text = kick(&[&["plan"], &request[..], &paper].concat());
     assert!(String::from_utf8_lossy(&text.stdout).contains("ADAPTED"));
 
-    // A small grid: three directions at one ball position, planning only.
+    // A small grid: four directions at one ball position, planning only.
     let out = kick(&[
         "coverage",
         "--x",
@@ -398,7 +398,7 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
         "--dy",
         "0",
         "--directions",
-        "0:50:25",
+        "0:75:25",
         "--durations",
         "0.9",
         "--feet",
@@ -412,13 +412,17 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
         String::from_utf8_lossy(&out.stderr)
     );
     let report = String::from_utf8_lossy(&out.stdout);
-    assert!(report.contains("requests: 3"), "{report}");
+    assert!(report.contains("requests: 4"), "{report}");
     assert!(
-        report.contains("accepted by the engine: 2 (66.7 %)"),
+        report.contains("accepted by the engine: 3 (75.0 %)"),
         "{report}"
     );
     assert!(
-        report.contains("1 ( 33.3 %)  reference point r1 (strike-out) out of reach"),
+        report.contains("1 ( 25.0 %)  ball out of reach"),
+        "{report}"
+    );
+    assert!(
+        report.contains("3  torso rolled 6.9° over the support foot"),
         "{report}"
     );
     // Ranges are validated.
@@ -427,13 +431,13 @@ fn plan_lists_the_adaptations_and_coverage_tallies_a_grid() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("TO ≥ FROM"));
 }
 
-/// A refused kick says where the ball could be instead: the paper's 50° kick with the ball in
-/// front of the kick foot is out of the leg's reach, and a ball 30 mm further inwards is kicked
-/// as requested — the suggestion, run, is accepted without a change of the request beyond the
-/// speed lowered for the servos (its hip would turn at 1.24 × its limit in the contact).
+/// A refused kick says where the ball could be instead: a 70° kick with the ball in front of
+/// the kick foot is out of the leg's reach, and a ball 30 mm further inwards is kicked as
+/// requested — the suggestion, run, is accepted without a change of the request beyond the
+/// speed lowered for the servos (its ankle would turn at 1.21 × its limit in the contact).
 #[test]
 fn a_refused_kick_suggests_a_ball_position_that_works() {
-    let request = REFUSED_50;
+    let request = REFUSED_70;
     let out = kick(&[&["plan"], &request[..], &["--json"]].concat());
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);

@@ -5,7 +5,7 @@
 #![allow(missing_docs, clippy::unwrap_used, clippy::panic)]
 
 mod support;
-use support::{REFUSED_50, kick, kick_stdin, request};
+use support::{REFUSED_70, kick, kick_stdin, request};
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -604,10 +604,16 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             None,
         ),
         ("error", with(&PLAN, &["--dt", "-1", "--json"]), None),
+        // The paper's 50° kick: its strike-out pulled into the reach (by).
+        (
+            "plan",
+            request("plan", "0.17,-0.1", "50", "0.9", &["--json"]),
+            None,
+        ),
         // A refused kick with a ball position nearby that works.
         (
             "error",
-            [&["plan"], &REFUSED_50[..], &["--json"]].concat(),
+            [&["plan"], &REFUSED_70[..], &["--json"]].concat(),
             None,
         ),
         (
@@ -628,6 +634,18 @@ fn the_schema_lists_every_field_written_and_nothing_else() {
             "simulate",
             "0.16,-0.14",
             "-30",
+            "0.9",
+            &["--json", "--plant", "servo"],
+        ),
+        None,
+    ));
+    // The paper's 50° kick on the servo plant: its strike-out pulled into the reach (by).
+    runs.push((
+        "simulate",
+        request(
+            "simulate",
+            "0.17,-0.1",
+            "50",
             "0.9",
             &["--json", "--plant", "servo"],
         ),

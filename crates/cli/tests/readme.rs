@@ -261,6 +261,19 @@ fn acceptance_table() -> String {
                         f(&a["ratio_from"]),
                         f(&a["ratio_to"])
                     ),
+                    "torso_rolled" => format!(
+                        "torso rolled {:.1}° ({} {:.2}× → {:.2}× planned)",
+                        f(&a["to"]).to_degrees(),
+                        a["joint_from"].as_str().unwrap(),
+                        f(&a["ratio_from"]),
+                        f(&a["ratio_to"])
+                    ),
+                    "torso_rolled_to_reach" => {
+                        format!("torso rolled {:.1}° to reach", f(&a["to"]).to_degrees())
+                    }
+                    "strike_out_pulled_into_reach" => {
+                        format!("strike-out pulled {:.0} mm into reach", f(&a["by"]) * 1e3)
+                    }
                     "support_arm_raised_to_reach" => format!(
                         "support arm raised {:.0}° to reach",
                         f(&a["to"]).to_degrees()
@@ -374,14 +387,15 @@ fn servo(controller: &str) -> Value {
     json(&args)
 }
 
-/// The default kick on the servo plant with the paper's LQR (`docs/paper-lqr.json`: no preview).
-fn servo_paper_lqr() -> Value {
+/// The default kick on the servo plant as the paper's engine ran it (`docs/paper-lqr.json`: its
+/// LQR without the preview, the torso upright), with `controller`.
+fn servo_paper(controller: &str) -> Value {
     let mut args = default_kick("simulate");
     args.extend([
         "--plant",
         "servo",
         "--controller",
-        "lqr",
+        controller,
         "--params",
         concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/paper-lqr.json"),
     ]);
@@ -405,7 +419,7 @@ fn phase_end(doc: &Value, phase: &str) -> f64 {
 
 const CLAIMS: &[Claim] = &[
     Claim {
-        quoted: "the default kick: RAnklePitch at 1.20×",
+        quoted: "the default kick: RAnklePitch at 1.14×",
         actual: || {
             let p = &plan_default()["peak_joint_speed"];
             format!(
@@ -416,7 +430,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "with the balancer's torso motion, 1.30×",
+        quoted: "with the balancer's torso motion, 1.23×",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -426,7 +440,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "on the servo plant the default kick commands RAnklePitch at 1.30× its\nlimit",
+        quoted: "on the servo plant the default kick commands RAnklePitch at 1.23× its\nlimit",
         actual: || {
             let s = &servo("preview")["summary"];
             format!(
@@ -455,7 +469,7 @@ const CLAIMS: &[Claim] = &[
     Claim {
         quoted: "its weight shift takes 1.48 s until the balance condition holds and\nthe kick 4.62 s in all",
         actual: || {
-            let d = servo_paper_lqr();
+            let d = servo_paper("lqr");
             format!(
                 "its weight shift takes {:.2} s until the balance condition holds and\nthe kick {:.2} s in all",
                 phase_end(&d, "shift_to_support"),
@@ -466,7 +480,7 @@ const CLAIMS: &[Claim] = &[
     Claim {
         quoted: "tracks it within 3.6 mm RMS (the LQR: 14.8 mm) and finishes in 4.04 s",
         actual: || {
-            let (p, l) = (servo("preview"), servo_paper_lqr());
+            let (p, l) = (servo_paper("preview"), servo_paper("lqr"));
             let rms = |d: &Value| d["summary"]["rms_tracking_error"].as_f64().unwrap() * 1e3;
             format!(
                 "tracks it within {:.1} mm RMS (the LQR: {:.1} mm) and finishes in {:.2} s",
@@ -477,7 +491,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "its weight shift ends after 1.03 s, the kick after 3.74 s, and it tracks\nwithin 5.1 mm RMS",
+        quoted: "its weight shift ends after 1.03 s, the kick after 3.92 s, and it tracks\nwithin 4.3 mm RMS",
         actual: || {
             let d = servo("lqr");
             format!(
@@ -489,7 +503,7 @@ const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        quoted: "physics plant is 10.6–14.9 mm",
+        quoted: "physics plant is 13.0–14.6 mm",
         actual: || {
             let mut args = default_kick("simulate");
             args.extend(["--controller", "lqr"]);

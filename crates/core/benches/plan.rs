@@ -50,23 +50,28 @@ fn bench_plan_kick(c: &mut Criterion) {
     c.bench_function("plan_kick/adapted", |b| {
         b.iter(|| plan_kick(&model, black_box(&params), black_box(&adapted)));
     });
+    // The paper's 50° kick with the torso upright (the default roll executes it).
+    let upright = KickParams {
+        torso_roll: 0.0,
+        ..params
+    };
     let refused = KickRequest {
         direction: 50f64.to_radians(),
         duration: 0.9,
         ..feasible
     };
-    assert!(plan_kick(&model, &params, &refused).is_err());
+    assert!(plan_kick(&model, &upright, &refused).is_err());
     c.bench_function("plan_kick/refused_after_search", |b| {
-        b.iter(|| plan_kick(&model, black_box(&params), black_box(&refused)));
+        b.iter(|| plan_kick(&model, black_box(&upright), black_box(&refused)));
     });
     // What the app's frame pays for that refused request before the search goes on in the
     // frame's share: the request as given (two attempts), the search set up.
     assert!(matches!(
-        PlanSearch::start(&model, &params, &refused),
+        PlanSearch::start(&model, &upright, &refused),
         PlanProgress::Pending(_)
     ));
     c.bench_function("plan_kick/refused_as_requested", |b| {
-        b.iter(|| PlanSearch::start(&model, black_box(&params), black_box(&refused)));
+        b.iter(|| PlanSearch::start(&model, black_box(&upright), black_box(&refused)));
     });
     // A kick too short for the servos (T 0.4 s, its kick leg at 1.7 × its velocity limit away
     // from the ball): executable as given, then stretched twice (the whole search, and what the

@@ -26,13 +26,15 @@ fn starts_with_the_default_design_and_its_simulation() {
     assert_eq!(app.design, Design::default());
     assert!(app.has_3d(), "the wgpu renderer was not set up");
     let plan = app.outcome.plan().expect("the default kick is feasible");
-    // Its speed lowered for the servos (the kick ankle would turn at 1.35 × its limit in the
-    // contact), and the notice line says so.
+    // The torso rolled over the support foot (upright its hip would work at 0.96 × its effort
+    // limit), its speed reduced to stay within the leg's reach (eq. 7), and the notice line
+    // says so.
     assert!(plan.speed_reduced && plan.speed < 0.9 * plan.requested_speed);
     assert!(matches!(
         app.outcome.adaptations.first(),
-        Some(kick_core::engine::Adaptation::SpeedLoweredForServos { .. })
+        Some(kick_core::engine::Adaptation::TorsoRolled { .. })
     ));
+    harness.get_by_label_contains("Speed reduced from 1.000 to 0.840 m/s");
     let runs = app.outcome.runs();
     assert_eq!(runs.len(), 1);
     let run = &runs[0];
@@ -428,13 +430,14 @@ fn the_physics_waits_while_the_ball_is_dragged_and_simulates_the_design_let_go_o
 
 #[test]
 fn a_drag_over_refused_designs_searches_for_a_nearby_kick_in_frame_slices() {
-    // 50° at the default ball is refused after the whole search of the adaptations (864
-    // candidates, about 20 ms natively, some 3 × that in the browser): a drag frame must not run
-    // it.
+    // 50° at the default ball with the torso upright (the balance setting "torso roll" at 0°)
+    // is refused after the whole search of the adaptations (864 candidates, about 20 ms
+    // natively, some 3 × that in the browser): a drag frame must not run it.
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
     d.request.direction = 50f64.to_radians();
     d.request.duration = 0.9;
+    d.balance.torso_roll = 0.0;
     harness.state_mut().propose(d, "test");
     support::pause(&mut harness, 0.0);
     harness.state_mut().simulation_budget = Some(kick_studio::app::SIMULATION_BUDGET);
@@ -579,7 +582,6 @@ fn infeasible_requests_show_the_engine_error() {
 fn speed_reduction_is_reported() {
     let mut harness = support::app(0.0);
     let mut d = harness.state().design;
-    d.request.direction = 30f64.to_radians();
     d.request.duration = 1.2;
     d.request.speed = 2.5;
     harness.state_mut().propose(d, "speed");
@@ -718,9 +720,14 @@ fn a_ball_beyond_the_default_kicks_reach_is_kicked_with_a_shorter_push() {
 
 #[test]
 fn a_strike_out_beyond_reach_is_pulled_in_and_the_notice_line_says_so() {
-    // 75° across the body at (0.18, −0.06) m: wherever the other changes put the strike-out, it
-    // lies beyond the leg's reach; the engine pulls it towards the kick hip, last of all.
+    // 75° across the body at (0.18, −0.06) m, the torso upright (rolled, the kick hip higher,
+    // the leg reaches it): wherever the other changes put the strike-out, it lies beyond the
+    // leg's reach; the engine pulls it towards the kick hip, last of all.
     let mut harness = support::app_with_kick(Vector2::new(0.18, -0.06), 75.0, 0.9);
+    let mut d = harness.state().design;
+    d.balance.torso_roll = 0.0;
+    harness.state_mut().propose(d, "test");
+    support::pause(&mut harness, 0.0);
     let app = harness.state();
     assert!(app.outcome.refusal.is_none());
     assert!(
@@ -954,7 +961,8 @@ fn the_robustness_panel_runs_a_study_in_frame_slices_that_can_be_stopped() {
 }
 
 /// A refused design proposes where the ball could be: the paper's 50° kick with the ball in
-/// front of the kick foot is out of the leg's reach; the refusal's button moves the ball to the
+/// front of the kick foot, the torso upright, is out of the leg's reach (the default roll of the
+/// torso reaches it); the refusal's button moves the ball to the
 /// nearest position from which the engine kicks as designed — searched a few points per frame
 /// with a budget, the same answer as without — and the moved design is planned as requested.
 #[test]
@@ -964,6 +972,9 @@ fn a_refused_design_offers_the_nearest_ball_that_works() {
     design.request.ball = Vector2::new(0.17, -0.10);
     design.request.direction = 50f64.to_radians();
     design.request.duration = 0.9;
+    let rolled = design.kick_params(kick_core::engine::ControllerKind::Preview);
+    assert!(kick_core::engine::plan_kick(&setup.model, &rolled, &design.request).is_ok());
+    design.balance.torso_roll = 0.0;
     let params = design.kick_params(kick_core::engine::ControllerKind::Preview);
     assert!(kick_core::engine::plan_kick(&setup.model, &params, &design.request).is_err());
     let expected =

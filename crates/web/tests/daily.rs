@@ -140,8 +140,8 @@ fn keyboard_shortcuts_play_step_seek_fit_and_show_their_sheet() {
 
 #[test]
 fn the_default_design_opens_without_warnings() {
-    // The paper's default kick at 1 m/s turns the kick ankle at 1.35 × its limit in the
-    // contact: the one warning is the speed the engine lowered for the servos, with a button that
+    // The paper's default kick at 1 m/s, the torso rolled over the support foot, leaves the
+    // leg's reach (eq. 7): the one warning is the speed the planner reduced, with a button that
     // asks for it; applied, the design opens clean.
     let mut harness = support::app(0.0);
     let messages = harness.state().messages();
@@ -151,7 +151,9 @@ fn the_default_design_opens_without_warnings() {
         .collect();
     assert_eq!(warnings.len(), 1, "{messages:#?}");
     assert!(
-        warnings[0].text.contains("speed lowered for the servos"),
+        warnings[0]
+            .text
+            .contains("Speed reduced from 1.000 to 0.840 m/s"),
         "{messages:#?}"
     );
     let Some(Fix::Speed(v)) = warnings[0].fix else {

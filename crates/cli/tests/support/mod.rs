@@ -39,13 +39,13 @@ pub fn json(args: &[&str]) -> serde_json::Value {
         .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", String::from_utf8_lossy(&out.stderr)))
 }
 
-/// The paper's 50° kick with the ball in front of the kick foot, T 0.9 s: refused (its
-/// strike-out point is out of the leg's reach), with a ball position nearby that works.
-pub const REFUSED_50: [&str; 8] = [
+/// A 70° kick with the ball in front of the kick foot (the paper's ball), T 0.9 s: refused (its
+/// point before the ball is out of the leg's reach), with a ball position nearby that works.
+pub const REFUSED_70: [&str; 8] = [
     "--ball",
     "0.17,-0.1",
     "--direction",
-    "50",
+    "70",
     "--duration",
     "0.9",
     "--speed",

@@ -228,8 +228,9 @@ pub enum Adaptation {
     },
     /// Not a change of the request but of its execution: the torso rolls over the support foot
     /// while the robot stands on one foot ([`super::KickParams::torso_roll`]) because with it
-    /// upright the support hip would work beyond its effort limit (the planned peak motor torque
-    /// in the air, by inverse dynamics): less of the body hangs beside the support hip.
+    /// upright the support hip would work near its effort limit (the planned peak motor torque
+    /// in the air, by inverse dynamics, above 0.95 ×: the balancer adds to it): less of the body
+    /// hangs beside the support hip.
     TorsoRolled {
         /// The roll, rad.
         to: f64,

@@ -472,16 +472,13 @@ impl KickEngine {
                         break;
                     }
                     let goal = self.phases.reference(self.phase, ramp);
-                    let mut settled = match (zmp, self.last_zmp) {
-                        (Some(p), Some(q)) => {
-                            let tolerance = self.params.settle_tolerance;
-                            let leaning =
-                                matches!(&self.balancer, Balancer::Lqr(l) if l.preview.is_some());
-                            at_goal(self.phase, leaning, self.support, &(p - goal), tolerance)
-                                && (p - q).norm() / dt < self.params.settle_speed
-                        }
-                        _ => false,
-                    };
+                    let leaning = matches!(&self.balancer, Balancer::Lqr(l) if l.preview.is_some());
+                    let (tolerance, speed) =
+                        (self.params.settle_tolerance, self.params.settle_speed);
+                    let mut settled = zmp.zip(self.last_zmp).is_some_and(|(p, q)| {
+                        at_goal(self.phase, leaning, self.support, &(p - goal), tolerance)
+                            && (p - q).norm() / dt < speed
+                    });
                     if self.phase == Phase::ShiftToSupport
                         && let Some(load) = self.kick_load
                         && load > self.params.handover.unload_load

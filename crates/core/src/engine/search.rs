@@ -533,6 +533,10 @@ mod tests {
             foot_raise_speed: 2.0,
             ..default_params
         };
+        let upright = KickParams {
+            torso_roll: 0.0,
+            ..default_params
+        };
         let default = KickRequest::default();
         let requests = [
             // As requested: done at the start (the paper's 25° kick).
@@ -560,7 +564,7 @@ mod tests {
                 },
                 1,
             ),
-            // Refused after the whole search: 50° at the default ball.
+            // Refused after the whole search, with the torso upright: 50° at the default ball.
             (
                 KickRequest {
                     direction: 50f64.to_radians(),
@@ -598,7 +602,7 @@ mod tests {
                 },
                 5,
             ),
-            // The default kick: its ankle too fast in the contact, the speed lowered.
+            // The default kick: its support hip near the effort limit upright, the torso rolled.
             (default, 6),
         ];
         let stretched = |p: &ExecutablePlan| {
@@ -615,10 +619,10 @@ mod tests {
                 .count()
         };
         for (request, kind) in requests {
-            let params = if kind == 3 || kind == 4 {
-                former
-            } else {
-                default_params
+            let params = match kind {
+                2 => upright,
+                3 | 4 => former,
+                _ => default_params,
             };
             let whole = plan_kick(&model, &params, &request);
             match kind {
@@ -651,16 +655,14 @@ mod tests {
                         .any(|a| matches!(a, Adaptation::DurationStretchedForRaise { .. }))
                 })),
                 _ => assert!(whole.as_ref().is_ok_and(|p| {
-                    matches!(
-                        p.adaptations.first(),
-                        Some(Adaptation::SpeedLoweredForServos { .. })
-                    )
+                    matches!(p.adaptations.first(), Some(Adaptation::TorsoRolled { .. }))
                 })),
             }
             for step in [1, 7, 100, usize::MAX] {
                 let (stepped, steps) = in_steps(&model, &params, &request, step);
                 assert_eq!(stepped, whole, "{request:?} in steps of {step}");
-                if kind == 0 {
+                if kind == 0 || kind == 6 {
+                    // (the roll is chosen with the request as given, before any search)
                     assert_eq!(steps, 0);
                 } else if step == 1 {
                     // A refused request tries every candidate of both leans, one per step; a

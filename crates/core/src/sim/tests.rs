@@ -77,10 +77,17 @@ fn default_kick_is_balanced_and_the_preview_controller_is_quicker() {
     assert!(totals[0].0 < totals[1].0, "{totals:?}");
     assert!(totals[0].2 < totals[1].2, "{totals:?}");
     // The LQR that previews the ramps and the kick leg's weight follows the ramp at once: its
-    // weight shift and kick are the shortest and it tracks far closer than the paper's LQR,
-    // if not as closely as the preview controller.
-    assert!(totals[2].1 < totals[0].1, "{totals:?}");
-    assert!(totals[2].0 < totals[0].0, "{totals:?}");
+    // weight shift ends within two cycles of the preview controller's (upright it ended first;
+    // rolled, 12 ms after), far sooner than the paper's LQR, and it tracks far closer than the
+    // paper's LQR, if not as closely as the preview controller.
+    assert!(
+        totals[2].1 < totals[0].1 + 2.0 * KickParams::default().cycle_time + 1e-9,
+        "{totals:?}"
+    );
+    assert!(
+        totals[2].1 < totals[1].1 && totals[2].0 < totals[1].0,
+        "{totals:?}"
+    );
     assert!(totals[2].2 < 0.5 * totals[1].2, "{totals:?}");
     assert!(totals[0].2 < totals[2].2, "{totals:?}");
 }
@@ -99,8 +106,11 @@ fn grid_of_kicks_stays_balanced() {
     // (`Adaptation::StrikeOutPulledIntoReach`) added eight 90° kicks at (0.20, 0.02–0.03) m, both
     // feet and balancers, all balanced and all off the planned contact speed by 28–49 %: their
     // foot winds up over a few centimetres only and the servo model lags it into the ball (80).
+    // The torso rolled over the support foot by default (`KickParams::torso_roll`) took the
+    // accepted kicks from 288 to 316 and OFF_SPEED to 98: most of the 28 it adds are rolled to
+    // reach far balls and wind up as briefly.
     const TOO_CLOSE: usize = 14;
-    const OFF_SPEED: usize = 80;
+    const OFF_SPEED: usize = 98;
     // Balls 16–20 cm ahead, from in front of the support foot to 13 cm out on the kick side,
     // directions from 90° outwards to 90° inwards, both feet, both controllers, T = 1.8 s.
     let model = model();
@@ -267,8 +277,12 @@ fn grid_of_kicks_stays_balanced() {
     // shortened); 7 of 154 since the raise rises no faster than `foot_raise_speed`: the added
     // one is the right kick at (0.18, −0.12) m towards −60°, −1.2 mm at t = 1.885 s as RHipRoll
     // comes off its limit (the same kick, strike-out and push shortened, was planned before;
-    // 3.6 mm on the CLI's servo plant, 10.6 mm CoP margin on the physics plant). Until the
-    // engine keeps the kick leg off its limits, this bounds how many may fail.
+    // 3.6 mm on the CLI's servo plant, 10.6 mm CoP margin on the physics plant). The default
+    // roll of the torso adds 4 of 28 (9 of 316): the 60° preview kicks at (0.18, 0.06) m
+    // (−4.8, −12.5 mm) as the kick HipRoll runs into its limit in the swing-out, and the 90°
+    // LQR kicks at (0.20, 0.02) m (−21, −17 mm) as the kick knee runs straight at 11 rad/s
+    // (the leg at the edge of its reach); upright these were planned otherwise or refused.
+    // Until the engine keeps the kick leg off its limits, this bounds how many may fail.
     assert!(
         unbalanced.len() - adapted_unbalanced <= 4,
         "{} of {} kicks as requested not balanced at every instant",
@@ -276,7 +290,7 @@ fn grid_of_kicks_stays_balanced() {
         feasible
     );
     assert!(
-        adapted_unbalanced <= 7,
+        adapted_unbalanced <= 9,
         "{adapted_unbalanced} of {adapted} adapted kicks not balanced at every instant"
     );
     // Every kick is clamped somewhere: the balancer's torso motion pushes the kick leg beyond the

@@ -415,6 +415,7 @@ pub(super) fn balance_row(ui: &mut egui::Ui, field: &BalanceField, value: &mut f
     let drag = match field.unit {
         BalanceUnit::Millisecond => drag.speed(0.1).suffix(" ms").max_decimals(2),
         BalanceUnit::Number => drag.speed(0.01).max_decimals(3),
+        BalanceUnit::Degree => drag.speed(0.1).suffix("°").max_decimals(2),
         BalanceUnit::Weight => drag
             .speed(weight_step)
             .custom_formatter(|v, _| format!("{v:.2e}"))

@@ -312,6 +312,8 @@ pub enum BalanceUnit {
     Cycles,
     /// On (1) or off (0), shown as a checkbox.
     Switch,
+    /// Radians shown as degrees.
+    Degree,
 }
 
 impl BalanceUnit {
@@ -320,6 +322,7 @@ impl BalanceUnit {
     pub fn to_ui(self, si: f64) -> f64 {
         match self {
             Self::Millisecond => si * 1e3,
+            Self::Degree => si.to_degrees(),
             Self::Number | Self::Weight | Self::Cycles | Self::Switch => si,
         }
     }
@@ -329,6 +332,7 @@ impl BalanceUnit {
     pub fn from_ui(self, ui: f64) -> f64 {
         match self {
             Self::Millisecond => ui * 1e-3,
+            Self::Degree => ui.to_radians(),
             Self::Number | Self::Weight | Self::Cycles | Self::Switch => ui,
         }
     }
@@ -461,6 +465,13 @@ pub const BALANCE_FIELDS: &[BalanceField] = &[
         get: |b| cycles_to_f64(b.lqr.horizon),
         set: |b, v| b.lqr.horizon = cycles_from_f64(v),
     },
+    balance!(
+        "torso_roll",
+        "torso roll on one foot",
+        "While on one foot the torso rolls its top towards the support foot by this angle where the support hip would otherwise work near its effort limit (planned above 0.95 ×) or the kick leg could not follow upright; the notice line says when. 0° is the paper's upright torso. 0–11.5°.",
+        Degree,
+        torso_roll
+    ),
     BalanceField {
         key: "lqr.preview",
         label: "LQR preview",

@@ -34,8 +34,8 @@ pub struct Design {
     pub balance: BalanceSettings,
 }
 
-/// The balance settings a design carries: the motion cycle ΔT and the tuning of both balancers
-/// (paper Section 3.2–3.3). Everything else the engine needs takes its documented defaults
+/// The balance settings a design carries: the motion cycle ΔT, the tuning of both balancers
+/// (paper Section 3.2–3.3) and the torso's roll on one foot. Everything else the engine needs takes its documented defaults
 /// ([`KickParams::default`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -46,6 +46,9 @@ pub struct BalanceSettings {
     pub preview: PreviewParams,
     /// LQR balancer: β of the pitch and roll pairs, Q, R, horizon k.
     pub lqr: LqrParams,
+    /// The torso's roll over the support foot while on one foot, rad
+    /// ([`KickParams::torso_roll`]; 0 is the paper's upright torso).
+    pub torso_roll: f64,
 }
 
 impl Default for BalanceSettings {
@@ -55,6 +58,7 @@ impl Default for BalanceSettings {
             cycle_time: k.cycle_time,
             preview: k.preview,
             lqr: k.lqr,
+            torso_roll: k.torso_roll,
         }
     }
 }
@@ -69,6 +73,7 @@ impl BalanceSettings {
             controller,
             preview: self.preview,
             lqr: self.lqr,
+            torso_roll: self.torso_roll,
             ..KickParams::default().with_cycle_time(self.cycle_time)
         }
     }
@@ -88,10 +93,12 @@ impl BalanceSettings {
             cycle_time: dt,
             preview: scaled.preview,
             lqr: scaled.lqr,
+            torso_roll: self.torso_roll,
         }
     }
 
-    /// Checks the settings with the engine's own checks: the cycle time and the LQR tuning as
+    /// Checks the settings with the engine's own checks: the cycle time, the torso roll and the
+    /// LQR tuning as
     /// [`KickParams::validate`] does, the preview tuning by designing its gains (DARE) at the
     /// default COM height.
     ///
@@ -378,6 +385,22 @@ mod tests {
         assert_eq!(k.lqr, d.balance.lqr);
         assert_eq!(k.preview, d.balance.preview);
         assert!((k.cycle_time - 0.010).abs() < 1e-15);
+        // The torso roll travels in degrees and reaches the engine in radians; beyond the
+        // engine's 0 … 0.2 rad it is refused with the engine's reason.
+        let upright = Design::from_fragment(&format!("{text}&b.torso_roll=0")).unwrap();
+        assert_eq!(upright.balance.torso_roll, 0.0);
+        assert_eq!(
+            upright
+                .balance
+                .kick_params(ControllerKind::Preview)
+                .torso_roll,
+            0.0
+        );
+        let five = Design::from_fragment(&format!("{text}&b.torso_roll=5")).unwrap();
+        assert!((five.balance.torso_roll - 5f64.to_radians()).abs() < 1e-15);
+        assert!(five.to_fragment().contains("b.torso_roll=5"));
+        let e = Design::from_fragment(&format!("{text}&b.torso_roll=20")).unwrap_err();
+        assert!(e.to_string().contains("torso_roll"), "{e}");
         // Older files without balance settings read with the defaults.
         let old = r#"{"format":"kick-studio-design","version":1,"design":{"request":{"ball":[0.17,-0.05],"direction":0.0,"duration":1.2,"speed":1.0,"kick_foot":"right"}}}"#;
         assert_eq!(

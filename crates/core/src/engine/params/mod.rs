@@ -213,15 +213,15 @@ pub struct KickParams {
     /// [`Self::shift_duration`], [`crate::robot::posture::lean_posture`]). The torso then
     /// hangs less of its weight beside the support hip, and the support HipRoll, the joint
     /// nearest its effort limit on the sideways kicks, holds less; the kick hip rises. The
-    /// default lean stays upright; the torso is rolled where the planned peak motor torque
-    /// upright exceeds the effort limit and the roll lowers it
-    /// ([`super::Adaptation::TorsoRolled`]), or where the kick leg cannot follow upright
+    /// torso is rolled where the planned peak motor torque upright exceeds 0.95 × the effort
+    /// limit and the roll lowers it ([`super::Adaptation::TorsoRolled`]; the balancer adds
+    /// 4–6 % to the plan), or where the kick leg cannot follow upright
     /// ([`super::Adaptation::TorsoRolledToReach`]); the lean and the kick hip are then those of
-    /// the rolled torso. Default 0 (the paper's upright torso): 0.12 takes the paper's ±25°
-    /// kicks from 1.10–1.12 to 0.94–0.96 × the effort limit on the physics plant and makes the
-    /// 50° kicks executable with the preview controller, but more of the kicks it makes
-    /// executable fail with LQR on the servo plant (README, "What this shows"). Valid
-    /// 0 ≤ φ ≤ 0.2 rad (11.5°).
+    /// the rolled torso. Default 0.12 (6.9°). On the physics plant (measured 2026-12-25) it takes
+    /// the paper's ±25° kicks from 1.09–1.10 to 0.90–0.92 × the effort limit and its straight
+    /// kicks from 0.98–1.01 to 0.80–0.87 ×, and makes the paper's 50° kicks executable; the
+    /// default kick's speed is then bounded by the reach (eq. 7: 0.84 m/s) rather than by the
+    /// servos (0.88 m/s). 0 is the paper's upright torso. Valid 0 ≤ φ ≤ 0.2 rad (11.5°).
     pub torso_roll: f64,
     /// Balance condition: ZMP within this distance of the ramp's end value, m. Default 0.003.
     pub settle_tolerance: f64,
@@ -366,7 +366,7 @@ impl Default for KickParams {
             settle_speed: 0.1,
             settle_timeout: 1.0,
             settle_filter: 0.05,
-            torso_roll: 0.0,
+            torso_roll: 0.12,
             lower_duration: 0.25,
             handover: HandoverParams::default(),
             foot_clearance: 0.010,

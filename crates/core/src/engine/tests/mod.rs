@@ -21,6 +21,17 @@ fn paper_sideways_kicks() -> [KickRequest; 2] {
         ..KickRequest::default()
     })
 }
+
+/// The engine's defaults with the torso upright on one foot (the paper's,
+/// [`KickParams::torso_roll`] 0): for the tests of the speed and torque mechanisms on the
+/// default kick, which the default roll plans differently (rolled, its support hip works at
+/// 0.76 × instead of 0.96 × and eq. 7 sets its speed).
+fn upright() -> KickParams {
+    KickParams {
+        torso_roll: 0.0,
+        ..KickParams::default()
+    }
+}
 mod lqr_preview;
 mod pull;
 mod torso_roll;
@@ -419,11 +430,11 @@ fn a_too_fast_wind_up_stretches_the_duration_and_keeps_the_contact() {
         panic!("not stretched: {:?}", kick.adaptations);
     };
     assert!(ratio_to <= bound && to > 0.9, "{ratio_to} {to}");
-    // The default kick: its fastest joint away from the ball within the stretch's bound, not
-    // stretched; its kick ankle in the contact at 1.35 × its limit, so its speed is lowered
+    // The default kick (upright): its fastest joint away from the ball within the stretch's
+    // bound, not stretched; its kick ankle in the contact at 1.35 × its limit, so its speed is lowered
     // until the contact's fastest joint is within `contact_joint_speed_ratio` — the fastest
     // such speed, to the bisection's resolution.
-    let params = KickParams::default();
+    let params = upright();
     let contact_bound = params.contact_joint_speed_ratio.unwrap();
     let default = plan_kick(&model, &params, &KickRequest::default()).unwrap();
     assert!(
@@ -596,7 +607,7 @@ fn is_in_contact(plan: &KickPlan, s: f64) -> bool {
 #[test]
 fn a_torque_limit_lowers_the_speed_or_refuses() {
     let model = RobotModel::nao_v6();
-    let free = plan_kick(&model, &KickParams::default(), &KickRequest::default()).unwrap();
+    let free = plan_kick(&model, &upright(), &KickRequest::default()).unwrap();
     let peak = free.peak_joint_torque;
     // The support leg's HipRoll holds the body in the lean over the support foot, near its
     // effort limit; the kick leg's swing adds to it.
@@ -607,7 +618,7 @@ fn a_torque_limit_lowers_the_speed_or_refuses() {
     let limit = 0.99 * peak.ratio;
     let params = KickParams {
         max_torque_ratio: Some(limit),
-        ..KickParams::default()
+        ..upright()
     };
     let limited = plan_kick(&model, &params, &KickRequest::default()).unwrap();
     assert!(limited.peak_joint_torque.ratio <= limit, "{limited:?}");
@@ -621,7 +632,7 @@ fn a_torque_limit_lowers_the_speed_or_refuses() {
     // refused naming the joint, its torque and the limit.
     let params = KickParams {
         max_torque_ratio: Some(0.8),
-        ..KickParams::default()
+        ..upright()
     };
     let e = plan_kick(&model, &params, &KickRequest::default()).unwrap_err();
     assert!(
@@ -638,7 +649,7 @@ fn a_torque_limit_lowers_the_speed_or_refuses() {
     // A generous limit changes nothing.
     let params = KickParams {
         max_torque_ratio: Some(2.0),
-        ..KickParams::default()
+        ..upright()
     };
     assert_eq!(
         plan_kick(&model, &params, &KickRequest::default()).unwrap(),
@@ -647,7 +658,7 @@ fn a_torque_limit_lowers_the_speed_or_refuses() {
     for bad in [f64::NAN, 0.0, 11.0] {
         let params = KickParams {
             max_torque_ratio: Some(bad),
-            ..KickParams::default()
+            ..upright()
         };
         assert!(plan_kick(&model, &params, &KickRequest::default()).is_err());
     }
