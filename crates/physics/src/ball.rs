@@ -398,11 +398,12 @@ mod tests {
 
     /// The ball alone on the floor from the same starting states in both engines (the MuJoCo
     /// fixture's `ball_roll`, made by `scripts/fixtures/physics_mujoco.py` on the exported MJCF).
-    /// Rolling, this plant stops the ball where v²/(2a) says (a = 0.30 m/s²); MuJoCo's rolling
-    /// friction (condim 6, a soft constraint like its contacts) lets it roll about 14 % farther, a
-    /// deceleration of about 0.26 m/s² — one reason the two engines' ball distances differ
-    /// (ARCHITECTURE.md, "Physics"). A ball that starts sliding without spin ends about 18 % shorter
-    /// here than in MuJoCo, its sliding phase included.
+    /// Rolling, this plant stops the ball where v²/(2a) says (a = 0.30 m/s²), and MuJoCo within 1 %
+    /// (its rolling friction, condim 6, is a soft constraint like its contacts: with the exported
+    /// elliptic cones and `impratio` 10 it creeps 0.9 % farther; with MuJoCo's default pyramidal
+    /// cones it crept 14 % farther, a deceleration of 0.26 m/s², until 2026-12-25). A ball that
+    /// starts sliding without spin ends 6.5 % shorter here than in MuJoCo, its sliding phase
+    /// included (ARCHITECTURE.md, "Physics").
     #[test]
     fn the_ball_rolls_as_in_mujoco_up_to_its_rolling_friction() {
         let fixtures: serde_json::Value =
@@ -437,9 +438,9 @@ mod tests {
             if (w * r - v).abs() < 1e-9 {
                 let expected = v * v / (2.0 * a);
                 assert!((x - expected).abs() < 0.02 * expected, "{x} vs {expected}");
-                assert!((0.84..=0.9).contains(&ratio), "rolling: {ratio}");
+                assert!((0.97..=1.01).contains(&ratio), "rolling: {ratio}");
             } else {
-                assert!((0.75..=0.9).contains(&ratio), "sliding: {ratio}");
+                assert!((0.9..=0.97).contains(&ratio), "sliding: {ratio}");
             }
         }
     }

@@ -8,8 +8,8 @@
 //! - the servo of every simulated joint as a `position` actuator with gain K and force range
 //!   ±τ_max, and the back-EMF as the joint's `damping` b = τ_max/ω₀ and the reflected rotor
 //!   inertia as its `armature` — τ = clamp(K (u − θ), ±τ_max) − b θ̇, exactly the plant's law
-//!   ([`crate::servo`]); RHipYawPitch is tied to LHipYawPitch by a joint equality and has no
-//!   motor;
+//!   ([`crate::servo`]); RHipYawPitch is tied to LHipYawPitch by a stiff joint equality (time
+//!   constant 2 ms) and has no motor;
 //! - sole contact spheres at the support-polygon vertices, the foot solids as convex meshes, the
 //!   floor plane, and the ball with its friction, a contact damping ratio giving its restitution,
 //!   and rolling friction (condim 6) for its rolling deceleration;
@@ -19,7 +19,15 @@
 //!   ball on the floor; the joint targets of a kick (`kick simulate --ctrl-csv`) start there.
 //!
 //! The contact model differs (MuJoCo's soft constraints against rapier's): see ARCHITECTURE.md for
-//! what the two engines agree on.
+//! what the two engines agree on. Friction uses elliptic cones with `impratio` 10, which makes
+//! MuJoCo's soft friction constraints ten times harder than its normal ones, nearer rapier's
+//! Coulomb friction: with the default pyramidal cones the rolling friction crept, and a ball
+//! rolled at 1 m/s decelerated by 0.26 m/s² instead of the 0.30 m/s² its coefficient gives (1.89
+//! m instead of 1.67 m), with these 1.68 m. The `timestep` is the plant's substep, so that the targets of
+//! `kick simulate --ctrl-csv` are one row per step; MuJoCo's ball contact (time constant 5 ms,
+//! damping ratio ≈ 0.22 for the restitution 0.5: a contact of about 3 ms) converges at a quarter
+//! of it or less (the default kick's launch 1.18, 1.22, 1.26, 1.24, 1.25 m/s at 1, 0.5, 0.25, 0.1,
+//! 0.05 ms; rapier's 1.16 m/s at every substep), so the XML's comment says to replay at a tenth.
 
 use crate::ball::rolling_couple;
 use crate::plant::GRAVITY;
@@ -104,12 +112,17 @@ pub fn mjcf(scene: &MjcfScene<'_>) -> String {
     let _ = writeln!(
         x,
         "  <!-- Written by Kick Studio (kick model --mjcf). SI units. The rapier physics plant \
-         simulates the same world; see the project's ARCHITECTURE.md. -->"
+         simulates the same world; see the project's ARCHITECTURE.md. The timestep is the \
+         plant's substep, one row of `kick simulate --ctrl-csv` per step; MuJoCo's soft ball \
+         contact (about 3 ms long) is resolved only at a quarter of it or less (at 1 ms the \
+         default kick's ball leaves 5 % slower than at 0.1 ms): to replay a kick, divide the timestep by 10 and hold each row for 10 \
+         steps (scripts/fixtures/physics_mujoco.py). -->"
     );
     let _ = writeln!(x, "  <compiler angle=\"radian\" autolimits=\"true\"/>");
     let _ = writeln!(
         x,
-        "  <option timestep=\"{}\" gravity=\"0 0 -{GRAVITY}\" integrator=\"implicitfast\"/>",
+        "  <option timestep=\"{}\" gravity=\"0 0 -{GRAVITY}\" integrator=\"implicitfast\" \
+         cone=\"elliptic\" impratio=\"10\"/>",
         physics.substep
     );
     // Foot solids as convex meshes (ankle frame).
@@ -196,12 +209,16 @@ pub fn mjcf(scene: &MjcfScene<'_>) -> String {
     );
     let _ = writeln!(x, "    </body>");
     let _ = writeln!(x, "  </worldbody>");
-    // One motor for both HipYawPitch joints.
+    // One motor for both HipYawPitch joints, rigidly coupled as in rapier: the equality's time
+    // constant is the least MuJoCo allows at the 1 ms step (2 timesteps). With MuJoCo's default
+    // 20 ms the support leg's RHipYawPitch gave under its load in the left-foot kicks, and the
+    // LQR's left straight kick's one-foot CoP parted from rapier's by 7.8 mm RMS (1.7 mm stiff).
     if simulated(JointId::RHipYawPitch) {
         let _ = writeln!(x, "  <equality>");
         let _ = writeln!(
             x,
-            "    <joint joint1=\"RHipYawPitch\" joint2=\"LHipYawPitch\" polycoef=\"0 1 0 0 0\"/>"
+            "    <joint joint1=\"RHipYawPitch\" joint2=\"LHipYawPitch\" polycoef=\"0 1 0 0 0\" \
+             solref=\"0.002 1\"/>"
         );
         let _ = writeln!(x, "  </equality>");
     }

@@ -1,6 +1,7 @@
 //! The physics plant against MuJoCo, an engine nobody here wrote: the fixtures were made by
 //! `scripts/fixtures/physics_mujoco.py`, which replays the joint targets of each of these kicks
-//! (from this plant, closed loop with the engine) on the exported MJCF in MuJoCo 4.0.1. Regenerate
+//! (from this plant, closed loop with the engine) on the exported MJCF in MuJoCo 4.2.0, at a tenth
+//! of the plant's 1 ms substep (MuJoCo's ball contact is not resolved at 1 ms). Regenerate
 //! them after any change to the model, the servos or the contacts.
 //!
 //! What must agree, and does: whether the robot fell and whether the support sole lifted; the
@@ -196,7 +197,10 @@ fn the_physics_agrees_with_mujoco() {
             c.lifted,
             c.max_sole_tilt
         );
-        assert!(c.shift_rms < 0.002, "{}: CoP {} m", c.name, c.shift_rms);
+        // Through the weight shift the two CoPs part by rapier's discretisation at the plant's
+        // 1 ms substeps: measured on the default kick against MuJoCo at 0.1 ms, 2.4 mm RMS (rapier
+        // 1.5 mm to the kick side on average), 1.7 mm at 0.5 ms substeps, 1.1 mm at 0.2 ms.
+        assert!(c.shift_rms < 0.003, "{}: CoP {} m", c.name, c.shift_rms);
         // On one foot the centre of pressure swings heel to toe within 0.1 s in these kicks, and
         // the two engines' servos differ in phase by up to a cycle there; compared with a cycle of
         // slack. Where the kick foot brushes the support foot, the two engines' contacts between
@@ -212,8 +216,8 @@ fn the_physics_agrees_with_mujoco() {
         }
     }
     // The ball is hit after the replays have begun to diverge in most of these kicks (the edge
-    // events above), so its launch agrees only roughly (README, "The physics plant"); the kicks
-    // whose feet touch are left out (above). Bounds with a margin.
+    // events above), yet its launch agrees within the issue's bounds (README, "The physics
+    // plant"); the kicks whose feet touch are left out (above).
     // A ball nudged slower than 0.3 m/s (the robot falling onto it) has no meaningful direction.
     let clean = || {
         results
@@ -236,10 +240,24 @@ fn the_physics_agrees_with_mujoco() {
         median(&dir),
         100.0 * median(&speed)
     );
-    assert!(median(&dir) < 4.0, "{dir:?}");
-    assert!(dir[dir.len() - 1] < 8.0, "{dir:?}");
-    // The issue asks for 15 % per kick. MuJoCo launches the ball faster in every kick (by 2–19 %
-    // in today's six, median 7 %: its soft floor and foot contacts let the foot push longer); the
-    // median is held to the issue's 15 %.
-    assert!(median(&speed) < 0.15, "{speed:?}");
+    assert!(median(&dir) < 2.0, "{dir:?}");
+    // the issue's 3° in every kick
+    assert!(dir[dir.len() - 1] < 3.0, "{dir:?}");
+    // The issue asks for 15 % per kick, which holds in every kick: MuJoCo, converged, launches the
+    // ball 6–11 % faster (at 1 ms steps it launched the default kick's 20 % faster, README).
+    assert!(
+        speed.iter().all(|&e| e < 0.15),
+        "launch speed parts by more than 15 %: {speed:?}"
+    );
+    // Distances within 25 % where both feet touch the ball once (a second touch here adds up to
+    // 0.45 m/s and 55 %, README, "The physics plant").
+    let once: Vec<f64> = clean()
+        .filter(|c| c.touches == (1, 1))
+        .map(|c| (c.distance.0 - c.distance.1).abs() / c.distance.1.max(1e-3))
+        .collect();
+    assert!(once.len() >= 5, "{once:?}");
+    assert!(
+        once.iter().all(|&e| e < 0.25),
+        "distance parts by more than 25 % with one touch: {once:?}"
+    );
 }
