@@ -184,6 +184,7 @@ struct PlanOut {
     contact_time: f64,
     contact_speed: f64,
     early_contact: bool,
+    free_run: f64,
     min_height: f64,
     strike_out: PointConstruction,
     swing_out: PointConstruction,
@@ -244,6 +245,7 @@ fn plan_out(p: &KickPlan, adaptations: &[Adaptation], dt: f64) -> PlanOut {
         contact_time: p.contact_time,
         contact_speed: p.contact_speed,
         early_contact: p.early_contact,
+        free_run: p.free_run(),
         min_height: p.min_height,
         strike_out: p.strike_out,
         swing_out: p.swing_out,
@@ -345,11 +347,13 @@ fn summary(p: &KickPlan, adaptations: &[Adaptation]) -> String {
     }
     let _ = writeln!(
         s,
-        "contact: t = {:.4} s, foot speed {:.3} m/s, contour point ({:.1}, {:.1}) mm{}",
+        "contact: t = {:.4} s, foot speed {:.3} m/s, contour point ({:.1}, {:.1}) mm, free run \
+         {:.1} mm on the contact segment before the ball{}",
         p.contact_time,
         p.contact_speed,
         p.contact.point.x * 1e3,
         p.contact.point.y * 1e3,
+        p.free_run() * 1e3,
         if p.early_contact {
             " — WARNING: the foot meets the ball before the contact segment"
         } else {

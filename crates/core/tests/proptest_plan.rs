@@ -30,6 +30,11 @@ fn check(request: &KickRequest, params: &PlannerParams) {
             assert!(p.speed.is_finite() && p.speed > 0.0 && p.speed <= request.speed);
             assert!(p.max_distance.is_finite() && p.max_distance <= p.reach_radius + 1e-12);
             assert!(p.contact_speed.is_finite() && p.contact_time.is_finite());
+            // the free run's sign says whether the foot meets the ball before its segment
+            let run = p.free_run();
+            assert!(run.is_finite(), "{run}");
+            assert!(run > -1e-9 || p.early_contact, "{run}");
+            assert!(run <= 0.0 || !p.early_contact, "{run}");
             assert!(p.durations.iter().all(|d| d.is_finite() && *d > 0.0));
             assert!(
                 p.spline

@@ -112,6 +112,26 @@ impl KickPlan {
         self.spline.evaluate_fast(t)
     }
 
+    /// The free run before the ball, m: how far the foot has moved along the kick direction d
+    /// from r₂, where the contact segment r₂ → r₃ begins, when it first touches the ball,
+    /// (B(t_c) − r₂)·d with t_c [`Self::contact_time`]; where it touches the ball before it
+    /// reaches r₂ ([`Self::early_contact`]), −‖B(t_c) − r₂‖, the distance it still had to go to
+    /// r₂ (so the sign says which). A ball nearer than perceived along the
+    /// kick direction by more than this is met before the segment, while the foot still comes
+    /// from its strike-out — harmless for a straight kick, whose foot comes along d, decisive
+    /// for one whose foot comes to the segment from the side (README, "The paper's Fig. 5 in
+    /// simulation", 50°). Since r₂ = b − λ₁·d and the contour point is at the ball's centre at b,
+    /// it is λ₁ − r_ball (5 mm by default) where that contour point touches first.
+    #[must_use]
+    pub fn free_run(&self) -> f64 {
+        let moved = self.evaluate(self.contact_time).position - self.reference_points[2];
+        if self.early_contact {
+            -moved.norm()
+        } else {
+            moved.xy().dot(&self.direction)
+        }
+    }
+
     /// Ankle–hip distance at `t`, m.
     #[must_use]
     pub fn distance_from_hip(&self, t: f64) -> f64 {

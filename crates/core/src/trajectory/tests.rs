@@ -25,6 +25,38 @@ fn default_request_is_feasible_without_reduction() {
 }
 
 #[test]
+fn the_free_run_before_the_ball_is_lambda_before_less_the_radius_for_straight_kicks() {
+    // r₂ = b − λ₁·d and the contour point facing d is at the ball's centre at b: a straight
+    // kick's foot first touches the ball λ₁ − r_ball after r₂ (the segment r₂ → r₃ of the C²
+    // spline bulges a little off the straight line, so within 1 mm).
+    let params = PlannerParams::default();
+    let expected = params.lambda_before - params.ball_radius;
+    for foot in [Foot::Left, Foot::Right] {
+        for (duration, speed) in [(1.2, 1.0), (0.9, 1.0), (0.9, 0.6), (1.5, 0.8)] {
+            let r = request(0.17, 0.1 * foot.lateral_sign(), 0.0, duration, speed, foot);
+            let p = plan(&r, &params).unwrap();
+            let run = p.free_run();
+            assert!(
+                (run - expected).abs() < 1e-3,
+                "{foot:?} T {duration}: {run} m"
+            );
+            assert!(!p.early_contact);
+        }
+    }
+    // a longer λ₁ lengthens it by as much
+    let longer = PlannerParams {
+        lambda_before: params.lambda_before + 0.01,
+        ..params
+    };
+    let p = plan(&KickRequest::default(), &longer).unwrap();
+    assert!(
+        (p.free_run() - expected - 0.01).abs() < 1e-3,
+        "{}",
+        p.free_run()
+    );
+}
+
+#[test]
 fn spline_passes_through_reference_points_at_knots() {
     for foot in [Foot::Left, Foot::Right] {
         for deg in [-40.0, 0.0, 30.0, 60.0] {
