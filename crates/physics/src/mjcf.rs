@@ -22,12 +22,13 @@
 //! what the two engines agree on. Friction uses elliptic cones with `impratio` 10, which makes
 //! MuJoCo's soft friction constraints ten times harder than its normal ones, nearer rapier's
 //! Coulomb friction: with the default pyramidal cones the rolling friction crept, and a ball
-//! rolled at 1 m/s decelerated by 0.26 m/s² instead of the 0.30 m/s² its coefficient gives (1.89
-//! m instead of 1.67 m), with these 1.68 m. The `timestep` is the plant's substep, so that the targets of
-//! `kick simulate --ctrl-csv` are one row per step; MuJoCo's ball contact (time constant 5 ms,
-//! damping ratio ≈ 0.22 for the restitution 0.5: a contact of about 3 ms) converges at a quarter
-//! of it or less (the default kick's launch 1.18, 1.22, 1.26, 1.24, 1.25 m/s at 1, 0.5, 0.25, 0.1,
-//! 0.05 ms; rapier's 1.16 m/s at every substep), so the XML's comment says to replay at a tenth.
+//! rolled at 1 m/s decelerated by 0.26 m/s² instead of the 0.30 m/s² its coefficient gives
+//! (1.89 m instead of 1.67 m), with these 1.68 m. The `timestep` is the plant's substep, so
+//! that the targets of `kick simulate --ctrl-csv` are one row per step; MuJoCo's ball contact
+//! (time constant 5 ms, damping ratio ≈ 0.22 for the restitution 0.5: a contact of about 3 ms)
+//! converges at a quarter of it or less (the default kick's launch 1.18, 1.22, 1.26, 1.24,
+//! 1.25 m/s at 1, 0.5, 0.25, 0.1, 0.05 ms; rapier's 1.16 m/s at every substep), so the XML's
+//! comment says to replay at a tenth.
 
 use crate::ball::rolling_couple;
 use crate::plant::GRAVITY;
@@ -115,8 +116,8 @@ pub fn mjcf(scene: &MjcfScene<'_>) -> String {
          simulates the same world; see the project's ARCHITECTURE.md. The timestep is the \
          plant's substep, one row of `kick simulate --ctrl-csv` per step; MuJoCo's soft ball \
          contact (about 3 ms long) is resolved only at a quarter of it or less (at 1 ms the \
-         default kick's ball leaves 5 % slower than at 0.1 ms): to replay a kick, divide the timestep by 10 and hold each row for 10 \
-         steps (scripts/fixtures/physics_mujoco.py). -->"
+         default kick's ball leaves 5 % slower than at 0.1 ms): to replay a kick, divide the \
+         timestep by 10 and hold each row for 10 steps (scripts/fixtures/physics_mujoco.py). -->"
     );
     let _ = writeln!(x, "  <compiler angle=\"radian\" autolimits=\"true\"/>");
     let _ = writeln!(
@@ -212,7 +213,7 @@ pub fn mjcf(scene: &MjcfScene<'_>) -> String {
     // One motor for both HipYawPitch joints, rigidly coupled as in rapier: the equality's time
     // constant is the least MuJoCo allows at the 1 ms step (2 timesteps). With MuJoCo's default
     // 20 ms the support leg's RHipYawPitch gave under its load in the left-foot kicks, and the
-    // LQR's left straight kick's one-foot CoP parted from rapier's by 7.8 mm RMS (1.7 mm stiff).
+    // LQR's left straight kick's one-foot CoP parted from rapier's by 7.5 mm RMS (1.8 mm stiff).
     if simulated(JointId::RHipYawPitch) {
         let _ = writeln!(x, "  <equality>");
         let _ = writeln!(
