@@ -81,7 +81,8 @@ impl ArmRaise {
             self.start = time;
         }
         let u = ((time - self.start) / duration).clamp(0.0, 1.0);
-        self.fraction = self.from + (self.to - self.from) * (1.0 - (PI * u).cos()) / 2.0;
+        self.fraction =
+            self.from + (self.to - self.from) * (1.0 - crate::math::sin_cos(PI * u).1) / 2.0;
     }
 }
 

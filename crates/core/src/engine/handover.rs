@@ -136,9 +136,23 @@ impl Handover {
     }
 
     /// The kick sole's commanded orientation in the support frame: flat, turned by the
-    /// flattening's roll and pitch.
+    /// flattening's roll φ and pitch θ, R = R_y(θ)·R_x(φ) (nalgebra's `from_euler_angles` with
+    /// no yaw, its matrix written out with [`crate::math::sin_cos`]: the same bits on every
+    /// target).
     pub(super) fn sole_rotation(&self) -> Rotation3<f64> {
-        Rotation3::from_euler_angles(self.tilt.x, self.tilt.y, 0.0)
+        let (sr, cr) = crate::math::sin_cos(self.tilt.x);
+        let (sp, cp) = crate::math::sin_cos(self.tilt.y);
+        Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
+            cp,
+            sp * sr,
+            sp * cr,
+            0.0,
+            cr,
+            -sr,
+            -sp,
+            cp * sr,
+            cp * cr,
+        ))
     }
 
     /// The flattening's roll and pitch, rad.

@@ -265,8 +265,11 @@ pub fn stand_posture(model: &RobotModel, params: &StandParams) -> Result<Stance,
     let h_lo = model.foot_height
         + (model.thigh_length.powi(2)
             + model.tibia_length.powi(2)
-            + 2.0 * model.thigh_length * model.tibia_length * 110f64.to_radians().cos())
-        .sqrt();
+            + 2.0
+                * model.thigh_length
+                * model.tibia_length
+                * crate::math::sin_cos(110f64.to_radians()).1)
+            .sqrt();
     let target = params.com_height;
     let lo_stance = at(h_lo, &mut data)?;
     let hi_stance = at(h_hi, &mut data)?;
@@ -319,9 +322,18 @@ pub fn stand_posture(model: &RobotModel, params: &StandParams) -> Result<Stance,
 /// The torso's roll over `support` by `roll` (rad, ≥ 0 rolls its top towards the support foot),
 /// in the torso's own frame: Rₓ(−s·φ) with s = [`Foot::lateral_sign`] (+1 left): a rotation
 /// about +x by −φ takes the torso's z axis to (0, sin φ, cos φ), towards +y, the left foot.
+/// Rₓ(θ) = [[1, 0, 0], [0, cos θ, −sin θ], [0, sin θ, cos θ]] with sin and cos of
+/// [`crate::math::sin_cos`], the same bits on every target (nalgebra's `from_axis_angle` calls
+/// the platform's: with the roll on by default the browser's run of the default kick parted from
+/// the native one).
 #[must_use]
 pub fn torso_roll_towards(support: Foot, roll: f64) -> Rotation3<f64> {
-    Rotation3::from_axis_angle(&Vector3::x_axis(), -support.lateral_sign() * roll)
+    let (s, c) = crate::math::sin_cos(-support.lateral_sign() * roll);
+    Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
+        1.0, 0.0, 0.0, //
+        0.0, c, -s, //
+        0.0, s, c,
+    ))
 }
 
 /// `rotation` (a torso orientation) rolled by `roll` (rad) towards `support` about its own x

@@ -430,7 +430,7 @@ impl<P: Plant> Simulator<P> {
             let cmd_sole = kin.support_from_torso(model_ref, support)
                 * kin.torso_from_sole(model_ref, support.other());
             let normal_z = cmd_sole.rotation.matrix()[(2, 2)].clamp(-1.0, 1.0);
-            let tilt = normal_z.acos();
+            let tilt = crate::math::acos(normal_z);
             if tilt > self.instants.tilt.0 {
                 self.instants.tilt = (tilt, out.time);
             }
